@@ -9,6 +9,8 @@ add_library(shelter_solver
   core/rigid_body.cpp
   core/particles.cpp
   core/sph_sampling.cpp
+  core/line_system.cpp
+  core/mooring_layout.cpp
   effects/registry.cpp
   effects/time_integration_verlet.cpp
   effects/outflow.cpp
@@ -22,6 +24,9 @@ add_library(shelter_solver
   effects/body_output.cpp
   effects/rigid_body_6dof.cpp
   effects/body_ground_contact.cpp
+  effects/mooring_edem.cpp
+  effects/keel_uplift.cpp
+  effects/mooring_hydrodynamics.cpp
   effects/front_tracking.cpp
   effects/probes.cpp
   effects/health_check.cpp

@@ -31,7 +31,9 @@ shelter_test(validation_tests validation
   validation/dambreak_test.cpp
   validation/conservation_test.cpp
   validation/shelter_test.cpp
-  validation/free_shelter_test.cpp)
+  validation/free_shelter_test.cpp
+  validation/mooring_lines_test.cpp
+  validation/mooring_test.cpp)
 
 shelter_test(integration_tests integration
   integration/cli_run_test.cpp)

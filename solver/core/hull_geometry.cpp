@@ -193,4 +193,12 @@ std::vector<Eigen::Vector3d> HullGeometry::boundary_points(double spacing, doubl
   return pts;
 }
 
+HullPose initial_hull_pose(const Scene& s) {
+  const Shelter& sh = *s.shelter;
+  HullPose pose;
+  pose.origin = Eigen::Vector3d(sh.position[0], sh.position[1], s.domain.box.min[2] + sh.elevation);
+  pose.rotation = Eigen::AngleAxisd(sh.heading_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return pose;
+}
+
 }  // namespace shelter

@@ -4,6 +4,7 @@
 /// boundary particles. Body frame: x along the length (bow at -L/2), y across, z up from the
 /// keel (z = 0 .. d).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "scene/scene.h"
@@ -47,5 +48,14 @@ class HullGeometry {
   Hull hull_;
   std::vector<Eigen::Vector2d> profile_;  // closed side profile, counter-clockwise (x, z)
 };
+
+/// World pose of the hull (keel centre and heading).
+struct HullPose {
+  Eigen::Vector3d origin;    ///< world position of the keel centre (body frame origin)
+  Eigen::Matrix3d rotation;  ///< body-to-world rotation
+};
+
+/// The initial pose of the scene's shelter.
+HullPose initial_hull_pose(const Scene& scene);
 
 }  // namespace shelter

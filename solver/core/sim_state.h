@@ -65,6 +65,7 @@ struct SimState {
   std::size_t leaked = 0;               ///< fluid particles that crossed a wall (removed)
   std::size_t left_domain = 0;          ///< fluid particles that left through an open face
   std::size_t wall_contact_corrections = 0;  ///< particle-steps projected out of a wall
+  std::size_t mooring_elements = 0;     ///< elements of the mooring lines
   double initial_energy = 0;            ///< kinetic + potential energy at t = 0 (J)
 
   std::optional<Instability> unstable;  ///< set by a health check; ends the run

@@ -6,6 +6,7 @@ namespace shelter {
 
 BodyGroundContact::BodyGroundContact(const Scene& s)
     : floor_(s.domain.box.min[2]), mu_(s.shelter->friction) {
+  carries_support_ = s.shelter->support != Support::Moored;
   const HullGeometry g(s.shelter->hull);
   const Hull& h = s.shelter->hull;
   const Eigen::Vector3d c = g.centroid();
@@ -53,7 +54,7 @@ void BodyGroundContact::add_load(const RigidBody& body, double dt, Eigen::Vector
     const Eigen::Vector3d f = fn * up + ft;
     force += f;
     torque += arm.cross(f);
-    ground -= f;
+    if (carries_support_) ground -= f;
   }
 }
 

@@ -3,7 +3,9 @@
 /// stiffness set so the shelter's weight sinks it 2e-5 m, damping ratio 0.7, and a tangential
 /// spring with Coulomb friction (Cundall & Strack 1979, Geotechnique 29, 47-65; the shear
 /// spring and dashpot ratios k_s = k_n / (2 (1 + nu)), c_s = c_n / sqrt(2 (1 + nu)) of the
-/// seed's Eqs. 18-20). The shelter rests on dry ground until the water lifts it.
+/// seed's Eqs. 18-20). The shelter rests on dry ground until the water lifts it. The contact's
+/// load on the ground is the shelter's support load when it is free; a moored shelter's support
+/// load is what its anchors carry (DESIGN §3.6), so there the keel contact is not counted.
 #include <vector>
 
 #include "core/hull_geometry.h"
@@ -35,6 +37,7 @@ class BodyGroundContact : public Effect, public BodyLoad {
   std::vector<Eigen::Vector3d> points_;    // contact points relative to the centre of gravity, body axes
   std::vector<Eigen::Vector3d> shear_;     // tangential spring extension per point
   double floor_, mu_, kn_, cn_, kt_, ct_;
+  bool carries_support_;
 };
 
 }  // namespace shelter

@@ -3,9 +3,13 @@
 #include "effects/artificial_viscosity.h"
 #include "effects/body_boundary_adami.h"
 #include "effects/body_ground_contact.h"
+#include "effects/bond_breaking.h"
+#include "effects/mooring_edem.h"
+#include "effects/mooring_hydrodynamics.h"
 #include "effects/rigid_body_6dof.h"
 #include "effects/body_output.h"
 #include "effects/fluid_body_force.h"
+#include "effects/keel_uplift.h"
 #include "effects/shelter_hull.h"
 #include "effects/density_diffusion.h"
 #include "effects/front_tracking.h"
@@ -70,8 +74,9 @@ const std::vector<EffectEntry>& effect_registry() {
       {"rigid_body_6dof",
        [](const RunContext& c) {
          if (!c.scene.shelter) return no("scene has no shelter");
-         return c.scene.shelter->support == Support::Fixed ? no("shelter support is fixed")
-                                                           : yes("shelter support is free");
+         if (c.scene.shelter->support == Support::Fixed) return no("shelter support is fixed");
+         return c.scene.shelter->support == Support::Free ? yes("shelter support is free")
+                                                          : yes("shelter support is moored");
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<RigidBody6dof>(c.scene); }},
       {"body_ground_contact",
@@ -125,6 +130,15 @@ const std::vector<EffectEntry>& effect_registry() {
        }},
       {"fluid_body_force", shelter_in_fluid,
        [](const RunContext&) -> std::unique_ptr<Effect> { return std::make_unique<FluidBodyForce>(); }},
+      {"keel_uplift",
+       [](const RunContext& c) {
+         if (!shelter_in_fluid(c).needed) return shelter_in_fluid(c);
+         if (c.scene.shelter->support == Support::Fixed) return no("shelter support is fixed");
+         for (const auto& f : c.scene.domain.walls)
+           if (f.axis == 2 && !f.upper) return yes("a free or moored shelter can rest on the floor in water");
+         return no("no floor (z- is not a wall)");
+       },
+       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<KeelUplift>(c.scene); }},
       {"front_tracking", fluid_needed,
        [](const RunContext&) -> std::unique_ptr<Effect> { return std::make_unique<FrontTracking>(); }},
       {"probes",
@@ -136,6 +150,26 @@ const std::vector<EffectEntry>& effect_registry() {
       {"body_output",
        [](const RunContext& c) { return c.scene.shelter ? yes("scene has a shelter") : no("scene has no shelter"); },
        [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<BodyOutput>(c.scene); }},
+      {"mooring_edem",
+       [](const RunContext& c) {
+         return c.scene.mooring ? yes("shelter support is moored") : no("scene has no mooring");
+       },
+       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<MooringEdem>(c.scene); }},
+      {"bond_breaking",
+       [](const RunContext& c) {
+         if (!c.scene.mooring) return no("scene has no mooring");
+         return c.scene.mooring->breaking_strain ? yes("mooring breaking_strain is set")
+                                                 : no("mooring breaking_strain is not set");
+       },
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<BondBreaking>(*c.scene.mooring->breaking_strain);
+       }},
+      {"mooring_hydrodynamics",
+       [](const RunContext& c) {
+         if (!c.scene.mooring) return no("scene has no mooring");
+         return has_fluid(c.scene) ? yes("moored lines in fluid") : no("scene has no fluid");
+       },
+       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<MooringHydrodynamics>(c.scene); }},
       {"health_check", [](const RunContext&) { return yes("always"); },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<HealthCheck>(c.scene);

@@ -8,7 +8,9 @@
 namespace shelter {
 
 RigidBody6dof::RigidBody6dof(const Scene& s)
-    : gravity_(0, 0, -s.fluid.gravity), domain_(s.domain.box), t_end_(s.time.end), fluid_(has_fluid(s)) {
+    : gravity_(0, 0, -s.fluid.gravity),
+      applied_force_(s.shelter->applied_force[0], s.shelter->applied_force[1], s.shelter->applied_force[2]),
+      domain_(s.domain.box), t_end_(s.time.end), fluid_(has_fluid(s)) {
   const HullGeometry g(s.shelter->hull);
   body_.mass = s.shelter->mass;
   body_.inertia_body = g.inertia(s.shelter->mass);
@@ -53,7 +55,7 @@ void RigidBody6dof::advance(SimState& st) {
   const double h = st.dt / n;
   Eigen::Vector3d ground_sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < n; ++k) {
-    Eigen::Vector3d f = st.body_force + body_.mass * gravity_, t = st.body_moment, ground = Eigen::Vector3d::Zero();
+    Eigen::Vector3d f = st.body_force + body_.mass * gravity_ + applied_force_, t = st.body_moment, ground = Eigen::Vector3d::Zero();
     for (BodyLoad* l : loads_) l->add_load(body_, h, f, t, ground);
     body_.step(h, f, t);
     ground_sum += ground;

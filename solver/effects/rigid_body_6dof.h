@@ -39,6 +39,7 @@ class RigidBody6dof : public Effect {
   RigidBody body_;
   Eigen::Vector3d cog_local_;  // centre of gravity in the keel frame
   Eigen::Vector3d gravity_;
+  Eigen::Vector3d applied_force_;  // steady external load (scene /shelter/applied_force)
   std::vector<BodyLoad*> loads_;
   Box domain_;
   double t_end_;

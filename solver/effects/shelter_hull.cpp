@@ -6,14 +6,6 @@
 
 namespace shelter {
 
-HullPose initial_hull_pose(const Scene& s) {
-  const Shelter& sh = *s.shelter;
-  HullPose pose;
-  pose.origin = Eigen::Vector3d(sh.position[0], sh.position[1], s.domain.box.min[2] + sh.elevation);
-  pose.rotation = Eigen::AngleAxisd(sh.heading_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return pose;
-}
-
 ShelterHull::ShelterHull(const Scene& s)
     : geometry_(s.shelter->hull), pose_(initial_hull_pose(s)), spacing_(body_spacing(s)),
       fluid_dp_(s.resolution.dp) {}

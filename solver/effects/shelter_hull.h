@@ -8,15 +8,6 @@
 
 namespace shelter {
 
-/// World pose of the hull from the scene (keel centre and heading).
-struct HullPose {
-  Eigen::Vector3d origin;    ///< world position of the keel centre (body frame origin)
-  Eigen::Matrix3d rotation;  ///< body-to-world rotation
-};
-
-/// The initial pose of the scene's shelter.
-HullPose initial_hull_pose(const Scene& scene);
-
 /// Builds the body particles once, at init.
 class ShelterHull : public Effect {
  public:

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "core/mooring_layout.h"
 #include "run/scene_builder.h"
 
 namespace shelter {
@@ -101,6 +102,7 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   r.particles.fluid = st.initial_fluid;
   r.particles.wall = st.wall.size();
   r.particles.body = st.body.size();
+  r.particles.mooring = st.mooring_elements;
   r.particles.removed_by_outflow = st.removed_by_outflow;
   r.particles.left_domain = st.left_domain;
   r.particles.leaked = st.leaked;
@@ -130,6 +132,8 @@ RunResult plan_scene(const Scene& scene, const RunOptions& options) {
   Pipeline pipeline(ctx);
   RunResult r;
   pipeline.report(0, r);
+  if (scene.mooring)
+    r.particles.mooring = mooring_anchorages(scene).size() * static_cast<std::size_t>(scene.mooring->elements_per_line);
   r.scene_hash = scene.hash;
   return r;
 }

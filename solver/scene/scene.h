@@ -93,7 +93,7 @@ struct Hull {
 };
 
 /// How the shelter is held.
-enum class Support { Fixed, Free };
+enum class Support { Fixed, Free, Moored };
 
 /// The shelter: hull, pose, mass and support.
 struct Shelter {
@@ -102,8 +102,38 @@ struct Shelter {
   double elevation = 0.0;               ///< height of the keel above the domain floor (m)
   double heading_deg = 0.0;             ///< rotation about z, degrees (0: bow towards -x)
   double mass = 1.7;                    ///< kg
-  Support support = Support::Fixed;     ///< fixed (dynamometer) or free (6 DOF)
+  Support support = Support::Fixed;     ///< fixed (dynamometer), free (6 DOF) or moored (6 DOF on lines)
   double friction = 0.5;                ///< Coulomb coefficient between keel and ground
+  Vec3d applied_force{0, 0, 0};         ///< steady external load through the centre of gravity (N, world)
+};
+
+/// One mooring line given explicitly: where it leaves the hull and where it is anchored.
+struct MooringLineSpec {
+  Vec3d fairlead{0, 0, 0};  ///< on the hull, body frame (m; origin at the keel centre, x along the length)
+  Vec3d anchor{0, 0, 0};    ///< on the ground, world frame (m)
+};
+
+/// Elastic material of the line elements (for their contacts, seed Eqs. 17-20).
+struct LineMaterial {
+  double young_modulus = 5.0e6;  ///< E (Pa); rubber-like
+  double poisson_ratio = 0.45;   ///< nu
+  double density = 1150.0;       ///< kg/m^3 (a line slightly heavier than water sinks)
+};
+
+/// The elastic mooring of DESIGN §3.5: lines of bonded spherical elements.
+struct Mooring {
+  std::string layout = "corners4";      ///< "corners4", "corners4+sides2" or "explicit"
+  std::vector<MooringLineSpec> lines;   ///< the lines when layout is "explicit"
+  double line_length = 0.2;             ///< unstretched length of each line (m); seed lm/L = 0.4
+  double stiffness = 298.0;             ///< axial stiffness of a whole line (N/m); seed 2.98 N/cm
+  double diameter = 0.005;              ///< element diameter (m); seed 5 mm
+  LineMaterial material;                ///< element material
+  int elements_per_line = 20;           ///< elements of a line, anchor and fairlead included
+  double damping_ratio = 0.05;          ///< fraction of critical damping of bonds and contacts
+  std::optional<double> breaking_strain;  ///< bond strain past which the line breaks (unset: never)
+  double slack = 0.0;                   ///< 1 - chord / length: > 0 slack, < 0 pretensioned
+  double friction = 0.5;                ///< Coulomb coefficient of element contacts
+  double drag_coefficient = 1.2;        ///< Morison drag coefficient of a submerged element
 };
 
 /// A whole scene, SI units.
@@ -118,6 +148,7 @@ struct Scene {
   TimeControl time;                   ///< time control
   Output output;                      ///< optional outputs
   std::optional<Shelter> shelter;     ///< the shelter, when the scene has one
+  std::optional<Mooring> mooring;     ///< its mooring, when the support is moored
   std::string hash;                   ///< sha256 of the resolved scene JSON (set by the parser)
 };
 

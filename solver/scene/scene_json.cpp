@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/mooring_layout.h"
 #include "scene/json_reader.h"
 
 namespace shelter {
@@ -222,7 +223,9 @@ void read_hull_end(JsonReader& r, const json& j, const std::string& path, HullEn
 
 void read_shelter(JsonReader& r, const json& j, Scene& s) {
   const std::string path = "/shelter";
-  if (!r.object(j, path, {"hull", "position", "elevation", "heading_deg", "mass", "support", "friction"})) return;
+  if (!r.object(j, path, {"hull", "position", "elevation", "heading_deg", "mass", "support", "friction",
+                           "applied_force"}))
+    return;
   Shelter sh;
   if (j.contains("hull")) {
     const json& h = j["hull"];
@@ -257,13 +260,72 @@ void read_shelter(JsonReader& r, const json& j, Scene& s) {
   if (r.string(j, "support", path, support)) {
     if (support == "fixed") sh.support = Support::Fixed;
     else if (support == "free") sh.support = Support::Free;
-    else if (support == "moored")
-      r.fail(path + "/support", "\"moored\" is not available yet (it comes with the mooring issue); use \"fixed\" or \"free\"");
-    else r.fail(path + "/support", "must be \"fixed\" or \"free\"");
+    else if (support == "moored") sh.support = Support::Moored;
+    else r.fail(path + "/support", "must be \"fixed\", \"free\" or \"moored\"");
   }
   if (r.number(j, "friction", path, sh.friction) && sh.friction < 0)
     r.fail(path + "/friction", "must be >= 0");
+  if (j.contains("applied_force")) r.vec(j["applied_force"], path + "/applied_force", 3, sh.applied_force);
   s.shelter = sh;
+}
+
+void read_line_material(JsonReader& r, const json& j, const std::string& path, LineMaterial& m) {
+  if (!r.object(j, path, {"young_modulus", "poisson_ratio", "density"})) return;
+  if (r.number(j, "young_modulus", path, m.young_modulus)) r.positive(m.young_modulus, path + "/young_modulus");
+  if (r.number(j, "poisson_ratio", path, m.poisson_ratio) && !(m.poisson_ratio >= 0 && m.poisson_ratio < 0.5))
+    r.fail(path + "/poisson_ratio", "must be in [0, 0.5)");
+  if (r.number(j, "density", path, m.density)) r.positive(m.density, path + "/density");
+}
+
+void read_mooring(JsonReader& r, const json& j, Scene& s) {
+  const std::string path = "/mooring";
+  if (!r.object(j, path, {"layout", "lines", "line_length", "stiffness", "diameter", "material",
+                          "elements_per_line", "damping_ratio", "breaking_strain", "slack", "friction",
+                          "drag_coefficient"}))
+    return;
+  Mooring m;
+  if (r.string(j, "layout", path, m.layout) && m.layout != "corners4" && m.layout != "corners4+sides2" &&
+      m.layout != "explicit")
+    r.fail(path + "/layout", "must be \"corners4\", \"corners4+sides2\" or \"explicit\" (with /mooring/lines)");
+  if (const json* lines = r.array(j, "lines", path)) {
+    if (m.layout != "explicit") r.fail(path + "/lines", "is given only with \"layout\": \"explicit\"");
+    for (std::size_t i = 0; i < lines->size(); ++i) {
+      const std::string lp = path + "/lines/" + std::to_string(i);
+      const json& l = (*lines)[i];
+      if (!r.object(l, lp, {"fairlead", "anchor"})) continue;
+      MooringLineSpec spec;
+      if (!l.contains("fairlead")) r.fail(lp + "/fairlead", "is required (hull point, body frame)");
+      else r.vec(l["fairlead"], lp + "/fairlead", 3, spec.fairlead);
+      if (!l.contains("anchor")) r.fail(lp + "/anchor", "is required (world point)");
+      else r.vec(l["anchor"], lp + "/anchor", 3, spec.anchor);
+      m.lines.push_back(spec);
+    }
+  }
+  if (m.layout == "explicit" && m.lines.empty()) r.fail(path + "/lines", "an explicit layout needs at least one line");
+  if (r.number(j, "line_length", path, m.line_length)) r.positive(m.line_length, path + "/line_length");
+  if (r.number(j, "stiffness", path, m.stiffness)) r.positive(m.stiffness, path + "/stiffness");
+  if (r.number(j, "diameter", path, m.diameter)) r.positive(m.diameter, path + "/diameter");
+  if (j.contains("material")) read_line_material(r, j["material"], path + "/material", m.material);
+  double elements = m.elements_per_line;
+  if (r.number(j, "elements_per_line", path, elements)) {
+    if (elements != std::floor(elements) || elements < 3 || elements > 1000)
+      r.fail(path + "/elements_per_line", "must be a whole number from 3 to 1000 (anchor and fairlead included)");
+    else m.elements_per_line = static_cast<int>(elements);
+  }
+  if (r.number(j, "damping_ratio", path, m.damping_ratio)) r.in_range(m.damping_ratio, 0.0, 1.0, false, path + "/damping_ratio");
+  if (r.nullable_number(j, "breaking_strain", path, m.breaking_strain) && m.breaking_strain &&
+      !(*m.breaking_strain > 0))
+    r.fail(path + "/breaking_strain", "must be > 0 (or null: the line never breaks)");
+  if (r.number(j, "slack", path, m.slack)) r.in_range(m.slack, -0.5, 0.9, false, path + "/slack");
+  if (r.number(j, "friction", path, m.friction) && m.friction < 0) r.fail(path + "/friction", "must be >= 0");
+  if (r.number(j, "drag_coefficient", path, m.drag_coefficient) && m.drag_coefficient < 0)
+    r.fail(path + "/drag_coefficient", "must be >= 0");
+  if (m.line_length > 0 && m.diameter > 0 && m.elements_per_line >= 3 &&
+      m.line_length / (m.elements_per_line - 1) < m.diameter)
+    r.fail(path + "/elements_per_line",
+           "too many for the line: neighbouring elements would overlap (spacing " +
+               fmt(m.line_length / (m.elements_per_line - 1)) + " m < diameter " + fmt(m.diameter) + " m)");
+  s.mooring = m;
 }
 
 /// Half extents in plan of the hull's footprint after its heading.
@@ -297,6 +359,30 @@ void check_shelter(JsonReader& r, Scene& s) {
     front.at = {x, sh.position[1], 0.0};
     s.probes.push_back(front);
   }
+}
+
+void check_mooring(JsonReader& r, const Scene& s) {
+  const bool moored = s.shelter && s.shelter->support == Support::Moored;
+  if (moored && !s.mooring) r.fail("/mooring", "is required when /shelter/support is \"moored\"");
+  if (!moored && s.mooring)
+    r.fail("/mooring", "only a shelter with \"support\": \"moored\" has a mooring");
+  if (!moored || !s.mooring) return;
+  const auto& d = s.domain.box;
+  const Mooring& m = *s.mooring;
+  if (m.layout != "explicit" && s.shelter->elevation >= m.line_length * (1.0 - m.slack))
+    r.fail("/mooring/line_length", "is too short to reach the ground from a keel " + fmt(s.shelter->elevation) +
+                                       " m above it");
+  const auto anchorages = mooring_anchorages(s);
+  for (std::size_t i = 0; i < anchorages.size(); ++i)
+    for (int a = 0; a < 3; ++a)
+      if (anchorages[i].anchor[a] < d.min[a] || anchorages[i].anchor[a] > d.max[a]) {
+        const std::string where = m.layout == "explicit" ? "/mooring/lines/" + std::to_string(i) + "/anchor/" +
+                                                               std::to_string(a)
+                                                         : "/mooring/line_length";
+        r.fail(where, "puts the anchor of line " + std::to_string(i + 1) + " outside the domain (" +
+                          std::string(1, kAxes[a]) + " = " + fmt(anchorages[i].anchor[a]) + ")");
+        break;
+      }
 }
 
 void read_time(JsonReader& r, const json& j, Scene& s) {
@@ -348,7 +434,7 @@ Scene parse_scene(const json& doc, const SceneLimits& limits) {
   JsonReader r(problems);
   Scene s;
   if (!r.object(doc, "", {"name", "description", "domain", "fluid", "resolution", "obstacles",
-                          "probes", "time", "output", "shelter"}))
+                          "probes", "time", "output", "shelter", "mooring"}))
     throw InputError(problems);
   r.string(doc, "name", "", s.name);
   r.string(doc, "description", "", s.description);
@@ -371,7 +457,9 @@ Scene parse_scene(const json& doc, const SceneLimits& limits) {
       r.fail("/output/vtk_every", "must be >= 0 (0 = no snapshots)");
   }
   if (doc.contains("shelter")) read_shelter(r, doc["shelter"], s);
+  if (doc.contains("mooring")) read_mooring(r, doc["mooring"], s);
   if (problems.empty()) check_shelter(r, s);
+  if (problems.empty()) check_mooring(r, s);
   if (problems.empty()) check_geometry(r, s, limits);
   if (!problems.empty()) throw InputError(problems);
   s.hash = sha256_hex(scene_to_json(s).dump());
@@ -447,8 +535,29 @@ json scene_to_json(const Scene& s) {
         {"elevation", sh.elevation},
         {"heading_deg", sh.heading_deg},
         {"mass", sh.mass},
-        {"support", sh.support == Support::Fixed ? "fixed" : "free"},
-        {"friction", sh.friction}};
+        {"support", sh.support == Support::Fixed ? "fixed" : sh.support == Support::Free ? "free" : "moored"},
+        {"friction", sh.friction},
+        {"applied_force", sh.applied_force}};
+  }
+  if (s.mooring) {
+    const Mooring& m = *s.mooring;
+    json lines = json::array();
+    for (const auto& l : m.lines) lines.push_back({{"fairlead", l.fairlead}, {"anchor", l.anchor}});
+    out["mooring"] = {{"layout", m.layout},
+                      {"line_length", m.line_length},
+                      {"stiffness", m.stiffness},
+                      {"diameter", m.diameter},
+                      {"material",
+                       {{"young_modulus", m.material.young_modulus},
+                        {"poisson_ratio", m.material.poisson_ratio},
+                        {"density", m.material.density}}},
+                      {"elements_per_line", m.elements_per_line},
+                      {"damping_ratio", m.damping_ratio},
+                      {"breaking_strain", opt(m.breaking_strain)},
+                      {"slack", m.slack},
+                      {"friction", m.friction},
+                      {"drag_coefficient", m.drag_coefficient}};
+    if (m.layout == "explicit") out["mooring"]["lines"] = lines;
   }
   return out;
 }

@@ -9,8 +9,12 @@
 
 namespace shelter::test {
 
+nlohmann::json scene_json(const std::string& name) {
+  return read_json_file(std::string(SHELTER_SCENES_DIR) + "/" + name + ".json");
+}
+
 Scene load_scene(const std::string& name, const std::vector<std::string>& overrides) {
-  nlohmann::json doc = read_json_file(std::string(SHELTER_SCENES_DIR) + "/" + name + ".json");
+  nlohmann::json doc = scene_json(name);
   std::vector<Override> list;
   for (const auto& o : overrides) list.push_back(parse_override(o));
   apply_overrides(doc, list);

@@ -9,6 +9,9 @@
 
 namespace shelter::test {
 
+/// The JSON document of studies/scenes/NAME.json.
+nlohmann::json scene_json(const std::string& name);
+
 /// Loads studies/scenes/NAME.json, applies "pointer=value" overrides, parses it.
 Scene load_scene(const std::string& name, const std::vector<std::string>& overrides = {});
 

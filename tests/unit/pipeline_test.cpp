@@ -120,6 +120,26 @@ TEST(Pipeline, FixedShelterAssemblesHullEffectsAndNoMotion) {
   EXPECT_EQ(skip_reason(d, "shelter_hull"), "scene has no shelter");
   EXPECT_EQ(skip_reason(d, "fluid_body_force"), "scene has no shelter");
   EXPECT_EQ(skip_reason(d, "body_output"), "scene has no shelter");
+  // A fixed shelter never touches mooring code.
+  EXPECT_EQ(skip_reason(r, "mooring_edem"), "scene has no mooring");
+  EXPECT_EQ(skip_reason(r, "keel_uplift"), "shelter support is fixed");
+}
+
+TEST(Pipeline, AMooredSceneAssemblesTheMooringAndOnlyWhatItNeeds) {
+  const RunResult wet = plan_scene(test::load_scene("paper_stream_moored4_quick"));
+  const auto names = ran(wet);
+  for (const char* e : {"rigid_body_6dof", "body_ground_contact", "keel_uplift", "mooring_edem", "mooring_hydrodynamics"})
+    EXPECT_NE(std::find(names.begin(), names.end(), e), names.end()) << e;
+  EXPECT_EQ(skip_reason(wet, "bond_breaking"), "mooring breaking_strain is not set");
+  EXPECT_EQ(plan_scene(test::load_scene("paper_stream_moored4_quick", {"/mooring/breaking_strain=0.5"}))
+                .effects_ran.size(),
+            wet.effects_ran.size() + 1);
+  // Lines in air: no SPH, no line hydrodynamics, no floor contact without a floor.
+  const RunResult air = plan_scene(test::load_scene("mooring_hanging_mass"));
+  const std::vector<std::string> lines_only = {"rigid_body_6dof", "body_output", "mooring_edem", "health_check"};
+  EXPECT_EQ(ran(air), lines_only);
+  EXPECT_EQ(skip_reason(air, "mooring_hydrodynamics"), "scene has no fluid");
+  EXPECT_EQ(air.particles.mooring, 20u);
 }
 
 }  // namespace

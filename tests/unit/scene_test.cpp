@@ -202,14 +202,74 @@ TEST(SceneShelter, RejectsBadHullsAndPlacements) {
   d["shelter"]["hull"]["stern"] = {{"length", 0.9}};
   EXPECT_TRUE(has_problem(problems_of(d), "/shelter/hull/stern/length", "must not exceed 1"));
   d = with_shelter();
-  d["shelter"]["support"] = "moored";
-  EXPECT_TRUE(has_problem(problems_of(d), "/shelter/support", "not available yet"));
+  d["shelter"]["support"] = "anchored";
+  EXPECT_TRUE(has_problem(problems_of(d), "/shelter/support", "must be"));
   d = with_shelter();
   d["shelter"]["hull"]["plan_rounding"] = 0.5;
   EXPECT_TRUE(has_problem(problems_of(d), "/shelter/hull/plan_rounding", "not available yet"));
   d = with_shelter();
   d["shelter"]["hull"]["keel"] = 1;
   EXPECT_TRUE(has_problem(problems_of(d), "/shelter/hull/keel", "unknown key"));
+}
+
+nlohmann::json moored() {
+  nlohmann::json d = with_shelter();
+  d["shelter"]["support"] = "moored";
+  d["mooring"] = {{"layout", "corners4"}, {"line_length", 0.04}, {"stiffness", 298}, {"elements_per_line", 8}};
+  return d;
+}
+
+TEST(SceneMooring, ParsesTheLayoutAndRoundTrips) {
+  const Scene s = parse_scene(moored());
+  ASSERT_TRUE(s.mooring.has_value());
+  EXPECT_EQ(s.shelter->support, Support::Moored);
+  EXPECT_EQ(s.mooring->elements_per_line, 8);
+  EXPECT_DOUBLE_EQ(s.mooring->diameter, 0.005);  // default: the seed's 5 mm
+  EXPECT_FALSE(s.mooring->breaking_strain.has_value());
+  EXPECT_EQ(parse_scene(scene_to_json(s)).hash, s.hash);
+  nlohmann::json d = moored();
+  d["mooring"]["stiffness"] = 300;
+  EXPECT_NE(parse_scene(d).hash, s.hash);
+}
+
+TEST(SceneMooring, RejectsBadMooringsByPath) {
+  nlohmann::json d = moored();
+  d.erase("mooring");
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring", "required when /shelter/support is \"moored\""));
+  d = with_shelter();
+  d["mooring"] = moored()["mooring"];
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring", "only a shelter with"));
+  d = moored();
+  d["mooring"]["stiffness"] = -1;
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/stiffness", "must be > 0"));
+  d = moored();
+  d["mooring"]["layout"] = "corners8";
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/layout", "must be"));
+  d = moored();
+  d["mooring"]["elements_per_line"] = 2.5;
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/elements_per_line", "whole number"));
+  d = moored();
+  d["mooring"]["elements_per_line"] = 40;  // 2.6 mm apart for 5 mm elements
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/elements_per_line", "would overlap"));
+  d = moored();
+  d["mooring"]["breaking_strain"] = 0;
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/breaking_strain", "must be > 0"));
+  d = moored();
+  d["mooring"]["material"] = {{"poisson_ratio", 0.5}};
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/material/poisson_ratio", "[0, 0.5)"));
+  d = moored();
+  d["mooring"]["line_length"] = 2.0;  // anchors far outside the 0.4 m domain
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/line_length", "outside the domain"));
+  d = moored();
+  d["mooring"]["lines"] = nlohmann::json::array();
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/lines", "only with"));
+  d = moored();
+  d["mooring"]["layout"] = "explicit";
+  d["mooring"]["lines"] = {{{"fairlead", {0, 0, 0.02}}, {"anchor", {0.1, 0.05, 5.0}}}, {{"anchor", {0.1, 0.05, 0}}}};
+  const auto ps = problems_of(d);
+  EXPECT_TRUE(has_problem(ps, "/mooring/lines/1/fairlead", "is required"));
+  d["mooring"]["lines"].erase(1);
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/lines/0/anchor/2", "outside the domain"));
 }
 
 }  // namespace

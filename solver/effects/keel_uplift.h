@@ -1,0 +1,38 @@
+#pragma once
+/// Uplift under a grounded keel. A shelter resting on the ground has no resolved gap under its
+/// keel for SPH particles to enter, so without this the water around it could never float it
+/// off. The contact of a hull on a bed is not watertight: water seeps under it and its pressure
+/// acts on the keel as the hydrostatic pressure of the water around it (the uplift pressure of
+/// hydraulic structures on a bed, e.g. USBR, Design of Small Dams, 3rd ed. 1987, §9.9; Archimedes
+/// for a body in contact with the bed). So, every fluid step, the free-surface height is sampled
+/// (core/sph_sampling.h) a kernel support beyond the bow and the stern ends of the keel, the
+/// depth is taken as linear along the keel between them, and the keel gets the pressure
+/// rho g (eta - z_keel) over its flat footprint, with its moment about the centre of gravity.
+/// Once the keel rises the SPH fluid fills the gap; the uplift fades out linearly as the gap
+/// opens from 0 to one fluid spacing dp, where particles fit under it. Built for a free or
+/// moored shelter in fluid on a floor; it adds to the fluid force and moment of the step.
+#include "core/hull_geometry.h"
+#include "effects/effect.h"
+#include "scene/scene.h"
+
+namespace shelter {
+
+/// Seepage pressure under a keel that sits on or just above the floor.
+class KeelUplift : public Effect {
+ public:
+  /// Reads the hull, the floor, dp and h.
+  explicit KeelUplift(const Scene& scene);
+  std::string name() const override { return "keel_uplift"; }
+  unsigned stages() const override { return kStageForce; }
+  void run(Stage stage, SimState& st) override;
+
+  /// Strips along the keel over which the pressure is integrated.
+  static constexpr int kStrips = 24;
+
+ private:
+  HullGeometry geometry_;
+  Eigen::Vector3d cog_local_;
+  double floor_, dp_, h_, rho_g_, x_bow_, x_stern_, z_top_;
+};
+
+}  // namespace shelter
