@@ -152,6 +152,8 @@ const std::vector<EffectEntry>& effect_registry() {
        [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<BodyOutput>(c.scene); }},
       {"mooring_edem",
        [](const RunContext& c) {
+         if (c.scene.shelter && c.scene.shelter->support != Support::Moored)
+           return no(c.scene.shelter->support == Support::Fixed ? "shelter support is fixed" : "shelter support is free");
          return c.scene.mooring ? yes("shelter support is moored") : no("scene has no mooring");
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<MooringEdem>(c.scene); }},

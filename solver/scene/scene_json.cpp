@@ -364,8 +364,7 @@ void check_shelter(JsonReader& r, Scene& s) {
 void check_mooring(JsonReader& r, const Scene& s) {
   const bool moored = s.shelter && s.shelter->support == Support::Moored;
   if (moored && !s.mooring) r.fail("/mooring", "is required when /shelter/support is \"moored\"");
-  if (!moored && s.mooring)
-    r.fail("/mooring", "only a shelter with \"support\": \"moored\" has a mooring");
+  if (!s.shelter && s.mooring) r.fail("/mooring", "a mooring needs a shelter (/shelter with \"support\": \"moored\")");
   if (!moored || !s.mooring) return;
   const auto& d = s.domain.box;
   const Mooring& m = *s.mooring;
@@ -460,6 +459,9 @@ Scene parse_scene(const json& doc, const SceneLimits& limits) {
   if (doc.contains("mooring")) read_mooring(r, doc["mooring"], s);
   if (problems.empty()) check_shelter(r, s);
   if (problems.empty()) check_mooring(r, s);
+  // A fixed or free shelter keeps a valid mooring section unused (so one study can compare
+  // support kinds); it is not part of the resolved scene, whose hash is the unmoored one.
+  if (problems.empty() && s.mooring && s.shelter->support != Support::Moored) s.mooring.reset();
   if (problems.empty()) check_geometry(r, s, limits);
   if (!problems.empty()) throw InputError(problems);
   s.hash = sha256_hex(scene_to_json(s).dump());

@@ -2,3 +2,6 @@
 add_executable(bench_wcsph_step bench_wcsph_step.cpp)
 target_link_libraries(bench_wcsph_step PRIVATE shelter_solver benchmark::benchmark shelter_warnings)
 target_compile_definitions(bench_wcsph_step PRIVATE SHELTER_SCENES_DIR="${SHELTER_SCENES_DIR}")
+
+add_executable(bench_mooring_substep bench_mooring_substep.cpp)
+target_link_libraries(bench_mooring_substep PRIVATE shelter_solver benchmark::benchmark shelter_warnings)

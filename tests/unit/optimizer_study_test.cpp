@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "grid_axis.h"
 #include "series_blob.h"
+#include "study_points.h"
 #include "study_spec.h"
 
 namespace {
@@ -134,6 +136,51 @@ TEST(SeriesBlob, RoundTripsEveryBitAndRefusesAWrongSize) {
   EXPECT_TRUE(std::isnan(back[1][1]));
   EXPECT_THROW(shelter::decode_series(blob, 4), std::invalid_argument);
   EXPECT_THROW(shelter::encode_series(rows, 2), std::invalid_argument);
+}
+
+}  // namespace
+
+// The study files shipped in studies/ (issue 5) resolve into valid scenes, point by point.
+namespace {
+
+shelter::ResolvedStudy resolve_shipped(const std::string& file) {
+  const std::string dir = std::string(SHELTER_SCENES_DIR) + "/..";
+  const auto spec = shelter::parse_study_spec(shelter::read_json_file(dir + "/" + file));
+  return shelter::resolve_study(spec, [](const std::string& name) {
+    return shelter::read_json_file(std::string(SHELTER_SCENES_DIR) + "/" + name + ".json");
+  });
+}
+
+TEST(ShippedStudies, StiffnessSweepCoversAQuarterToFourTimesTheSeedOnFourAndSixLines) {
+  const auto study = resolve_shipped("stiffness_sweep.study.json");
+  ASSERT_EQ(study.points.size(), 10u);
+  double lo = 1e300, hi = 0;
+  int six = 0;
+  for (const auto& p : study.points) {
+    const shelter::Scene s = shelter::parse_scene(p.scene);
+    ASSERT_TRUE(s.mooring.has_value());
+    lo = std::min(lo, s.mooring->stiffness);
+    hi = std::max(hi, s.mooring->stiffness);
+    six += s.mooring->layout == "corners4+sides2" ? 1 : 0;
+  }
+  EXPECT_NEAR(lo, 0.25 * 298, 1e-9);
+  EXPECT_NEAR(hi, 4 * 298, 1e-9);
+  EXPECT_EQ(six, 5);
+}
+
+TEST(ShippedStudies, ShapeSweepRunsTheThreeShapesFixedAndMoored) {
+  const auto study = resolve_shipped("shape_sweep.study.json");
+  ASSERT_EQ(study.points.size(), 6u);
+  int moored = 0;
+  std::set<double> bows;
+  for (const auto& p : study.points) {
+    const shelter::Scene s = shelter::parse_scene(p.scene);
+    moored += s.mooring.has_value() ? 1 : 0;
+    EXPECT_EQ(s.mooring.has_value(), s.shelter->support == shelter::Support::Moored);
+    bows.insert(s.shelter->hull.bow.length);
+  }
+  EXPECT_EQ(moored, 3);
+  EXPECT_EQ(bows.size(), 3u);  // rectangular 0, trapezoid 0.2, streamline 0.25
 }
 
 }  // namespace

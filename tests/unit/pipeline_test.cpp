@@ -121,7 +121,7 @@ TEST(Pipeline, FixedShelterAssemblesHullEffectsAndNoMotion) {
   EXPECT_EQ(skip_reason(d, "fluid_body_force"), "scene has no shelter");
   EXPECT_EQ(skip_reason(d, "body_output"), "scene has no shelter");
   // A fixed shelter never touches mooring code.
-  EXPECT_EQ(skip_reason(r, "mooring_edem"), "scene has no mooring");
+  EXPECT_EQ(skip_reason(r, "mooring_edem"), "shelter support is fixed");
   EXPECT_EQ(skip_reason(r, "keel_uplift"), "shelter support is fixed");
 }
 

@@ -230,15 +230,21 @@ TEST(SceneMooring, ParsesTheLayoutAndRoundTrips) {
   nlohmann::json d = moored();
   d["mooring"]["stiffness"] = 300;
   EXPECT_NE(parse_scene(d).hash, s.hash);
+  // A fixed shelter keeps a valid mooring section unused: it resolves to the unmoored scene.
+  d["shelter"]["support"] = "fixed";
+  EXPECT_FALSE(parse_scene(d).mooring.has_value());
+  EXPECT_EQ(parse_scene(d).hash, parse_scene(with_shelter()).hash);
+  d["mooring"]["stiffness"] = -1;  // but it is still checked
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring/stiffness", "must be > 0"));
 }
 
 TEST(SceneMooring, RejectsBadMooringsByPath) {
   nlohmann::json d = moored();
   d.erase("mooring");
   EXPECT_TRUE(has_problem(problems_of(d), "/mooring", "required when /shelter/support is \"moored\""));
-  d = with_shelter();
+  d = minimal_scene();
   d["mooring"] = moored()["mooring"];
-  EXPECT_TRUE(has_problem(problems_of(d), "/mooring", "only a shelter with"));
+  EXPECT_TRUE(has_problem(problems_of(d), "/mooring", "needs a shelter"));
   d = moored();
   d["mooring"]["stiffness"] = -1;
   EXPECT_TRUE(has_problem(problems_of(d), "/mooring/stiffness", "must be > 0"));
