@@ -29,6 +29,25 @@ StudyRecord read_study(const SqliteStmt& q) {
   return s;
 }
 
+TrialRecord read_trial(const SqliteStmt& q) {
+  TrialRecord t;
+  t.id = q.integer(0);
+  t.number = static_cast<int>(q.integer(1));
+  t.params = json::parse(q.text(2));
+  t.scene_hash = q.text(3);
+  t.fidelity_dp = q.real(4);
+  t.status = q.text(5);
+  t.reason = q.text(6);
+  t.cache_hit = q.integer(7) != 0;
+  t.attempts = static_cast<int>(q.integer(8));
+  t.wall_s = q.real(9);
+  return t;
+}
+
+constexpr const char* kTrialColumns =
+    "SELECT id, number, params_json, scene_hash, fidelity_dp, status, reason, cache_hit, "
+    "attempts, wall_s, study_id, summary_json FROM trials ";
+
 constexpr const char* kStudyColumns =
     "SELECT id, name, kind, spec_hash, spec_json, parameters_json, record_json, created_at "
     "FROM studies ";
@@ -191,6 +210,14 @@ void StudyStore::release(std::int64_t trial_id, const std::string& owner, const 
   q.bind(1, status).bind(2, reason).bind(3, trial_id).bind(4, owner).run();
 }
 
+int StudyStore::cancel_queued(std::int64_t study_id, const std::string& reason) {
+  SqliteStmt q(db_,
+               "UPDATE trials SET status = 'cancelled', reason = ? "
+               "WHERE study_id = ? AND status = 'queued'");
+  q.bind(1, reason).bind(2, study_id).run();
+  return db_.changes();
+}
+
 TrialCounts StudyStore::counts(std::int64_t study_id) {
   TrialCounts c;
   SqliteStmt q(db_,
@@ -229,22 +256,10 @@ std::optional<StudyRecord> StudyStore::study(std::int64_t id) {
 std::vector<TrialRecord> StudyStore::trials(std::int64_t study_id, bool with_series) {
   std::vector<TrialRecord> out;
   std::map<std::int64_t, std::size_t> index;
-  SqliteStmt q(db_,
-               "SELECT id, number, params_json, scene_hash, fidelity_dp, status, reason, "
-               "cache_hit, attempts, wall_s FROM trials WHERE study_id = ? ORDER BY number");
+  SqliteStmt q(db_, std::string(kTrialColumns) + "WHERE study_id = ? ORDER BY number");
   q.bind(1, study_id);
   while (q.step()) {
-    TrialRecord t;
-    t.id = q.integer(0);
-    t.number = static_cast<int>(q.integer(1));
-    t.params = json::parse(q.text(2));
-    t.scene_hash = q.text(3);
-    t.fidelity_dp = q.real(4);
-    t.status = q.text(5);
-    t.reason = q.text(6);
-    t.cache_hit = q.integer(7) != 0;
-    t.attempts = static_cast<int>(q.integer(8));
-    t.wall_s = q.real(9);
+    TrialRecord t = read_trial(q);
     index[t.id] = out.size();
     out.push_back(std::move(t));
   }
@@ -264,6 +279,26 @@ std::vector<TrialRecord> StudyStore::trials(std::int64_t study_id, bool with_ser
     t.series = decode_series(s.blob(2), t.series_names.size());
   }
   return out;
+}
+
+std::optional<TrialDetail> StudyStore::trial(std::int64_t trial_id) {
+  SqliteStmt q(db_, std::string(kTrialColumns) + "WHERE id = ?");
+  q.bind(1, trial_id);
+  if (!q.step()) return std::nullopt;
+  TrialDetail d;
+  d.trial = read_trial(q);
+  d.study_id = q.integer(10);
+  d.summary_json = q.text(11);
+  SqliteStmt m(db_, "SELECT name, value FROM metrics WHERE trial_id = ?");
+  m.bind(1, trial_id);
+  while (m.step()) d.trial.metrics[m.text(0)] = m.real(1);
+  SqliteStmt s(db_, "SELECT columns_json, data FROM series WHERE trial_id = ?");
+  s.bind(1, trial_id);
+  if (s.step()) {
+    d.trial.series_names = json::parse(s.text(0)).get<std::vector<std::string>>();
+    d.trial.series = decode_series(s.blob(1), d.trial.series_names.size());
+  }
+  return d;
 }
 
 }  // namespace shelter

@@ -71,6 +71,13 @@ struct TrialRecord {
   std::vector<std::vector<double>> series;  ///< filled when asked for series
 };
 
+/// One trial with the study it belongs to, its summary and its series (one-trial views).
+struct TrialDetail {
+  std::int64_t study_id = 0;  ///< the study's row id
+  TrialRecord trial;          ///< the trial, with metrics and series
+  std::string summary_json;   ///< the run's summary.json ("" when not run)
+};
+
 /// The store, one connection; not thread-safe (the coordinator serialises access).
 class StudyStore {
  public:
@@ -95,6 +102,9 @@ class StudyStore {
   void release(std::int64_t trial_id, const std::string& owner, const std::string& status,
                const std::string& reason);
 
+  /// Marks the queued trials of a study cancelled with `reason`; returns how many.
+  int cancel_queued(std::int64_t study_id, const std::string& reason);
+
   /// Trial counts of a study.
   TrialCounts counts(std::int64_t study_id);
   /// All studies, oldest first.
@@ -103,6 +113,8 @@ class StudyStore {
   std::optional<StudyRecord> study(std::int64_t id);
   /// The trials of a study in grid order, with metrics (and series when asked).
   std::vector<TrialRecord> trials(std::int64_t study_id, bool with_series);
+  /// One trial by row id, with metrics, series and summary; empty when there is none.
+  std::optional<TrialDetail> trial(std::int64_t trial_id);
 
  private:
   bool complete_from_cache(const ClaimedTrial& t, const std::string& owner, double now);

@@ -42,6 +42,7 @@ struct Coordinator {
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
   bool cancelled() const { return options.cancel && options.cancel->load(); }
+  bool draining() const { return options.drain && options.drain->load(); }
   double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -60,7 +61,7 @@ void work(Coordinator& c) {
     std::optional<ClaimedTrial> trial;
     {
       std::lock_guard lock(c.mutex);
-      if (c.cancelled()) return;
+      if (c.cancelled() || c.draining()) return;
       trial = c.store.claim(c.study_id, c.owner, unix_now(), c.options.lease_s);
       if (trial && trial->cached) {
         ++c.cache_hits;

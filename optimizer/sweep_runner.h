@@ -29,6 +29,7 @@ struct SweepOptions {
   double heartbeat_s = 5;                           ///< how often leases are renewed
   double tick_s = 0.25;                             ///< how often a Tick event is sent
   const std::atomic<bool>* cancel = nullptr;        ///< set to stop: running trials end cancelled
+  const std::atomic<bool>* drain = nullptr;         ///< set to stop claiming: running trials finish
   std::function<void(const SweepEvent&)> on_event;  ///< optional progress callback
 };
 
