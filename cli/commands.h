@@ -20,5 +20,7 @@ Runner add_presets_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
 /// `shelter studies list|show ID|export ID --db FILE`
 Runner add_studies_command(CLI::App& app);
+/// `shelter serve --db FILE [--host H] [--port P] [--workers N] [--token-file F] ...`
+Runner add_serve_command(CLI::App& app);
 
 }  // namespace shelter::cli

@@ -1,4 +1,21 @@
-# The HTTP server library (issue 7). For now: the version of cpp-httplib it is built on.
-add_library(shelter_server server_versions.cpp)
+# The HTTP server library (issue 7): the API over the optimizer's store, the job queue that
+# runs studies, and the static web pages. Depends on the optimizer, never on the CLI.
+add_library(shelter_server
+  server_versions.cpp
+  api_error.cpp
+  cost_estimate.cpp
+  scene_presets.cpp
+  study_kinds.cpp
+  job_queue.cpp
+  study_service.cpp
+  api_views.cpp
+  request_params.cpp
+  meta_handlers.cpp
+  study_handlers.cpp
+  trial_handlers.cpp
+  static_files.cpp
+  api_routes.cpp
+  api_server.cpp)
 target_include_directories(shelter_server PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_server PUBLIC shelter_optimizer PkgConfig::HTTPLIB PRIVATE shelter_warnings)
+target_compile_definitions(shelter_server PRIVATE SHELTER_SERVER_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,35 @@
+#pragma once
+/// The API's request handlers (DESIGN §5). Each answers JSON (or CSV) and throws ApiError
+/// or InputError for a refused request; api_routes turns those into error replies.
+#include <httplib.h>
+
+#include <cstdint>
+
+#include "study_service.h"
+
+namespace shelter {
+
+/// GET /api/health: version, queue length, workers and workers busy.
+void get_health(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// GET /api/presets: each preset scene with its estimated particles, steps and cost.
+void get_presets(StudyService& s, const httplib::Request& req, httplib::Response& res);
+
+/// GET /api/studies: every study with status and progress.
+void get_studies(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// POST /api/studies: submit a study document; 201 with its id (200 when already stored).
+void post_study(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// GET /api/studies/{id}: status, progress, spec and best.
+void get_study(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// POST /api/studies/{id}/cancel.
+void post_cancel(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// GET /api/studies/{id}/trials?after=N&status=a,b.
+void get_study_trials(StudyService& s, const httplib::Request& req, httplib::Response& res);
+
+/// GET /api/trials/{id}: one trial with metrics and summary.
+void get_trial(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// GET /api/trials/{id}/series?names=a,b: series columns as JSON.
+void get_trial_series(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// GET /api/trials/{id}/series.csv: the whole series as CSV (as `studies export --series`).
+void get_trial_series_csv(StudyService& s, const httplib::Request& req, httplib::Response& res);
+
+}  // namespace shelter

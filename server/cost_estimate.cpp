@@ -1,0 +1,22 @@
+#include "cost_estimate.h"
+
+#include <cmath>
+
+#include "effects/time_integration_verlet.h"
+#include "run/scene_builder.h"
+#include "scene/scene_json.h"
+
+namespace shelter {
+
+CostEstimate estimate_cost(const Scene& scene) {
+  CostEstimate e;
+  e.particles = estimate_particles(scene);
+  const double c0 = sound_speed(scene);
+  e.dt = TimeIntegrationVerlet::stable_dt(smoothing_length(scene), c0, 0.1 * c0, 0,
+                                          scene.resolution.cfl, scene.fluid.viscosity);
+  e.steps = e.dt > 0 ? std::ceil(scene.time.end / e.dt) : 0;
+  e.cost = e.particles * e.steps;
+  return e;
+}
+
+}  // namespace shelter

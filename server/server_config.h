@@ -1,0 +1,27 @@
+#pragma once
+/// Settings of one `shelter serve` process.
+#include <cstddef>
+#include <string>
+
+namespace shelter {
+
+/// Everything the server is told at start; defaults are those of `shelter serve`.
+struct ServerConfig {
+  std::string db;                  ///< the SQLite store this process owns
+  std::string host = "127.0.0.1";  ///< address to bind (loopback unless told otherwise)
+  int port = 8080;                 ///< TCP port; 0 = any free port
+  int workers = 1;                 ///< studies run at once (one worker thread each)
+  int threads_per_trial = 1;       ///< OpenMP threads of each trial
+  int http_threads = 8;            ///< HTTP request threads (the httplib task queue)
+  std::string token;               ///< bearer token for mutating requests ("" = none)
+  std::size_t max_queue = 16;      ///< studies that may wait for a worker
+  std::size_t max_body = 1 << 20;  ///< largest request body (bytes)
+  double max_cost = 2.0e10;        ///< largest estimated trial cost (particles x steps)
+  double grace_s = 30;             ///< how long running trials may finish at stop
+  double lease_s = 30;             ///< lease of a running trial
+  int io_timeout_s = 10;           ///< socket read and write timeouts
+  std::string scenes_dir;          ///< where preset scenes are
+  std::string web_dir;             ///< the static pages served at /
+};
+
+}  // namespace shelter

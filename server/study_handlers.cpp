@@ -1,0 +1,89 @@
+// The study endpoints: list, submit, show, cancel, and a study's trials.
+#include <algorithm>
+#include <set>
+
+#include "api_error.h"
+#include "api_handlers.h"
+#include "api_views.h"
+#include "request_params.h"
+
+namespace shelter {
+
+using nlohmann::json;
+
+namespace {
+
+const std::set<std::string>& trial_states() {
+  static const std::set<std::string> states = {"queued", "running", "complete", "unstable",
+                                               "failed", "pruned",  "cancelled"};
+  return states;
+}
+
+}  // namespace
+
+void get_studies(StudyService& s, const httplib::Request&, httplib::Response& res) {
+  json out = json::array();
+  s.store().with([&](StudyStore& store) {
+    for (const auto& study : store.studies()) {
+      const TrialCounts c = store.counts(study.id);
+      out.push_back(study_summary_view(study, c, s.status(study.id, c)));
+    }
+    return 0;
+  });
+  reply_json(res, 200, {{"studies", out}});
+}
+
+void post_study(StudyService& s, const httplib::Request& req, httplib::Response& res) {
+  const SubmitResult r = s.submit(req.body);
+  res.set_header("Location", "/api/studies/" + std::to_string(r.id));
+  reply_json(res, r.created ? 201 : 200,
+             {{"id", r.id}, {"created", r.created}, {"status", r.status}});
+}
+
+void get_study(StudyService& s, const httplib::Request& req, httplib::Response& res) {
+  const std::int64_t id = path_id(req, "study");
+  const json v = s.store().with([&](StudyStore& store) -> json {
+    const auto study = store.study(id);
+    if (!study) return nullptr;
+    const TrialCounts c = store.counts(id);
+    return study_view(*study, c, s.status(id, c), mean_trial_seconds(store.trials(id, false)));
+  });
+  if (v.is_null()) throw ApiError(404, "no study " + std::to_string(id));
+  reply_json(res, 200, v);
+}
+
+void post_cancel(StudyService& s, const httplib::Request& req, httplib::Response& res) {
+  const std::int64_t id = path_id(req, "study");
+  const std::string status = s.cancel(id);
+  reply_json(res, status == "cancelling" ? 202 : 200, {{"id", id}, {"status", status}});
+}
+
+void get_study_trials(StudyService& s, const httplib::Request& req, httplib::Response& res) {
+  const std::int64_t id = path_id(req, "study");
+  const auto after = query_int(req, "after", -1);
+  const auto statuses = query_list(req, "status");
+  std::vector<InputProblem> problems;
+  for (const auto& st : statuses)
+    if (!trial_states().count(st))
+      problems.push_back({"?status", "unknown trial status \"" + st +
+                                         "\" (queued, running, complete, unstable, failed, "
+                                         "pruned, cancelled)"});
+  if (!problems.empty()) throw ApiError(400, "bad query parameter", problems);
+  const json v = s.store().with([&](StudyStore& store) -> json {
+    const auto study = store.study(id);
+    if (!study) return nullptr;
+    json trials = json::array();
+    for (const auto& t : store.trials(id, false)) {
+      if (after && t.number <= *after) continue;
+      if (!statuses.empty() &&
+          std::find(statuses.begin(), statuses.end(), t.status) == statuses.end())
+        continue;
+      trials.push_back(trial_view(*study, t));
+    }
+    return {{"study", id}, {"trials", trials}};
+  });
+  if (v.is_null()) throw ApiError(404, "no study " + std::to_string(id));
+  reply_json(res, 200, v);
+}
+
+}  // namespace shelter

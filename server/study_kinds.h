@@ -1,0 +1,50 @@
+#pragma once
+/// The one place where a study's `kind` maps to how it is planned and run. A sweep is
+/// registered; an optimisation (issue 6) is added here as one more row.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "study_points.h"
+#include "study_store.h"
+
+namespace shelter {
+
+/// A checked study, nothing written yet: the scenes it will run and how to store it.
+struct StudyPlan {
+  std::string name;                ///< the study's name
+  std::vector<TrialPoint> points;  ///< trials known up front (cost-checked before queueing)
+  std::function<std::int64_t(StudyStore&, bool& created)> create;  ///< writes the study
+};
+
+/// How a running study is steered by the job queue.
+struct JobControl {
+  const std::atomic<bool>* cancel = nullptr;  ///< set: running trials end now (cancelled)
+  const std::atomic<bool>* drain = nullptr;   ///< set: claim nothing more, let running finish
+  int threads_per_trial = 1;                  ///< OpenMP threads of each trial
+  double lease_s = 30;                        ///< lease of a running trial
+};
+
+/// One kind of study.
+struct StudyKind {
+  std::string name;  ///< the `kind` of a study document
+  /// Validates a document and resolves its scenes; throws InputError with JSON paths.
+  std::function<StudyPlan(const nlohmann::json& doc, const SceneLoader& load)> plan;
+  /// Runs the queued trials of a stored study until done, cancelled or drained.
+  std::function<void(StudyStore& store, std::int64_t id, const JobControl& control)> run;
+};
+
+/// Every kind this server runs, in one table.
+const std::vector<StudyKind>& study_kinds();
+
+/// The kind a study document names (absent = "sweep"); throws InputError at /kind when it is
+/// not a string or not a kind this server runs.
+const StudyKind& study_kind_of(const nlohmann::json& doc);
+
+/// The kind of a stored study; nullptr when this server cannot run it.
+const StudyKind* find_study_kind(const std::string& name);
+
+}  // namespace shelter

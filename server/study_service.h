@@ -1,0 +1,68 @@
+#pragma once
+/// The server's studies: submission (checked in full before anything is written), the job
+/// queue that runs them, cancellation, resumption at start and the graceful stop.
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "job_queue.h"
+#include "scene_presets.h"
+#include "server_config.h"
+#include "store_gate.h"
+
+namespace shelter {
+
+/// What a submission did.
+struct SubmitResult {
+  std::int64_t id = 0;   ///< the study's row id
+  bool created = false;  ///< a new study (false: the same spec was stored before)
+  std::string status;    ///< its status after the submission
+};
+
+/// A study's status as the API shows it: queued, running, complete, cancelled, interrupted.
+std::string study_status(JobPlace place, const TrialCounts& counts);
+
+/// Studies, store and job queue of one server process.
+class StudyService {
+ public:
+  /// Opens the store, starts the workers and queues every unfinished study again.
+  explicit StudyService(const ServerConfig& config);
+  /// Stops with no grace period.
+  ~StudyService();
+
+  /// Checks a study document and queues it; throws ApiError (400, 422, 429) or InputError.
+  SubmitResult submit(const std::string& body);
+  /// Cancels a study; throws ApiError 404 (unknown) or 409 (already finished). Returns its
+  /// status: "cancelled", or "cancelling" while its running trials end.
+  std::string cancel(std::int64_t id);
+  /// The status of a stored study.
+  std::string status(std::int64_t id, const TrialCounts& counts) const;
+  /// Studies re-queued at start.
+  int resumed() const { return resumed_; }
+  /// Stops the workers: running trials may finish for `grace_s`, the rest is re-queued.
+  void stop(double grace_s);
+
+  /// The HTTP side's store connection.
+  StoreGate& store() { return gate_; }
+  /// The job queue.
+  const JobQueue& queue() const { return *queue_; }
+  /// The preset scenes.
+  const ScenePresets& presets() const { return presets_; }
+  /// The settings.
+  const ServerConfig& config() const { return config_; }
+
+ private:
+  void run_job(std::int64_t id, const JobControl& control);
+  void job_done(std::int64_t id, JobEnd end);
+  void check_cost(const StudyPlan& plan) const;
+
+  ServerConfig config_;
+  StoreGate gate_;
+  ScenePresets presets_;
+  std::mutex submit_mutex_;
+  int resumed_ = 0;
+  std::unique_ptr<JobQueue> queue_;
+};
+
+}  // namespace shelter
