@@ -1,5 +1,7 @@
 #include "api_server.h"
 
+#include <sys/socket.h>
+
 #include <filesystem>
 #include <stdexcept>
 
@@ -35,6 +37,10 @@ std::filesystem::path web_root(const std::string& dir) {
 
 }  // namespace
 
+bool WideBacklogServer::widen_backlog(int backlog) {
+  return ::listen(svr_sock_, backlog) == 0;
+}
+
 ApiServer::ApiServer(StudyService& service) : service_(service) {
   const ServerConfig& c = service.config();
   const std::size_t threads = static_cast<std::size_t>(std::max(1, c.http_threads));
@@ -65,6 +71,8 @@ int ApiServer::start() {
   const int port = c.port == 0 ? server_.bind_to_any_port(c.host)
                                : (server_.bind_to_port(c.host, c.port) ? c.port : -1);
   if (port <= 0) throw std::runtime_error("cannot bind " + c.host + ":" + std::to_string(c.port));
+  if (!server_.widen_backlog(SOMAXCONN))
+    throw std::runtime_error("cannot listen on " + c.host + ":" + std::to_string(port));
   listener_ = std::thread([this] { server_.listen_after_bind(); });
   return port;
 }

@@ -11,6 +11,14 @@
 
 namespace shelter {
 
+/// cpp-httplib 0.11 listens with a backlog of 5: a burst of new connections beyond that has
+/// its SYNs dropped and waits 1, 3, 7 ... s for the retransmit. This server widens it.
+class WideBacklogServer : public httplib::Server {
+ public:
+  /// Re-listens on the bound socket with `backlog` (Linux updates a listening socket's backlog).
+  bool widen_backlog(int backlog);
+};
+
 /// The HTTP server over one StudyService.
 class ApiServer {
  public:
@@ -29,7 +37,7 @@ class ApiServer {
 
  private:
   StudyService& service_;
-  httplib::Server server_;
+  WideBacklogServer server_;
   std::thread listener_;
 };
 

@@ -52,3 +52,11 @@ shelter_optimizer_test(sweep_integration_tests integration
   integration/study_store_test.cpp
   integration/sweep_cli_test.cpp)
 add_dependencies(sweep_integration_tests shelter)
+
+# The HTTP server (issue 7): the real `shelter serve` on a 127.0.0.1 port, a real client.
+shelter_optimizer_test(server_integration_tests integration
+  integration/server_harness.cpp
+  integration/server_api_test.cpp
+  integration/server_refusals_test.cpp)
+target_link_libraries(server_integration_tests PRIVATE PkgConfig::HTTPLIB)
+add_dependencies(server_integration_tests shelter)

@@ -1,0 +1,279 @@
+// `shelter serve` as a client sees it, on a 127.0.0.1 port with a real SQLite file: a sweep
+// submitted, followed and read back (the numbers of `shelter studies export`), 200
+// concurrent reads while a study runs, a SIGKILL mid-study and a restart, a graceful stop.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <barrier>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "server_harness.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace shelter::test;
+
+std::string run_cli(const std::string& args, const fs::path& out) {
+  const std::string cmd = std::string(SHELTER_BINARY) + " " + args + " > " + out.string();
+  if (std::system(cmd.c_str()) != 0) return "";
+  std::ifstream in(out);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> cells_of(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream in(line);
+  for (std::string c; std::getline(in, c, ',');) out.push_back(c);
+  return out;
+}
+
+long long submit(httplib::Client& c, const json& spec) {
+  const auto r = c.Post("/api/studies", spec.dump(), "application/json");
+  if (!r || r->status != 201) return 0;
+  return body_json(r).value("id", 0LL);
+}
+
+TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
+  const fs::path dir = server_work_dir("api");
+  const fs::path db = dir / "s.db";
+  ServerProcess server(db, {"--workers", "1"}, dir / "serve.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  const auto posted =
+      c.Post("/api/studies",
+             tiny_study("api", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}).dump(),
+             "application/json");
+  ASSERT_TRUE(posted);
+  ASSERT_EQ(posted->status, 201) << posted->body;
+  const long long id = body_json(posted)["id"].get<long long>();
+  EXPECT_EQ(posted->get_header_value("Location"), "/api/studies/" + std::to_string(id));
+
+  const json study = wait_for_status(c, id, "complete", 120);
+  ASSERT_EQ(study["status"], "complete") << study.dump(2) << server.log();
+  EXPECT_EQ(study["progress"]["total"], 3);
+  EXPECT_EQ(study["progress"]["complete"], 3);
+  EXPECT_EQ(study["progress"]["fraction"], 1.0);
+  EXPECT_EQ(study["parameters"], json({"/fluid/artificial_viscosity"}));
+  const json listed = body_json(c.Get("/api/studies"));
+  ASSERT_EQ(listed["studies"].size(), 1u);
+  EXPECT_EQ(listed["studies"][0]["status"], "complete");
+
+  const json trials = body_json(c.Get("/api/studies/" + std::to_string(id) + "/trials"))["trials"];
+  ASSERT_EQ(trials.size(), 3u);
+  const json exported = json::parse(
+      run_cli("studies export " + std::to_string(id) + " --format json --db " + db.string(),
+              dir / "export.json"));
+  ASSERT_EQ(exported["trials"].size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    json api = trials[i];
+    EXPECT_EQ(api["study_id"], id);
+    api.erase("id");
+    api.erase("study_id");
+    EXPECT_EQ(api, exported["trials"][i]) << "trial " << i;
+    EXPECT_GT(exported["trials"][i]["metrics"]["front_x_max"].get<double>(), 0.05);
+  }
+  const json after = body_json(c.Get("/api/studies/" + std::to_string(id) + "/trials?after=0"));
+  ASSERT_EQ(after["trials"].size(), 2u);
+  EXPECT_EQ(after["trials"][0]["trial"], 1);
+  EXPECT_EQ(body_json(c.Get("/api/studies/" + std::to_string(id) +
+                            "/trials?status=complete,failed"))["trials"]
+                .size(),
+            3u);
+  EXPECT_EQ(
+      body_json(c.Get("/api/studies/" + std::to_string(id) + "/trials?status=failed"))["trials"]
+          .size(),
+      0u);
+
+  const long long tid = trials[1]["id"].get<long long>();
+  const json trial = body_json(c.Get("/api/trials/" + std::to_string(tid)));
+  EXPECT_EQ(trial["metrics"], exported["trials"][1]["metrics"]);
+  ASSERT_TRUE(trial["summary"].is_object()) << trial.dump();
+  EXPECT_EQ(trial["summary"]["status"], "ok");
+  EXPECT_EQ(trial["summary"]["scene_hash"], exported["trials"][1]["scene_hash"]);
+
+  // The whole series as CSV: the rows `studies export --series` gives for this trial.
+  const auto all = lines_of(run_cli(
+      "studies export " + std::to_string(id) + " --series --db " + db.string(), dir / "s.csv"));
+  ASSERT_GT(all.size(), 1u);
+  std::vector<std::string> expected = {all[0]};
+  for (const auto& line : all)
+    if (line.rfind("1,", 0) == 0) expected.push_back(line);
+  const auto csv = c.Get("/api/trials/" + std::to_string(tid) + "/series.csv");
+  ASSERT_TRUE(csv);
+  EXPECT_EQ(csv->get_header_value("Content-Type"), "text/csv");
+  const auto api_lines = lines_of(csv->body);
+  EXPECT_EQ(api_lines, expected);
+  ASSERT_GE(api_lines.size(), 4u);
+
+  // Named columns as JSON: the same doubles as the CSV cells, "t" always included.
+  const json series =
+      body_json(c.Get("/api/trials/" + std::to_string(tid) + "/series?names=front_x"));
+  EXPECT_EQ(series["names"], json({"t", "front_x"}));
+  const auto header = cells_of(api_lines[0]);
+  const auto col = std::find(header.begin(), header.end(), "front_x") - header.begin();
+  ASSERT_LT(static_cast<std::size_t>(col), header.size());
+  ASSERT_EQ(series["series"]["front_x"].size(), api_lines.size() - 1);
+  for (std::size_t r = 1; r < api_lines.size(); ++r) {
+    const auto cells = cells_of(api_lines[r]);
+    EXPECT_EQ(series["series"]["t"][r - 1].get<double>(), std::stod(cells[1]));
+    EXPECT_EQ(series["series"]["front_x"][r - 1].get<double>(),
+              std::stod(cells[static_cast<std::size_t>(col)]));
+  }
+  const json health = body_json(c.Get("/api/health"));
+  EXPECT_EQ(health["queue_length"], 0);
+  EXPECT_EQ(health["workers"], 1);
+  EXPECT_EQ(health["workers_busy"], 0);
+  EXPECT_EQ(WEXITSTATUS(server.stop(SIGTERM)), 0) << server.log();
+  fs::remove_all(dir);
+}
+
+TEST(Server, TwoHundredConcurrentReadsWhileAStudyRunsAllSucceed) {
+  const fs::path dir = server_work_dir("load");
+  const fs::path db = dir / "s.db";
+  ServerProcess server(db, {"--workers", "1", "--http-threads", "8"}, dir / "serve.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  const long long id = submit(
+      c, tiny_study("load", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.05));
+  ASSERT_GT(id, 0);
+  ASSERT_EQ(wait_for_status(c, id, "running", 30)["status"], "running");
+  const std::vector<std::string> paths = {"/api/health", "/api/studies",
+                                          "/api/studies/" + std::to_string(id),
+                                          "/api/studies/" + std::to_string(id) + "/trials"};
+  constexpr int kRequests = 200;
+  std::vector<double> latency_ms(kRequests, -1);
+  std::vector<int> status(kRequests, 0);
+  std::barrier start(kRequests);
+  std::vector<std::thread> clients;
+  for (int i = 0; i < kRequests; ++i)
+    clients.emplace_back([&, i] {
+      httplib::Client one = server.client();
+      start.arrive_and_wait();
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = one.Get(paths[static_cast<std::size_t>(i) % paths.size()]);
+      latency_ms[static_cast<std::size_t>(i)] =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      status[static_cast<std::size_t>(i)] = r ? r->status : -1;
+    });
+  for (auto& t : clients) t.join();
+  EXPECT_EQ(std::count(status.begin(), status.end(), 200), kRequests);
+  const json during = body_json(c.Get("/api/studies/" + std::to_string(id)));
+  EXPECT_NE(during["status"], "complete") << "the study ended before the reads: no load";
+  std::sort(latency_ms.begin(), latency_ms.end());
+  const double p50 = latency_ms[kRequests / 2], p99 = latency_ms[kRequests * 99 / 100];
+  std::printf(
+      "[ perf ] %d concurrent GETs while a study runs: p50 %.1f ms, p99 %.1f ms, "
+      "max %.1f ms\n",
+      kRequests, p50, p99, latency_ms.back());
+  RecordProperty("p50_ms", std::to_string(p50));
+  RecordProperty("p99_ms", std::to_string(p99));
+  EXPECT_EQ(body_json(c.Post("/api/studies/" + std::to_string(id) + "/cancel", "", "text/plain"))
+                .value("id", 0LL),
+            id);
+  EXPECT_EQ(WEXITSTATUS(server.stop(SIGTERM)), 0) << server.log();
+  fs::remove_all(dir);
+}
+
+TEST(Server, KilledMidStudyThenRestartedFinishesEveryTrialExactlyOnce) {
+  const fs::path dir = server_work_dir("kill");
+  const fs::path db = dir / "s.db";
+  const json spec = tiny_study(
+      "kill", {{"/fluid/artificial_viscosity", {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}});
+  long long id = 0;
+  {
+    ServerProcess server(db, {"--workers", "1"}, dir / "first.log");
+    ASSERT_GT(server.port(), 0) << server.log();
+    httplib::Client c = server.client();
+    id = submit(c, spec);
+    ASSERT_GT(id, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'") < "2" &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));  // into the next trial
+    const int status = server.stop(SIGKILL);
+    ASSERT_TRUE(WIFSIGNALED(status)) << server.log();
+  }
+  const std::string done_at_kill =
+      sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'");
+  EXPECT_GE(done_at_kill, "2");
+  EXPECT_LT(done_at_kill, "6") << "the kill came after the study ended";
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'running'"), "1");
+
+  ServerProcess again(db, {"--workers", "1"}, dir / "second.log");
+  ASSERT_GT(again.port(), 0) << again.log();
+  EXPECT_NE(again.log().find("1 studies resumed"), std::string::npos) << again.log();
+  httplib::Client c = again.client();
+  const json study = wait_for_status(c, id, "complete", 120);
+  ASSERT_EQ(study["status"], "complete") << study.dump(2) << again.log();
+  EXPECT_EQ(sql_scalar(db, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "1");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials"), "6");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(DISTINCT number) FROM trials"), "6");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'"), "6");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM series"), "6");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(DISTINCT trial_id) FROM metrics"), "6");
+  // Only the trial the kill interrupted ran twice; no finished trial ran again.
+  EXPECT_EQ(sql_scalar(db, "SELECT sum(attempts) FROM trials"), "7");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials WHERE attempts = 2"), "1");
+  EXPECT_EQ(WEXITSTATUS(again.stop(SIGTERM)), 0) << again.log();
+  fs::remove_all(dir);
+}
+
+TEST(Server, SigtermLetsTheRunningTrialFinishAndRequeuesTheRest) {
+  const fs::path dir = server_work_dir("term");
+  const fs::path db = dir / "s.db";
+  const json spec =
+      tiny_study("term", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.02);
+  long long id = 0;
+  {
+    ServerProcess server(db, {"--workers", "1", "--grace-s", "60"}, dir / "first.log");
+    ASSERT_GT(server.port(), 0) << server.log();
+    httplib::Client c = server.client();
+    id = submit(c, spec);
+    ASSERT_GT(id, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'running'") != "1" &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    const int status = server.stop(SIGTERM);
+    ASSERT_TRUE(WIFEXITED(status)) << server.log();
+    EXPECT_EQ(WEXITSTATUS(status), 0) << server.log();
+  }
+  // The running trial finished within the grace period; nothing is left running or
+  // cancelled, and what did not start is queued for the next start.
+  const std::string complete =
+      sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'");
+  EXPECT_GE(complete, "1");
+  EXPECT_LT(complete, "4");
+  EXPECT_EQ(sql_scalar(db,
+                       "SELECT count(*) FROM trials WHERE status IN ('running', "
+                       "'cancelled')"),
+            "0");
+  EXPECT_EQ(sql_scalar(db, "SELECT sum(attempts) FROM trials"), complete);
+  ServerProcess again(db, {"--workers", "1"}, dir / "second.log");
+  ASSERT_GT(again.port(), 0) << again.log();
+  httplib::Client c = again.client();
+  EXPECT_EQ(wait_for_status(c, id, "complete", 120)["status"], "complete") << again.log();
+  EXPECT_EQ(sql_scalar(db, "SELECT sum(attempts) FROM trials"), "4");
+  fs::remove_all(dir);
+}
+
+}  // namespace

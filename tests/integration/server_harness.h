@@ -1,0 +1,66 @@
+#pragma once
+/// Runs the real `shelter serve` on a free 127.0.0.1 port for the server tests, and the
+/// helpers they share: tiny studies, HTTP calls, raw requests, SQL on the store file.
+#include <httplib.h>
+#include <sys/types.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace shelter::test {
+
+/// A fresh, empty temporary directory for one test.
+std::filesystem::path server_work_dir(const std::string& name);
+
+/// A `shelter serve` process; SIGKILLed by the destructor when still running.
+class ServerProcess {
+ public:
+  /// Starts `shelter serve --db DB --port 0 ARGS...` and waits until it listens.
+  ServerProcess(const std::filesystem::path& db, const std::vector<std::string>& args,
+                const std::filesystem::path& log);
+  ~ServerProcess();
+  ServerProcess(const ServerProcess&) = delete;
+  ServerProcess& operator=(const ServerProcess&) = delete;
+
+  /// The port it listens on (0 when it did not start).
+  int port() const { return port_; }
+  /// A client for it.
+  httplib::Client client() const;
+  /// Sends `signal` and waits for the exit; returns the wait status.
+  int stop(int signal);
+  /// Everything it printed so far.
+  std::string log() const;
+
+ private:
+  pid_t pid_ = -1;
+  int port_ = 0;
+  std::filesystem::path log_;
+};
+
+/// The tiny dam break study of the sweep tests (about 6000 particles, 0.4 s a trial at
+/// end = 0.01 s on one thread) over the given grid.
+nlohmann::json tiny_study(const std::string& name, nlohmann::json grid, double end = 0.01);
+
+/// The body of a reply as JSON (null when it is not JSON).
+nlohmann::json body_json(const httplib::Result& r);
+
+/// Sends `GET target` verbatim over a socket (no client normalisation); returns the status
+/// code and fills `body`.
+int raw_get(int port, const std::string& target, std::string& body);
+
+/// Polls GET /api/studies/ID until its status is `status` or `timeout_s` passes; returns the
+/// last study document.
+nlohmann::json wait_for_status(httplib::Client& c, long long id, const std::string& status,
+                               double timeout_s);
+
+/// One SQL query on the store file (read-only), rows as text cells ("NULL" for NULL).
+std::vector<std::vector<std::string>> sql_rows(const std::filesystem::path& db,
+                                               const std::string& sql);
+/// The first cell of a query ("" when none).
+std::string sql_scalar(const std::filesystem::path& db, const std::string& sql);
+/// Everything the store holds, as text, to show that a request changed nothing.
+std::string store_fingerprint(const std::filesystem::path& db);
+
+}  // namespace shelter::test

@@ -1,0 +1,227 @@
+// What `shelter serve` refuses, and that a refused request leaves the store as it was: each
+// error class with its status and JSON shape, the bearer token, and static-file paths that
+// try to leave web/.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <fstream>
+
+#include "server_harness.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace shelter::test;
+
+/// Checks the error shape {"error": text, "details": [{"path", "message"}...]}.
+void expect_error(const httplib::Result& r, int status, const std::string& detail_path = "") {
+  ASSERT_TRUE(r) << "no reply";
+  EXPECT_EQ(r->status, status) << r->body;
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/json");
+  const json body = body_json(r);
+  ASSERT_TRUE(body.is_object()) << r->body;
+  EXPECT_TRUE(body["error"].is_string() && !body["error"].get<std::string>().empty()) << r->body;
+  ASSERT_TRUE(body["details"].is_array()) << r->body;
+  for (const auto& d : body["details"]) {
+    EXPECT_TRUE(d["path"].is_string()) << r->body;
+    EXPECT_TRUE(d["message"].is_string()) << r->body;
+  }
+  if (!detail_path.empty()) {
+    bool found = false;
+    for (const auto& d : body["details"]) found = found || d["path"] == detail_path;
+    EXPECT_TRUE(found) << "no detail at " << detail_path << ": " << r->body;
+  }
+}
+
+httplib::Headers bearer(const std::string& token) {
+  return {{"Authorization", "Bearer " + token}};
+}
+
+TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
+  const fs::path dir = server_work_dir("errors");
+  const fs::path db = dir / "s.db";
+  std::ofstream(dir / "token") << "s3cret\n";
+  ServerProcess server(db,
+                       {"--workers", "1", "--max-queue", "1", "--max-cost", "5e7", "--token-file",
+                        (dir / "token").string()},
+                       dir / "serve.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  const auto auth = bearer("s3cret");
+  const json ok = tiny_study("ok", {{"/fluid/artificial_viscosity", {0.01}}}, 0.002);
+  auto r = c.Post("/api/studies", auth, ok.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  ASSERT_EQ(wait_for_status(c, 1, "complete", 60)["status"], "complete");
+  const std::string before = store_fingerprint(db);
+  ASSERT_NE(before.find("complete"), std::string::npos);
+
+  // 400: not JSON; every problem of an invalid spec, each by its path; an optimisation.
+  expect_error(c.Post("/api/studies", auth, "{not json", "application/json"), 400, "");
+  json bad = tiny_study(
+      "bad", {{"/fluid/artificial_viscosity", {{"from", 0.05}, {"to", 0.01}, {"steps", 3}}},
+              {"/fluid/no_such_field", {1}}});
+  bad["colour"] = "red";
+  r = c.Post("/api/studies", auth, bad.dump(), "application/json");
+  expect_error(r, 400, "/grid/~1fluid~1artificial_viscosity/to");
+  expect_error(r, 400, "/colour");
+  EXPECT_GE(body_json(r)["details"].size(), 2u) << r->body;
+  json missing = json::object();
+  missing["kind"] = "sweep";
+  r = c.Post("/api/studies", auth, missing.dump(), "application/json");
+  expect_error(r, 400, "/name");
+  expect_error(r, 400, "/base_scene");
+  expect_error(r, 400, "/grid");
+  json optimise = ok;
+  optimise["kind"] = "optimize";
+  expect_error(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400, "/kind");
+  json by_path = ok;
+  by_path["base_scene"] = "../../etc/passwd";
+  expect_error(c.Post("/api/studies", auth, by_path.dump(), "application/json"), 400,
+               "/base_scene");
+  expect_error(c.Get("/api/studies/1/trials?after=x"), 400, "?after");
+  expect_error(c.Get("/api/studies/1/trials?status=done"), 400, "?status");
+  expect_error(c.Get("/api/trials/1/series?names=no_such"), 400, "?names");
+
+  // 401: a mutating request without the token, or with a wrong one.
+  expect_error(c.Post("/api/studies", ok.dump(), "application/json"), 401);
+  expect_error(c.Post("/api/studies", bearer("wrong"), ok.dump(), "application/json"), 401);
+
+  // 404: unknown ids and endpoints.
+  expect_error(c.Get("/api/studies/99"), 404);
+  expect_error(c.Get("/api/studies/abc"), 404);
+  expect_error(c.Get("/api/studies/99999999999999999999999"), 404);
+  expect_error(c.Get("/api/studies/99/trials"), 404);
+  expect_error(c.Post("/api/studies/99/cancel", auth, "", "text/plain"), 404);
+  expect_error(c.Get("/api/trials/99"), 404);
+  expect_error(c.Get("/api/trials/99/series"), 404);
+  expect_error(c.Get("/api/trials/99/series.csv"), 404);
+  expect_error(c.Get("/api/nothing"), 404);
+
+  // 405: a known path with a method it does not take.
+  r = c.Delete("/api/studies/1", auth);
+  expect_error(r, 405);
+  EXPECT_EQ(r->get_header_value("Allow"), "GET");
+  expect_error(c.Put("/api/studies", auth, ok.dump(), "application/json"), 405);
+  expect_error(c.Post("/api/health", auth, "", "text/plain"), 405);
+  expect_error(c.Get("/api/studies/1/cancel"), 405);
+
+  // 413: a body over the 1 MiB default.
+  expect_error(c.Post("/api/studies", auth, std::string((1 << 20) + 10, ' '), "application/json"),
+               413);
+
+  // 422: a trial whose estimated cost (particles x steps) is over the cap.
+  const json costly = tiny_study("costly", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 1.0);
+  r = c.Post("/api/studies", auth, costly.dump(), "application/json");
+  expect_error(r, 422, "/grid");
+  EXPECT_EQ(body_json(r)["details"].size(), 2u) << r->body;
+  EXPECT_EQ(store_fingerprint(db), before);
+
+  // 429: one study running and one waiting fill a queue of one.
+  const json slow = tiny_study("slow", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}});
+  r = c.Post("/api/studies", auth, slow.dump(), "application/json");
+  ASSERT_EQ(r->status, 201) << r->body;
+  const long long slow_id = body_json(r)["id"].get<long long>();
+  ASSERT_EQ(wait_for_status(c, slow_id, "running", 30)["status"], "running");
+  const json waiting = tiny_study("waiting", {{"/fluid/artificial_viscosity", {0.05}}});
+  r = c.Post("/api/studies", auth, waiting.dump(), "application/json");
+  ASSERT_EQ(r->status, 201) << r->body;
+  const long long waiting_id = body_json(r)["id"].get<long long>();
+  EXPECT_EQ(body_json(c.Get("/api/health"))["queue_length"], 1);
+  const std::string full = store_fingerprint(db);
+  const json third = tiny_study("third", {{"/fluid/artificial_viscosity", {0.06}}});
+  expect_error(c.Post("/api/studies", auth, third.dump(), "application/json"), 429);
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies WHERE name = 'third'"), "0");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "3");
+
+  // Cancelling: the waiting study at once, the running one as its trial ends.
+  r = c.Post("/api/studies/" + std::to_string(waiting_id) + "/cancel", auth, "", "text/plain");
+  ASSERT_EQ(r->status, 200) << r->body;
+  EXPECT_EQ(body_json(r)["status"], "cancelled");
+  r = c.Post("/api/studies/" + std::to_string(slow_id) + "/cancel", auth, "", "text/plain");
+  ASSERT_EQ(r->status, 202) << r->body;
+  EXPECT_EQ(wait_for_status(c, slow_id, "cancelled", 30)["status"], "cancelled");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials WHERE status IN ('queued', 'running')"),
+            "0");
+  expect_error(c.Post("/api/studies/1/cancel", auth, "", "text/plain"), 409);
+  fs::remove_all(dir);
+}
+
+TEST(ServerRefusals, MutatingRequestsNeedTheTokenAndReadsDoNot) {
+  const fs::path dir = server_work_dir("token");
+  const fs::path db = dir / "s.db";
+  std::ofstream(dir / "token") << "  t0ken-42  \n";
+  ServerProcess server(db, {"--token-file", (dir / "token").string()}, dir / "serve.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  const json spec = tiny_study("tok", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 0.002);
+  for (const auto& headers : {httplib::Headers{}, bearer("wrong"), bearer("t0ken-4"),
+                              bearer("t0ken-42x"), httplib::Headers{{"Authorization", "t0ken-42"}},
+                              httplib::Headers{{"Authorization", "Basic t0ken-42"}}}) {
+    expect_error(c.Post("/api/studies", headers, spec.dump(), "application/json"), 401);
+    EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "0");
+  }
+  const auto r = c.Post("/api/studies", bearer("t0ken-42"), spec.dump(), "application/json");
+  ASSERT_EQ(r->status, 201) << r->body;
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "1");
+  ASSERT_EQ(wait_for_status(c, 1, "complete", 60)["status"], "complete");
+  // Reads need no token, and a wrong one does not stop them.
+  for (const auto& headers : {httplib::Headers{}, bearer("wrong")}) {
+    EXPECT_EQ(c.Get("/api/health", headers)->status, 200);
+    EXPECT_EQ(c.Get("/api/studies", headers)->status, 200);
+    EXPECT_EQ(c.Get("/api/studies/1/trials", headers)->status, 200);
+    EXPECT_EQ(c.Get("/api/trials/1", headers)->status, 200);
+    EXPECT_EQ(c.Get("/", headers)->status, 200);
+  }
+  EXPECT_EQ(body_json(c.Get("/api/health"))["token_required"], true);
+  // Cancel is a mutating request too: refused without the token, 409 with it (finished).
+  expect_error(c.Post("/api/studies/1/cancel", "", "text/plain"), 401);
+  expect_error(c.Post("/api/studies/1/cancel", bearer("t0ken-42"), "", "text/plain"), 409);
+  fs::remove_all(dir);
+}
+
+TEST(ServerRefusals, StaticPathsNeverReachAFileOutsideWeb) {
+  const fs::path dir = server_work_dir("static");
+  const fs::path web = dir / "web";
+  fs::create_directories(web / "sub");
+  std::ofstream(web / "index.html") << "<p>shelter index</p>";
+  std::ofstream(web / "sub" / "page.js") << "const page = 1;";
+  std::ofstream(dir / "secret.txt") << "TOP-SECRET";
+  fs::create_symlink(dir / "secret.txt", web / "leak.txt");
+  fs::create_directory_symlink(dir, web / "up");
+  ServerProcess server(dir / "s.db", {"--web-dir", web.string()}, dir / "serve.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  std::string body;
+  EXPECT_EQ(raw_get(server.port(), "/", body), 200);
+  EXPECT_EQ(body, "<p>shelter index</p>");
+  EXPECT_EQ(raw_get(server.port(), "/sub/page.js", body), 200);
+  EXPECT_EQ(body, "const page = 1;");
+  const std::string secret = (dir / "secret.txt").string();
+  const std::vector<std::string> targets = {"/../secret.txt",
+                                            "/sub/../../secret.txt",
+                                            "/%2e%2e/secret.txt",
+                                            "/%2E%2E/secret.txt",
+                                            "/..%2fsecret.txt",
+                                            "/%2e%2e%2fsecret.txt",
+                                            "/sub/%2e%2e/%2e%2e/secret.txt",
+                                            "/..%5csecret.txt",
+                                            "/%252e%252e/secret.txt",
+                                            "/./../secret.txt",
+                                            "//" + secret,
+                                            "/" + secret,
+                                            "/%2f" + secret.substr(1),
+                                            "/leak.txt",
+                                            "/up/secret.txt",
+                                            "/index.html%00.js",
+                                            "/etc/passwd",
+                                            "/.."};
+  for (const std::string& target : targets) {
+    const int status = raw_get(server.port(), target, body);
+    EXPECT_TRUE(status == 404 || status == 400) << target << " -> " << status;
+    EXPECT_EQ(body.find("TOP-SECRET"), std::string::npos) << target;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
