@@ -37,7 +37,13 @@ void post_study(StudyService& s, const httplib::Request& req, httplib::Response&
   const SubmitResult r = s.submit(req.body);
   res.set_header("Location", "/api/studies/" + std::to_string(r.id));
   reply_json(res, r.created ? 201 : 200,
-             {{"id", r.id}, {"created", r.created}, {"status", r.status}});
+             {{"id", r.id},
+              {"created", r.created},
+              {"status", r.status},
+              {"estimate",
+               {{"particles", r.estimate.particles},
+                {"steps", r.estimate.steps},
+                {"cost", r.estimate.cost}}}});
 }
 
 void get_study(StudyService& s, const httplib::Request& req, httplib::Response& res) {

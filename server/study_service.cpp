@@ -79,11 +79,13 @@ void StudyService::job_done(std::int64_t id, JobEnd end) {
   }
 }
 
-void StudyService::check_cost(const StudyPlan& plan) const {
+CostEstimate StudyService::check_cost(const StudyPlan& plan) const {
+  CostEstimate worst;
   std::vector<InputProblem> problems;
   std::size_t over = 0;
   for (const auto& p : plan.points) {
     const CostEstimate e = estimate_cost(parse_scene(p.scene, SceneLimits{1e300}));
+    if (e.cost > worst.cost) worst = e;
     if (e.cost <= config_.max_cost) continue;
     if (++over > kMaxCostProblems) continue;
     problems.push_back({p.params.empty() ? "/base_scene" : "/grid",
@@ -98,6 +100,7 @@ void StudyService::check_cost(const StudyPlan& plan) const {
                    "estimated cost over this server's cap of " + fmt(config_.max_cost) +
                        " particle-steps (particles x time steps) per trial",
                    problems);
+  return worst;
 }
 
 SubmitResult StudyService::submit(const std::string& body) {
@@ -109,12 +112,13 @@ SubmitResult StudyService::submit(const std::string& body) {
   }
   const StudyKind& kind = study_kind_of(doc);
   const StudyPlan plan = kind.plan(doc, presets_.loader());
-  check_cost(plan);
+  const CostEstimate estimate = check_cost(plan);
   std::lock_guard lock(submit_mutex_);  // the queue's room cannot change between check and push
   if (queue_->full())
     throw ApiError(429, "the job queue is full (" + std::to_string(queue_->waiting()) +
                             " studies waiting); try again later");
   SubmitResult r;
+  r.estimate = estimate;
   const TrialCounts c = gate_.with([&](StudyStore& store) {
     r.id = plan.create(store, r.created);
     return store.counts(r.id);

@@ -6,6 +6,7 @@
 #include <mutex>
 #include <string>
 
+#include "cost_estimate.h"
 #include "job_queue.h"
 #include "scene_presets.h"
 #include "server_config.h"
@@ -15,9 +16,10 @@ namespace shelter {
 
 /// What a submission did.
 struct SubmitResult {
-  std::int64_t id = 0;   ///< the study's row id
-  bool created = false;  ///< a new study (false: the same spec was stored before)
-  std::string status;    ///< its status after the submission
+  std::int64_t id = 0;    ///< the study's row id
+  bool created = false;   ///< a new study (false: the same spec was stored before)
+  std::string status;     ///< its status after the submission
+  CostEstimate estimate;  ///< the estimate of its costliest trial
 };
 
 /// A study's status as the API shows it: queued, running, complete, cancelled, interrupted.
@@ -55,7 +57,7 @@ class StudyService {
  private:
   void run_job(std::int64_t id, const JobControl& control);
   void job_done(std::int64_t id, JobEnd end);
-  void check_cost(const StudyPlan& plan) const;
+  CostEstimate check_cost(const StudyPlan& plan) const;
 
   ServerConfig config_;
   StoreGate gate_;

@@ -107,6 +107,18 @@ TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
   ASSERT_TRUE(trial["summary"].is_object()) << trial.dump();
   EXPECT_EQ(trial["summary"]["status"], "ok");
   EXPECT_EQ(trial["summary"]["scene_hash"], exported["trials"][1]["scene_hash"]);
+  // The cost estimate that gates submissions is within a factor of two of what the run
+  // took; the solver's particle estimate errs high (1.6x here: a thin periodic slab).
+  const json estimate = body_json(posted)["estimate"];
+  const double particles = trial["summary"]["particles"]["fluid"].get<double>() +
+                           trial["summary"]["particles"]["wall"].get<double>();
+  const double steps = trial["summary"]["steps"].get<double>();
+  EXPECT_GE(estimate["particles"].get<double>(), particles) << estimate.dump();
+  EXPECT_LT(estimate["particles"].get<double>(), 2.0 * particles) << estimate.dump();
+  std::printf("[ cost ] estimate %s; ran %.0f particles, %.0f steps\n", estimate.dump().c_str(),
+              particles, steps);
+  EXPECT_GT(estimate["steps"].get<double>(), 0.5 * steps) << estimate.dump();
+  EXPECT_LT(estimate["steps"].get<double>(), 2.0 * steps) << estimate.dump();
 
   // The whole series as CSV: the rows `studies export --series` gives for this trial.
   const auto all = lines_of(run_cli(
