@@ -1,6 +1,7 @@
 #include "scene_presets.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 
 #include "scene/scene_json.h"
