@@ -34,6 +34,17 @@ void expect_error(const httplib::Result& r, int status, const std::string& detai
   }
 }
 
+/// The store as it was before the refused requests; each one must leave it so.
+struct Unchanged {
+  fs::path db;
+  std::string before;
+  /// The error checks of expect_error, then the store compared with `before`.
+  void refused(const httplib::Result& r, int status, const std::string& detail_path = "") const {
+    expect_error(r, status, detail_path);
+    EXPECT_EQ(store_fingerprint(db), before) << "status " << status << " " << detail_path;
+  }
+};
+
 httplib::Headers bearer(const std::string& token) {
   return {{"Authorization", "Bearer " + token}};
 }
@@ -54,72 +65,71 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 201) << r->body;
   ASSERT_EQ(wait_for_status(c, 1, "complete", 60)["status"], "complete");
-  const std::string before = store_fingerprint(db);
-  ASSERT_NE(before.find("complete"), std::string::npos);
+  const Unchanged store{db, store_fingerprint(db)};
+  ASSERT_NE(store.before.find("complete"), std::string::npos);
 
   // 400: not JSON; every problem of an invalid spec, each by its path; an optimisation.
-  expect_error(c.Post("/api/studies", auth, "{not json", "application/json"), 400, "");
+  store.refused(c.Post("/api/studies", auth, "{not json", "application/json"), 400, "");
   json bad = tiny_study(
       "bad", {{"/fluid/artificial_viscosity", {{"from", 0.05}, {"to", 0.01}, {"steps", 3}}},
               {"/fluid/no_such_field", {1}}});
   bad["colour"] = "red";
   r = c.Post("/api/studies", auth, bad.dump(), "application/json");
-  expect_error(r, 400, "/grid/~1fluid~1artificial_viscosity/to");
-  expect_error(r, 400, "/colour");
+  store.refused(r, 400, "/grid/~1fluid~1artificial_viscosity/to");
+  store.refused(r, 400, "/colour");
   EXPECT_GE(body_json(r)["details"].size(), 2u) << r->body;
   json missing = json::object();
   missing["kind"] = "sweep";
   r = c.Post("/api/studies", auth, missing.dump(), "application/json");
-  expect_error(r, 400, "/name");
-  expect_error(r, 400, "/base_scene");
-  expect_error(r, 400, "/grid");
+  store.refused(r, 400, "/name");
+  store.refused(r, 400, "/base_scene");
+  store.refused(r, 400, "/grid");
   json optimise = ok;
   optimise["kind"] = "optimize";
-  expect_error(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400, "/kind");
+  store.refused(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400, "/kind");
   json by_path = ok;
   by_path["base_scene"] = "../../etc/passwd";
-  expect_error(c.Post("/api/studies", auth, by_path.dump(), "application/json"), 400,
-               "/base_scene");
-  expect_error(c.Get("/api/studies/1/trials?after=x"), 400, "?after");
-  expect_error(c.Get("/api/studies/1/trials?status=done"), 400, "?status");
-  expect_error(c.Get("/api/trials/1/series?names=no_such"), 400, "?names");
+  store.refused(c.Post("/api/studies", auth, by_path.dump(), "application/json"), 400,
+                "/base_scene");
+  store.refused(c.Get("/api/studies/1/trials?after=x"), 400, "?after");
+  store.refused(c.Get("/api/studies/1/trials?status=done"), 400, "?status");
+  store.refused(c.Get("/api/trials/1/series?names=no_such"), 400, "?names");
 
   // 401: a mutating request without the token, or with a wrong one.
-  expect_error(c.Post("/api/studies", ok.dump(), "application/json"), 401);
-  expect_error(c.Post("/api/studies", bearer("wrong"), ok.dump(), "application/json"), 401);
+  store.refused(c.Post("/api/studies", ok.dump(), "application/json"), 401);
+  store.refused(c.Post("/api/studies", bearer("wrong"), ok.dump(), "application/json"), 401);
 
   // 404: unknown ids and endpoints.
-  expect_error(c.Get("/api/studies/99"), 404);
-  expect_error(c.Get("/api/studies/abc"), 404);
-  expect_error(c.Get("/api/studies/99999999999999999999999"), 404);
-  expect_error(c.Get("/api/studies/99/trials"), 404);
-  expect_error(c.Post("/api/studies/99/cancel", auth, "", "text/plain"), 404);
-  expect_error(c.Get("/api/trials/99"), 404);
-  expect_error(c.Get("/api/trials/99/series"), 404);
-  expect_error(c.Get("/api/trials/99/series.csv"), 404);
-  expect_error(c.Get("/api/nothing"), 404);
+  store.refused(c.Get("/api/studies/99"), 404);
+  store.refused(c.Get("/api/studies/abc"), 404);
+  store.refused(c.Get("/api/studies/99999999999999999999999"), 404);
+  store.refused(c.Get("/api/studies/99/trials"), 404);
+  store.refused(c.Post("/api/studies/99/cancel", auth, "", "text/plain"), 404);
+  store.refused(c.Get("/api/trials/99"), 404);
+  store.refused(c.Get("/api/trials/99/series"), 404);
+  store.refused(c.Get("/api/trials/99/series.csv"), 404);
+  store.refused(c.Get("/api/nothing"), 404);
 
   // 405: a known path with a method it does not take.
   r = c.Delete("/api/studies/1", auth);
-  expect_error(r, 405);
+  store.refused(r, 405);
   EXPECT_EQ(r->get_header_value("Allow"), "GET");
-  expect_error(c.Put("/api/studies", auth, ok.dump(), "application/json"), 405);
-  expect_error(c.Post("/api/health", auth, "", "text/plain"), 405);
-  expect_error(c.Get("/api/studies/1/cancel"), 405);
+  store.refused(c.Put("/api/studies", auth, ok.dump(), "application/json"), 405);
+  store.refused(c.Post("/api/health", auth, "", "text/plain"), 405);
+  store.refused(c.Get("/api/studies/1/cancel"), 405);
 
   // 413: a body over the 1 MiB default.
-  expect_error(c.Post("/api/studies", auth, std::string((1 << 20) + 10, ' '), "application/json"),
-               413);
+  store.refused(c.Post("/api/studies", auth, std::string((1 << 20) + 10, ' '), "application/json"),
+                413);
 
   // 422: a trial whose estimated cost (particles x steps) is over the cap.
   const json costly = tiny_study("costly", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 1.0);
   r = c.Post("/api/studies", auth, costly.dump(), "application/json");
-  expect_error(r, 422, "/grid");
+  store.refused(r, 422, "/grid");
   EXPECT_EQ(body_json(r)["details"].size(), 2u) << r->body;
-  EXPECT_EQ(store_fingerprint(db), before);
 
   // 429: one study running and one waiting fill a queue of one.
-  const json slow = tiny_study("slow", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}});
+  const json slow = tiny_study("slow", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03);
   r = c.Post("/api/studies", auth, slow.dump(), "application/json");
   ASSERT_EQ(r->status, 201) << r->body;
   const long long slow_id = body_json(r)["id"].get<long long>();
@@ -129,11 +139,13 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   ASSERT_EQ(r->status, 201) << r->body;
   const long long waiting_id = body_json(r)["id"].get<long long>();
   EXPECT_EQ(body_json(c.Get("/api/health"))["queue_length"], 1);
-  const std::string full = store_fingerprint(db);
   const json third = tiny_study("third", {{"/fluid/artificial_viscosity", {0.06}}});
-  expect_error(c.Post("/api/studies", auth, third.dump(), "application/json"), 429);
+  r = c.Post("/api/studies", auth, third.dump(), "application/json");
+  expect_error(r, 429);
   EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies WHERE name = 'third'"), "0");
   EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "3");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials"), "5");
+  EXPECT_EQ(body_json(c.Get("/api/health"))["queue_length"], 1);
 
   // Cancelling: the waiting study at once, the running one as its trial ends.
   r = c.Post("/api/studies/" + std::to_string(waiting_id) + "/cancel", auth, "", "text/plain");
