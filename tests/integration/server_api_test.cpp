@@ -148,6 +148,19 @@ TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
     EXPECT_EQ(series["series"]["front_x"][r - 1].get<double>(),
               std::stod(cells[static_cast<std::size_t>(col)]));
   }
+  // The same spec again is the stored study: 200, nothing queued or written.
+  const std::string rows = sql_scalar(db, "SELECT count(*) || '/' || sum(attempts) FROM trials");
+  const auto again =
+      c.Post("/api/studies",
+             tiny_study("api", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}).dump(),
+             "application/json");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->status, 200) << again->body;
+  EXPECT_EQ(body_json(again)["id"], id);
+  EXPECT_EQ(body_json(again)["created"], false);
+  EXPECT_EQ(body_json(again)["status"], "complete");
+  EXPECT_EQ(sql_scalar(db, "SELECT count(*) || '/' || sum(attempts) FROM trials"), rows);
+  EXPECT_EQ(rows, "3/3");
   const json health = body_json(c.Get("/api/health"));
   EXPECT_EQ(health["queue_length"], 0);
   EXPECT_EQ(health["workers"], 1);
