@@ -86,7 +86,7 @@ CostEstimate StudyService::check_cost(const StudyPlan& plan) const {
   for (const auto& p : plan.points) {
     const CostEstimate e = estimate_cost(parse_scene(p.scene, SceneLimits{1e300}));
     if (e.cost > worst.cost) worst = e;
-    if (e.cost <= config_.max_cost) continue;
+    if (e.cost <= config_.max_cost && e.particles <= config_.max_particles) continue;
     if (++over > kMaxCostProblems) continue;
     problems.push_back({p.params.empty() ? "/base_scene" : "/grid",
                         "trial " + std::to_string(p.number) + " " + p.params.dump() + ": about " +
@@ -98,7 +98,8 @@ CostEstimate StudyService::check_cost(const StudyPlan& plan) const {
   if (!problems.empty())
     throw ApiError(422,
                    "estimated cost over this server's cap of " + fmt(config_.max_cost) +
-                       " particle-steps (particles x time steps) per trial",
+                       " particle-steps (particles x time steps) or " + fmt(config_.max_particles) +
+                       " particles per trial",
                    problems);
   return worst;
 }

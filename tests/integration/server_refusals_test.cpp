@@ -127,8 +127,8 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   r = c.Post("/api/studies", auth, costly.dump(), "application/json");
   store.refused(r, 422, "/grid");
   EXPECT_EQ(body_json(r)["details"].size(), 2u) << r->body;
-  // Also one whose particle count alone is over the solver's default cap of 5 million.
-  const json fine = tiny_study("fine", {{"/resolution/dp", {0.0002}}}, 0.001);
+  // Also one whose cost is low but whose particle count alone is over the cap of 5 million.
+  const json fine = tiny_study("fine", {{"/resolution/dp", {0.0003}}}, 1e-6);
   store.refused(c.Post("/api/studies", auth, fine.dump(), "application/json"), 422, "/grid");
 
   // 429: one study running and one waiting fill a queue of one.
