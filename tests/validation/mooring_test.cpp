@@ -137,10 +137,10 @@ TEST(Mooring, TheMooredShelterLiftsOffDriftsAndCarriesLessToTheGroundThanTheFixe
   const RunResult moored = run("paper_rect_moored4_quick");
   const auto x = test::series_column(moored.series_names, moored.series, "x");
   const auto z = test::series_column(moored.series_names, moored.series, "z");
-  double lift = 0;
+  double lift = 0, drift = 0;
   for (double v : z) lift = std::max(lift, v - z.front());
-  const double drift = x.back() - x.front();
-  std::printf("moored rectangular (quick): lift %.4f m, drift %.4f m, tension_max %.3f N, support_max %.3f N, "
+  for (double v : x) drift = std::max(drift, v - x.front());
+  std::printf("moored rectangular (quick): lift %.4f m, largest drift downstream %.4f m, tension_max %.3f N, support_max %.3f N, "
               "support_mean %.3f N, fx_max %.2f N, h2 %.3f m, u2 %.2f m/s\n",
               lift, drift, moored.metrics.at("tension_max"), moored.metrics.at("support_max"),
               moored.metrics.at("support_mean"), moored.metrics.at("fx_max"), moored.metrics.at("h2"),
