@@ -101,33 +101,43 @@ std::string scalar(const fs::path& db, const std::string& sql) {
   return rows.empty() || rows[0].empty() ? "" : rows[0][0];
 }
 
+/// Starts `shelter sweep STUDY --db DB --jobs 1` in the background, output to `log`.
+pid_t spawn_sweep(const fs::path& study, const fs::path& db, const fs::path& log) {
+  const std::string bin = SHELTER_BINARY, file = study.string(), dbs = db.string(), logs = log.string();
+  std::vector<const char*> argv = {bin.c_str(), "sweep", file.c_str(),        "--db", dbs.c_str(),
+                                   "--jobs",    "1",     "--threads-per-job", "1",    nullptr};
+  posix_spawn_file_actions_t io;
+  posix_spawn_file_actions_init(&io);
+  posix_spawn_file_actions_addopen(&io, 1, logs.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&io, 1, 2);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, bin.c_str(), &io, nullptr, const_cast<char**>(argv.data()), environ);
+  posix_spawn_file_actions_destroy(&io);
+  return rc == 0 ? pid : -1;
+}
+
+/// Waits (up to 20 s) until `count` trials are complete, then a little into the next one.
+void wait_for_complete(const fs::path& db, const std::string& count) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'") < count &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+}
+
 TEST(Sweep, KilledMidSweepThenRerunCompletesEveryPointExactlyOnce) {
   const fs::path dir = work_dir("kill");
   const fs::path db = dir / "s.db";
   const fs::path study =
       write_study(dir, tiny_study("kill", {{"/fluid/artificial_viscosity",
                                             {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
-  const std::string log = (dir / "killed.log").string();
-  const std::string bin = SHELTER_BINARY, file = study.string(), dbs = db.string();
-  std::vector<const char*> argv = {bin.c_str(), "sweep", file.c_str(),        "--db", dbs.c_str(),
-                                   "--jobs",    "1",     "--threads-per-job", "1",    nullptr};
-  posix_spawn_file_actions_t io;
-  posix_spawn_file_actions_init(&io);
-  posix_spawn_file_actions_addopen(&io, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&io, 1, 2);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, bin.c_str(), &io, nullptr, const_cast<char**>(argv.data()), environ),
-            0);
-  posix_spawn_file_actions_destroy(&io);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-  while (scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'") < "2" &&
-         std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));  // into the next trial
+  const pid_t pid = spawn_sweep(study, db, dir / "killed.log");
+  ASSERT_GT(pid, 0);
+  wait_for_complete(db, "2");
   ASSERT_EQ(kill(pid, SIGKILL), 0);
   int status = 0;
   waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << read_file(log);
+  ASSERT_TRUE(WIFSIGNALED(status)) << read_file(dir / "killed.log");
   const std::string done_at_kill =
       scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'");
   EXPECT_GE(done_at_kill, "2");
@@ -143,6 +153,35 @@ TEST(Sweep, KilledMidSweepThenRerunCompletesEveryPointExactlyOnce) {
   EXPECT_EQ(scalar(db, "SELECT count(*) FROM series"), "6");
   EXPECT_EQ(scalar(db, "SELECT count(DISTINCT trial_id) FROM metrics"), "6");
   EXPECT_EQ(scalar(db, "SELECT count(*) FROM studies"), "1");
+  fs::remove_all(dir);
+}
+
+TEST(Sweep, CtrlCStopsCleanlyAndTheSameCommandResumes) {
+  const fs::path dir = work_dir("sigint");
+  const fs::path db = dir / "s.db";
+  const fs::path study =
+      write_study(dir, tiny_study("sigint", {{"/fluid/artificial_viscosity",
+                                              {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
+  const pid_t pid = spawn_sweep(study, db, dir / "interrupted.log");
+  ASSERT_GT(pid, 0);
+  wait_for_complete(db, "2");
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << read_file(dir / "interrupted.log");
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read_file(dir / "interrupted.log");
+  // Nothing is left running or half-written: the interrupted trial is cancelled or queued.
+  EXPECT_EQ(scalar(db, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM trials WHERE status = 'running'"), "0");
+  const std::string done = scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'");
+  EXPECT_LT(done, "6") << "the interrupt came after the sweep ended";
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM series"), done);  // a series only for complete trials
+
+  const Result r = shelter("sweep " + study.string() + " --db " + db.string(), dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM trials"), "6");
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'"), "6") << r.output;
+  EXPECT_EQ(scalar(db, "SELECT count(DISTINCT trial_id) FROM metrics"), "6");
   fs::remove_all(dir);
 }
 
