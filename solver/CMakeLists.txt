@@ -10,6 +10,7 @@ add_library(shelter_solver
   core/particles.cpp
   core/sph_sampling.cpp
   core/line_system.cpp
+  core/series_signal.cpp
   core/mooring_layout.cpp
   effects/registry.cpp
   effects/time_integration_verlet.cpp

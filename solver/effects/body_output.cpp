@@ -3,34 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/series_signal.h"
+
 namespace shelter {
 
-namespace {
-
-std::vector<double> column(const SimState& st, const std::string& name) {
-  std::vector<double> out;
-  for (std::size_t c = 0; c < st.series_names.size(); ++c)
-    if (st.series_names[c] == name) {
-      for (const auto& row : st.series) out.push_back(row[c]);
-      break;
-    }
-  return out;
-}
-
-/// Centred moving average of v(t) over a window of `width` seconds (uneven samples allowed).
-std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& v, double width) {
-  std::vector<double> out(v.size());
-  std::size_t lo = 0, hi = 0;
-  double sum = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    while (hi < v.size() && t[hi] <= t[i] + 0.5 * width) sum += v[hi++];
-    while (t[lo] < t[i] - 0.5 * width) sum -= v[lo++];
-    out[i] = sum / static_cast<double>(hi - lo);
-  }
-  return out;
-}
-
-}  // namespace
 
 BodyOutput::BodyOutput(const Scene& s)
     : geometry_(s.shelter->hull), heading_rad_(s.shelter->heading_deg * M_PI / 180.0),
@@ -52,9 +28,9 @@ void BodyOutput::run(Stage, SimState& st) {
 }
 
 void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& metrics) const {
-  const auto t = column(st, "t"), fx_raw = column(st, "fx");
-  const auto sx_raw = column(st, "support_x"), sy_raw = column(st, "support_y");
-  const auto depth = column(st, "front"), u = column(st, "front_u");
+  const auto t = series_column(st, "t"), fx_raw = series_column(st, "fx");
+  const auto sx_raw = series_column(st, "support_x"), sy_raw = series_column(st, "support_y");
+  const auto depth = series_column(st, "front"), u = series_column(st, "front_u");
   metrics["capacity_m3"] = geometry_.volume();
   if (t.empty()) return;
   // Peaks are read from the force as a dynamometer of kFilterS response would see it: a

@@ -3,6 +3,8 @@
 #include <cmath>
 
 #include "core/hull_geometry.h"
+#include "core/series_signal.h"
+#include "effects/body_output.h"
 #include "effects/shelter_hull.h"
 
 namespace shelter {
@@ -101,11 +103,19 @@ void RigidBody6dof::move_particles(SimState& st) {
   st.body_grid.bin_sorted(st.geometry, b.pos);
 }
 
-void RigidBody6dof::add_metrics(const SimState&, std::map<std::string, double>& metrics) const {
+void RigidBody6dof::add_metrics(const SimState& st, std::map<std::string, double>& metrics) const {
   const double g = gravity_.norm() > 0 ? gravity_.norm() : 9.81;
-  metrics["ax_max_g"] = a_max_[0] / g;
-  metrics["ay_max_g"] = a_max_[1] / g;
-  metrics["az_max_g"] = a_max_[2] / g;
+  // Peaks as an accelerometer of BodyOutput::kFilterS response reads them (as fx_max): a line
+  // coming taut or the keel touching down gives one-step spikes that no occupant feels.
+  const auto t = series_column(st, "t");
+  const char* names[3] = {"ax", "ay", "az"};
+  for (int a = 0; a < 3; ++a) {
+    const auto filtered = moving_average(t, series_column(st, names[a]), BodyOutput::kFilterS);
+    double peak = 0;
+    for (double v : filtered) peak = std::max(peak, std::abs(v));
+    metrics[std::string(names[a]) + "_max_g"] = peak / g;
+    metrics[std::string(names[a]) + "_max_g_raw"] = a_max_[a] / g;
+  }
   metrics["roll_max_deg"] = angle_max_[0];
   metrics["pitch_max_deg"] = angle_max_[1];
   metrics["yaw_max_deg"] = angle_max_[2];
