@@ -18,14 +18,16 @@ namespace shelter {
 
 /// Material constants of one contact pair.
 struct ContactLaw {
-  double e_star = 0;        ///< effective modulus E* (Pa)
-  double r_star = 0;        ///< effective radius R* (m)
-  double poisson = 0.3;     ///< Poisson ratio nu (for Eqs. 18 and 20)
-  double damping_ratio = 0; ///< zeta
-  double friction = 0.5;    ///< Coulomb coefficient mu
+  double e_star = 0;         ///< effective modulus E* (Pa)
+  double r_star = 0;         ///< effective radius R* (m)
+  double poisson = 0.3;      ///< Poisson ratio nu (for Eqs. 18 and 20)
+  double damping_ratio = 0;  ///< zeta
+  double friction = 0.5;     ///< Coulomb coefficient mu
 
   /// Tangent normal stiffness at overlap delta, 2 E* sqrt(R* delta) (N/m).
-  double stiffness(double delta) const { return 2.0 * e_star * std::sqrt(r_star * std::max(delta, 0.0)); }
+  double stiffness(double delta) const {
+    return 2.0 * e_star * std::sqrt(r_star * std::max(delta, 0.0));
+  }
   /// Elastic Hertz force at overlap delta, (4/3) E* sqrt(R*) delta^1.5 (N).
   double elastic_force(double delta) const {
     const double d = std::max(delta, 0.0);
@@ -48,8 +50,8 @@ inline ContactLaw sphere_rigid_law(double radius, double e, double nu, double ze
 /// tangential spring displacement, updated over `dt`; `m_star` the reduced mass. The normal
 /// part is returned in `fn` (>= 0).
 inline Eigen::Vector3d contact_force(const ContactLaw& law, double delta, const Eigen::Vector3d& n,
-                                     const Eigen::Vector3d& vrel, double m_star, Eigen::Vector3d& shear,
-                                     double dt, double& fn) {
+                                     const Eigen::Vector3d& vrel, double m_star,
+                                     Eigen::Vector3d& shear, double dt, double& fn) {
   const double kn = law.stiffness(delta);
   const double cn = 2.0 * law.damping_ratio * std::sqrt(m_star * kn);
   const double vn = vrel.dot(n);

@@ -11,7 +11,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-bool held(ElementRole r) { return r != ElementRole::Free; }
+bool held(ElementRole r) {
+  return r != ElementRole::Free;
+}
 
 /// Removes the normal part of a spring vector while keeping its length (incremental springs
 /// turn with the contact plane, Cundall & Strack 1979).
@@ -46,8 +48,8 @@ std::uint32_t LineSystem::add_element(const Eigen::Vector3d& pos, const Eigen::V
   return static_cast<std::uint32_t>(x.size() - 1);
 }
 
-int LineSystem::add_line(const std::vector<Eigen::Vector3d>& centres, double length, ElementRole first,
-                         ElementRole last) {
+int LineSystem::add_line(const std::vector<Eigen::Vector3d>& centres, double length,
+                         ElementRole first, ElementRole last) {
   const int line = lines();
   const std::size_t n = centres.size();
   const auto start = static_cast<std::uint32_t>(x.size());
@@ -100,7 +102,9 @@ void LineSystem::bond_forces(double dt) {
     const Eigen::Vector3d d = x[b.j] - x[b.i];
     const double l = d.norm();
     if (!(l > 1e-12 * b.rest_length)) {
-      if (failure_.empty()) failure_ = "mooring bond " + std::to_string(&b - bonds.data()) + " collapsed to zero length";
+      if (failure_.empty())
+        failure_ =
+            "mooring bond " + std::to_string(&b - bonds.data()) + " collapsed to zero length";
       continue;
     }
     const Eigen::Vector3d n = d / l;
@@ -114,7 +118,8 @@ void LineSystem::bond_forces(double dt) {
     const double m_star = reduced_mass(b.i, b.j);
     const double cn = 2.0 * zeta * std::sqrt(m_star * b.stiffness);
     const Eigen::Vector3d vrel = v[b.j] - v[b.i];
-    const double fa = s > 0 ? std::max(0.0, b.stiffness * s + cn * vrel.dot(n)) : 0.0;  // tension only
+    const double fa =
+        s > 0 ? std::max(0.0, b.stiffness * s + cn * vrel.dot(n)) : 0.0;  // tension only
     b.tension = fa;
     force_[b.i] += fa * n;
     force_[b.j] -= fa * n;
@@ -154,15 +159,16 @@ void LineSystem::pair_contact(std::uint32_t a, std::uint32_t b, double dt) {
   if (dist2 >= 4.0 * r * r || dist2 <= 0) return;
   const double dist = std::sqrt(dist2);
   const Eigen::Vector3d n = d / dist;  // from b to a
-  const ContactLaw law = sphere_sphere_law(r, props_.young_modulus, props_.poisson_ratio, props_.damping_ratio,
-                                           props_.friction);
+  const ContactLaw law = sphere_sphere_law(r, props_.young_modulus, props_.poisson_ratio,
+                                           props_.damping_ratio, props_.friction);
   const Eigen::Vector3d vrel = (v[a] - w[a].cross(r * n)) - (v[b] + w[b].cross(r * n));
   const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
   PairHistory& h = pair_shear_[key];
   h.stamp = stamp_;
   Eigen::Vector3d shear = a < b ? h.shear : Eigen::Vector3d(-h.shear);
   double fn = 0;
-  const Eigen::Vector3d f = contact_force(law, 2.0 * r - dist, n, vrel, reduced_mass(a, b), shear, dt, fn);
+  const Eigen::Vector3d f =
+      contact_force(law, 2.0 * r - dist, n, vrel, reduced_mass(a, b), shear, dt, fn);
   h.shear = a < b ? shear : Eigen::Vector3d(-shear);
   force_[a] += f;
   force_[b] -= f;
@@ -174,7 +180,8 @@ void LineSystem::pair_contact(std::uint32_t a, std::uint32_t b, double dt) {
 void LineSystem::contact_forces(double dt, const HullFrame& hull, LineLoads& loads) {
   const double r = props_.radius;
   // Element against element: sweep and prune along x (the order changes little between sub-steps).
-  std::sort(sweep_.begin(), sweep_.end(), [&](std::uint32_t a, std::uint32_t b) { return x[a].x() < x[b].x(); });
+  std::sort(sweep_.begin(), sweep_.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return x[a].x() < x[b].x(); });
   ++stamp_;
   for (std::size_t s = 0; s < sweep_.size(); ++s) {
     const std::uint32_t a = sweep_[s];
@@ -182,15 +189,16 @@ void LineSystem::contact_forces(double dt, const HullFrame& hull, LineLoads& loa
       const std::uint32_t b = sweep_[t];
       if (x[b].x() - x[a].x() >= 2.0 * r) break;
       if (held(role[a]) && held(role[b])) continue;
-      if (line_of[a] >= 0 && line_of[a] == line_of[b] && (a + 1 == b || b + 1 == a)) continue;  // bonded
+      if (line_of[a] >= 0 && line_of[a] == line_of[b] && (a + 1 == b || b + 1 == a))
+        continue;  // bonded
       pair_contact(a, b, dt);
     }
   }
   for (auto it = pair_shear_.begin(); it != pair_shear_.end();)
     it = it->second.stamp == stamp_ ? std::next(it) : pair_shear_.erase(it);
 
-  const ContactLaw rigid = sphere_rigid_law(r, props_.young_modulus, props_.poisson_ratio, props_.damping_ratio,
-                                            props_.friction);
+  const ContactLaw rigid = sphere_rigid_law(r, props_.young_modulus, props_.poisson_ratio,
+                                            props_.damping_ratio, props_.friction);
   const Eigen::Matrix3d rt = hull.rotation.transpose();
   for (std::size_t e = 0; e < x.size(); ++e) {
     if (held(role[e])) continue;
@@ -199,8 +207,8 @@ void LineSystem::contact_forces(double dt, const HullFrame& hull, LineLoads& loa
       if (delta > 0) {
         const Eigen::Vector3d n(0, 0, 1);
         double fn = 0;
-        const Eigen::Vector3d f =
-            contact_force(rigid, delta, n, v[e] - w[e].cross(r * n), mass_, ground_shear_[e], dt, fn);
+        const Eigen::Vector3d f = contact_force(rigid, delta, n, v[e] - w[e].cross(r * n), mass_,
+                                                ground_shear_[e], dt, fn);
         force_[e] += f;
         moment_[e] += (-r * n).cross(f);
       } else {
@@ -218,7 +226,8 @@ void LineSystem::contact_forces(double dt, const HullFrame& hull, LineLoads& loa
         const Eigen::Vector3d contact = x[e] - r * n;
         const Eigen::Vector3d vrel = v[e] - w[e].cross(r * n) - hull.point_velocity(contact);
         double fn = 0;
-        const Eigen::Vector3d f = contact_force(rigid, delta, n, vrel, mass_, hull_shear_[e], dt, fn);
+        const Eigen::Vector3d f =
+            contact_force(rigid, delta, n, vrel, mass_, hull_shear_[e], dt, fn);
         force_[e] += f;
         moment_[e] += (-r * n).cross(f);
         loads.hull_force -= f;
@@ -258,7 +267,8 @@ LineLoads LineSystem::step(double dt, const Eigen::Vector3d& g, const HullFrame&
     Eigen::Vector3d f = force_[e] + mass_ * g;
     if (props_.fluid_density > 0 && wet[e] > 0) {  // buoyancy and Morison drag
       const Eigen::Vector3d u = fluid_velocity[e] - v[e];
-      f += wet[e] * props_.fluid_density * (-volume * g + 0.5 * props_.drag_coefficient * area * u.norm() * u);
+      f += wet[e] * props_.fluid_density *
+           (-volume * g + 0.5 * props_.drag_coefficient * area * u.norm() * u);
     }
     v[e] += dt / mass_ * f;
     x[e] += dt * v[e];
@@ -276,10 +286,12 @@ double LineSystem::max_frequency() const {
     w2 = std::max(w2, 4.0 * b.stiffness / mass_);
     if (b.pinned) continue;
     const double ks = b.stiffness / (2.0 * (1.0 + nu));
-    const double k_rot = b.stiffness * props_.radius * props_.radius / 4.0 + ks * 0.25 * b.rest_length * b.rest_length;
+    const double k_rot = b.stiffness * props_.radius * props_.radius / 4.0 +
+                         ks * 0.25 * b.rest_length * b.rest_length;
     w2 = std::max(w2, 4.0 * k_rot / inertia_);
   }
-  // Contacts: the Hertz tangent stiffness at an overlap of a tenth of the radius, against a rigid wall.
+  // Contacts: the Hertz tangent stiffness at an overlap of a tenth of the radius, against a rigid
+  // wall.
   const ContactLaw rigid = sphere_rigid_law(props_.radius, props_.young_modulus, nu, 0, 0);
   w2 = std::max(w2, rigid.stiffness(0.1 * props_.radius) / mass_);
   return std::sqrt(w2);
@@ -289,7 +301,8 @@ double LineSystem::energy(const Eigen::Vector3d& g) const {
   double e = 0;
   for (std::size_t k = 0; k < x.size(); ++k) {
     if (held(role[k])) continue;
-    e += 0.5 * mass_ * v[k].squaredNorm() + 0.5 * inertia_ * w[k].squaredNorm() - mass_ * g.dot(x[k]);
+    e += 0.5 * mass_ * v[k].squaredNorm() + 0.5 * inertia_ * w[k].squaredNorm() -
+         mass_ * g.dot(x[k]);
   }
   const double nu = props_.poisson_ratio, r = props_.radius;
   for (const LineBond& b : bonds) {
@@ -311,7 +324,8 @@ int LineSystem::broken_lines() const {
   int n = 0;
   for (int l = 0; l < lines(); ++l) {
     bool broken = false;
-    for (std::uint32_t b = bond_first_[l]; b < bond_last_[l]; ++b) broken = broken || bonds[b].broken;
+    for (std::uint32_t b = bond_first_[l]; b < bond_last_[l]; ++b)
+      broken = broken || bonds[b].broken;
     n += broken ? 1 : 0;
   }
   return n;

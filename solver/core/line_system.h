@@ -38,49 +38,52 @@ enum class ElementRole : std::uint8_t { Free, Anchor, Fairlead };
 
 /// Constants shared by every element and bond of a mooring.
 struct LineProperties {
-  double radius = 0.0025;          ///< element radius r (m)
-  double density = 1150;           ///< element material density (kg/m^3)
-  double young_modulus = 5e6;      ///< E of the element material (Pa), for contacts
-  double poisson_ratio = 0.45;     ///< nu
-  double damping_ratio = 0.05;     ///< zeta of bonds and contacts
-  double friction = 0.5;           ///< Coulomb coefficient of contacts
-  double line_stiffness = 298;     ///< axial stiffness of one whole line (N/m)
+  double radius = 0.0025;                 ///< element radius r (m)
+  double density = 1150;                  ///< element material density (kg/m^3)
+  double young_modulus = 5e6;             ///< E of the element material (Pa), for contacts
+  double poisson_ratio = 0.45;            ///< nu
+  double damping_ratio = 0.05;            ///< zeta of bonds and contacts
+  double friction = 0.5;                  ///< Coulomb coefficient of contacts
+  double line_stiffness = 298;            ///< axial stiffness of one whole line (N/m)
   std::optional<double> breaking_strain;  ///< unset: bonds never break
-  std::optional<double> floor_z;   ///< height of the ground plane; unset: no ground
-  double fluid_density = 0;        ///< rho of the surrounding water; 0: no hydrodynamics
-  double drag_coefficient = 1.2;   ///< C_d of an element
+  std::optional<double> floor_z;          ///< height of the ground plane; unset: no ground
+  double fluid_density = 0;               ///< rho of the surrounding water; 0: no hydrodynamics
+  double drag_coefficient = 1.2;          ///< C_d of an element
 };
 
 /// The hull as the lines see it during one sub-step.
 struct HullFrame {
-  const HullGeometry* geometry = nullptr;  ///< shape (body frame); null: lines do not touch the hull
+  const HullGeometry* geometry =
+      nullptr;  ///< shape (body frame); null: lines do not touch the hull
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();  ///< body-to-world
-  Eigen::Vector3d origin{0, 0, 0};   ///< world position of the keel centre
-  Eigen::Vector3d cog{0, 0, 0};      ///< world centre of gravity
-  Eigen::Vector3d velocity{0, 0, 0}; ///< of the centre of gravity
-  Eigen::Vector3d omega{0, 0, 0};    ///< angular velocity (world)
+  Eigen::Vector3d origin{0, 0, 0};                         ///< world position of the keel centre
+  Eigen::Vector3d cog{0, 0, 0};                            ///< world centre of gravity
+  Eigen::Vector3d velocity{0, 0, 0};                       ///< of the centre of gravity
+  Eigen::Vector3d omega{0, 0, 0};                          ///< angular velocity (world)
   /// Velocity of a world point moving with the hull.
-  Eigen::Vector3d point_velocity(const Eigen::Vector3d& p) const { return velocity + omega.cross(p - cog); }
+  Eigen::Vector3d point_velocity(const Eigen::Vector3d& p) const {
+    return velocity + omega.cross(p - cog);
+  }
 };
 
 /// What the lines did to the hull and the ground in one sub-step.
 struct LineLoads {
-  Eigen::Vector3d hull_force{0, 0, 0};   ///< on the hull (N): fairlead bonds and element contacts
-  Eigen::Vector3d hull_torque{0, 0, 0};  ///< about the hull's centre of gravity (N m)
-  Eigen::Vector3d anchor_force{0, 0, 0}; ///< summed pull of the lines on their anchors (N)
+  Eigen::Vector3d hull_force{0, 0, 0};    ///< on the hull (N): fairlead bonds and element contacts
+  Eigen::Vector3d hull_torque{0, 0, 0};   ///< about the hull's centre of gravity (N m)
+  Eigen::Vector3d anchor_force{0, 0, 0};  ///< summed pull of the lines on their anchors (N)
 };
 
 /// One void bond between neighbouring elements i < j of a line.
 struct LineBond {
-  std::uint32_t i = 0, j = 0;  ///< element indices
-  double rest_length = 0;      ///< l0 (m)
-  double stiffness = 0;        ///< axial k_b (N/m)
-  bool pinned = false;         ///< axial only (first and last bond of a line)
-  bool broken = false;         ///< released for good
-  Eigen::Vector3d shear{0, 0, 0};    ///< tangential spring displacement at the bond's middle
-  Eigen::Vector3d rotation{0, 0, 0}; ///< accumulated relative rotation of j against i
-  double tension = 0;          ///< axial force of the last sub-step (N, >= 0)
-  double strain = 0;           ///< (l - l0) / l0 of the last sub-step
+  std::uint32_t i = 0, j = 0;         ///< element indices
+  double rest_length = 0;             ///< l0 (m)
+  double stiffness = 0;               ///< axial k_b (N/m)
+  bool pinned = false;                ///< axial only (first and last bond of a line)
+  bool broken = false;                ///< released for good
+  Eigen::Vector3d shear{0, 0, 0};     ///< tangential spring displacement at the bond's middle
+  Eigen::Vector3d rotation{0, 0, 0};  ///< accumulated relative rotation of j against i
+  double tension = 0;                 ///< axial force of the last sub-step (N, >= 0)
+  double strain = 0;                  ///< (l - l0) / l0 of the last sub-step
 };
 
 /// Every line of a mooring, integrated together.
@@ -92,7 +95,8 @@ class LineSystem {
   /// Adds a line through the given element centres; the first and last elements take the given
   /// roles (inner elements are free). The rest length of each bond is `length / (n - 1)`.
   /// Returns the line's index.
-  int add_line(const std::vector<Eigen::Vector3d>& centres, double length, ElementRole first, ElementRole last);
+  int add_line(const std::vector<Eigen::Vector3d>& centres, double length, ElementRole first,
+               ElementRole last);
   /// Adds one free element (no bonds), e.g. for contact tests.
   std::uint32_t add_element(const Eigen::Vector3d& x, const Eigen::Vector3d& v);
 
@@ -104,7 +108,8 @@ class LineSystem {
 
   /// Highest angular frequency of the bonds and contacts (rad/s), for the sub-step.
   double max_frequency() const;
-  /// Kinetic + gravitational (relative to z = 0) + elastic energy of the free elements and bonds (J).
+  /// Kinetic + gravitational (relative to z = 0) + elastic energy of the free elements and bonds
+  /// (J).
   double energy(const Eigen::Vector3d& g) const;
   /// Lines with a released bond.
   int broken_lines() const;
@@ -128,15 +133,16 @@ class LineSystem {
   /// Element radius (m).
   double element_radius() const { return props_.radius; }
 
-  std::vector<Eigen::Vector3d> x;        ///< element centres (world)
-  std::vector<Eigen::Vector3d> v;        ///< velocities
-  std::vector<Eigen::Quaterniond> q;     ///< attitudes
-  std::vector<Eigen::Vector3d> w;        ///< angular velocities (world)
-  std::vector<ElementRole> role;         ///< what holds each element
-  std::vector<int> line_of;              ///< line of each element (-1: loose element)
-  std::vector<Eigen::Vector3d> fluid_velocity;  ///< water velocity at each element (set by the caller)
-  std::vector<double> wet;               ///< submerged fraction of each element in [0, 1]
-  std::vector<LineBond> bonds;           ///< all bonds, line by line
+  std::vector<Eigen::Vector3d> x;     ///< element centres (world)
+  std::vector<Eigen::Vector3d> v;     ///< velocities
+  std::vector<Eigen::Quaterniond> q;  ///< attitudes
+  std::vector<Eigen::Vector3d> w;     ///< angular velocities (world)
+  std::vector<ElementRole> role;      ///< what holds each element
+  std::vector<int> line_of;           ///< line of each element (-1: loose element)
+  std::vector<Eigen::Vector3d>
+      fluid_velocity;           ///< water velocity at each element (set by the caller)
+  std::vector<double> wet;      ///< submerged fraction of each element in [0, 1]
+  std::vector<LineBond> bonds;  ///< all bonds, line by line
 
  private:
   void bond_forces(double dt);
@@ -146,8 +152,8 @@ class LineSystem {
 
   LineProperties props_;
   double mass_, inertia_;
-  std::vector<std::uint32_t> line_first_, line_last_;       // element ranges of each line
-  std::vector<std::uint32_t> bond_first_, bond_last_;       // bond ranges (last exclusive)
+  std::vector<std::uint32_t> line_first_, line_last_;  // element ranges of each line
+  std::vector<std::uint32_t> bond_first_, bond_last_;  // bond ranges (last exclusive)
   std::vector<Eigen::Vector3d> force_, moment_;
   std::vector<Eigen::Vector3d> ground_shear_, hull_shear_;
   struct PairHistory {

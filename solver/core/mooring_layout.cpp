@@ -13,7 +13,8 @@ std::vector<LineAnchorage> mooring_anchorages(const Scene& s) {
   if (m.layout == "explicit") {
     for (const auto& l : m.lines) {
       const Eigen::Vector3d fb(l.fairlead[0], l.fairlead[1], l.fairlead[2]);
-      out.push_back({fb, pose.origin + pose.rotation * fb, Eigen::Vector3d(l.anchor[0], l.anchor[1], l.anchor[2])});
+      out.push_back({fb, pose.origin + pose.rotation * fb,
+                     Eigen::Vector3d(l.anchor[0], l.anchor[1], l.anchor[2])});
     }
     return out;
   }
@@ -60,8 +61,9 @@ double arc_angle(double chord, double length) {
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> initial_line_centres(const Eigen::Vector3d& anchor, const Eigen::Vector3d& fairlead,
-                                                  double length, int n) {
+std::vector<Eigen::Vector3d> initial_line_centres(const Eigen::Vector3d& anchor,
+                                                  const Eigen::Vector3d& fairlead, double length,
+                                                  int n) {
   std::vector<Eigen::Vector3d> c;
   const Eigen::Vector3d d = fairlead - anchor;
   const double chord = d.norm();

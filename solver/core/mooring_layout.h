@@ -28,7 +28,8 @@ struct LineAnchorage {
 std::vector<LineAnchorage> mooring_anchorages(const Scene& scene);
 
 /// Centres of `n` elements from `anchor` to `fairlead` along a line of unstretched `length`.
-std::vector<Eigen::Vector3d> initial_line_centres(const Eigen::Vector3d& anchor, const Eigen::Vector3d& fairlead,
-                                                  double length, int n);
+std::vector<Eigen::Vector3d> initial_line_centres(const Eigen::Vector3d& anchor,
+                                                  const Eigen::Vector3d& fairlead, double length,
+                                                  int n);
 
 }  // namespace shelter

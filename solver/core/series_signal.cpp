@@ -12,7 +12,8 @@ std::vector<double> series_column(const SimState& st, const std::string& name) {
   return out;
 }
 
-std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& v, double width) {
+std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& v,
+                                   double width) {
   std::vector<double> out(v.size());
   std::size_t lo = 0, hi = 0;
   double sum = 0;

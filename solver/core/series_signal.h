@@ -12,6 +12,7 @@ namespace shelter {
 std::vector<double> series_column(const SimState& st, const std::string& name);
 
 /// Centred moving average of v(t) over a window of `width` seconds (uneven samples allowed).
-std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& v, double width);
+std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& v,
+                                   double width);
 
 }  // namespace shelter

@@ -24,7 +24,8 @@ void KeelUplift::run(Stage, SimState& st) {
   // The gap under the lowest keel corner decides how much of the keel SPH cannot reach.
   double gap = 1e300;
   for (double x : {x_bow_, x_stern_})
-    for (double y : {-hb, hb}) gap = std::min(gap, (origin + r * Eigen::Vector3d(x, y, 0)).z() - floor_);
+    for (double y : {-hb, hb})
+      gap = std::min(gap, (origin + r * Eigen::Vector3d(x, y, 0)).z() - floor_);
   const double share = std::clamp(1.0 - gap / dp_, 0.0, 1.0);
   if (share <= 0) return;
   // Water level a kernel support beyond each end of the keel, averaged across the breadth.

@@ -32,7 +32,8 @@ MooringEdem::MooringEdem(const Scene& s)
       lines_(line_properties(s)) {
   for (const LineAnchorage& a : mooring_anchorages(s)) {
     fairleads_.push_back(a.fairlead_body);
-    lines_.add_line(initial_line_centres(a.anchor, a.fairlead, s.mooring->line_length, s.mooring->elements_per_line),
+    lines_.add_line(initial_line_centres(a.anchor, a.fairlead, s.mooring->line_length,
+                                         s.mooring->elements_per_line),
                     s.mooring->line_length, ElementRole::Anchor, ElementRole::Fairlead);
   }
   const auto n = static_cast<std::size_t>(lines_.lines());
@@ -42,15 +43,19 @@ MooringEdem::MooringEdem(const Scene& s)
 }
 
 void MooringEdem::init(SimState& st) {
-  for (int l = 1; l <= lines_.lines(); ++l) st.series_names.push_back("tension_" + std::to_string(l));
-  for (int l = 1; l <= lines_.lines(); ++l) st.series_names.push_back("anchor_tension_" + std::to_string(l));
+  for (int l = 1; l <= lines_.lines(); ++l)
+    st.series_names.push_back("tension_" + std::to_string(l));
+  for (int l = 1; l <= lines_.lines(); ++l)
+    st.series_names.push_back("anchor_tension_" + std::to_string(l));
   st.mooring_elements = lines_.x.size();
 }
 
-double MooringEdem::stiffest_frequency(const RigidBody&) const { return lines_.max_frequency(); }
+double MooringEdem::stiffest_frequency(const RigidBody&) const {
+  return lines_.max_frequency();
+}
 
-void MooringEdem::add_load(const RigidBody& body, double dt, Eigen::Vector3d& force, Eigen::Vector3d& torque,
-                           Eigen::Vector3d& ground) {
+void MooringEdem::add_load(const RigidBody& body, double dt, Eigen::Vector3d& force,
+                           Eigen::Vector3d& torque, Eigen::Vector3d& ground) {
   HullFrame hull;
   hull.geometry = &geometry_;
   hull.rotation = body.rotation();

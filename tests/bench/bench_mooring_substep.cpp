@@ -24,9 +24,11 @@ void BM_MooringSubstep(benchmark::State& state) {
   for (int l = 0; l < lines; ++l) {
     const double sx = l < 4 ? (l < 2 ? -1 : 1) : 0, sy = l % 2 == 0 ? -1 : 1;
     const Eigen::Vector3d f(sx * 0.5 * hull.length, sy * 0.5 * hull.breadth, r);
-    const Eigen::Vector3d dir = l < 4 ? Eigen::Vector3d(sx * c, sy * c, 0) : Eigen::Vector3d(0, sy, 0);
+    const Eigen::Vector3d dir =
+        l < 4 ? Eigen::Vector3d(sx * c, sy * c, 0) : Eigen::Vector3d(0, sy, 0);
     std::vector<Eigen::Vector3d> centres;
-    for (int k = 0; k < elements; ++k) centres.push_back(f + dir * 0.2 * (1.0 - static_cast<double>(k) / (elements - 1)));
+    for (int k = 0; k < elements; ++k)
+      centres.push_back(f + dir * 0.2 * (1.0 - static_cast<double>(k) / (elements - 1)));
     s.add_line(centres, 0.2, ElementRole::Anchor, ElementRole::Fairlead);
     fairleads.push_back(f);
   }
@@ -43,13 +45,17 @@ void BM_MooringSubstep(benchmark::State& state) {
     benchmark::DoNotOptimize(s.step(dt, g, frame));
   }
   state.counters["elements"] = static_cast<double>(s.x.size());
-  state.counters["element_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(s.x.size()) * state.iterations(), benchmark::Counter::kIsRate);
+  state.counters["element_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(s.x.size()) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["substeps_per_fluid_ms"] = 1e-3 / dt;
 }
 
 }  // namespace
 
-BENCHMARK(BM_MooringSubstep)->Args({4, 20})->Args({6, 20})->Args({6, 40})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MooringSubstep)
+    ->Args({4, 20})
+    ->Args({6, 20})
+    ->Args({6, 40})
+    ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();

@@ -73,15 +73,18 @@ double head_on_peak(double v) {
 TEST(MooringElements, HeadOnImpactFollowsHertz) {
   const double v = 1.0;
   LineSystem probe(properties(0));
-  const double m_star = 0.5 * probe.element_mass(), r_star = 0.5 * kR, e_star = kE / (2 * (1 - kNu * kNu));
+  const double m_star = 0.5 * probe.element_mass(), r_star = 0.5 * kR,
+               e_star = kE / (2 * (1 - kNu * kNu));
   const double delta_max = std::pow(15 * m_star * v * v / (16 * e_star * std::sqrt(r_star)), 0.4);
   const double tc = 2.868 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2);
   const double f_max = 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(delta_max, 1.5);
   const Impact hit = head_on(v, 0.0);
   const double peak = head_on_peak(v);
-  std::printf("Hertz: contact time %.4g s (theory %.4g, %+.2f%%), peak force %.4g N (theory %.4g, %+.2f%%), e = %.4f\n",
-              hit.contact_time, tc, 100 * (hit.contact_time / tc - 1), peak, f_max, 100 * (peak / f_max - 1),
-              hit.restitution);
+  std::printf(
+      "Hertz: contact time %.4g s (theory %.4g, %+.2f%%), peak force %.4g N (theory %.4g, "
+      "%+.2f%%), e = %.4f\n",
+      hit.contact_time, tc, 100 * (hit.contact_time / tc - 1), peak, f_max,
+      100 * (peak / f_max - 1), hit.restitution);
   EXPECT_NEAR(hit.contact_time / tc, 1.0, 0.05);
   EXPECT_NEAR(peak / f_max, 1.0, 0.05);
   EXPECT_NEAR(hit.restitution, 1.0, 0.005);  // undamped: elastic
@@ -91,11 +94,13 @@ TEST(MooringElements, HeadOnImpactFollowsHertz) {
 // thousandth of the contact time: m* x'' = -(4/3) E* sqrt(R*) x^1.5 - 2 zeta sqrt(m* k(x)) x'.
 double restitution_ode(double zeta, double v) {
   LineSystem probe(properties(zeta));
-  const double m = 0.5 * probe.element_mass(), r_star = 0.5 * kR, e_star = kE / (2 * (1 - kNu * kNu));
+  const double m = 0.5 * probe.element_mass(), r_star = 0.5 * kR,
+               e_star = kE / (2 * (1 - kNu * kNu));
   auto acc = [&](double x, double u) {
     if (x <= 0) return 0.0;
     const double k = 2 * e_star * std::sqrt(r_star * x);
-    const double f = 4.0 / 3.0 * e_star * std::sqrt(r_star) * x * std::sqrt(x) + 2 * zeta * std::sqrt(m * k) * u;
+    const double f =
+        4.0 / 3.0 * e_star * std::sqrt(r_star) * x * std::sqrt(x) + 2 * zeta * std::sqrt(m * k) * u;
     return -std::max(0.0, f) / m;
   };
   const double tc = 2.868 * std::pow(m * m / (r_star * e_star * e_star * v), 0.2), h = tc / 1000;
@@ -117,10 +122,11 @@ TEST(MooringElements, RestitutionFollowsTheDampingRatio) {
     const double e = head_on(1.0, zeta).restitution;
     const double e_slow = head_on(0.3, zeta).restitution;
     const double e_ref = restitution_ode(zeta, 1.0);
-    std::printf("zeta %.2f: e = %.4f at 1 m/s, %.4f at 0.3 m/s, contact ODE %.4f\n", zeta, e, e_slow, e_ref);
-    EXPECT_NEAR(e, e_ref, 0.02);        // the element integrator reproduces the contact law
-    EXPECT_NEAR(e_slow, e, 0.02);       // and, as Tsuji's model, does not depend on the speed
-    EXPECT_LT(e, previous - 0.02);      // more damping, less rebound
+    std::printf("zeta %.2f: e = %.4f at 1 m/s, %.4f at 0.3 m/s, contact ODE %.4f\n", zeta, e,
+                e_slow, e_ref);
+    EXPECT_NEAR(e, e_ref, 0.02);    // the element integrator reproduces the contact law
+    EXPECT_NEAR(e_slow, e, 0.02);   // and, as Tsuji's model, does not depend on the speed
+    EXPECT_LT(e, previous - 0.02);  // more damping, less rebound
     previous = e;
   }
 }
@@ -151,8 +157,9 @@ TEST(MooringBonds, BreakWhenTheStrainPassesTheThresholdAndNotBefore) {
     }
     ASSERT_LE(s.max_strain(0), 0.25) << "a bond past the threshold was not released";
   }
-  std::printf("bond released at a pull of %.5f m (line strain %.4f), strain one sub-step earlier %.5f\n",
-              pulled_at_break, pulled_at_break / length, strain_before);
+  std::printf(
+      "bond released at a pull of %.5f m (line strain %.4f), strain one sub-step earlier %.5f\n",
+      pulled_at_break, pulled_at_break / length, strain_before);
   EXPECT_GT(strain_before, 0.24);  // it held up to the threshold
   EXPECT_NEAR(pulled_at_break / length, 0.25, 0.005);
   EXPECT_EQ(s.fairlead_tension(0) + s.anchor_tension(0) > 0, s.bonds.front().broken == false);
@@ -183,8 +190,10 @@ TEST(MooringBonds, ABrokenLineFallsAndRestsOnTheGround) {
     worst_speed = std::max(worst_speed, s.v[e].norm());
   }
   for (const LineBond& b : s.bonds) tension += b.tension;
-  std::printf("broken line after 2.3 s on the ground: height error %.3g m, speed %.3g m/s, tension left %.3g N\n",
-              worst_height, worst_speed, tension);
+  std::printf(
+      "broken line after 2.3 s on the ground: height error %.3g m, speed %.3g m/s, tension left "
+      "%.3g N\n",
+      worst_height, worst_speed, tension);
   EXPECT_LT(worst_height, 0.1 * kR);  // every element lies on the ground
   EXPECT_LT(worst_speed, 1e-3);       // at rest
   EXPECT_EQ(tension, 0.0);            // and the released bonds carry nothing
@@ -211,8 +220,10 @@ TEST(MooringBonds, AnUndampedSwingingLineKeepsItsEnergy) {
     worst = std::max(worst, std::abs(s.energy(g) - rest - e0));
     lowest_x = std::min(lowest_x, s.x.back().x());
   }
-  std::printf("swinging line: energy %.4g J, largest change over 10 s %.3g J (%.3f%%), tip reached x = %.3f m\n", e0,
-              worst, 100 * worst / e0, lowest_x);
+  std::printf(
+      "swinging line: energy %.4g J, largest change over 10 s %.3g J (%.3f%%), tip reached x = "
+      "%.3f m\n",
+      e0, worst, 100 * worst / e0, lowest_x);
   EXPECT_LT(lowest_x, -0.1);  // it did swing through to the other side
   EXPECT_LT(worst / e0, 0.01);
 }

@@ -59,9 +59,11 @@ TEST(Mooring, AHangingMassStretchesTheLineByMgOverKAndOscillatesAtItsPeriod) {
   const double m = 1.7, k = 298, g = 9.81;
   const Oscillation o = oscillation(t, z);
   const double stretch = z.front() - o.mean, period = 2 * M_PI * std::sqrt(m / k);
-  std::printf("hanging mass: stretch %.5f m (m g / k %.5f, %+.2f%%), period %.5f s (theory %.5f, %+.3f%%), %d periods\n",
-              stretch, m * g / k, 100 * (stretch / (m * g / k) - 1), o.period, period, 100 * (o.period / period - 1),
-              o.periods);
+  std::printf(
+      "hanging mass: stretch %.5f m (m g / k %.5f, %+.2f%%), period %.5f s (theory %.5f, %+.3f%%), "
+      "%d periods\n",
+      stretch, m * g / k, 100 * (stretch / (m * g / k) - 1), o.period, period,
+      100 * (o.period / period - 1), o.periods);
   ASSERT_GE(o.periods, 3);
   EXPECT_NEAR(stretch / (m * g / k), 1.0, 0.02);
   EXPECT_NEAR(o.period / period, 1.0, 0.03);
@@ -94,8 +96,10 @@ TEST(Mooring, AHullPulledSidewaysSwaysAsTheLinearSpringSystem) {
   // Lines from the corners at the height of the centre of gravity (so the pull makes no roll
   // couple), 45 degrees out: the two on the -y side stretch, k_y = 2 k sin^2 45 = k.
   // Six lines: the -y side line adds k in line with the pull.
-  std::printf("sideways pull: sway %.5f m on 4 lines (linear %.5f, %+.2f%%), %.5f m on 6 lines (linear %.5f, %+.2f%%)\n",
-              s4, f / k, 100 * (s4 / (f / k) - 1), s6, f / (2 * k), 100 * (s6 / (f / (2 * k)) - 1));
+  std::printf(
+      "sideways pull: sway %.5f m on 4 lines (linear %.5f, %+.2f%%), %.5f m on 6 lines (linear "
+      "%.5f, %+.2f%%)\n",
+      s4, f / k, 100 * (s4 / (f / k) - 1), s6, f / (2 * k), 100 * (s6 / (f / (2 * k)) - 1));
   EXPECT_NEAR(s4 / (f / k), 1.0, 0.05);
   EXPECT_NEAR(s6 / (f / (2 * k)), 1.0, 0.05);
 }
@@ -103,26 +107,32 @@ TEST(Mooring, AHullPulledSidewaysSwaysAsTheLinearSpringSystem) {
 TEST(Mooring, AHundredTimesStifferLineStaysStableAndStretchesAsExpected) {
   const double k = 29800, f = 119.2;
   const RunResult base = run("mooring_sideways_pull", {"/time/end=0.3"});
-  const RunResult stiff = run("mooring_sideways_pull", {"/mooring/stiffness=29800", "/shelter/applied_force/1=119.2",
-                                                        "/time/end=0.3"});
+  const RunResult stiff =
+      run("mooring_sideways_pull",
+          {"/mooring/stiffness=29800", "/shelter/applied_force/1=119.2", "/time/end=0.3"});
   const double s = sway(stiff);
   const double per_step_base = base.metrics.at("solid_substeps") / base.steps;
   const double per_step_stiff = stiff.metrics.at("solid_substeps") / stiff.steps;
-  std::printf("100x stiffness: sway %.6f m (linear %.6f, %+.2f%%); solid sub-steps per step %.0f against %.0f\n", s,
-              f / k, 100 * (s / (f / k) - 1), per_step_stiff, per_step_base);
+  std::printf(
+      "100x stiffness: sway %.6f m (linear %.6f, %+.2f%%); solid sub-steps per step %.0f against "
+      "%.0f\n",
+      s, f / k, 100 * (s / (f / k) - 1), per_step_stiff, per_step_base);
   EXPECT_NEAR(s / (f / k), 1.0, 0.05);
   EXPECT_GT(per_step_stiff, 8 * per_step_base);  // the sub-step shrank with sqrt(k)
 }
 
 TEST(Mooring, ALinePastItsBreakingStrainBreaksAndNotBefore) {
   // Released unstretched, the hanging mass overshoots to twice the static strain: 0.56.
-  const RunResult holds = run("mooring_hanging_mass", {"/mooring/breaking_strain=0.6", "/time/end=0.5"});
+  const RunResult holds =
+      run("mooring_hanging_mass", {"/mooring/breaking_strain=0.6", "/time/end=0.5"});
   // With a floor under it, the shelter of the broken line falls and comes to rest there.
-  const RunResult breaks = run("mooring_hanging_mass",
-                               {"/mooring/breaking_strain=0.5", "/domain/walls=[\"z-\"]", "/time/end=1.0"});
+  const RunResult breaks = run("mooring_hanging_mass", {"/mooring/breaking_strain=0.5",
+                                                        "/domain/walls=[\"z-\"]", "/time/end=1.0"});
   const auto z = test::series_column(breaks.series_names, breaks.series, "z");
-  std::printf("breaking: strain limit 0.6: %g lines broken, limit 0.5: %g broken, the shelter fell from %.4f m to %.4f m\n",
-              holds.metrics.at("lines_broken"), breaks.metrics.at("lines_broken"), z.front(), z.back());
+  std::printf(
+      "breaking: strain limit 0.6: %g lines broken, limit 0.5: %g broken, the shelter fell from "
+      "%.4f m to %.4f m\n",
+      holds.metrics.at("lines_broken"), breaks.metrics.at("lines_broken"), z.front(), z.back());
   EXPECT_EQ(holds.metrics.at("lines_broken"), 0);
   EXPECT_EQ(breaks.metrics.at("lines_broken"), 1);
   EXPECT_NEAR(z.back(), 0.5 * 0.049, 1e-3);  // resting on the floor, centre half a hull height up
@@ -140,16 +150,20 @@ TEST(Mooring, TheMooredShelterLiftsOffDriftsAndCarriesLessToTheGroundThanTheFixe
   double lift = 0, drift = 0;
   for (double v : z) lift = std::max(lift, v - z.front());
   for (double v : x) drift = std::max(drift, v - x.front());
-  std::printf("moored rectangular (quick): lift %.4f m, largest drift downstream %.4f m, tension_max %.3f N, support_max %.3f N, "
-              "support_mean %.3f N, fx_max %.2f N, h2 %.3f m, u2 %.2f m/s\n",
-              lift, drift, moored.metrics.at("tension_max"), moored.metrics.at("support_max"),
-              moored.metrics.at("support_mean"), moored.metrics.at("fx_max"), moored.metrics.at("h2"),
-              moored.metrics.at("u2"));
-  std::printf("fixed rectangular (quick): support_max %.3f N, support_mean %.3f N, fx_max %.2f N, h2 %.3f m, u2 %.2f m/s\n",
-              fixed.metrics.at("support_max"), fixed.metrics.at("support_mean"), fixed.metrics.at("fx_max"),
-              fixed.metrics.at("h2"), fixed.metrics.at("u2"));
-  EXPECT_GT(lift, 0.005);   // the water floated it off the ground
-  EXPECT_GT(drift, 0.005);  // and pushed it downstream
+  std::printf(
+      "moored rectangular (quick): lift %.4f m, largest drift downstream %.4f m, tension_max %.3f "
+      "N, support_max %.3f N, "
+      "support_mean %.3f N, fx_max %.2f N, h2 %.3f m, u2 %.2f m/s\n",
+      lift, drift, moored.metrics.at("tension_max"), moored.metrics.at("support_max"),
+      moored.metrics.at("support_mean"), moored.metrics.at("fx_max"), moored.metrics.at("h2"),
+      moored.metrics.at("u2"));
+  std::printf(
+      "fixed rectangular (quick): support_max %.3f N, support_mean %.3f N, fx_max %.2f N, h2 %.3f "
+      "m, u2 %.2f m/s\n",
+      fixed.metrics.at("support_max"), fixed.metrics.at("support_mean"), fixed.metrics.at("fx_max"),
+      fixed.metrics.at("h2"), fixed.metrics.at("u2"));
+  EXPECT_GT(lift, 0.005);                            // the water floated it off the ground
+  EXPECT_GT(drift, 0.005);                           // and pushed it downstream
   EXPECT_GT(moored.metrics.at("tension_max"), 0.1);  // where the lines held it
   EXPECT_EQ(moored.metrics.at("lines_broken"), 0);
   EXPECT_LT(moored.metrics.at("support_max"), fixed.metrics.at("support_max"));
