@@ -18,6 +18,7 @@ double HealthCheck::energy(const SimState& st, double z0) {
 void HealthCheck::run(Stage, SimState& st) {
   const auto& f = st.fluid;
   const long n = static_cast<long>(f.size());
+  if (n == 0) return;  // nothing fluid to check (a shelter or mooring in air checks itself)
   const double rho0 = st.eos.rho0();
   double lo = 1e300, hi = -1e300;
   bool finite = true;

@@ -3,9 +3,25 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "effects/mooring_edem.h"
 #include "io/vtk_writer.h"
 
 namespace shelter {
+
+namespace {
+
+std::string snapshot_name(const char* set, std::size_t index) {
+  char name[40];
+  std::snprintf(name, sizeof(name), "vtk/%s_%05zu.vtp", set, index);
+  return name;
+}
+
+}  // namespace
+
+void VtkOutput::connect(const std::vector<Effect*>& all) {
+  for (Effect* e : all)
+    if (const auto* m = dynamic_cast<const MooringEdem*>(e)) lines_ = &m->lines();
+}
 
 void VtkOutput::init(SimState& st) {
   std::filesystem::create_directories(dir_ + "/vtk");
@@ -18,17 +34,28 @@ void VtkOutput::run(Stage, SimState& st) {
 }
 
 void VtkOutput::snapshot(SimState& st) {
-  char name[32];
-  std::snprintf(name, sizeof(name), "vtk/fluid_%05zu.vtp", written_.size());
-  write_vtp(dir_ + "/" + name, st.fluid.pos,
+  const std::string fluid = snapshot_name("fluid", fluid_.size());
+  write_vtp(dir_ + "/" + fluid, st.fluid.pos,
             {{"pressure", &st.fluid.p}, {"density", &st.fluid.rho}}, {{"velocity", &st.fluid.vel}});
-  written_.emplace_back(st.t, name);
+  fluid_.emplace_back(st.t, fluid);
+  write_pvd(dir_ + "/fluid.pvd", fluid_);
+  if (st.body.size() > 0) {
+    const std::string body = snapshot_name("body", body_.size());
+    write_vtp(dir_ + "/" + body, st.body.pos, {{"pressure", &st.body.p}}, {});
+    body_.emplace_back(st.t, body);
+    write_pvd(dir_ + "/body.pvd", body_);
+  }
+  if (lines_) {
+    const std::string mooring = snapshot_name("mooring", mooring_.size());
+    write_vtp(dir_ + "/" + mooring, lines_->x, {{"wet", &lines_->wet}}, {{"velocity", &lines_->v}});
+    mooring_.emplace_back(st.t, mooring);
+    write_pvd(dir_ + "/mooring.pvd", mooring_);
+  }
   next_ = st.t + every_;
-  write_pvd(dir_ + "/fluid.pvd", written_);
 }
 
 void VtkOutput::finish(SimState& st) {
-  if (written_.empty() || written_.back().first < st.t) snapshot(st);
+  if (fluid_.empty() || fluid_.back().first < st.t) snapshot(st);
 }
 
 }  // namespace shelter

@@ -1,18 +1,24 @@
 #pragma once
-/// VTK snapshots of the fluid (and the walls once) every `output.vtk_every` seconds, with a
-/// .pvd time collection that ParaView opens.
+/// VTK snapshots every `output.vtk_every` seconds, each set with a .pvd time collection that
+/// ParaView opens: the fluid (pressure, density, velocity), the shelter's boundary particles
+/// when it has them (with fluid), and the mooring's line elements (velocity, wetted fraction) when
+/// it is moored; the walls once.
 #include "effects/effect.h"
 #include "scene/scene.h"
 
 namespace shelter {
 
-/// Writes DIR/vtk/fluid_NNNNN.vtp, DIR/vtk/walls.vtp and DIR/fluid.pvd.
+class LineSystem;
+
+/// Writes DIR/vtk/{fluid,body,mooring}_NNNNN.vtp, DIR/vtk/walls.vtp and
+/// DIR/{fluid,body,mooring}.pvd.
 class VtkOutput : public Effect {
  public:
   /// every: snapshot interval (s); dir: the run's output directory.
   VtkOutput(double every, std::string dir) : every_(every), dir_(std::move(dir)) {}
   std::string name() const override { return "vtk_output"; }
   unsigned stages() const override { return kStagePostStep; }
+  void connect(const std::vector<Effect*>& all) override;
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
   void finish(SimState& st) override;
@@ -21,7 +27,8 @@ class VtkOutput : public Effect {
   void snapshot(SimState& st);
   double every_, next_ = 0;
   std::string dir_;
-  std::vector<std::pair<double, std::string>> written_;
+  const LineSystem* lines_ = nullptr;
+  std::vector<std::pair<double, std::string>> fluid_, body_, mooring_;
 };
 
 }  // namespace shelter

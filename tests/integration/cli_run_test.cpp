@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -62,6 +63,29 @@ TEST(CliRun, WritesSummaryAndSeriesForADamBreak) {
   int rows = 0;
   for (std::string line; std::getline(series, line);) ++rows;
   EXPECT_GE(rows, 25);  // every 2 ms over 50 ms, plus t = 0
+  fs::remove_all(out);
+}
+
+std::string read_text(const fs::path& f) {
+  std::ifstream in(f);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(CliRun, AMooredRunWritesTensionsAndSnapshotsOfTheLines) {
+  const fs::path out = fresh_dir("run_moored");
+  const Result r = shelter("run mooring_hanging_mass --out " + out.string() + " --set /time/end=0.1 --vtk-every 0.05");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
+  EXPECT_EQ(summary["particles"]["mooring"], 20);
+  EXPECT_GT(summary["metrics"]["tension_max"].get<double>(), 1.0);  // the mass is falling onto its line
+  std::ifstream series(out / "series.csv");
+  std::string header;
+  std::getline(series, header);
+  EXPECT_NE(header.find(",tension_1,anchor_tension_1"), std::string::npos) << header;
+  // Three snapshots (0, 0.05, 0.1 s) of the 20 line elements (in air the hull has no particles).
+  EXPECT_NE(read_text(out / "vtk" / "mooring_00002.vtp").find("NumberOfPoints=\"20\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "vtk" / "body_00000.vtp"));
+  EXPECT_NE(read_text(out / "mooring.pvd").find("mooring_00002.vtp"), std::string::npos);
   fs::remove_all(out);
 }
 
