@@ -14,8 +14,7 @@ KeelUplift::KeelUplift(const Scene& s)
       h_(smoothing_length(s)),
       rho_g_(s.fluid.density * s.fluid.gravity),
       x_bow_(geometry_.bow_x(0)),
-      x_stern_(geometry_.stern_x(0)),
-      z_top_(s.domain.box.max[2]) {}
+      x_stern_(geometry_.stern_x(0)) {}
 
 void KeelUplift::run(Stage, SimState& st) {
   const Eigen::Matrix3d& r = st.body_rotation;
@@ -28,25 +27,38 @@ void KeelUplift::run(Stage, SimState& st) {
       gap = std::min(gap, (origin + r * Eigen::Vector3d(x, y, 0)).z() - floor_);
   const double share = std::clamp(1.0 - gap / dp_, 0.0, 1.0);
   if (share <= 0) return;
-  // Water level a kernel support beyond each end of the keel, averaged across the breadth.
-  auto level = [&](double x) {
-    double sum = 0;
-    for (double y : {-hb, 0.0, hb}) {
-      const Eigen::Vector3d p = origin + r * Eigen::Vector3d(x, y, 0);
-      sum += surface_elevation(st, p.x(), p.y(), floor_, z_top_, 0.25 * dp_);
-    }
-    return sum / 3.0;
+  // The water's pressure at keel level a kernel support beyond the keel's edges (SPH sampled
+  // just above the floor and taken down to the keel hydrostatically): beyond the bow and the
+  // stern (three points across each), and beside the long sides (bow end, middle, stern end).
+  const double z_sample = floor_ + 0.5 * dp_, reach = 2.0 * h_;
+  auto pressure_at = [&](double x, double y) {
+    Eigen::Vector3d p = origin + r * Eigen::Vector3d(x, y, 0);
+    const double z_keel = p.z();
+    p.z() = z_sample;
+    return std::max(0.0, sample_pressure(st, p) + rho_g_ * (z_sample - z_keel));
   };
-  const double eta_bow = level(x_bow_ - 2.0 * h_), eta_stern = level(x_stern_ + 2.0 * h_);
-  if (eta_bow <= floor_ && eta_stern <= floor_) return;
+  auto across = [&](double x) {
+    return (pressure_at(x, -hb) + pressure_at(x, 0.0) + pressure_at(x, hb)) / 3.0;
+  };
+  const double p_bow = across(x_bow_ - reach), p_stern = across(x_stern_ + reach);
+  const double x_mid = 0.5 * (x_bow_ + x_stern_);
+  double side[3];
+  const double xs[3] = {x_bow_, x_mid, x_stern_};
+  for (int k = 0; k < 3; ++k)
+    side[k] = 0.5 * (pressure_at(xs[k], -hb - reach) + pressure_at(xs[k], hb + reach));
+  if (p_bow <= 0 && p_stern <= 0 && side[0] + side[1] + side[2] <= 0) return;
   const double strip = (x_stern_ - x_bow_) / kStrips;
   const Eigen::Vector3d up = r.col(2);
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   for (int k = 0; k < kStrips; ++k) {
     const double x = x_bow_ + (k + 0.5) * strip;
-    const double eta = eta_bow + (eta_stern - eta_bow) * (x - x_bow_) / (x_stern_ - x_bow_);
+    const double f_end = (x - x_bow_) / (x_stern_ - x_bow_);
+    const double along = p_bow + (p_stern - p_bow) * f_end;
+    const double beside = x < x_mid
+                              ? side[0] + (side[1] - side[0]) * (x - x_bow_) / (x_mid - x_bow_)
+                              : side[1] + (side[2] - side[1]) * (x - x_mid) / (x_stern_ - x_mid);
+    const double p = 0.5 * (along + beside);  // the keel's pressure: its ends and its sides
     const Eigen::Vector3d at = origin + r * Eigen::Vector3d(x, 0, 0);
-    const double p = rho_g_ * std::max(0.0, eta - at.z());
     const Eigen::Vector3d f = share * p * strip * 2.0 * hb * up;
     force += f;
     moment += (at - st.body_cog).cross(f);

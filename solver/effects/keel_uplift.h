@@ -3,12 +3,16 @@
 /// keel for SPH particles to enter, so without this the water around it could never float it
 /// off. The contact of a hull on a bed is not watertight: water seeps under it and its pressure
 /// acts on the keel as the hydrostatic pressure of the water around it (the uplift pressure of
-/// hydraulic structures on a bed, e.g. USBR, Design of Small Dams, 3rd ed. 1987, §9.9; Archimedes
-/// for a body in contact with the bed). So, every fluid step, the free-surface height is sampled
-/// (core/sph_sampling.h) a kernel support beyond the bow and the stern ends of the keel, the
-/// depth is taken as linear along the keel between them, and the keel gets the pressure
-/// rho g (eta - z_keel) over its flat footprint, with its moment about the centre of gravity.
-/// Once the keel rises the SPH fluid fills the gap; the uplift fades out linearly as the gap
+/// hydraulic structures on a bed, e.g. USBR, Design of Small Dams, 3rd ed. 1987, §9.9: the
+/// pressure under the structure follows the water pressure at its edges). So, every fluid step,
+/// the SPH pressure (core/sph_sampling.h, fluid and walls, as a pressure sensor) is sampled just
+/// above the floor a kernel support beyond the bow and the stern ends of the keel (three points
+/// across each) and beside its long sides (at the bow end, the middle and the stern end), taken
+/// down to keel level hydrostatically; along the keel the pressure is the mean of the linear
+/// interpolation between the ends and the piecewise-linear one along the sides, and it acts on
+/// the flat keel footprint with its moment about the centre of gravity. The samples carry the
+/// bore's dynamic pressure as well as the hydrostatic one, as the water seeping in from the edges
+/// does. Once the keel rises the SPH fluid fills the gap; the uplift fades out linearly as the gap
 /// opens from 0 to one fluid spacing dp, where particles fit under it. Built for a free or
 /// moored shelter in fluid on a floor; it adds to the fluid force and moment of the step.
 #include "core/hull_geometry.h"
@@ -32,7 +36,7 @@ class KeelUplift : public Effect {
  private:
   HullGeometry geometry_;
   Eigen::Vector3d cog_local_;
-  double floor_, dp_, h_, rho_g_, x_bow_, x_stern_, z_top_;
+  double floor_, dp_, h_, rho_g_, x_bow_, x_stern_;
 };
 
 }  // namespace shelter
