@@ -43,16 +43,6 @@ void print_problems(const InputError& e) {
                  p.message.c_str());
 }
 
-/// A base scene named by a study: a file next to the study, a file, or a preset.
-SceneLoader loader_for(const std::string& study_file) {
-  const auto dir = std::filesystem::path(study_file).parent_path();
-  return [dir](const std::string& name) {
-    const auto local = dir / name;
-    if (std::filesystem::is_regular_file(local)) return read_json_file(local.string());
-    return read_json_file(resolve_scene_path(name));
-  };
-}
-
 std::string params_text(const nlohmann::json& params) {
   std::string s;
   for (const auto& [k, v] : params.items()) s += (s.empty() ? "" : " ") + k + "=" + v.dump();
@@ -79,7 +69,7 @@ void print_trial(const SweepEvent& e, const std::vector<std::string>& record) {
 int sweep(const SweepArgs& a) {
   ResolvedStudy study;
   try {
-    study = resolve_study(parse_study_spec(read_json_file(a.study)), loader_for(a.study));
+    study = resolve_study(parse_study_spec(read_json_file(a.study)), study_scene_loader(a.study));
   } catch (const InputError& e) {
     print_problems(e);
     return kExitBadInput;

@@ -18,6 +18,8 @@ Runner add_run_command(CLI::App& app);
 Runner add_presets_command(CLI::App& app);
 /// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]`
 Runner add_sweep_command(CLI::App& app);
+/// `shelter optimize STUDY.json --db FILE [--threads N]`
+Runner add_optimize_command(CLI::App& app);
 /// `shelter studies list|show ID|export ID --db FILE`
 Runner add_studies_command(CLI::App& app);
 

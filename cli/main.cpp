@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
                                         shelter::optimizer_library_versions() + ", " +
                                         shelter::server_library_version() + ")");
   std::vector<Runner> runners = {add_run_command(app), add_presets_command(app),
-                                 add_sweep_command(app), add_studies_command(app)};
+                                 add_sweep_command(app), add_optimize_command(app),
+                                 add_studies_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "scene/scene_json.h"
+
 namespace shelter::cli {
 
 namespace fs = std::filesystem;
@@ -18,6 +20,15 @@ std::string resolve_scene_path(const std::string& arg) {
   const fs::path preset = fs::path(scenes_dir()) / (arg + ".json");
   if (fs::is_regular_file(preset)) return preset.string();
   return arg;
+}
+
+std::function<nlohmann::json(const std::string&)> study_scene_loader(const std::string& study_file) {
+  const auto dir = fs::path(study_file).parent_path();
+  return [dir](const std::string& name) {
+    const auto local = dir / name;
+    if (fs::is_regular_file(local)) return read_json_file(local.string());
+    return read_json_file(resolve_scene_path(name));
+  };
 }
 
 std::vector<std::string> preset_names() {

@@ -1,5 +1,5 @@
-# The optimizer library: study specs, the SQLite study store, sweeps (issue 5); the NLopt
-# loop comes with issue 6. It depends on the solver, never on HTTP.
+# The optimizer library: study specs, the SQLite study store, sweeps (issue 5) and the NLopt
+# design optimisation (issue 6). It depends on the solver, never on HTTP.
 add_library(shelter_optimizer
   optimizer_versions.cpp
   grid_axis.cpp
@@ -11,7 +11,16 @@ add_library(shelter_optimizer
   series_blob.cpp
   study_store.cpp
   sweep_runner.cpp
-  study_export.cpp)
+  study_export.cpp
+  optimize_spec.cpp
+  nlopt_names.cpp
+  design_score.cpp
+  optimize_loop.cpp
+  running_max.cpp
+  guarded_run.cpp
+  optimize_store.cpp
+  simulation_evaluator.cpp
+  optimize_study.cpp)
 target_include_directories(shelter_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_optimizer PUBLIC shelter_solver NLopt::nlopt_cxx SQLite::SQLite3
                       PRIVATE shelter_warnings)

@@ -59,6 +59,18 @@ CREATE TABLE series (
   data BLOB NOT NULL
 ) STRICT;
 )sql",
+    // 1 -> 2 (issue 6): optimisation studies. A study's outcome in words; each trial's phase
+    // (grid point, search, refine), NLopt run, the value NLopt was given and its feasibility.
+    R"sql(
+ALTER TABLE studies ADD COLUMN status TEXT;
+ALTER TABLE studies ADD COLUMN status_text TEXT;
+ALTER TABLE studies ADD COLUMN result_json TEXT;
+ALTER TABLE trials ADD COLUMN phase TEXT NOT NULL DEFAULT 'grid'
+  CHECK (phase IN ('grid', 'search', 'refine'));
+ALTER TABLE trials ADD COLUMN run_index INTEGER;
+ALTER TABLE trials ADD COLUMN objective REAL;
+ALTER TABLE trials ADD COLUMN feasible INTEGER;
+)sql",
 };
 
 int user_version(SqliteDb& db) {

@@ -11,21 +11,21 @@ namespace {
 constexpr std::size_t kMaxReported = 20;  // point problems listed before "... and more"
 
 /// The base scene document with the study's overrides applied.
-json base_document(const StudySpec& spec, const SceneLoader& load,
-                   std::vector<InputProblem>& problems) {
+json base_document(const json& base_scene, const std::vector<Override>& overrides,
+                   const SceneLoader& load, std::vector<InputProblem>& problems) {
   json doc;
-  if (spec.base_scene.is_string()) {
+  if (base_scene.is_string()) {
     try {
-      doc = load(spec.base_scene.get<std::string>());
+      doc = load(base_scene.get<std::string>());
     } catch (const InputError& e) {
       for (const auto& p : e.problems())
         problems.push_back({"/base_scene", p.path.empty() ? p.message : p.path + ": " + p.message});
       return doc;
     }
   } else {
-    doc = spec.base_scene;
+    doc = base_scene;
   }
-  for (const auto& o : spec.overrides) {
+  for (const auto& o : overrides) {
     try {
       apply_overrides(doc, {o});
     } catch (const InputError& e) {
@@ -37,21 +37,45 @@ json base_document(const StudySpec& spec, const SceneLoader& load,
 }
 
 /// Where a scene problem of the base scene is reported in the study file.
-InputProblem base_problem(const StudySpec& spec, const InputProblem& p) {
-  for (const auto& o : spec.overrides)
+InputProblem base_problem(const json& base_scene, const std::vector<Override>& overrides,
+                          const InputProblem& p) {
+  for (const auto& o : overrides)
     if (p.path == o.pointer) return {"/overrides/" + pointer_escape(o.pointer), p.message};
-  if (spec.base_scene.is_object()) return {"/base_scene" + p.path, p.message};
-  return {"/base_scene", spec.base_scene.get<std::string>() + ": " +
-                             (p.path.empty() ? "/" : p.path) + ": " + p.message};
+  if (base_scene.is_object()) return {"/base_scene" + p.path, p.message};
+  return {"/base_scene", base_scene.get<std::string>() + ": " + (p.path.empty() ? "/" : p.path) +
+                             ": " + p.message};
 }
 
-bool resolves(const json& doc, const std::string& pointer) {
+}  // namespace
+
+StudyBase load_study_base(const json& base_scene, const std::vector<Override>& overrides,
+                          const SceneLoader& load, const SceneLimits& limits) {
+  std::vector<InputProblem> problems;
+  StudyBase base;
+  base.document = base_document(base_scene, overrides, load, problems);
+  if (!problems.empty()) throw InputError(problems);
   try {
-    return doc.contains(json::json_pointer(pointer));
-  } catch (const json::exception&) {
-    return false;
+    base.scene = parse_scene(base.document, limits);
+  } catch (const InputError& e) {
+    for (const auto& p : e.problems()) problems.push_back(base_problem(base_scene, overrides, p));
+    throw InputError(problems);
   }
+  base.resolved = scene_to_json(base.scene);
+  return base;
 }
+
+bool study_field_exists(const StudyBase& base, const std::string& pointer) {
+  auto resolves = [&](const json& doc) {
+    try {
+      return doc.contains(json::json_pointer(pointer));
+    } catch (const json::exception&) {
+      return false;
+    }
+  };
+  return resolves(base.document) || resolves(base.resolved);
+}
+
+namespace {
 
 std::string describe(const json& params) {
   std::string s;
@@ -64,18 +88,11 @@ std::string describe(const json& params) {
 ResolvedStudy resolve_study(const StudySpec& spec, const SceneLoader& load,
                             const SceneLimits& limits) {
   std::vector<InputProblem> problems;
-  const json doc = base_document(spec, load, problems);
-  if (!problems.empty()) throw InputError(problems);
-  Scene base;
-  try {
-    base = parse_scene(doc, limits);
-  } catch (const InputError& e) {
-    for (const auto& p : e.problems()) problems.push_back(base_problem(spec, p));
-    throw InputError(problems);
-  }
-  const json resolved_base = scene_to_json(base);
+  const StudyBase b = load_study_base(spec.base_scene, spec.overrides, load, limits);
+  const json& doc = b.document;
+  const Scene& base = b.scene;
   for (const auto& axis : spec.grid)
-    if (!resolves(doc, axis.pointer) && !resolves(resolved_base, axis.pointer))
+    if (!study_field_exists(b, axis.pointer))
       problems.push_back(
           {"/grid/" + pointer_escape(axis.pointer), "does not name a field of the base scene"});
   if (!problems.empty()) throw InputError(problems);

@@ -12,6 +12,21 @@ namespace shelter {
 /// Loads the base scene a study names (preset or file); throws InputError when it cannot.
 using SceneLoader = std::function<nlohmann::json(const std::string& name)>;
 
+/// A study's base scene: the document with the overrides applied, parsed and resolved.
+struct StudyBase {
+  nlohmann::json document;  ///< the base scene with the study's overrides
+  Scene scene;              ///< parsed
+  nlohmann::json resolved;  ///< every default filled in
+};
+
+/// Loads and validates a study's base scene; throws InputError with paths into the study
+/// (/base_scene, /overrides/...).
+StudyBase load_study_base(const nlohmann::json& base_scene, const std::vector<Override>& overrides,
+                          const SceneLoader& load, const SceneLimits& limits = {});
+
+/// True when `pointer` names a field of the base scene (as written or resolved).
+bool study_field_exists(const StudyBase& base, const std::string& pointer);
+
 /// One grid point, ready to run.
 struct TrialPoint {
   int number = 0;          ///< position in the grid, 0-based (last axis varies fastest)

@@ -8,9 +8,8 @@ namespace shelter {
 
 using nlohmann::json;
 
-namespace {
-
-void read_overrides(const json& doc, std::vector<InputProblem>& problems, StudySpec& spec) {
+void read_study_overrides(const json& doc, std::vector<InputProblem>& problems,
+                          std::vector<Override>& overrides) {
   if (!doc.contains("overrides")) return;
   const json& o = doc["overrides"];
   if (!o.is_object()) {
@@ -22,9 +21,11 @@ void read_overrides(const json& doc, std::vector<InputProblem>& problems, StudyS
       problems.push_back(
           {"/overrides/" + pointer_escape(ptr), "must be a JSON pointer starting with '/'"});
     else
-      spec.overrides.push_back({ptr, value});
+      overrides.push_back({ptr, value});
   }
 }
+
+namespace {
 
 void read_grid(const json& doc, std::vector<InputProblem>& problems, StudySpec& spec) {
   if (!doc.contains("grid")) {
@@ -79,7 +80,9 @@ StudySpec parse_study_spec(const json& doc) {
                                       : problems);
   reader.string(doc, "kind", "", spec.kind);
   if (spec.kind != "sweep")
-    problems.push_back({"/kind", "must be \"sweep\" (optimisation studies are not supported yet)"});
+    problems.push_back({"/kind", spec.kind == "optimize"
+                                    ? "is \"optimize\": run it with `shelter optimize`"
+                                    : "must be \"sweep\""});
   if (!doc.contains("name"))
     problems.push_back({"/name", "required"});
   else if (reader.string(doc, "name", "", spec.name) && spec.name.empty())
@@ -91,7 +94,7 @@ StudySpec parse_study_spec(const json& doc) {
     problems.push_back({"/base_scene", "must be a preset name, a scene file or an inline scene"});
   else
     spec.base_scene = doc["base_scene"];
-  read_overrides(doc, problems, spec);
+  read_study_overrides(doc, problems, spec.overrides);
   read_grid(doc, problems, spec);
   read_record(doc, problems, spec);
   if (!problems.empty()) throw InputError(problems);

@@ -14,7 +14,7 @@ constexpr std::size_t kMaxGridPoints = 10000;
 
 /// A sweep as written in a study file.
 struct StudySpec {
-  std::string kind = "sweep";       ///< only "sweep" so far ("optimize" comes with issue 6)
+  std::string kind = "sweep";       ///< "sweep" (optimisation studies: optimize_spec.h)
   std::string name;                 ///< short identifier
   std::string description;          ///< free text
   nlohmann::json base_scene;        ///< a preset name or file (string), or an inline scene
@@ -23,6 +23,10 @@ struct StudySpec {
   std::vector<std::string> record;  ///< metrics shown per trial and exported (empty = all)
   nlohmann::json source;            ///< the document as read
 };
+
+/// Reads the optional `overrides` object of a study document (problems under /overrides).
+void read_study_overrides(const nlohmann::json& doc, std::vector<InputProblem>& problems,
+                          std::vector<Override>& overrides);
 
 /// Reads a study document; throws InputError listing every problem with its JSON path.
 StudySpec parse_study_spec(const nlohmann::json& doc);

@@ -26,11 +26,14 @@ StudyRecord read_study(const SqliteStmt& q) {
   s.parameters = json::parse(q.text(5)).get<std::vector<std::string>>();
   s.record = json::parse(q.text(6)).get<std::vector<std::string>>();
   s.created_at = q.real(7);
+  s.status = q.text(8);
+  s.status_text = q.text(9);
   return s;
 }
 
 constexpr const char* kStudyColumns =
-    "SELECT id, name, kind, spec_hash, spec_json, parameters_json, record_json, created_at "
+    "SELECT id, name, kind, spec_hash, spec_json, parameters_json, record_json, created_at, "
+    "status, status_text "
     "FROM studies ";
 
 }  // namespace
@@ -208,6 +211,7 @@ TrialCounts StudyStore::counts(std::int64_t study_id) {
     if (s == "unstable") c.unstable = n;
     if (s == "failed") c.failed = n;
     if (s == "cancelled") c.cancelled = n;
+    if (s == "pruned") c.pruned = n;
   }
   return c;
 }
@@ -231,7 +235,8 @@ std::vector<TrialRecord> StudyStore::trials(std::int64_t study_id, bool with_ser
   std::map<std::int64_t, std::size_t> index;
   SqliteStmt q(db_,
                "SELECT id, number, params_json, scene_hash, fidelity_dp, status, reason, "
-               "cache_hit, attempts, wall_s FROM trials WHERE study_id = ? ORDER BY number");
+               "cache_hit, attempts, wall_s, phase, objective, feasible FROM trials WHERE study_id = ? "
+               "ORDER BY number");
   q.bind(1, study_id);
   while (q.step()) {
     TrialRecord t;
@@ -245,6 +250,9 @@ std::vector<TrialRecord> StudyStore::trials(std::int64_t study_id, bool with_ser
     t.cache_hit = q.integer(7) != 0;
     t.attempts = static_cast<int>(q.integer(8));
     t.wall_s = q.real(9);
+    t.phase = q.text(10);
+    t.objective = q.real(11);
+    t.feasible = q.integer(12) != 0;
     index[t.id] = out.size();
     out.push_back(std::move(t));
   }

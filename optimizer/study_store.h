@@ -17,20 +17,23 @@ namespace shelter {
 struct StudyRecord {
   std::int64_t id = 0;                  ///< row id
   std::string name;                     ///< from the spec
-  std::string kind;                     ///< "sweep"
+  std::string kind;                     ///< "sweep" or "optimize"
   std::string spec_hash;                ///< identifies the spec
   nlohmann::json spec;                  ///< the study document
-  std::vector<std::string> parameters;  ///< grid pointers, in order
+  std::vector<std::string> parameters;  ///< grid or variable pointers, in order
   std::vector<std::string> record;      ///< metrics to show (empty = all)
   double created_at = 0;                ///< unix seconds
+  std::string status;                   ///< optimisation: "running", "complete", ... ("" for sweeps)
+  std::string status_text;              ///< optimisation: how its NLopt runs ended, in words
 };
 
 /// Trials of a study by state.
 struct TrialCounts {
   int total = 0, queued = 0, running = 0, complete = 0, unstable = 0, failed = 0, cancelled = 0;
+  int pruned = 0;      ///< optimisation trials stopped early or skipped by a design constraint
   int cache_hits = 0;  ///< trials whose result was copied from an earlier trial of the same scene
   /// Trials in a final state.
-  int finished() const { return complete + unstable + failed; }
+  int finished() const { return complete + unstable + failed + pruned; }
 };
 
 /// A trial handed to a worker.
@@ -67,6 +70,9 @@ struct TrialRecord {
   int attempts = 0;                         ///< times it was claimed
   double wall_s = 0;                        ///< run wall time (s), NaN when not run
   std::map<std::string, double> metrics;    ///< named metrics (NaN stored as NULL)
+  std::string phase;                        ///< "grid", "search" or "refine"
+  double objective = 0;                     ///< optimisation: value given to NLopt (NaN: none)
+  bool feasible = false;                    ///< optimisation: met every constraint
   std::vector<std::string> series_names;    ///< filled when asked for series
   std::vector<std::vector<double>> series;  ///< filled when asked for series
 };
@@ -103,6 +109,8 @@ class StudyStore {
   std::optional<StudyRecord> study(std::int64_t id);
   /// The trials of a study in grid order, with metrics (and series when asked).
   std::vector<TrialRecord> trials(std::int64_t study_id, bool with_series);
+  /// The connection, for the optimisation store's statements (optimize_store.h).
+  SqliteDb& db() { return db_; }
 
  private:
   bool complete_from_cache(const ClaimedTrial& t, const std::string& owner, double now);

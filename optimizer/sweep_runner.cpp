@@ -100,6 +100,31 @@ void worker(Coordinator& c) {
 
 }  // namespace
 
+TrialOutcome outcome_from_result(const RunResult& r, const Scene& scene) {
+  TrialOutcome o;
+  o.wall_s = r.wall_s;
+  switch (r.status) {
+    case RunStatus::Ok:
+      o.status = "complete";
+      break;
+    case RunStatus::Unstable:
+      o.status = "unstable";
+      break;
+    case RunStatus::Timeout:
+      o.status = "failed";
+      break;
+    case RunStatus::Cancelled:
+      o.status = "cancelled";
+      break;
+  }
+  o.reason = r.status == RunStatus::Timeout ? "timeout: " + r.reason : r.reason;
+  o.metrics = r.metrics;
+  o.series_names = r.series_names;
+  o.series = r.series;
+  o.summary_json = summary_json(r, scene).dump();
+  return o;
+}
+
 TrialOutcome trial_outcome(const nlohmann::json& scene_doc, int threads,
                            const std::atomic<bool>* cancel, bool& cancelled) {
   TrialOutcome o;
@@ -110,26 +135,8 @@ TrialOutcome trial_outcome(const nlohmann::json& scene_doc, int threads,
     opt.threads = threads;
     opt.cancel = cancel;
     const RunResult r = run_scene(scene, opt);
-    o.wall_s = r.wall_s;
-    switch (r.status) {
-      case RunStatus::Ok:
-        o.status = "complete";
-        break;
-      case RunStatus::Unstable:
-        o.status = "unstable";
-        break;
-      case RunStatus::Timeout:
-        o.status = "failed";
-        break;
-      case RunStatus::Cancelled:
-        cancelled = true;
-        break;
-    }
-    o.reason = r.status == RunStatus::Timeout ? "timeout: " + r.reason : r.reason;
-    o.metrics = r.metrics;
-    o.series_names = r.series_names;
-    o.series = r.series;
-    o.summary_json = summary_json(r, scene).dump();
+    cancelled = r.status == RunStatus::Cancelled;
+    o = outcome_from_result(r, scene);
   } catch (const InputError& e) {
     o.status = "failed";
     o.reason = "invalid scene: " + std::string(e.what());

@@ -5,6 +5,8 @@
 #include <functional>
 #include <optional>
 
+#include "run/run_result.h"
+#include "scene/scene.h"
 #include "study_store.h"
 
 namespace shelter {
@@ -44,6 +46,9 @@ struct SweepReport {
 
 /// Runs every queued trial of `study_id` until none is left or the sweep is cancelled.
 SweepReport run_sweep(StudyStore& store, std::int64_t study_id, const SweepOptions& options);
+
+/// The outcome a run result leaves in the store ("cancelled" when it was stopped).
+TrialOutcome outcome_from_result(const RunResult& r, const Scene& scene);
 
 /// The outcome a run result leaves in the store (status, reason, metrics, series, summary).
 TrialOutcome trial_outcome(const nlohmann::json& scene_doc, int threads,

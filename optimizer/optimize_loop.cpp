@@ -1,0 +1,337 @@
+#include "optimize_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <nlopt.hpp>
+#include <set>
+
+#include "design_score.h"
+#include "nlopt_names.h"
+#include "scene/scene_error.h"
+
+namespace shelter {
+
+using nlohmann::json;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// A variable's value at unit coordinate u in [0, 1].
+double from_unit(const ContinuousVariable& v, double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  if (v.log) return std::exp(std::log(v.min) + u * (std::log(v.max) - std::log(v.min)));
+  return v.min + u * (v.max - v.min);
+}
+
+double to_unit(const ContinuousVariable& v, double x) {
+  if (v.log) return (std::log(x) - std::log(v.min)) / (std::log(v.max) - std::log(v.min));
+  return (x - v.min) / (v.max - v.min);
+}
+
+/// The discrete choices of combination `n` (last variable fastest).
+json combination(const OptimizeSpec& spec, std::size_t n) {
+  json c = json::object();
+  for (auto it = spec.choices.rbegin(); it != spec.choices.rend(); ++it) {
+    c[it->pointer] = it->choices[n % it->choices.size()];
+    n /= it->choices.size();
+  }
+  return c;
+}
+
+std::string describe(const json& params) {
+  std::string s;
+  for (const auto& [k, v] : params.items()) s += (s.empty() ? "" : ", ") + k + "=" + v.dump();
+  return s;
+}
+
+/// Why the loop stops early.
+enum class Stop { None, Cancelled, OutOfTime };
+
+/// The state of one study's optimisation.
+class Loop {
+ public:
+  Loop(const OptimizeSpec& spec, DesignEvaluator& ev, const OptimizeOptions& options)
+      : spec_(spec), ev_(ev), options_(options) {
+    const int per_run = spec.variables.empty() ? 1 : spec.max_evals;
+    progress_.planned = static_cast<int>(spec.combinations()) * per_run + spec.refine_best;
+  }
+
+  /// Evaluates a design (search or refine) and scores it; sets stop_ when it must end.
+  const Evaluation& evaluate(const json& params, const std::string& phase, int run) {
+    EvaluationRequest req;
+    req.params = params;
+    req.phase = phase;
+    req.run = run;
+    try {
+      req.design_metrics = ev_.design_metrics(params);
+      req.skip_reason = violated_design_constraint(spec_.constraints, req.design_metrics);
+    } catch (const InputError&) {
+      // Not a valid scene: the evaluator stores it as failed and says why.
+    }
+    if (spec_.prune_factor && phase == "search" && best_search() && *best_search() > 0)
+      req.prune_above = *spec_.prune_factor * *best_search();
+    Evaluation e = ev_.evaluate(req);
+    if (e.status == "cancelled") {
+      stop_ = stop_ == Stop::None ? Stop::Cancelled : stop_;
+      throw nlopt::forced_stop();
+    }
+    for (const auto& [k, v] : req.design_metrics) e.metrics.emplace(k, v);
+    score(e);
+    ev_.judged(e);
+    report_.evaluations.push_back(e);
+    const int index = static_cast<int>(report_.evaluations.size()) - 1;
+    if (e.feasible && phase == "search" &&
+        (report_.best_search < 0 || e.objective < report_.evaluations[report_.best_search].objective))
+      report_.best_search = index;
+    progress_.evaluations = index + 1;
+    progress_.best_feasible = best_search();
+    progress_.elapsed_s = elapsed();
+    if (options_.on_evaluation) options_.on_evaluation(report_.evaluations.back(), progress_);
+    return report_.evaluations.back();
+  }
+
+  /// Throws nlopt::forced_stop when cancelled or past max_wall_s.
+  void check_stop() {
+    if (options_.cancel && options_.cancel->load()) stop_ = Stop::Cancelled;
+    if (spec_.max_wall_s && elapsed() >= *spec_.max_wall_s) stop_ = Stop::OutOfTime;
+    if (stop_ != Stop::None) throw nlopt::forced_stop();
+  }
+
+  /// One NLopt run over the continuous variables for the choices of combination `run`.
+  void nlopt_run(int run, const std::vector<double>& initial) {
+    RunSummary summary;
+    summary.choice = combination(spec_, static_cast<std::size_t>(run));
+    const std::size_t first = report_.evaluations.size();
+    if (spec_.variables.empty()) {
+      try {
+        check_stop();
+        evaluate(summary.choice, "search", run);
+        summary.result = "evaluated (no continuous variables)";
+      } catch (const nlopt::forced_stop&) {
+        summary.result = stop_words();
+      }
+    } else {
+      summary.result = optimise(run, summary.choice, initial);
+    }
+    summary.evaluations = static_cast<int>(report_.evaluations.size() - first);
+    for (std::size_t i = first; i < report_.evaluations.size(); ++i) {
+      const Evaluation& e = report_.evaluations[i];
+      if (e.feasible && (summary.best < 0 || e.objective < report_.evaluations[summary.best].objective))
+        summary.best = static_cast<int>(i);
+    }
+    report_.runs.push_back(summary);
+  }
+
+  /// Re-runs the best distinct feasible search designs at the refine fidelity.
+  void refine() {
+    std::vector<int> order;
+    for (int i = 0; i < static_cast<int>(report_.evaluations.size()); ++i)
+      if (report_.evaluations[i].feasible && report_.evaluations[i].phase == "search")
+        order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return report_.evaluations[a].objective < report_.evaluations[b].objective;
+    });
+    std::set<std::string> seen;
+    std::vector<int> chosen;
+    for (int i : order)
+      if (static_cast<int>(chosen.size()) < spec_.refine_best &&
+          seen.insert(report_.evaluations[i].params.dump()).second)
+        chosen.push_back(i);
+    for (int i : chosen) {
+      const json params = report_.evaluations[i].params;
+      const int run = report_.evaluations[i].run;
+      try {
+        check_stop();
+        evaluate(params, "refine", run);
+        report_.refined.push_back(static_cast<int>(report_.evaluations.size()) - 1);
+      } catch (const nlopt::forced_stop&) {
+        return;
+      }
+    }
+  }
+
+  OptimizeReport finish() {
+    for (int i : report_.refined)
+      if (report_.evaluations[i].feasible &&
+          (report_.answer < 0 || report_.evaluations[i].objective < report_.evaluations[report_.answer].objective))
+        report_.answer = i;
+    if (report_.answer < 0) report_.answer = report_.best_search;
+    report_.status = stop_ == Stop::Cancelled   ? "cancelled"
+                     : stop_ == Stop::OutOfTime ? "out of time"
+                                                : "complete";
+    for (std::size_t r = 0; r < report_.runs.size(); ++r) {
+      const RunSummary& s = report_.runs[r];
+      if (!report_.status_text.empty()) report_.status_text += "; ";
+      report_.status_text += "run " + std::to_string(r + 1);
+      if (!s.choice.empty()) report_.status_text += " (" + describe(s.choice) + ")";
+      report_.status_text += ": " + s.result + " after " + std::to_string(s.evaluations) +
+                             " evaluations";
+    }
+    if (spec_.refine_best > 0)
+      report_.status_text += "; refined " + std::to_string(report_.refined.size()) + " of " +
+                             std::to_string(spec_.refine_best);
+    if (report_.best_search < 0) report_.status_text += "; no feasible design found";
+    report_.wall_s = elapsed();
+    return report_;
+  }
+
+  bool stopped() const { return stop_ != Stop::None; }
+
+ private:
+  std::optional<double> best_search() const {
+    if (report_.best_search < 0) return std::nullopt;
+    return report_.evaluations[report_.best_search].objective;
+  }
+
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+  std::string stop_words() const {
+    return stop_ == Stop::Cancelled ? "stopped: cancelled (NLopt forced stop)"
+                                    : "stopped: max_wall_s reached (NLopt forced stop)";
+  }
+
+  /// The value NLopt gets for a design without a valid result: the study's `penalty`, else
+  /// twice the largest magnitude seen so far (10 before any).
+  double penalty() const {
+    if (spec_.penalty) return *spec_.penalty;
+    return max_seen_ > 0 ? 2.0 * max_seen_ : 10.0;
+  }
+
+  void score(Evaluation& e) {
+    const auto objective = objective_value(spec_.objective, e.metrics);
+    e.constraints.clear();
+    bool all_there = true, met = true;
+    for (const auto& c : spec_.constraints) {
+      const auto g = constraint_value(c, e.metrics);
+      all_there = all_there && g.has_value();
+      met = met && g && *g <= 0;
+      // Unknown: a pruned run or one skipped by a design constraint is neutral (0); a run
+      // that went wrong counts as violated (1).
+      e.constraints.push_back(g ? *g : (e.status == "pruned" ? 0.0 : 1.0));
+    }
+    if (e.status == "complete" && objective) {
+      e.objective = *objective;
+      e.feasible = all_there && met;
+      max_seen_ = std::max(max_seen_, std::abs(*objective));
+      if (!all_there && e.reason.empty()) e.reason = "a constrained metric is missing";
+    } else if (e.status == "pruned" && std::isfinite(e.pruned_bound)) {
+      e.objective = e.pruned_bound;  // a lower bound, already above the prune threshold
+    } else {
+      e.objective = penalty();
+      if (e.status == "complete" && e.reason.empty())
+        e.reason = "an objective metric is missing or not finite";
+    }
+  }
+
+  std::string optimise(int run, const json& choice, const std::vector<double>& initial) {
+    const unsigned n = static_cast<unsigned>(spec_.variables.size());
+    nlopt::srand(spec_.seed);
+    nlopt::opt opt = make_nlopt(spec_.algorithm, n, !spec_.constraints.empty(), spec_.xtol_rel);
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_maxeval(spec_.max_evals);
+    opt.set_xtol_rel(spec_.xtol_rel);
+    opt.set_xtol_abs(std::vector<double>(n, spec_.xtol_rel));
+    std::vector<double> u(n);
+    for (unsigned i = 0; i < n; ++i) u[i] = std::clamp(to_unit(spec_.variables[i], initial[i]), 0.0, 1.0);
+    std::exception_ptr failure;  // an evaluator error, carried through NLopt's C callback
+    struct Memo {  // the point last evaluated: NLopt asks for its constraints separately
+      std::function<void(const std::vector<double>&)> evaluate;
+      std::vector<double> u, constraints;
+      double objective = 0;
+      bool valid = false;
+    } memo;
+    memo.evaluate = [&](const std::vector<double>& x) {
+      if (memo.valid && x == memo.u) return;
+      check_stop();
+      json params = choice;
+      for (unsigned i = 0; i < n; ++i)
+        params[spec_.variables[i].pointer] = from_unit(spec_.variables[i], x[i]);
+      try {
+        const Evaluation& e = evaluate(params, "search", run);
+        memo.objective = e.objective;
+        memo.constraints = e.constraints;
+      } catch (const nlopt::forced_stop&) {
+        throw;
+      } catch (...) {
+        failure = std::current_exception();
+        throw nlopt::forced_stop();
+      }
+      memo.u = x;
+      memo.valid = true;
+    };
+    Memo* cb = &memo;
+    opt.set_min_objective(
+        [](const std::vector<double>& x, std::vector<double>&, void* data) {
+          Memo& m = *static_cast<Memo*>(data);
+          m.evaluate(x);
+          return m.objective;
+        },
+        cb);
+    if (!spec_.constraints.empty()) {
+      const std::vector<double> tol(spec_.constraints.size(), 0.0);
+      opt.add_inequality_mconstraint(
+          [](unsigned m, double* result, unsigned dim, const double* x, double*, void* data) {
+            Memo& memo = *static_cast<Memo*>(data);
+            memo.evaluate(std::vector<double>(x, x + dim));
+            std::copy(memo.constraints.begin(), memo.constraints.begin() + m, result);
+          },
+          cb, tol);
+    }
+    double f = 0;
+    std::string words;
+    try {
+      words = nlopt_result_words(opt.optimize(u, f));
+    } catch (const nlopt::forced_stop&) {
+      if (failure) std::rethrow_exception(failure);
+      words = stop_ != Stop::None ? stop_words() : nlopt_result_words(nlopt::FORCED_STOP);
+    } catch (const nlopt::roundoff_limited&) {
+      words = nlopt_result_words(nlopt::ROUNDOFF_LIMITED);
+    } catch (const std::invalid_argument& e) {
+      words = nlopt_result_words(nlopt::INVALID_ARGS) + " (" + e.what() + ")";
+    } catch (const std::bad_alloc&) {
+      words = nlopt_result_words(nlopt::OUT_OF_MEMORY);
+    } catch (const std::runtime_error& e) {
+      if (failure) std::rethrow_exception(failure);
+      words = nlopt_result_words(nlopt::FAILURE) + " (" + e.what() + ")";
+    }
+    if (failure) std::rethrow_exception(failure);
+    return words;
+  }
+
+  const OptimizeSpec& spec_;
+  DesignEvaluator& ev_;
+  const OptimizeOptions& options_;
+  OptimizeReport report_;
+  OptimizeProgress progress_;
+  Stop stop_ = Stop::None;
+  double max_seen_ = 0;
+  Clock::time_point start_ = Clock::now();
+};
+
+}  // namespace
+
+std::vector<double> initial_point(
+    const OptimizeSpec& spec, const std::function<std::optional<double>(const std::string&)>& start) {
+  std::vector<double> x;
+  for (const auto& v : spec.variables) {
+    std::optional<double> s = v.initial;
+    if (!s && start) s = start(v.pointer);
+    x.push_back(s ? std::clamp(*s, v.min, v.max) : from_unit(v, 0.5));
+  }
+  return x;
+}
+
+OptimizeReport run_optimization(const OptimizeSpec& spec, const std::vector<double>& initial,
+                                DesignEvaluator& evaluator, const OptimizeOptions& options) {
+  Loop loop(spec, evaluator, options);
+  const int combos = static_cast<int>(spec.combinations());
+  for (int run = 0; run < combos && !loop.stopped(); ++run) loop.nlopt_run(run, initial);
+  if (!loop.stopped()) loop.refine();
+  return loop.finish();
+}
+
+}  // namespace shelter

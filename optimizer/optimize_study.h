@@ -1,0 +1,26 @@
+#pragma once
+/// An optimisation spec checked against its base scene before anything is stored: every
+/// variable names a field, every metric is known, the initial design and each combination of
+/// choices are valid scenes at both fidelities.
+#include <string>
+#include <vector>
+
+#include "optimize_spec.h"
+#include "study_points.h"
+
+namespace shelter {
+
+/// A study ready to run.
+struct ResolvedOptimizeStudy {
+  OptimizeSpec spec;                   ///< as read
+  nlohmann::json base_scene;           ///< base scene document with the overrides applied
+  std::vector<double> initial;         ///< starting values of the continuous variables
+  std::string spec_hash;               ///< identifies the study: spec plus the resolved base
+  std::vector<std::string> parameters; ///< the variables' pointers, continuous then discrete
+};
+
+/// Resolves and validates; throws InputError with paths into the study file.
+ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const SceneLoader& load,
+                                             const SceneLimits& limits = {});
+
+}  // namespace shelter
