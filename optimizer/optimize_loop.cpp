@@ -200,8 +200,26 @@ class Loop {
     return max_seen_ > 0 ? 2.0 * max_seen_ : 10.0;
   }
 
+  /// Distance in the unit box from a design to the best valid one so far (the box centre
+  /// before any): added to penalised values so that they slope back towards valid designs
+  /// instead of giving a local method a flat plateau.
+  double distance_to_valid(const json& params) const {
+    const json* ref = nullptr;
+    if (report_.best_search >= 0) ref = &report_.evaluations[report_.best_search].params;
+    for (const auto& e : report_.evaluations)
+      if (!ref && e.status == "complete" && std::isfinite(e.objective)) ref = &e.params;
+    double sq = 0;
+    for (const auto& v : spec_.variables) {
+      const double u = to_unit(v, params.value(v.pointer, 0.0));
+      const double r = ref ? to_unit(v, ref->value(v.pointer, 0.0)) : 0.5;
+      sq += (u - r) * (u - r);
+    }
+    return std::sqrt(sq);
+  }
+
   void score(Evaluation& e) {
     const auto objective = objective_value(spec_.objective, e.metrics);
+    const double away = distance_to_valid(e.params);
     e.constraints.clear();
     bool all_there = true, met = true;
     for (const auto& c : spec_.constraints) {
@@ -210,7 +228,7 @@ class Loop {
       met = met && g && *g <= 0;
       // Unknown: a pruned run or one skipped by a design constraint is neutral (0); a run
       // that went wrong counts as violated (1).
-      e.constraints.push_back(g ? *g : (e.status == "pruned" ? 0.0 : 1.0));
+      e.constraints.push_back(g ? *g : (e.status == "pruned" ? 0.0 : 1.0 + away));
     }
     if (e.status == "complete" && objective) {
       e.objective = *objective;
@@ -220,7 +238,7 @@ class Loop {
     } else if (e.status == "pruned" && std::isfinite(e.pruned_bound)) {
       e.objective = e.pruned_bound;  // a lower bound, already above the prune threshold
     } else {
-      e.objective = penalty();
+      e.objective = penalty() * (1.0 + away);
       if (e.status == "complete" && e.reason.empty())
         e.reason = "an objective metric is missing or not finite";
     }
@@ -234,7 +252,7 @@ class Loop {
     opt.set_upper_bounds(std::vector<double>(n, 1.0));
     opt.set_maxeval(spec_.max_evals);
     opt.set_xtol_rel(spec_.xtol_rel);
-    opt.set_xtol_abs(std::vector<double>(n, spec_.xtol_rel));
+    if (spec_.algorithm.rfind("GN_", 0) != 0) opt.set_xtol_abs(std::vector<double>(n, spec_.xtol_rel));
     std::vector<double> u(n);
     for (unsigned i = 0; i < n; ++i) u[i] = std::clamp(to_unit(spec_.variables[i], initial[i]), 0.0, 1.0);
     std::exception_ptr failure;  // an evaluator error, carried through NLopt's C callback

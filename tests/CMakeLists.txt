@@ -46,7 +46,8 @@ function(shelter_optimizer_test name label)
 endfunction()
 
 shelter_optimizer_test(optimizer_unit_tests unit
-  unit/optimizer_study_test.cpp)
+  unit/optimizer_study_test.cpp
+  unit/optimize_loop_test.cpp)
 
 shelter_optimizer_test(sweep_integration_tests integration
   integration/study_store_test.cpp

@@ -1,0 +1,262 @@
+// The optimisation loop driven through the evaluator interface by an analytic test double
+// that stands in for the solver: known optima under a constraint (COBYLA, DIRECT-L, BOBYQA in
+// AUGLAG), design constraints checked before a "simulation", penalised failures, forced stop,
+// determinism for a seed; and optimisation specs refused by JSON path.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "optimize_loop.h"
+#include "optimize_spec.h"
+
+namespace {
+
+using nlohmann::json;
+using shelter::Evaluation;
+using shelter::EvaluationRequest;
+
+/// Test double standing in for the solver: f = (x - 0.7)^2 + (y - 0.6)^2, g = x + y, and a
+/// design metric capacity_m3 = 2 - x known without "simulation". Designs with x > 1.8 come
+/// back unstable. It counts what it was asked to simulate.
+class AnalyticSolverDouble : public shelter::DesignEvaluator {
+ public:
+  std::map<std::string, double> design_metrics(const json& p) override {
+    return {{"capacity_m3", 2.0 - p.value("/x", 0.0)}};
+  }
+  Evaluation evaluate(const EvaluationRequest& r) override {
+    Evaluation e;
+    e.trial = static_cast<int>(requests.size());
+    e.params = r.params;
+    e.phase = r.phase;
+    e.run = r.run;
+    requests.push_back(r);
+    if (!r.skip_reason.empty()) {
+      e.status = "pruned";
+      e.reason = r.skip_reason;
+      return e;
+    }
+    ++simulations;
+    const double x = r.params.value("/x", 0.0), y = r.params.value("/y", 0.0);
+    if (x > 1.8) {
+      e.status = "unstable";
+      e.reason = "test double: unstable beyond x = 1.8";
+      return e;
+    }
+    e.status = "complete";
+    e.simulated = true;
+    e.metrics = {{"f", std::pow(x - 0.7, 2) + std::pow(y - 0.6, 2)}, {"g", x + y}};
+    return e;
+  }
+  void judged(const Evaluation& e) override { judged_objectives.push_back(e.objective); }
+
+  std::vector<EvaluationRequest> requests;  ///< every request, in order
+  std::vector<double> judged_objectives;    ///< what the loop made of each
+  int simulations = 0;                      ///< requests that were not skipped
+};
+
+json analytic_spec(const std::string& algorithm, int max_evals) {
+  return {{"kind", "optimize"},
+          {"name", "analytic"},
+          {"base_scene", "unused"},
+          {"variables", {{"/x", {{"min", -1.0}, {"max", 2.0}}}, {"/y", {{"min", -1.2}, {"max", 2.0}}}}},
+          {"objective", "f"},
+          {"constraints", {"g <= 1"}},
+          {"algorithm", algorithm},
+          {"max_evals", max_evals},
+          {"xtol_rel", 1e-7}};
+}
+
+struct Solved {
+  shelter::OptimizeReport report;
+  double x = NAN, y = NAN;
+};
+
+Solved solve(const json& doc, AnalyticSolverDouble& solver, const shelter::OptimizeOptions& o = {}) {
+  const auto spec = shelter::parse_optimize_spec(doc);
+  Solved s;
+  s.report = shelter::run_optimization(spec, shelter::initial_point(spec), solver, o);
+  if (s.report.best_search >= 0) {
+    const auto& best = s.report.evaluations[s.report.best_search];
+    s.x = best.params["/x"].get<double>();
+    s.y = best.params["/y"].get<double>();
+  }
+  return s;
+}
+
+// Known optimum: the projection of (0.7, 0.6) onto x + y = 1, i.e. (0.55, 0.45).
+constexpr double kXStar = 0.55, kYStar = 0.45;
+
+TEST(OptimizeLoop, CobylaReachesTheConstrainedOptimumOfTheTestDouble) {
+  AnalyticSolverDouble solver;
+  const Solved s = solve(analytic_spec("LN_COBYLA", 400), solver);
+  ASSERT_GE(s.report.best_search, 0) << s.report.status_text;
+  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3) << s.x << ", " << s.y << ": " << s.report.status_text;
+  EXPECT_LE(s.x + s.y, 1.0);  // the best design is feasible
+  EXPECT_EQ(s.report.status, "complete");
+  EXPECT_NE(s.report.runs[0].result.find("xtol_rel"), std::string::npos) << s.report.runs[0].result;
+  std::printf("COBYLA: design error %.3g, %zu evaluations\n", std::hypot(s.x - kXStar, s.y - kYStar),
+              s.report.evaluations.size());
+}
+
+// DIRECT-L is a global, locally biased box search: on the active constraint its boxes stop
+// dividing (xtol_rel) before the design is within 1e-3, but the optimum value is reached.
+TEST(OptimizeLoop, DirectLReachesTheConstrainedOptimumValueOfTheTestDouble) {
+  AnalyticSolverDouble solver;
+  json doc = analytic_spec("GN_ORIG_DIRECT_L", 4000);
+  doc["xtol_rel"] = 1e-12;
+  const Solved s = solve(doc, solver);
+  ASSERT_GE(s.report.best_search, 0) << s.report.status_text;
+  const double f_star = std::pow(kXStar - 0.7, 2) + std::pow(kYStar - 0.6, 2);
+  const double f = s.report.evaluations[s.report.best_search].objective;
+  EXPECT_LT(f - f_star, 1e-3);
+  EXPECT_GE(f, f_star - 1e-12);  // no feasible design does better than the optimum
+  EXPECT_LE(s.x + s.y, 1.0);
+  std::printf("DIRECT-L, active constraint: design error %.3g, objective error %.3g, %zu evaluations\n",
+              std::hypot(s.x - kXStar, s.y - kYStar), f - f_star, s.report.evaluations.size());
+}
+
+TEST(OptimizeLoop, DirectLReachesAnInteriorOptimumUnderAConstraintWithin1e3) {
+  AnalyticSolverDouble solver;
+  json doc = analytic_spec("GN_ORIG_DIRECT_L", 4000);
+  doc["xtol_rel"] = 1e-12;
+  doc["constraints"] = {"g <= 1.5"};  // the optimum (0.7, 0.6) lies inside
+  const Solved s = solve(doc, solver);
+  ASSERT_GE(s.report.best_search, 0) << s.report.status_text;
+  EXPECT_LT(std::hypot(s.x - 0.7, s.y - 0.6), 1e-3) << s.x << ", " << s.y;
+  std::printf("DIRECT-L, inactive constraint: design error %.3g, %zu evaluations\n",
+              std::hypot(s.x - 0.7, s.y - 0.6), s.report.evaluations.size());
+}
+
+TEST(OptimizeLoop, BobyqaRunsInsideAuglagWhenThereAreConstraints) {
+  AnalyticSolverDouble solver;
+  const Solved s = solve(analytic_spec("LN_BOBYQA", 2000), solver);
+  ASSERT_GE(s.report.best_search, 0) << s.report.status_text;
+  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-2) << s.x << ", " << s.y;
+}
+
+TEST(OptimizeLoop, DesignConstraintViolatedAtTheStartIsNeverSimulated) {
+  json doc = analytic_spec("LN_COBYLA", 200);
+  doc["variables"]["/x"]["initial"] = 1.5;  // capacity 0.5 < 0.9: infeasible at the start
+  doc["constraints"].push_back("capacity_m3 >= 0.9");
+  AnalyticSolverDouble solver;
+  const Solved s = solve(doc, solver);
+  ASSERT_FALSE(solver.requests.empty());
+  EXPECT_FALSE(solver.requests[0].skip_reason.empty());
+  EXPECT_NE(solver.requests[0].skip_reason.find("capacity_m3 >= 0.9"), std::string::npos);
+  int skipped = 0;
+  for (const auto& r : solver.requests) {
+    const double capacity = 2.0 - r.params["/x"].get<double>();
+    EXPECT_EQ(r.skip_reason.empty(), capacity >= 0.9) << "x = " << r.params["/x"];
+    skipped += !r.skip_reason.empty();
+  }
+  EXPECT_EQ(solver.simulations + skipped, static_cast<int>(solver.requests.size()));
+  // The design constraint is not active at the optimum, which is still found.
+  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3) << s.x << ", " << s.y << ": " << s.report.status_text;
+}
+
+TEST(OptimizeLoop, UnstableDesignsGetThePenaltyAndTheStudyGoesOn) {
+  json doc = analytic_spec("LN_COBYLA", 200);
+  doc["variables"]["/x"]["initial"] = 1.9;  // unstable at the start
+  doc["penalty"] = 50.0;
+  AnalyticSolverDouble solver;
+  const Solved s = solve(doc, solver);
+  const auto& first = s.report.evaluations.at(0);
+  EXPECT_EQ(first.status, "unstable");
+  EXPECT_FALSE(first.feasible);
+  // 50 plus 50 x the unit-box distance to the centre: sloping back to valid designs.
+  EXPECT_DOUBLE_EQ(first.objective, 50.0 * (1.0 + std::hypot((1.9 + 1.0) / 3.0 - 0.5, (0.4 + 1.2) / 3.2 - 0.5)));
+  EXPECT_DOUBLE_EQ(solver.judged_objectives.at(0), first.objective);
+  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3) << s.x << ", " << s.y << ": " << s.report.status_text;
+}
+
+TEST(OptimizeLoop, CancelIsAForcedStopReportedInWords) {
+  std::atomic<bool> cancel{false};
+  shelter::OptimizeOptions o;
+  o.cancel = &cancel;
+  o.on_evaluation = [&](const Evaluation&, const shelter::OptimizeProgress& p) {
+    if (p.evaluations == 3) cancel = true;
+  };
+  AnalyticSolverDouble solver;
+  const Solved s = solve(analytic_spec("LN_COBYLA", 200), solver, o);
+  EXPECT_EQ(s.report.evaluations.size(), 3u);
+  EXPECT_EQ(s.report.status, "cancelled");
+  EXPECT_NE(s.report.runs.at(0).result.find("forced stop"), std::string::npos)
+      << s.report.runs[0].result;
+}
+
+TEST(OptimizeLoop, DiscreteChoicesGiveOneRunEach) {
+  json doc = analytic_spec("LN_COBYLA", 30);
+  doc["variables"]["/k"] = {{"choices", {4, 6}}};
+  AnalyticSolverDouble solver;
+  const Solved s = solve(doc, solver);
+  ASSERT_EQ(s.report.runs.size(), 2u);
+  EXPECT_EQ(s.report.runs[0].choice["/k"], 4);
+  EXPECT_EQ(s.report.runs[1].choice["/k"], 6);
+  for (const auto& e : s.report.evaluations) EXPECT_EQ(e.params["/k"], e.run == 0 ? 4 : 6);
+}
+
+std::vector<std::string> sequence(unsigned seed) {
+  json doc = analytic_spec("GN_ISRES", 40);
+  doc["seed"] = seed;
+  AnalyticSolverDouble solver;
+  solve(doc, solver);
+  std::vector<std::string> out;
+  for (const auto& r : solver.requests) out.push_back(r.params.dump());
+  return out;
+}
+
+TEST(OptimizeLoop, SameSeedGivesTheSameSequenceAndAnotherSeedAnother) {
+  const auto a = sequence(7), b = sequence(7), c = sequence(8);
+  ASSERT_EQ(a.size(), 40u);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+std::vector<shelter::InputProblem> problems_of(const json& doc) {
+  try {
+    shelter::parse_optimize_spec(doc);
+  } catch (const shelter::InputError& e) {
+    return e.problems();
+  }
+  return {};
+}
+
+bool has(const std::vector<shelter::InputProblem>& ps, const std::string& path) {
+  for (const auto& p : ps)
+    if (p.path == path) return true;
+  return false;
+}
+
+TEST(OptimizeSpec, BadFieldsAreNamedByJsonPath) {
+  EXPECT_TRUE(problems_of(analytic_spec("LN_COBYLA", 10)).empty());
+  json doc = analytic_spec("LN_NEWUOA", 0);
+  doc["variables"]["/x"] = {{"min", 1.0}, {"max", 0.0}};
+  doc["variables"]["/y"]["initial"] = 5.0;
+  doc["constraints"] = {"g < 1", "h >= 2"};
+  doc["refine"] = {{"dp", -1}};
+  doc["pruning"] = {{"factor", 1.2}};  // f is not a max-type metric
+  const auto ps = problems_of(doc);
+  EXPECT_TRUE(has(ps, "/algorithm"));
+  EXPECT_TRUE(has(ps, "/max_evals"));
+  EXPECT_TRUE(has(ps, "/variables/~1x/max"));
+  EXPECT_TRUE(has(ps, "/variables/~1y/initial"));
+  EXPECT_TRUE(has(ps, "/constraints/0"));
+  EXPECT_FALSE(has(ps, "/constraints/1"));
+  EXPECT_TRUE(has(ps, "/refine/dp"));
+  EXPECT_TRUE(has(ps, "/refine/best"));
+  EXPECT_TRUE(has(ps, "/pruning"));
+}
+
+TEST(OptimizeSpec, ConstraintsReadBothDirections) {
+  shelter::MetricConstraint c;
+  ASSERT_TRUE(shelter::parse_metric_constraint("capacity_m3 >= 3.5e-3", c));
+  EXPECT_FALSE(c.upper);
+  EXPECT_DOUBLE_EQ(c.limit, 3.5e-3);
+  ASSERT_TRUE(shelter::parse_metric_constraint("ax_max_g<=0.2", c));
+  EXPECT_TRUE(c.upper);
+  EXPECT_EQ(c.metric, "ax_max_g");
+  EXPECT_FALSE(shelter::parse_metric_constraint("ax_max_g <= 0.2x", c));
+}
+
+}  // namespace
