@@ -74,8 +74,8 @@ class Loop {
     if (spec_.prune_factor && phase == "search" && best_search() && *best_search() > 0)
       req.prune_above = *spec_.prune_factor * *best_search();
     Evaluation e = ev_.evaluate(req);
-    if (e.status == "cancelled") {
-      stop_ = stop_ == Stop::None ? Stop::Cancelled : stop_;
+    if (e.status == "cancelled") {  // by the cancel flag, else by the max_wall_s deadline
+      stop_ = options_.cancel && options_.cancel->load() ? Stop::Cancelled : Stop::OutOfTime;
       throw nlopt::forced_stop();
     }
     for (const auto& [k, v] : req.design_metrics) e.metrics.emplace(k, v);

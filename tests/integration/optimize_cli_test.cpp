@@ -1,0 +1,285 @@
+// `shelter optimize` as a user runs it, on real SQLite files and real simulations of a tiny
+// fixed-shelter scene (about 700 fluid particles, 0.35 s simulated, 1-2 s a trial on one
+// thread): trials and best design stored, design constraints checked before a simulation,
+// pruning that leaves the best unchanged, determinism for a seed, forced stops, bad specs.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <thread>
+
+#include "support/cli_store_support.h"
+
+extern char** environ;
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using shelter::test::query_rows;
+using shelter::test::query_scalar;
+
+const char* const kBow = "/shelter/hull/bow/length";
+
+// The streamline quick preset made tiny: narrow channel, short column, dp 30 mm, 0.35 s.
+json tiny_study(const std::string& name, json variables) {
+  return {{"kind", "optimize"},
+          {"name", name},
+          {"base_scene", "paper_stream_fixed_quick"},
+          {"overrides",
+           {{"/domain/max/0", 1.25},
+            {"/domain/max/1", 0.2},
+            {"/fluid/columns/0/max/0", 0.5},
+            {"/fluid/columns/0/max/1", 0.2},
+            {"/shelter/position/0", 0.95},
+            {"/shelter/position/1", 0.1},
+            {"/time/end", 0.35},
+            {"/resolution/dp", 0.03},
+            {"/resolution/dp_body", 0.02}}},
+          {"variables", std::move(variables)},
+          {"objective", "fx_max"},
+          {"max_evals", 6}};
+}
+
+fs::path write_study(const fs::path& dir, const json& study) {
+  const fs::path f = dir / (study.value("name", std::string("bad")) + ".study.json");
+  std::ofstream(f) << study.dump(2);
+  return f;
+}
+
+shelter::test::CliResult optimize(const fs::path& study, const fs::path& db, const fs::path& dir) {
+  return shelter::test::run_shelter(
+      "optimize " + study.string() + " --db " + db.string() + " --threads 1", dir);
+}
+
+TEST(Optimize, ARealTinyStudyStoresEveryEvaluationAndABestDesign) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "real");
+  const fs::path db = dir / "o.db";
+  const fs::path study =
+      write_study(dir, tiny_study("bow", {{kBow, {{"min", 0.0}, {"max", 0.45}}}}));
+  const auto r = optimize(study, db, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const int trials = std::stoi(query_scalar(db, "SELECT count(*) FROM trials"));
+  EXPECT_GE(trials, 3);
+  EXPECT_LE(trials, 6);
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete' AND "
+                             "phase = 'search' AND feasible = 1"),
+            std::to_string(trials));
+  EXPECT_EQ(query_scalar(db, "SELECT count(DISTINCT number) FROM trials"), std::to_string(trials));
+  // The stored answer is the trial with the smallest fx_max.
+  const std::string best = query_scalar(
+      db, "SELECT t.number FROM trials t JOIN metrics m ON m.trial_id = t.id AND m.name = "
+          "'fx_max' ORDER BY m.value LIMIT 1");
+  EXPECT_EQ(query_scalar(db, "SELECT json_extract(result_json, '$.answer.trial') FROM studies"),
+            best);
+  EXPECT_EQ(query_scalar(db, "SELECT status FROM studies"), "complete");
+  EXPECT_NE(query_scalar(db, "SELECT status_text FROM studies").find("run 1: "), std::string::npos);
+  EXPECT_NE(r.output.find("best design (search): trial " + best), std::string::npos) << r.output;
+
+  // Run again: every trial replayed from the store, none simulated, none added.
+  const auto again = optimize(study, db, dir);
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials"), std::to_string(trials));
+  EXPECT_TRUE(std::regex_search(
+      again.output,
+      std::regex(": 0 simulated, [0-9]+ cache hits, " + std::to_string(trials) + " replayed")))
+      << again.output;
+  fs::remove_all(dir);
+}
+
+TEST(Optimize, ADesignConstraintViolatedAtTheStartIsNotSimulated) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "capacity");
+  const fs::path db = dir / "o.db";
+  json doc = tiny_study("capacity", {{kBow, {{"min", 0.0}, {"max", 0.45}, {"initial", 0.45}}}});
+  doc["constraints"] = {"capacity_m3 >= 0.0034"};  // the streamline bow of 0.45 L holds 0.00333
+  doc["max_evals"] = 5;
+  const auto r = optimize(write_study(dir, doc), db, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto first = query_rows(db, "SELECT status, reason, summary_json FROM trials WHERE number = 0");
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0][0], "pruned");
+  EXPECT_NE(first[0][1].find("capacity_m3 >= 0.0034 violated"), std::string::npos) << first[0][1];
+  EXPECT_EQ(first[0][2], "NULL");  // no run summary: nothing ran
+  // Every design below the capacity was skipped without a series; every other one ran.
+  const auto rows = query_rows(
+      db, "SELECT t.status, m.value, (SELECT count(*) FROM series s WHERE s.trial_id = t.id) "
+          "FROM trials t JOIN metrics m ON m.trial_id = t.id AND m.name = 'capacity_m3'");
+  ASSERT_EQ(rows.size(), std::stoul(query_scalar(db, "SELECT count(*) FROM trials")));
+  int ran = 0;
+  for (const auto& row : rows) {
+    const bool enough = std::stod(row[1]) >= 0.0034;
+    EXPECT_EQ(row[0], enough ? "complete" : "pruned") << row[1];
+    EXPECT_EQ(row[2], enough ? "1" : "0") << row[1];
+    ran += enough;
+  }
+  EXPECT_GE(ran, 1);
+  EXPECT_GE(std::stod(query_scalar(
+                db, "SELECT json_extract(result_json, '$.answer.metrics.capacity_m3') FROM studies")),
+            0.0034);
+  fs::remove_all(dir);
+}
+
+TEST(Optimize, PruningStopsWorseRunsEarlyAndLeavesTheBestUnchanged) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "prune");
+  // Three shapes, the best first: the rectangular bow (0.0) and the short one then exceed
+  // the streamline's fx_max while the bore hits them.
+  const json shapes = {{kBow, {{"choices", {0.45, 0.0, 0.1}}}}};
+  json plain = tiny_study("plain", shapes), pruned = tiny_study("pruned", shapes);
+  pruned["pruning"] = {{"factor", 1.0}};
+  const fs::path db_plain = dir / "plain.db", db_pruned = dir / "pruned.db";
+  ASSERT_EQ(optimize(write_study(dir, plain), db_plain, dir).code, 0);
+  const auto r = optimize(write_study(dir, pruned), db_pruned, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(query_scalar(db_plain, "SELECT count(*) FROM trials WHERE status = 'complete'"), "3");
+  const int n_pruned =
+      std::stoi(query_scalar(db_pruned, "SELECT count(*) FROM trials WHERE status = 'pruned'"));
+  EXPECT_GE(n_pruned, 1) << r.output;
+  const std::string answer = "SELECT json_extract(result_json, '$.answer.trial'), "
+                             "json_extract(result_json, '$.answer.objective') FROM studies";
+  EXPECT_EQ(query_rows(db_plain, answer), query_rows(db_pruned, answer));
+  // Each pruned run stopped early (fewer series rows than its full run), at a running max
+  // above the best and never above the full run's fx_max (the bound is exact).
+  const auto rows = query_rows(
+      db_pruned, "SELECT t.number, s.row_count, m.value FROM trials t JOIN series s ON "
+                 "s.trial_id = t.id JOIN metrics m ON m.trial_id = t.id AND m.name = "
+                 "'fx_max_so_far' WHERE t.status = 'pruned'");
+  ASSERT_EQ(rows.size(), static_cast<std::size_t>(n_pruned));
+  const double best = std::stod(query_rows(db_plain, answer).at(0).at(1));
+  for (const auto& row : rows) {
+    const std::string where = " WHERE t.number = " + row[0];
+    const auto full = query_rows(
+        db_plain, "SELECT s.row_count, m.value FROM trials t JOIN series s ON s.trial_id = t.id "
+                  "JOIN metrics m ON m.trial_id = t.id AND m.name = 'fx_max'" + where);
+    ASSERT_EQ(full.size(), 1u);
+    EXPECT_LT(std::stoi(row[1]), std::stoi(full[0][0]));
+    EXPECT_GT(std::stod(row[2]), best);
+    EXPECT_LE(std::stod(row[2]), std::stod(full[0][1]) * (1 + 1e-12));
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Optimize, TheSameSeedGivesTheSameTrialSequence) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "seed");
+  json doc = tiny_study("isres", {{kBow, {{"min", 0.0}, {"max", 0.45}}}});
+  doc["algorithm"] = "GN_ISRES";  // stochastic: the seed decides the designs
+  doc["max_evals"] = 3;
+  doc["seed"] = 11;
+  const fs::path a = dir / "a.db", b = dir / "b.db", c = dir / "c.db";
+  const fs::path study = write_study(dir, doc);
+  ASSERT_EQ(optimize(study, a, dir).code, 0);
+  ASSERT_EQ(optimize(study, b, dir).code, 0);
+  doc["seed"] = 12;
+  ASSERT_EQ(optimize(write_study(dir, doc), c, dir).code, 0);
+  const std::string seq =
+      "SELECT number, phase, params_json, scene_hash, status, objective FROM trials ORDER BY number";
+  const auto rows_a = query_rows(a, seq);
+  ASSERT_EQ(rows_a.size(), 3u);
+  EXPECT_EQ(rows_a, query_rows(b, seq));
+  const std::string designs = "SELECT params_json FROM trials ORDER BY number";
+  EXPECT_NE(query_rows(a, designs), query_rows(c, designs));
+  fs::remove_all(dir);
+}
+
+TEST(Optimize, MaxWallIsAForcedStopReportedInTheStudyStatus) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "wall");
+  const fs::path db = dir / "o.db";
+  json doc = tiny_study("wall", {{kBow, {{"min", 0.0}, {"max", 0.45}}}});
+  doc["max_wall_s"] = 0.5;  // less than one trial
+  const auto r = optimize(write_study(dir, doc), db, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(query_scalar(db, "SELECT status FROM studies"), "out of time");
+  EXPECT_NE(query_scalar(db, "SELECT status_text FROM studies").find("max_wall_s reached (NLopt forced stop)"),
+            std::string::npos);
+  EXPECT_EQ(query_scalar(db, "SELECT group_concat(status) FROM trials"), "cancelled");
+  fs::remove_all(dir);
+}
+
+TEST(Optimize, InterruptedThenRerunReplaysAndFinishes) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "sigint");
+  const fs::path db = dir / "o.db";
+  json doc = tiny_study("sigint", {{kBow, {{"min", 0.0}, {"max", 0.45}}}});
+  doc["max_evals"] = 4;
+  const fs::path study = write_study(dir, doc);
+  const std::string log = (dir / "interrupted.log").string();
+  const std::string bin = SHELTER_BINARY, file = study.string(), dbs = db.string();
+  std::vector<const char*> argv = {bin.c_str(), "optimize", file.c_str(), "--db",
+                                   dbs.c_str(), "--threads", "1",         nullptr};
+  posix_spawn_file_actions_t io;
+  posix_spawn_file_actions_init(&io);
+  posix_spawn_file_actions_addopen(&io, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&io, 1, 2);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, bin.c_str(), &io, nullptr, const_cast<char**>(argv.data()), environ),
+            0);
+  posix_spawn_file_actions_destroy(&io);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'running' AND number = 1") !=
+             "1" &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_EQ(kill(pid, SIGINT), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << shelter::test::file_text(log);
+  EXPECT_EQ(WEXITSTATUS(status), 130) << shelter::test::file_text(log);
+  EXPECT_EQ(query_scalar(db, "SELECT status FROM studies"), "cancelled");
+  EXPECT_NE(query_scalar(db, "SELECT status_text FROM studies").find("cancelled (NLopt forced stop)"),
+            std::string::npos);
+  EXPECT_EQ(query_scalar(db, "SELECT status FROM trials WHERE number = 1"), "cancelled");
+
+  const auto r = optimize(study, db, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("1 replayed"), std::string::npos) << r.output;
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'"), "4");
+  EXPECT_EQ(query_scalar(db, "SELECT status FROM studies"), "complete");
+  fs::remove_all(dir);
+}
+
+TEST(Optimize, MalformedStudiesAreRefusedByPathAndWriteNothing) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "bad");
+  const fs::path db = dir / "o.db";
+  const json bow = {{kBow, {{"min", 0.0}, {"max", 0.45}}}};
+  std::vector<std::pair<json, std::string>> cases;
+  json c = tiny_study("bad", bow);
+  c["objective"] = "fx_maxx";
+  cases.push_back({c, "error: /objective: unknown metric \"fx_maxx\""});
+  cases.push_back({tiny_study("bad", {{"/shelter/hull/nose", {{"min", 0}, {"max", 1}}}}),
+                   "error: /variables/~1shelter~1hull~1nose: does not name a field"});
+  c = tiny_study("bad", bow);
+  c["objective"] = "support_max_star";
+  c["pruning"] = {{"factor", 1.5}};
+  cases.push_back({c, "error: /pruning: needs an objective of one max-type metric"});
+  c = tiny_study("bad", bow);
+  c["constraints"] = {"roll_max_deg < 3"};
+  cases.push_back({c, "error: /constraints/0: must read"});
+  c = tiny_study("bad", {{kBow, {{"min", 0.0}, {"max", 0.45}, {"initial", 0.9}}}});
+  cases.push_back({c, "error: /variables/~1shelter~1hull~1bow~1length/initial: must lie within"});
+  c = tiny_study("bad", bow);
+  c["fidelity"] = {{"dp", 0.5}};
+  cases.push_back({c, "error: /fidelity: the initial design"});
+  for (const auto& [doc, expected] : cases) {
+    const auto r = optimize(write_study(dir, doc), db, dir);
+    EXPECT_EQ(r.code, 2) << r.output;
+    EXPECT_NE(r.output.find(expected), std::string::npos) << "expected: " << expected << "\n"
+                                                          << r.output;
+    EXPECT_FALSE(fs::exists(db)) << expected;
+  }
+  // A sweep refuses an optimisation study and says which command runs it.
+  const auto r = shelter::test::run_shelter(
+      "sweep " + write_study(dir, tiny_study("opt", bow)).string() + " --db " + db.string(), dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("error: /kind: is \"optimize\": run it with `shelter optimize`"),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(db));
+  fs::remove_all(dir);
+}
+
+}  // namespace
