@@ -43,13 +43,18 @@ int show(StudyStore& store, const StudyRecord& s) {
   std::printf("study     %lld %s (%s), created %s\n", static_cast<long long>(s.id), s.name.c_str(),
               s.kind.c_str(), date_text(s.created_at).c_str());
   std::printf(
-      "trials    %d: %d complete (%d cache hits), %d unstable, %d failed, %d queued, "
+      "trials    %d: %d complete (%d cache hits), %d unstable, %d failed, %d pruned, %d queued, "
       "%d running, %d cancelled\n",
-      c.total, c.complete, c.cache_hits, c.unstable, c.failed, c.queued, c.running, c.cancelled);
+      c.total, c.complete, c.cache_hits, c.unstable, c.failed, c.pruned, c.queued, c.running,
+      c.cancelled);
+  if (!s.status.empty()) std::printf("status    %s: %s\n", s.status.c_str(), s.status_text.c_str());
   const auto trials = store.trials(s.id, false);
   const auto metrics = export_metric_names(s, trials);
   for (const auto& t : trials) {
     std::printf("%-4d %-10s", t.number, t.status.c_str());
+    if (t.phase != "grid")
+      std::printf(" %-6s objective=%.6g%s", t.phase.c_str(), t.objective,
+                  t.feasible ? "" : " infeasible");
     for (const auto& p : s.parameters)
       std::printf(" %s=%s", p.c_str(), t.params.contains(p) ? t.params[p].dump().c_str() : "");
     for (const auto& m : metrics)

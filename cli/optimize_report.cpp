@@ -56,9 +56,14 @@ void print_design(const char* title, const Evaluation& e, const OptimizeSpec& sp
 }
 
 json design_json(const Evaluation& e) {
-  return {{"trial", e.trial},       {"phase", e.phase},         {"params", e.params},
-          {"status", e.status},     {"objective", e.objective}, {"feasible", e.feasible},
-          {"fidelity_dp", e.fidelity_dp}, {"metrics", e.metrics}};
+  return {{"trial", e.trial},
+          {"phase", e.phase},
+          {"params", e.params},
+          {"status", e.status},
+          {"objective", e.objective},
+          {"feasible", e.feasible},
+          {"fidelity_dp", e.fidelity_dp},
+          {"metrics", e.metrics}};
 }
 
 }  // namespace
@@ -89,9 +94,10 @@ void print_report(const OptimizeReport& r, const OptimizeSpec& spec, long long s
   std::printf("\nstudy %lld %s: %s in %.1f s\n", study_id, spec.name.c_str(), r.status.c_str(),
               r.wall_s);
   std::printf("  %s\n", r.status_text.c_str());
-  std::printf("  %zu evaluations: %d simulated, %d cache hits, %d replayed, %d pruned, %d not "
-              "simulated (design constraint)\n",
-              r.evaluations.size(), simulated, cached, replayed, pruned, skipped);
+  std::printf(
+      "  %zu evaluations: %d simulated, %d cache hits, %d replayed, %d pruned, %d not "
+      "simulated (design constraint)\n",
+      r.evaluations.size(), simulated, cached, replayed, pruned, skipped);
   if (r.best_search < 0) {
     std::printf("no feasible design found\n");
     return;
@@ -106,7 +112,9 @@ void print_report(const OptimizeReport& r, const OptimizeSpec& spec, long long s
 }
 
 json report_json(const OptimizeReport& r, const OptimizeSpec&) {
-  json out = {{"status", r.status}, {"status_text", r.status_text}, {"wall_s", r.wall_s},
+  json out = {{"status", r.status},
+              {"status_text", r.status_text},
+              {"wall_s", r.wall_s},
               {"evaluations", r.evaluations.size()}};
   if (r.answer >= 0) out["answer"] = design_json(r.evaluations[r.answer]);
   if (r.best_search >= 0) out["best_search"] = design_json(r.evaluations[r.best_search]);
@@ -114,7 +122,8 @@ json report_json(const OptimizeReport& r, const OptimizeSpec&) {
   for (int i : r.refined) out["refined"].push_back(design_json(r.evaluations[i]));
   out["runs"] = json::array();
   for (const auto& run : r.runs)
-    out["runs"].push_back({{"choice", run.choice}, {"result", run.result},
+    out["runs"].push_back({{"choice", run.choice},
+                           {"result", run.result},
                            {"evaluations", run.evaluations},
                            {"best_trial", run.best >= 0 ? r.evaluations[run.best].trial : -1}});
   return out;

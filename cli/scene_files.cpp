@@ -22,7 +22,8 @@ std::string resolve_scene_path(const std::string& arg) {
   return arg;
 }
 
-std::function<nlohmann::json(const std::string&)> study_scene_loader(const std::string& study_file) {
+std::function<nlohmann::json(const std::string&)> study_scene_loader(
+    const std::string& study_file) {
   const auto dir = fs::path(study_file).parent_path();
   return [dir](const std::string& name) {
     const auto local = dir / name;
@@ -35,7 +36,8 @@ std::vector<std::string> preset_names() {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(scenes_dir(), ec))
-    if (e.is_regular_file() && e.path().extension() == ".json") names.push_back(e.path().stem().string());
+    if (e.is_regular_file() && e.path().extension() == ".json")
+      names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }

@@ -13,12 +13,27 @@ std::optional<double> metric(const std::map<std::string, double>& metrics, const
   return it->second;
 }
 
-constexpr const char* kKnownMetrics[] = {
-    "fx_max",        "fx_mean",          "fx_max_star",      "fx_mean_star",  "fx_max_raw",
-    "support_max",   "support_mean",     "support_max_star", "support_mean_star",
-    "ax_max_g",      "roll_max_deg",     "pitch_max_deg",    "capacity_m3",   "h2",
-    "u2",            "a_front_m2",       "impact_start_s",   "tension_max",   "lines_broken",
-    "front_x_max",   "front_x_final"};
+constexpr const char* kKnownMetrics[] = {"fx_max",
+                                         "fx_mean",
+                                         "fx_max_star",
+                                         "fx_mean_star",
+                                         "fx_max_raw",
+                                         "support_max",
+                                         "support_mean",
+                                         "support_max_star",
+                                         "support_mean_star",
+                                         "ax_max_g",
+                                         "roll_max_deg",
+                                         "pitch_max_deg",
+                                         "capacity_m3",
+                                         "h2",
+                                         "u2",
+                                         "a_front_m2",
+                                         "impact_start_s",
+                                         "tension_max",
+                                         "lines_broken",
+                                         "front_x_max",
+                                         "front_x_final"};
 
 }  // namespace
 

@@ -19,10 +19,10 @@ struct PruneRule {
 
 /// How a watched run ended.
 struct GuardedRun {
-  RunResult result;            ///< the result (partial when stopped early)
-  bool pruned = false;         ///< stopped by the prune rule
-  bool cancelled = false;      ///< stopped by the cancel flag or the deadline
-  double bound = NAN;          ///< pruned: the running max of the metric at the stop
+  RunResult result;        ///< the result (partial when stopped early)
+  bool pruned = false;     ///< stopped by the prune rule
+  bool cancelled = false;  ///< stopped by the cancel flag or the deadline
+  double bound = NAN;      ///< pruned: the running max of the metric at the stop
 };
 
 /// Runs `scene` on `threads` threads to its end unless stopped.

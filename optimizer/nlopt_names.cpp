@@ -42,7 +42,8 @@ bool nlopt_native_constraints(const std::string& name) {
 nlopt::opt make_nlopt(const std::string& name, unsigned dimension, bool constrained, double xtol) {
   const auto it = algorithms().find(name);
   if (it == algorithms().end()) throw std::invalid_argument("unknown NLopt algorithm " + name);
-  if (!constrained || it->second.native_constraints) return nlopt::opt(it->second.algorithm, dimension);
+  if (!constrained || it->second.native_constraints)
+    return nlopt::opt(it->second.algorithm, dimension);
   nlopt::opt outer(nlopt::AUGLAG, dimension);
   nlopt::opt local(it->second.algorithm, dimension);
   local.set_xtol_rel(xtol);

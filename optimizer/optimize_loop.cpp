@@ -84,7 +84,8 @@ class Loop {
     report_.evaluations.push_back(e);
     const int index = static_cast<int>(report_.evaluations.size()) - 1;
     if (e.feasible && phase == "search" &&
-        (report_.best_search < 0 || e.objective < report_.evaluations[report_.best_search].objective))
+        (report_.best_search < 0 ||
+         e.objective < report_.evaluations[report_.best_search].objective))
       report_.best_search = index;
     progress_.evaluations = index + 1;
     progress_.best_feasible = best_search();
@@ -119,7 +120,8 @@ class Loop {
     summary.evaluations = static_cast<int>(report_.evaluations.size() - first);
     for (std::size_t i = first; i < report_.evaluations.size(); ++i) {
       const Evaluation& e = report_.evaluations[i];
-      if (e.feasible && (summary.best < 0 || e.objective < report_.evaluations[summary.best].objective))
+      if (e.feasible &&
+          (summary.best < 0 || e.objective < report_.evaluations[summary.best].objective))
         summary.best = static_cast<int>(i);
     }
     report_.runs.push_back(summary);
@@ -156,7 +158,8 @@ class Loop {
   OptimizeReport finish() {
     for (int i : report_.refined)
       if (report_.evaluations[i].feasible &&
-          (report_.answer < 0 || report_.evaluations[i].objective < report_.evaluations[report_.answer].objective))
+          (report_.answer < 0 ||
+           report_.evaluations[i].objective < report_.evaluations[report_.answer].objective))
         report_.answer = i;
     if (report_.answer < 0) report_.answer = report_.best_search;
     report_.status = stop_ == Stop::Cancelled   ? "cancelled"
@@ -167,8 +170,8 @@ class Loop {
       if (!report_.status_text.empty()) report_.status_text += "; ";
       report_.status_text += "run " + std::to_string(r + 1);
       if (!s.choice.empty()) report_.status_text += " (" + describe(s.choice) + ")";
-      report_.status_text += ": " + s.result + " after " + std::to_string(s.evaluations) +
-                             " evaluations";
+      report_.status_text +=
+          ": " + s.result + " after " + std::to_string(s.evaluations) + " evaluations";
     }
     if (spec_.refine_best > 0)
       report_.status_text += "; refined " + std::to_string(report_.refined.size()) + " of " +
@@ -252,9 +255,11 @@ class Loop {
     opt.set_upper_bounds(std::vector<double>(n, 1.0));
     opt.set_maxeval(spec_.max_evals);
     opt.set_xtol_rel(spec_.xtol_rel);
-    if (spec_.algorithm.rfind("GN_", 0) != 0) opt.set_xtol_abs(std::vector<double>(n, spec_.xtol_rel));
+    if (spec_.algorithm.rfind("GN_", 0) != 0)
+      opt.set_xtol_abs(std::vector<double>(n, spec_.xtol_rel));
     std::vector<double> u(n);
-    for (unsigned i = 0; i < n; ++i) u[i] = std::clamp(to_unit(spec_.variables[i], initial[i]), 0.0, 1.0);
+    for (unsigned i = 0; i < n; ++i)
+      u[i] = std::clamp(to_unit(spec_.variables[i], initial[i]), 0.0, 1.0);
     std::exception_ptr failure;  // an evaluator error, carried through NLopt's C callback
     struct Memo {  // the point last evaluated: NLopt asks for its constraints separately
       std::function<void(const std::vector<double>&)> evaluate;
@@ -333,7 +338,8 @@ class Loop {
 }  // namespace
 
 std::vector<double> initial_point(
-    const OptimizeSpec& spec, const std::function<std::optional<double>(const std::string&)>& start) {
+    const OptimizeSpec& spec,
+    const std::function<std::optional<double>(const std::string&)>& start) {
   std::vector<double> x;
   for (const auto& v : spec.variables) {
     std::optional<double> s = v.initial;

@@ -16,10 +16,10 @@ namespace shelter {
 
 /// Progress after an evaluation.
 struct OptimizeProgress {
-  int evaluations = 0;                 ///< evaluations so far
-  int planned = 0;                     ///< evaluations at most (max_evals per run + refine)
-  std::optional<double> best_feasible; ///< best feasible objective of the search so far
-  double elapsed_s = 0;                ///< wall time so far (s)
+  int evaluations = 0;                  ///< evaluations so far
+  int planned = 0;                      ///< evaluations at most (max_evals per run + refine)
+  std::optional<double> best_feasible;  ///< best feasible objective of the search so far
+  double elapsed_s = 0;                 ///< wall time so far (s)
 };
 
 /// How the loop is driven.
@@ -31,10 +31,10 @@ struct OptimizeOptions {
 
 /// One NLopt run (one combination of the discrete choices).
 struct RunSummary {
-  nlohmann::json choice;    ///< {pointer: value} of the discrete variables
-  std::string result;       ///< how it ended, in words (NLopt's code or ours)
-  int evaluations = 0;      ///< evaluations it made
-  int best = -1;            ///< index of its best feasible evaluation, -1 when none
+  nlohmann::json choice;  ///< {pointer: value} of the discrete variables
+  std::string result;     ///< how it ended, in words (NLopt's code or ours)
+  int evaluations = 0;    ///< evaluations it made
+  int best = -1;          ///< index of its best feasible evaluation, -1 when none
 };
 
 /// Everything the loop did.
@@ -51,9 +51,9 @@ struct OptimizeReport {
 
 /// The starting values of the continuous variables: each variable's `initial`, else the value
 /// `start` gives for its pointer (the study's initial scene), else the centre of its range.
-std::vector<double> initial_point(const OptimizeSpec& spec,
-                                  const std::function<std::optional<double>(const std::string&)>&
-                                      start = nullptr);
+std::vector<double> initial_point(
+    const OptimizeSpec& spec,
+    const std::function<std::optional<double>(const std::string&)>& start = nullptr);
 
 /// Runs the study against `evaluator`; throws only what the evaluator throws (store errors).
 OptimizeReport run_optimization(const OptimizeSpec& spec, const std::vector<double>& initial,

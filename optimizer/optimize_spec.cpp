@@ -62,8 +62,9 @@ void read_variables(const json& doc, std::vector<InputProblem>& problems, Optimi
   }
   const json& vars = doc["variables"];
   if (!vars.is_object() || vars.empty()) {
-    problems.push_back({"/variables", "must be a non-empty object of {\"/json/pointer\": "
-                                      "{min, max[, initial, scale]} or {choices}}"});
+    problems.push_back({"/variables",
+                        "must be a non-empty object of {\"/json/pointer\": "
+                        "{min, max[, initial, scale]} or {choices}}"});
     return;
   }
   for (const auto& [ptr, v] : vars.items()) {
@@ -94,8 +95,9 @@ void read_variables(const json& doc, std::vector<InputProblem>& problems, Optimi
 
 void read_objective(const json& doc, std::vector<InputProblem>& problems, OptimizeSpec& spec) {
   if (!doc.contains("objective")) {
-    problems.push_back({"/objective", "required: a metric name or a list of {metric, weight, "
-                                      "scale}"});
+    problems.push_back({"/objective",
+                        "required: a metric name or a list of {metric, weight, "
+                        "scale}"});
     return;
   }
   const json& o = doc["objective"];
@@ -104,8 +106,9 @@ void read_objective(const json& doc, std::vector<InputProblem>& problems, Optimi
     return;
   }
   if (!o.is_array() || o.empty()) {
-    problems.push_back({"/objective", "must be a metric name or a non-empty list of {metric, "
-                                      "weight, scale}"});
+    problems.push_back({"/objective",
+                        "must be a metric name or a non-empty list of {metric, "
+                        "weight, scale}"});
     return;
   }
   for (std::size_t i = 0; i < o.size(); ++i) {
@@ -131,8 +134,9 @@ void read_constraints(const json& doc, std::vector<InputProblem>& problems, Opti
   if (!doc.contains("constraints")) return;
   const json& c = doc["constraints"];
   if (!c.is_array()) {
-    problems.push_back({"/constraints", "must be a list of \"metric <= value\" or "
-                                        "\"metric >= value\""});
+    problems.push_back({"/constraints",
+                        "must be a list of \"metric <= value\" or "
+                        "\"metric >= value\""});
     return;
   }
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -182,7 +186,8 @@ void read_run_controls(const json& doc, std::vector<InputProblem>& problems, Opt
   if (reader.nullable_number(doc, "max_wall_s", "", wall) && wall)
     reader.positive(*wall, "/max_wall_s");
   spec.max_wall_s = wall;
-  if (reader.number(doc, "xtol_rel", "", spec.xtol_rel)) reader.positive(spec.xtol_rel, "/xtol_rel");
+  if (reader.number(doc, "xtol_rel", "", spec.xtol_rel))
+    reader.positive(spec.xtol_rel, "/xtol_rel");
   double seed = 0;
   if (reader.number(doc, "seed", "", seed) &&
       (seed < 0 || seed > 4294967295.0 || seed != std::floor(seed)))
@@ -259,11 +264,11 @@ OptimizeSpec parse_optimize_spec(const json& doc) {
   OptimizeSpec spec;
   spec.source = doc;
   JsonReader reader(problems);
-  if (!reader.object(doc, "",
-                     {"kind", "name", "description", "base_scene", "overrides", "variables",
-                      "objective", "constraints", "algorithm", "max_evals", "max_wall_s",
-                      "xtol_rel", "seed", "initial", "penalty", "fidelity", "refine", "pruning",
-                      "record"}))
+  if (!reader.object(
+          doc, "",
+          {"kind", "name", "description", "base_scene", "overrides", "variables", "objective",
+           "constraints", "algorithm", "max_evals", "max_wall_s", "xtol_rel", "seed", "initial",
+           "penalty", "fidelity", "refine", "pruning", "record"}))
     throw InputError(problems.empty() ? std::vector<InputProblem>{{"", "must be an object"}}
                                       : problems);
   std::string kind;

@@ -52,27 +52,27 @@ struct Fidelity {
 
 /// The optimisation study as written.
 struct OptimizeSpec {
-  std::string name;                             ///< short identifier
-  std::string description;                      ///< free text
-  nlohmann::json base_scene;                    ///< preset name or file (string), or inline scene
-  std::vector<Override> overrides;              ///< applied to the base scene first
-  std::vector<ContinuousVariable> variables;    ///< searched by NLopt, in key order
-  std::vector<DiscreteVariable> choices;        ///< enumerated, in key order
-  std::vector<ObjectiveTerm> objective;         ///< minimised: the sum of the terms
-  std::vector<MetricConstraint> constraints;    ///< every one must hold
-  std::string algorithm = "LN_COBYLA";          ///< NLopt algorithm name
-  int max_evals = 30;                           ///< evaluations per NLopt run
-  std::optional<double> max_wall_s;             ///< wall budget of the whole study (s)
-  double xtol_rel = 1e-3;                       ///< relative tolerance on the design
-  unsigned seed = 0;                            ///< NLopt's random seed
-  std::string initial = "center";               ///< "center" or a scene whose values start
-  std::optional<double> penalty;                ///< value given to NLopt for a failed design
-  Fidelity fidelity;                            ///< resolution of the search
-  int refine_best = 0;                          ///< designs re-run at the refine fidelity
-  Fidelity refine;                              ///< resolution of the refinement
-  std::optional<double> prune_factor;           ///< prune when the running max > factor * best
-  std::vector<std::string> record;              ///< metrics shown per trial (empty = all)
-  nlohmann::json source;                        ///< the document as read
+  std::string name;                           ///< short identifier
+  std::string description;                    ///< free text
+  nlohmann::json base_scene;                  ///< preset name or file (string), or inline scene
+  std::vector<Override> overrides;            ///< applied to the base scene first
+  std::vector<ContinuousVariable> variables;  ///< searched by NLopt, in key order
+  std::vector<DiscreteVariable> choices;      ///< enumerated, in key order
+  std::vector<ObjectiveTerm> objective;       ///< minimised: the sum of the terms
+  std::vector<MetricConstraint> constraints;  ///< every one must hold
+  std::string algorithm = "LN_COBYLA";        ///< NLopt algorithm name
+  int max_evals = 30;                         ///< evaluations per NLopt run
+  std::optional<double> max_wall_s;           ///< wall budget of the whole study (s)
+  double xtol_rel = 1e-3;                     ///< relative tolerance on the design
+  unsigned seed = 0;                          ///< NLopt's random seed
+  std::string initial = "center";             ///< "center" or a scene whose values start
+  std::optional<double> penalty;              ///< value given to NLopt for a failed design
+  Fidelity fidelity;                          ///< resolution of the search
+  int refine_best = 0;                        ///< designs re-run at the refine fidelity
+  Fidelity refine;                            ///< resolution of the refinement
+  std::optional<double> prune_factor;         ///< prune when the running max > factor * best
+  std::vector<std::string> record;            ///< metrics shown per trial (empty = all)
+  nlohmann::json source;                      ///< the document as read
 
   /// The single metric of a one-term objective, else "".
   std::string single_metric() const;

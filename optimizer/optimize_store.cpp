@@ -51,14 +51,16 @@ std::int64_t OptimizeStore::open_study(const std::string& name, const json& spec
     tx.commit();
     return id;
   }
-  SqliteStmt ins(db,
-                 "INSERT INTO studies (name, kind, spec_json, spec_hash, parameters_json, "
-                 "record_json, created_at, status) VALUES (?, 'optimize', ?, ?, ?, ?, ?, 'running') "
-                 "RETURNING id");
+  SqliteStmt ins(
+      db,
+      "INSERT INTO studies (name, kind, spec_json, spec_hash, parameters_json, "
+      "record_json, created_at, status) VALUES (?, 'optimize', ?, ?, ?, ?, ?, 'running') "
+      "RETURNING id");
   ins.bind(1, name).bind(2, spec.dump()).bind(3, spec_hash).bind(4, json(parameters).dump());
   ins.bind(5, json(record).dump());
-  ins.bind(6, std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-                  .count());
+  ins.bind(
+      6,
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count());
   ins.step();
   const std::int64_t id = ins.integer(0);
   ins.reset();

@@ -26,13 +26,13 @@ struct StoredTrial {
 
 /// A new trial: what it is and where it belongs.
 struct NewTrial {
-  int number = 0;             ///< position in the study's sequence
-  nlohmann::json params;      ///< the design
-  nlohmann::json scene;       ///< the resolved scene
-  std::string scene_hash;     ///< its hash
-  double fidelity_dp = 0;     ///< its particle spacing (m)
-  std::string phase;          ///< "search" or "refine"
-  int run = 0;                ///< NLopt run (discrete combination)
+  int number = 0;          ///< position in the study's sequence
+  nlohmann::json params;   ///< the design
+  nlohmann::json scene;    ///< the resolved scene
+  std::string scene_hash;  ///< its hash
+  double fidelity_dp = 0;  ///< its particle spacing (m)
+  std::string phase;       ///< "search" or "refine"
+  int run = 0;             ///< NLopt run (discrete combination)
 };
 
 /// Optimisation statements on the study store's connection.

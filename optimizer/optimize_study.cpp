@@ -13,7 +13,8 @@ namespace {
 void check_metric(const std::string& metric, const std::string& path,
                   std::vector<InputProblem>& problems) {
   if (!is_known_metric(metric))
-    problems.push_back({path, "unknown metric \"" + metric + "\" (known: " + known_metric_names() + ")"});
+    problems.push_back(
+        {path, "unknown metric \"" + metric + "\" (known: " + known_metric_names() + ")"});
 }
 
 /// The initial values a named scene gives the variables; problems under /initial.
@@ -61,19 +62,20 @@ ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const Sce
   for (const auto& v : spec.variables) {
     study.parameters.push_back(v.pointer);
     if (!study_field_exists(base, v.pointer))
-      problems.push_back({"/variables/" + pointer_escape(v.pointer),
-                          "does not name a field of the base scene"});
+      problems.push_back(
+          {"/variables/" + pointer_escape(v.pointer), "does not name a field of the base scene"});
   }
   for (const auto& c : spec.choices) {
     study.parameters.push_back(c.pointer);
     if (!study_field_exists(base, c.pointer))
-      problems.push_back({"/variables/" + pointer_escape(c.pointer),
-                          "does not name a field of the base scene"});
+      problems.push_back(
+          {"/variables/" + pointer_escape(c.pointer), "does not name a field of the base scene"});
   }
   for (std::size_t i = 0; i < spec.objective.size(); ++i)
     check_metric(spec.objective[i].metric,
-                 spec.source["objective"].is_string() ? "/objective"
-                                                      : "/objective/" + std::to_string(i) + "/metric",
+                 spec.source["objective"].is_string()
+                     ? "/objective"
+                     : "/objective/" + std::to_string(i) + "/metric",
                  problems);
   for (std::size_t i = 0; i < spec.constraints.size(); ++i)
     check_metric(spec.constraints[i].metric, "/constraints/" + std::to_string(i), problems);
@@ -103,8 +105,9 @@ ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const Sce
     }
     const bool refine = spec.refine_best > 0;
     for (int phase = 0; phase < (refine ? 2 : 1); ++phase) {
-      const std::string where = phase == 0 ? (spec.fidelity.dp || spec.fidelity.dp_body ? "/fidelity" : "/variables")
-                                           : "/refine";
+      const std::string where =
+          phase == 0 ? (spec.fidelity.dp || spec.fidelity.dp_body ? "/fidelity" : "/variables")
+                     : "/refine";
       try {
         parse_scene(fidelity_doc(doc, phase == 0 ? spec.fidelity : spec.refine), limits);
       } catch (const InputError& e) {

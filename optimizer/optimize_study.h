@@ -12,11 +12,11 @@ namespace shelter {
 
 /// A study ready to run.
 struct ResolvedOptimizeStudy {
-  OptimizeSpec spec;                   ///< as read
-  nlohmann::json base_scene;           ///< base scene document with the overrides applied
-  std::vector<double> initial;         ///< starting values of the continuous variables
-  std::string spec_hash;               ///< identifies the study: spec plus the resolved base
-  std::vector<std::string> parameters; ///< the variables' pointers, continuous then discrete
+  OptimizeSpec spec;                    ///< as read
+  nlohmann::json base_scene;            ///< base scene document with the overrides applied
+  std::vector<double> initial;          ///< starting values of the continuous variables
+  std::string spec_hash;                ///< identifies the study: spec plus the resolved base
+  std::vector<std::string> parameters;  ///< the variables' pointers, continuous then discrete
 };
 
 /// Resolves and validates; throws InputError with paths into the study file.

@@ -40,7 +40,8 @@ bool RunningMax::filtered(const std::vector<std::vector<double>>& rows, std::siz
   double sum = 0;
   int n = 0;
   for (std::size_t j = i + 1; j-- > 0 && rows[j][0] >= ti - half;) sum += rows[j][c], ++n;
-  for (std::size_t j = i + 1; j < rows.size() && rows[j][0] <= ti + half; ++j) sum += rows[j][c], ++n;
+  for (std::size_t j = i + 1; j < rows.size() && rows[j][0] <= ti + half; ++j)
+    sum += rows[j][c], ++n;
   out = sum / n;
   return true;
 }

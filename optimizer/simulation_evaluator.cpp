@@ -72,7 +72,8 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
     e.metrics = s.metrics;
     e.cached = cached || s.cache_hit;
     e.wall_s = s.wall_s;
-    if (s.status == "pruned" && s.metrics.count(prune_key)) e.pruned_bound = s.metrics.at(prune_key);
+    if (s.status == "pruned" && s.metrics.count(prune_key))
+      e.pruned_bound = s.metrics.at(prune_key);
     return e;
   };
   if (const auto old = optimize_.trial(config_.study_id, e.trial)) {
@@ -100,7 +101,8 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
   std::optional<PruneRule> rule;
   if (!config_.prune_metric.empty() && req.prune_above)
     rule = PruneRule{config_.prune_metric, *req.prune_above};
-  const GuardedRun run = run_guarded(*scene, config_.threads, config_.cancel, config_.deadline, rule);
+  const GuardedRun run =
+      run_guarded(*scene, config_.threads, config_.cancel, config_.deadline, rule);
   if (run.cancelled) {
     store_.release(id, owner_, "cancelled", "optimisation stopped during the run");
     e.status = "cancelled";

@@ -16,15 +16,15 @@ namespace shelter {
 
 /// What the evaluator needs besides the store.
 struct SimulationEvaluatorConfig {
-  std::int64_t study_id = 0;                 ///< the study the trials belong to
-  nlohmann::json base_scene;                 ///< base scene document, overrides applied
-  Fidelity search;                           ///< resolution of the search phase
-  Fidelity refine;                           ///< resolution of the refine phase
-  std::string prune_metric;                  ///< metric watched for pruning ("" = none)
-  int threads = 1;                           ///< OpenMP threads of each run
-  const std::atomic<bool>* cancel = nullptr; ///< stops a running trial (stored cancelled)
+  std::int64_t study_id = 0;                  ///< the study the trials belong to
+  nlohmann::json base_scene;                  ///< base scene document, overrides applied
+  Fidelity search;                            ///< resolution of the search phase
+  Fidelity refine;                            ///< resolution of the refine phase
+  std::string prune_metric;                   ///< metric watched for pruning ("" = none)
+  int threads = 1;                            ///< OpenMP threads of each run
+  const std::atomic<bool>* cancel = nullptr;  ///< stops a running trial (stored cancelled)
   std::optional<std::chrono::steady_clock::time_point> deadline;  ///< same, at this time
-  SceneLimits limits;                        ///< limits the scenes are validated with
+  SceneLimits limits;  ///< limits the scenes are validated with
 };
 
 /// Evaluates designs by simulation, one trial each.

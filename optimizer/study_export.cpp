@@ -45,7 +45,9 @@ std::vector<std::string> export_metric_names(const StudyRecord& study,
 
 std::string export_csv(const StudyRecord& study, const std::vector<TrialRecord>& trials) {
   const auto metrics = export_metric_names(study, trials);
+  const bool optimize = study.kind == "optimize";
   std::string out = "trial,status,reason,scene_hash,fidelity_dp,cache_hit,wall_s";
+  if (optimize) out += ",phase,objective,feasible";
   for (const auto& p : study.parameters) out += ',' + csv_field(p);
   for (const auto& m : metrics) out += ',' + csv_field(m);
   out += "\n";
@@ -57,6 +59,7 @@ std::string export_csv(const StudyRecord& study, const std::vector<TrialRecord>&
       out += ',';
     }
     out.pop_back();
+    if (optimize) out += ',' + t.phase + ',' + number(t.objective) + ',' + (t.feasible ? "1" : "0");
     for (const auto& p : study.parameters) {
       out += ',';
       if (t.params.contains(p)) out += csv_field(value_text(t.params[p]));
@@ -102,7 +105,9 @@ json export_json(const StudyRecord& study, const std::vector<TrialRecord>& trial
                 {"parameters", study.parameters},
                 {"record", study.record},
                 {"created_at", study.created_at},
-                {"spec", study.spec}}},
+                {"spec", study.spec},
+                {"status", study.status},
+                {"status_text", study.status_text}}},
               {"trials", json::array()}};
   for (const auto& t : trials) {
     json metrics = json::object();
@@ -117,6 +122,11 @@ json export_json(const StudyRecord& study, const std::vector<TrialRecord>& trial
                 {"attempts", t.attempts},
                 {"wall_s", metric_value(t.wall_s)},
                 {"metrics", metrics}};
+    if (study.kind == "optimize") {
+      row["phase"] = t.phase;
+      row["objective"] = metric_value(t.objective);
+      row["feasible"] = t.feasible;
+    }
     if (!t.series_names.empty()) {
       json rows = json::array();
       for (const auto& r : t.series) {

@@ -13,7 +13,7 @@ std::vector<std::string> export_metric_names(const StudyRecord& study,
                                              const std::vector<TrialRecord>& trials);
 
 /// One row per trial: trial, status, reason, scene_hash, fidelity_dp, cache_hit, wall_s,
-/// then each grid parameter, then each metric.
+/// (optimisation studies: phase, objective, feasible), then each parameter, then each metric.
 std::string export_csv(const StudyRecord& study, const std::vector<TrialRecord>& trials);
 
 /// The series of every trial in long form: trial, then the series columns.

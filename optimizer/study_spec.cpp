@@ -81,8 +81,8 @@ StudySpec parse_study_spec(const json& doc) {
   reader.string(doc, "kind", "", spec.kind);
   if (spec.kind != "sweep")
     problems.push_back({"/kind", spec.kind == "optimize"
-                                    ? "is \"optimize\": run it with `shelter optimize`"
-                                    : "must be \"sweep\""});
+                                     ? "is \"optimize\": run it with `shelter optimize`"
+                                     : "must be \"sweep\""});
   if (!doc.contains("name"))
     problems.push_back({"/name", "required"});
   else if (reader.string(doc, "name", "", spec.name) && spec.name.empty())

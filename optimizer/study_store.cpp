@@ -233,10 +233,11 @@ std::optional<StudyRecord> StudyStore::study(std::int64_t id) {
 std::vector<TrialRecord> StudyStore::trials(std::int64_t study_id, bool with_series) {
   std::vector<TrialRecord> out;
   std::map<std::int64_t, std::size_t> index;
-  SqliteStmt q(db_,
-               "SELECT id, number, params_json, scene_hash, fidelity_dp, status, reason, "
-               "cache_hit, attempts, wall_s, phase, objective, feasible FROM trials WHERE study_id = ? "
-               "ORDER BY number");
+  SqliteStmt q(
+      db_,
+      "SELECT id, number, params_json, scene_hash, fidelity_dp, status, reason, "
+      "cache_hit, attempts, wall_s, phase, objective, feasible FROM trials WHERE study_id = ? "
+      "ORDER BY number");
   q.bind(1, study_id);
   while (q.step()) {
     TrialRecord t;

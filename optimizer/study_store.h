@@ -23,8 +23,8 @@ struct StudyRecord {
   std::vector<std::string> parameters;  ///< grid or variable pointers, in order
   std::vector<std::string> record;      ///< metrics to show (empty = all)
   double created_at = 0;                ///< unix seconds
-  std::string status;                   ///< optimisation: "running", "complete", ... ("" for sweeps)
-  std::string status_text;              ///< optimisation: how its NLopt runs ended, in words
+  std::string status;       ///< optimisation: "running", "complete", ... ("" for sweeps)
+  std::string status_text;  ///< optimisation: how its NLopt runs ended, in words
 };
 
 /// Trials of a study by state.

@@ -51,7 +51,8 @@ shelter_optimizer_test(optimizer_unit_tests unit
 
 shelter_optimizer_test(sweep_integration_tests integration
   integration/study_store_test.cpp
-  integration/sweep_cli_test.cpp)
+  integration/sweep_cli_test.cpp
+  support/cli_store_support.cpp)
 add_dependencies(sweep_integration_tests shelter)
 
 shelter_optimizer_test(optimize_integration_tests integration

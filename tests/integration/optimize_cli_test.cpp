@@ -69,14 +69,16 @@ TEST(Optimize, ARealTinyStudyStoresEveryEvaluationAndABestDesign) {
   const int trials = std::stoi(query_scalar(db, "SELECT count(*) FROM trials"));
   EXPECT_GE(trials, 3);
   EXPECT_LE(trials, 6);
-  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete' AND "
-                             "phase = 'search' AND feasible = 1"),
+  EXPECT_EQ(query_scalar(db,
+                         "SELECT count(*) FROM trials WHERE status = 'complete' AND "
+                         "phase = 'search' AND feasible = 1"),
             std::to_string(trials));
   EXPECT_EQ(query_scalar(db, "SELECT count(DISTINCT number) FROM trials"), std::to_string(trials));
   // The stored answer is the trial with the smallest fx_max.
-  const std::string best = query_scalar(
-      db, "SELECT t.number FROM trials t JOIN metrics m ON m.trial_id = t.id AND m.name = "
-          "'fx_max' ORDER BY m.value LIMIT 1");
+  const std::string best =
+      query_scalar(db,
+                   "SELECT t.number FROM trials t JOIN metrics m ON m.trial_id = t.id AND m.name = "
+                   "'fx_max' ORDER BY m.value LIMIT 1");
   EXPECT_EQ(query_scalar(db, "SELECT json_extract(result_json, '$.answer.trial') FROM studies"),
             best);
   EXPECT_EQ(query_scalar(db, "SELECT status FROM studies"), "complete");
@@ -87,9 +89,8 @@ TEST(Optimize, ARealTinyStudyStoresEveryEvaluationAndABestDesign) {
   const auto again = optimize(study, db, dir);
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials"), std::to_string(trials));
-  EXPECT_TRUE(std::regex_search(
-      again.output,
-      std::regex(": 0 simulated, [0-9]+ cache hits, " + std::to_string(trials) + " replayed")))
+  EXPECT_TRUE(std::regex_search(again.output, std::regex(": 0 simulated, [0-9]+ cache hits, " +
+                                                         std::to_string(trials) + " replayed")))
       << again.output;
   fs::remove_all(dir);
 }
@@ -102,15 +103,17 @@ TEST(Optimize, ADesignConstraintViolatedAtTheStartIsNotSimulated) {
   doc["max_evals"] = 5;
   const auto r = optimize(write_study(dir, doc), db, dir);
   ASSERT_EQ(r.code, 0) << r.output;
-  const auto first = query_rows(db, "SELECT status, reason, summary_json FROM trials WHERE number = 0");
+  const auto first =
+      query_rows(db, "SELECT status, reason, summary_json FROM trials WHERE number = 0");
   ASSERT_EQ(first.size(), 1u);
   EXPECT_EQ(first[0][0], "pruned");
   EXPECT_NE(first[0][1].find("capacity_m3 >= 0.0034 violated"), std::string::npos) << first[0][1];
   EXPECT_EQ(first[0][2], "NULL");  // no run summary: nothing ran
   // Every design below the capacity was skipped without a series; every other one ran.
   const auto rows = query_rows(
-      db, "SELECT t.status, m.value, (SELECT count(*) FROM series s WHERE s.trial_id = t.id) "
-          "FROM trials t JOIN metrics m ON m.trial_id = t.id AND m.name = 'capacity_m3'");
+      db,
+      "SELECT t.status, m.value, (SELECT count(*) FROM series s WHERE s.trial_id = t.id) "
+      "FROM trials t JOIN metrics m ON m.trial_id = t.id AND m.name = 'capacity_m3'");
   ASSERT_EQ(rows.size(), std::stoul(query_scalar(db, "SELECT count(*) FROM trials")));
   int ran = 0;
   for (const auto& row : rows) {
@@ -120,9 +123,10 @@ TEST(Optimize, ADesignConstraintViolatedAtTheStartIsNotSimulated) {
     ran += enough;
   }
   EXPECT_GE(ran, 1);
-  EXPECT_GE(std::stod(query_scalar(
-                db, "SELECT json_extract(result_json, '$.answer.metrics.capacity_m3') FROM studies")),
-            0.0034);
+  EXPECT_GE(
+      std::stod(query_scalar(
+          db, "SELECT json_extract(result_json, '$.answer.metrics.capacity_m3') FROM studies")),
+      0.0034);
   fs::remove_all(dir);
 }
 
@@ -141,22 +145,26 @@ TEST(Optimize, PruningStopsWorseRunsEarlyAndLeavesTheBestUnchanged) {
   const int n_pruned =
       std::stoi(query_scalar(db_pruned, "SELECT count(*) FROM trials WHERE status = 'pruned'"));
   EXPECT_GE(n_pruned, 1) << r.output;
-  const std::string answer = "SELECT json_extract(result_json, '$.answer.trial'), "
-                             "json_extract(result_json, '$.answer.objective') FROM studies";
+  const std::string answer =
+      "SELECT json_extract(result_json, '$.answer.trial'), "
+      "json_extract(result_json, '$.answer.objective') FROM studies";
   EXPECT_EQ(query_rows(db_plain, answer), query_rows(db_pruned, answer));
   // Each pruned run stopped early (fewer series rows than its full run), at a running max
   // above the best and never above the full run's fx_max (the bound is exact).
-  const auto rows = query_rows(
-      db_pruned, "SELECT t.number, s.row_count, m.value FROM trials t JOIN series s ON "
+  const auto rows =
+      query_rows(db_pruned,
+                 "SELECT t.number, s.row_count, m.value FROM trials t JOIN series s ON "
                  "s.trial_id = t.id JOIN metrics m ON m.trial_id = t.id AND m.name = "
                  "'fx_max_so_far' WHERE t.status = 'pruned'");
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(n_pruned));
   const double best = std::stod(query_rows(db_plain, answer).at(0).at(1));
   for (const auto& row : rows) {
     const std::string where = " WHERE t.number = " + row[0];
-    const auto full = query_rows(
-        db_plain, "SELECT s.row_count, m.value FROM trials t JOIN series s ON s.trial_id = t.id "
-                  "JOIN metrics m ON m.trial_id = t.id AND m.name = 'fx_max'" + where);
+    const auto full =
+        query_rows(db_plain,
+                   "SELECT s.row_count, m.value FROM trials t JOIN series s ON s.trial_id = t.id "
+                   "JOIN metrics m ON m.trial_id = t.id AND m.name = 'fx_max'" +
+                       where);
     ASSERT_EQ(full.size(), 1u);
     EXPECT_LT(std::stoi(row[1]), std::stoi(full[0][0]));
     EXPECT_GT(std::stod(row[2]), best);
@@ -178,7 +186,8 @@ TEST(Optimize, TheSameSeedGivesTheSameTrialSequence) {
   doc["seed"] = 12;
   ASSERT_EQ(optimize(write_study(dir, doc), c, dir).code, 0);
   const std::string seq =
-      "SELECT number, phase, params_json, scene_hash, status, objective FROM trials ORDER BY number";
+      "SELECT number, phase, params_json, scene_hash, status, objective FROM trials ORDER BY "
+      "number";
   const auto rows_a = query_rows(a, seq);
   ASSERT_EQ(rows_a.size(), 3u);
   EXPECT_EQ(rows_a, query_rows(b, seq));
@@ -195,7 +204,8 @@ TEST(Optimize, MaxWallIsAForcedStopReportedInTheStudyStatus) {
   const auto r = optimize(write_study(dir, doc), db, dir);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(query_scalar(db, "SELECT status FROM studies"), "out of time");
-  EXPECT_NE(query_scalar(db, "SELECT status_text FROM studies").find("max_wall_s reached (NLopt forced stop)"),
+  EXPECT_NE(query_scalar(db, "SELECT status_text FROM studies")
+                .find("max_wall_s reached (NLopt forced stop)"),
             std::string::npos);
   EXPECT_EQ(query_scalar(db, "SELECT group_concat(status) FROM trials"), "cancelled");
   fs::remove_all(dir);
@@ -209,8 +219,8 @@ TEST(Optimize, InterruptedThenRerunReplaysAndFinishes) {
   const fs::path study = write_study(dir, doc);
   const std::string log = (dir / "interrupted.log").string();
   const std::string bin = SHELTER_BINARY, file = study.string(), dbs = db.string();
-  std::vector<const char*> argv = {bin.c_str(), "optimize", file.c_str(), "--db",
-                                   dbs.c_str(), "--threads", "1",         nullptr};
+  std::vector<const char*> argv = {bin.c_str(), "optimize",  file.c_str(), "--db",
+                                   dbs.c_str(), "--threads", "1",          nullptr};
   posix_spawn_file_actions_t io;
   posix_spawn_file_actions_init(&io);
   posix_spawn_file_actions_addopen(&io, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -230,8 +240,9 @@ TEST(Optimize, InterruptedThenRerunReplaysAndFinishes) {
   ASSERT_TRUE(WIFEXITED(status)) << shelter::test::file_text(log);
   EXPECT_EQ(WEXITSTATUS(status), 130) << shelter::test::file_text(log);
   EXPECT_EQ(query_scalar(db, "SELECT status FROM studies"), "cancelled");
-  EXPECT_NE(query_scalar(db, "SELECT status_text FROM studies").find("cancelled (NLopt forced stop)"),
-            std::string::npos);
+  EXPECT_NE(
+      query_scalar(db, "SELECT status_text FROM studies").find("cancelled (NLopt forced stop)"),
+      std::string::npos);
   EXPECT_EQ(query_scalar(db, "SELECT status FROM trials WHERE number = 1"), "cancelled");
 
   const auto r = optimize(study, db, dir);

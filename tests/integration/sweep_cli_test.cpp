@@ -16,6 +16,8 @@
 #include <sstream>
 #include <thread>
 
+#include "support/cli_store_support.h"
+
 extern char** environ;
 
 namespace {
@@ -23,31 +25,18 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Result {
-  int code;
-  std::string output;
-};
+using Result = shelter::test::CliResult;
 
 fs::path work_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("shelter_sweep_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return shelter::test::fresh_dir("shelter_sweep", name);
 }
 
 std::string read_file(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return shelter::test::file_text(f);
 }
 
 Result shelter(const std::string& args, const fs::path& dir) {
-  const fs::path log = dir / "out.log";
-  const std::string cmd = std::string(SHELTER_BINARY) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(log)};
+  return shelter::test::run_shelter(args, dir);
 }
 
 // The tiny dam break: about 6000 particles, 0.4 s of wall time per 10 ms simulated.
@@ -72,33 +61,12 @@ fs::path write_study(const fs::path& dir, const json& study) {
   return f;
 }
 
-/// Runs one SQL query on the file and returns the rows as text cells.
 std::vector<std::vector<std::string>> query(const fs::path& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  std::vector<std::vector<std::string>> rows;
-  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    sqlite3_close(h);
-    return rows;
-  }
-  sqlite3_busy_timeout(h, 5000);
-  sqlite3_stmt* st = nullptr;
-  if (sqlite3_prepare_v2(h, sql.c_str(), -1, &st, nullptr) == SQLITE_OK)
-    while (sqlite3_step(st) == SQLITE_ROW) {
-      std::vector<std::string> row;
-      for (int c = 0; c < sqlite3_column_count(st); ++c) {
-        const auto* t = sqlite3_column_text(st, c);
-        row.push_back(t ? reinterpret_cast<const char*>(t) : "NULL");
-      }
-      rows.push_back(row);
-    }
-  sqlite3_finalize(st);
-  sqlite3_close(h);
-  return rows;
+  return shelter::test::query_rows(db, sql);
 }
 
 std::string scalar(const fs::path& db, const std::string& sql) {
-  const auto rows = query(db, sql);
-  return rows.empty() || rows[0].empty() ? "" : rows[0][0];
+  return shelter::test::query_scalar(db, sql);
 }
 
 TEST(Sweep, KilledMidSweepThenRerunCompletesEveryPointExactlyOnce) {

@@ -13,7 +13,8 @@ namespace shelter::test {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& prefix, const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / (prefix + "_" + name + "_" + std::to_string(getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / (prefix + "_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;

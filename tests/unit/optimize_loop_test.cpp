@@ -2,12 +2,13 @@
 // that stands in for the solver: known optima under a constraint (COBYLA, DIRECT-L, BOBYQA in
 // AUGLAG), design constraints checked before a "simulation", penalised failures, forced stop,
 // determinism for a seed; and optimisation specs refused by JSON path.
+#include "optimize_loop.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cmath>
 
-#include "optimize_loop.h"
 #include "optimize_spec.h"
 
 namespace {
@@ -56,15 +57,16 @@ class AnalyticSolverDouble : public shelter::DesignEvaluator {
 };
 
 json analytic_spec(const std::string& algorithm, int max_evals) {
-  return {{"kind", "optimize"},
-          {"name", "analytic"},
-          {"base_scene", "unused"},
-          {"variables", {{"/x", {{"min", -1.0}, {"max", 2.0}}}, {"/y", {{"min", -1.2}, {"max", 2.0}}}}},
-          {"objective", "f"},
-          {"constraints", {"g <= 1"}},
-          {"algorithm", algorithm},
-          {"max_evals", max_evals},
-          {"xtol_rel", 1e-7}};
+  return {
+      {"kind", "optimize"},
+      {"name", "analytic"},
+      {"base_scene", "unused"},
+      {"variables", {{"/x", {{"min", -1.0}, {"max", 2.0}}}, {"/y", {{"min", -1.2}, {"max", 2.0}}}}},
+      {"objective", "f"},
+      {"constraints", {"g <= 1"}},
+      {"algorithm", algorithm},
+      {"max_evals", max_evals},
+      {"xtol_rel", 1e-7}};
 }
 
 struct Solved {
@@ -72,7 +74,8 @@ struct Solved {
   double x = NAN, y = NAN;
 };
 
-Solved solve(const json& doc, AnalyticSolverDouble& solver, const shelter::OptimizeOptions& o = {}) {
+Solved solve(const json& doc, AnalyticSolverDouble& solver,
+             const shelter::OptimizeOptions& o = {}) {
   const auto spec = shelter::parse_optimize_spec(doc);
   Solved s;
   s.report = shelter::run_optimization(spec, shelter::initial_point(spec), solver, o);
@@ -91,12 +94,13 @@ TEST(OptimizeLoop, CobylaReachesTheConstrainedOptimumOfTheTestDouble) {
   AnalyticSolverDouble solver;
   const Solved s = solve(analytic_spec("LN_COBYLA", 400), solver);
   ASSERT_GE(s.report.best_search, 0) << s.report.status_text;
-  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3) << s.x << ", " << s.y << ": " << s.report.status_text;
+  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3)
+      << s.x << ", " << s.y << ": " << s.report.status_text;
   EXPECT_LE(s.x + s.y, 1.0);  // the best design is feasible
   EXPECT_EQ(s.report.status, "complete");
   EXPECT_NE(s.report.runs[0].result.find("xtol_rel"), std::string::npos) << s.report.runs[0].result;
-  std::printf("COBYLA: design error %.3g, %zu evaluations\n", std::hypot(s.x - kXStar, s.y - kYStar),
-              s.report.evaluations.size());
+  std::printf("COBYLA: design error %.3g, %zu evaluations\n",
+              std::hypot(s.x - kXStar, s.y - kYStar), s.report.evaluations.size());
 }
 
 // DIRECT-L is a global, locally biased box search: on the active constraint its boxes stop
@@ -112,8 +116,9 @@ TEST(OptimizeLoop, DirectLReachesTheConstrainedOptimumValueOfTheTestDouble) {
   EXPECT_LT(f - f_star, 1e-3);
   EXPECT_GE(f, f_star - 1e-12);  // no feasible design does better than the optimum
   EXPECT_LE(s.x + s.y, 1.0);
-  std::printf("DIRECT-L, active constraint: design error %.3g, objective error %.3g, %zu evaluations\n",
-              std::hypot(s.x - kXStar, s.y - kYStar), f - f_star, s.report.evaluations.size());
+  std::printf(
+      "DIRECT-L, active constraint: design error %.3g, objective error %.3g, %zu evaluations\n",
+      std::hypot(s.x - kXStar, s.y - kYStar), f - f_star, s.report.evaluations.size());
 }
 
 TEST(OptimizeLoop, DirectLReachesAnInteriorOptimumUnderAConstraintWithin1e3) {
@@ -152,7 +157,8 @@ TEST(OptimizeLoop, DesignConstraintViolatedAtTheStartIsNeverSimulated) {
   }
   EXPECT_EQ(solver.simulations + skipped, static_cast<int>(solver.requests.size()));
   // The design constraint is not active at the optimum, which is still found.
-  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3) << s.x << ", " << s.y << ": " << s.report.status_text;
+  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3)
+      << s.x << ", " << s.y << ": " << s.report.status_text;
 }
 
 TEST(OptimizeLoop, UnstableDesignsGetThePenaltyAndTheStudyGoesOn) {
@@ -165,9 +171,11 @@ TEST(OptimizeLoop, UnstableDesignsGetThePenaltyAndTheStudyGoesOn) {
   EXPECT_EQ(first.status, "unstable");
   EXPECT_FALSE(first.feasible);
   // 50 plus 50 x the unit-box distance to the centre: sloping back to valid designs.
-  EXPECT_DOUBLE_EQ(first.objective, 50.0 * (1.0 + std::hypot((1.9 + 1.0) / 3.0 - 0.5, (0.4 + 1.2) / 3.2 - 0.5)));
+  EXPECT_DOUBLE_EQ(first.objective,
+                   50.0 * (1.0 + std::hypot((1.9 + 1.0) / 3.0 - 0.5, (0.4 + 1.2) / 3.2 - 0.5)));
   EXPECT_DOUBLE_EQ(solver.judged_objectives.at(0), first.objective);
-  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3) << s.x << ", " << s.y << ": " << s.report.status_text;
+  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3)
+      << s.x << ", " << s.y << ": " << s.report.status_text;
 }
 
 TEST(OptimizeLoop, CancelIsAForcedStopReportedInWords) {
