@@ -173,6 +173,31 @@ TEST(Optimize, PruningStopsWorseRunsEarlyAndLeavesTheBestUnchanged) {
   fs::remove_all(dir);
 }
 
+TEST(Optimize, AnUnstableTrialIsStoredWithItsReasonPenalisedAndTheStudyGoesOn) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "unstable");
+  const fs::path db = dir / "o.db";
+  // A sound speed of 1 m/s lets the density leave its band at once; 5 m/s and more run.
+  json doc = tiny_study("unstable",
+                        {{"/fluid/sound_speed", {{"min", 1.0}, {"max", 30.0}, {"initial", 1.0}}}});
+  doc["max_evals"] = 4;
+  const auto r = optimize(write_study(dir, doc), db, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows =
+      query_rows(db, "SELECT status, reason, objective, feasible FROM trials ORDER BY number");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0][0], "unstable");
+  EXPECT_NE(rows[0][1].find("weakly compressible"), std::string::npos) << rows[0][1];
+  EXPECT_EQ(rows[0][3], "0");
+  // No valid value before it: the default penalty 10, times 1 + its distance to the centre.
+  EXPECT_DOUBLE_EQ(std::stod(rows[0][2]), 10.0 * 1.5);
+  int complete = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) complete += rows[i][0] == "complete";
+  EXPECT_GE(complete, 2);
+  EXPECT_NE(query_scalar(db, "SELECT json_extract(result_json, '$.answer.trial') FROM studies"),
+            "0");
+  fs::remove_all(dir);
+}
+
 TEST(Optimize, TheSameSeedGivesTheSameTrialSequence) {
   const fs::path dir = shelter::test::fresh_dir("shelter_opt", "seed");
   json doc = tiny_study("isres", {{kBow, {{"min", 0.0}, {"max", 0.45}}}});
