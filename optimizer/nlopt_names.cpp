@@ -1,6 +1,5 @@
 #include "nlopt_names.h"
 
-#include <map>
 #include <stdexcept>
 
 namespace shelter {
@@ -8,44 +7,46 @@ namespace shelter {
 namespace {
 
 struct AlgorithmInfo {
+  const char* name;
   nlopt::algorithm algorithm;
   bool native_constraints;  // handles nonlinear inequality constraints itself
 };
 
-const std::map<std::string, AlgorithmInfo>& algorithms() {
-  static const std::map<std::string, AlgorithmInfo> table = {
-      {"LN_COBYLA", {nlopt::LN_COBYLA, true}},
-      {"GN_ORIG_DIRECT_L", {nlopt::GN_ORIG_DIRECT_L, true}},
-      {"GN_ISRES", {nlopt::GN_ISRES, true}},
-      {"LN_BOBYQA", {nlopt::LN_BOBYQA, false}},
-      {"LN_SBPLX", {nlopt::LN_SBPLX, false}},
-  };
-  return table;
+constexpr AlgorithmInfo kAlgorithms[] = {
+    {"GN_ISRES", nlopt::GN_ISRES, true},    {"GN_ORIG_DIRECT_L", nlopt::GN_ORIG_DIRECT_L, true},
+    {"LN_BOBYQA", nlopt::LN_BOBYQA, false}, {"LN_COBYLA", nlopt::LN_COBYLA, true},
+    {"LN_SBPLX", nlopt::LN_SBPLX, false},
+};
+
+const AlgorithmInfo* find_algorithm(const std::string& name) {
+  for (const auto& a : kAlgorithms)
+    if (name == a.name) return &a;
+  return nullptr;
 }
 
 }  // namespace
 
 bool nlopt_algorithm_known(const std::string& name) {
-  return algorithms().count(name) > 0;
+  return find_algorithm(name) != nullptr;
 }
 
 std::string nlopt_algorithm_names() {
   std::string s;
-  for (const auto& [name, info] : algorithms()) s += (s.empty() ? "" : ", ") + name;
+  for (const auto& a : kAlgorithms) s += (s.empty() ? "" : ", ") + std::string(a.name);
   return s;
 }
 
 bool nlopt_native_constraints(const std::string& name) {
-  return algorithms().at(name).native_constraints;
+  const AlgorithmInfo* a = find_algorithm(name);
+  return a && a->native_constraints;
 }
 
 nlopt::opt make_nlopt(const std::string& name, unsigned dimension, bool constrained, double xtol) {
-  const auto it = algorithms().find(name);
-  if (it == algorithms().end()) throw std::invalid_argument("unknown NLopt algorithm " + name);
-  if (!constrained || it->second.native_constraints)
-    return nlopt::opt(it->second.algorithm, dimension);
+  const AlgorithmInfo* it = find_algorithm(name);
+  if (!it) throw std::invalid_argument("unknown NLopt algorithm " + name);
+  if (!constrained || it->native_constraints) return nlopt::opt(it->algorithm, dimension);
   nlopt::opt outer(nlopt::AUGLAG, dimension);
-  nlopt::opt local(it->second.algorithm, dimension);
+  nlopt::opt local(it->algorithm, dimension);
   local.set_xtol_rel(xtol);
   local.set_xtol_abs(std::vector<double>(dimension, xtol));
   outer.set_local_optimizer(local);

@@ -242,7 +242,7 @@ std::size_t OptimizeSpec::combinations() const {
 }
 
 bool parse_metric_constraint(const std::string& text, MetricConstraint& out) {
-  static const std::regex re(R"(^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(<=|>=)\s*(\S+)\s*$)");
+  const std::regex re(R"(^\s*([A-Za-z_][A-Za-z0-9_]*)\s*(<=|>=)\s*(\S+)\s*$)");
   std::smatch m;
   if (!std::regex_match(text, m, re)) return false;
   try {

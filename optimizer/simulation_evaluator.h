@@ -32,8 +32,11 @@ class SimulationEvaluator : public DesignEvaluator {
  public:
   /// Writes through `store`.
   SimulationEvaluator(StudyStore& store, SimulationEvaluatorConfig config);
+  /// capacity_m3 of the design's hull, from the parsed scene (no simulation).
   std::map<std::string, double> design_metrics(const nlohmann::json& params) override;
+  /// The next trial: replayed, skipped, copied from a stored scene, or simulated.
   Evaluation evaluate(const EvaluationRequest& request) override;
+  /// Stores the trial's objective and feasibility.
   void judged(const Evaluation& evaluation) override;
 
   /// Trials replayed from an earlier run of the same study.

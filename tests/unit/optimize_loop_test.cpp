@@ -137,7 +137,9 @@ TEST(OptimizeLoop, BobyqaRunsInsideAuglagWhenThereAreConstraints) {
   AnalyticSolverDouble solver;
   const Solved s = solve(analytic_spec("LN_BOBYQA", 2000), solver);
   ASSERT_GE(s.report.best_search, 0) << s.report.status_text;
-  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-2) << s.x << ", " << s.y;
+  EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3) << s.x << ", " << s.y;
+  std::printf("BOBYQA in AUGLAG: design error %.3g, %zu evaluations\n",
+              std::hypot(s.x - kXStar, s.y - kYStar), s.report.evaluations.size());
 }
 
 TEST(OptimizeLoop, DesignConstraintViolatedAtTheStartIsNeverSimulated) {
