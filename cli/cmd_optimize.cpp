@@ -5,11 +5,9 @@
 
 #include "commands.h"
 #include "optimize_report.h"
-#include "optimize_store.h"
-#include "optimize_study.h"
+#include "optimize_runner.h"
 #include "progress_bar.h"
 #include "scene_files.h"
-#include "simulation_evaluator.h"
 
 namespace shelter::cli {
 
@@ -45,34 +43,20 @@ int optimize(const OptimizeArgs& a) {
   const OptimizeSpec& spec = study.spec;
   try {
     StudyStore store(a.db);
-    OptimizeStore ostore(store);
-    bool created = false;
-    const std::int64_t id = ostore.open_study(spec.name, spec.source, study.spec_hash,
-                                              study.parameters, spec.record, created);
-    std::printf("study %lld %s (%s): %s, %zu run(s) of at most %d evaluations, refine %d\n",
-                static_cast<long long>(id), spec.name.c_str(), created ? "new" : "resumed",
-                spec.algorithm.c_str(), spec.combinations(),
-                spec.variables.empty() ? 1 : spec.max_evals, spec.refine_best);
-    std::fflush(stdout);
-    SimulationEvaluatorConfig config;
-    config.study_id = id;
-    config.base_scene = study.base_scene;
-    config.search = spec.fidelity;
-    config.refine = spec.refine;
-    config.prune_metric = spec.prune_factor ? spec.single_metric() : "";
-    config.threads = a.threads;
-    config.cancel = &g_stop;
-    if (spec.max_wall_s)
-      config.deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(*spec.max_wall_s));
-    SimulationEvaluator evaluator(store, config);
     std::signal(SIGINT, on_optimize_signal);
     std::signal(SIGTERM, on_optimize_signal);
     const bool interactive = ProgressBar::stderr_is_terminal();
     ProgressBar bar(interactive);
-    OptimizeOptions options;
+    OptimizeRunOptions options;
+    options.threads = a.threads;
     options.cancel = &g_stop;
+    options.on_open = [&](std::int64_t id, bool created) {
+      std::printf("study %lld %s (%s): %s, %zu run(s) of at most %d evaluations, refine %d\n",
+                  static_cast<long long>(id), spec.name.c_str(), created ? "new" : "resumed",
+                  spec.algorithm.c_str(), spec.combinations(),
+                  spec.variables.empty() ? 1 : spec.max_evals, spec.refine_best);
+      std::fflush(stdout);
+    };
     options.on_evaluation = [&](const Evaluation& e, const OptimizeProgress& p) {
       if (interactive) std::fprintf(stderr, "\r\033[K");
       if (a.quiet) return;
@@ -86,11 +70,10 @@ int optimize(const OptimizeArgs& a) {
                       p.evaluations, p.planned);
       bar.update(static_cast<double>(p.evaluations) / p.planned, p.elapsed_s, status);
     };
-    const OptimizeReport report = run_optimization(spec, study.initial, evaluator, options);
+    const OptimizeRun run = run_optimize_study(store, study, options);
     bar.done();
-    ostore.set_status(id, report.status, report.status_text, report_json(report, spec));
-    print_report(report, spec, static_cast<long long>(id), evaluator.replayed());
-    return report.status == "cancelled" ? kExitCancelled : kExitOk;
+    print_report(run.report, spec, static_cast<long long>(run.study_id), run.replayed);
+    return run.report.status == "cancelled" ? kExitCancelled : kExitOk;
   } catch (const StoreError& e) {
     std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
     return kExitError;

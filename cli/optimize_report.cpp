@@ -55,17 +55,6 @@ void print_design(const char* title, const Evaluation& e, const OptimizeSpec& sp
   }
 }
 
-json design_json(const Evaluation& e) {
-  return {{"trial", e.trial},
-          {"phase", e.phase},
-          {"params", e.params},
-          {"status", e.status},
-          {"objective", e.objective},
-          {"feasible", e.feasible},
-          {"fidelity_dp", e.fidelity_dp},
-          {"metrics", e.metrics}};
-}
-
 }  // namespace
 
 void print_evaluation(const Evaluation& e, const OptimizeSpec& spec) {
@@ -109,24 +98,6 @@ void print_report(const OptimizeReport& r, const OptimizeSpec& spec, long long s
   else if (!r.refined.empty())
     std::printf("answer: trial %d (no refined design was feasible: the best search design)\n",
                 r.evaluations[r.best_search].trial);
-}
-
-json report_json(const OptimizeReport& r, const OptimizeSpec&) {
-  json out = {{"status", r.status},
-              {"status_text", r.status_text},
-              {"wall_s", r.wall_s},
-              {"evaluations", r.evaluations.size()}};
-  if (r.answer >= 0) out["answer"] = design_json(r.evaluations[r.answer]);
-  if (r.best_search >= 0) out["best_search"] = design_json(r.evaluations[r.best_search]);
-  out["refined"] = json::array();
-  for (int i : r.refined) out["refined"].push_back(design_json(r.evaluations[i]));
-  out["runs"] = json::array();
-  for (const auto& run : r.runs)
-    out["runs"].push_back({{"choice", run.choice},
-                           {"result", run.result},
-                           {"evaluations", run.evaluations},
-                           {"best_trial", run.best >= 0 ? r.evaluations[run.best].trial : -1}});
-  return out;
 }
 
 }  // namespace shelter::cli

@@ -20,7 +20,8 @@ add_library(shelter_optimizer
   guarded_run.cpp
   optimize_store.cpp
   simulation_evaluator.cpp
-  optimize_study.cpp)
+  optimize_study.cpp
+  optimize_runner.cpp)
 target_include_directories(shelter_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_optimizer PUBLIC shelter_solver NLopt::nlopt_cxx SQLite::SQLite3
                       PRIVATE shelter_warnings)
