@@ -24,14 +24,17 @@ shelter_test(unit_tests unit
   unit/pipeline_test.cpp
   unit/sha256_test.cpp
   unit/hull_geometry_test.cpp
-  unit/rigid_body_test.cpp)
+  unit/rigid_body_test.cpp
+  unit/line_system_test.cpp)
 
 shelter_test(validation_tests validation
   validation/hydrostatic_test.cpp
   validation/dambreak_test.cpp
   validation/conservation_test.cpp
   validation/shelter_test.cpp
-  validation/free_shelter_test.cpp)
+  validation/free_shelter_test.cpp
+  validation/mooring_lines_test.cpp
+  validation/mooring_test.cpp)
 
 shelter_test(integration_tests integration
   integration/cli_run_test.cpp)
@@ -59,3 +62,11 @@ shelter_optimizer_test(optimize_integration_tests integration
   integration/optimize_cli_test.cpp
   support/cli_store_support.cpp)
 add_dependencies(optimize_integration_tests shelter)
+
+# The HTTP server (issue 7): the real `shelter serve` on a 127.0.0.1 port, a real client.
+shelter_optimizer_test(server_integration_tests integration
+  integration/server_harness.cpp
+  integration/server_api_test.cpp
+  integration/server_refusals_test.cpp)
+target_link_libraries(server_integration_tests PRIVATE PkgConfig::HTTPLIB)
+add_dependencies(server_integration_tests shelter)
