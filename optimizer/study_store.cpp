@@ -26,6 +26,8 @@ StudyRecord read_study(const SqliteStmt& q) {
   s.parameters = json::parse(q.text(5)).get<std::vector<std::string>>();
   s.record = json::parse(q.text(6)).get<std::vector<std::string>>();
   s.created_at = q.real(7);
+  s.status = q.text(8);
+  s.status_text = q.text(9);
   return s;
 }
 
@@ -41,15 +43,19 @@ TrialRecord read_trial(const SqliteStmt& q) {
   t.cache_hit = q.integer(7) != 0;
   t.attempts = static_cast<int>(q.integer(8));
   t.wall_s = q.real(9);
+  t.phase = q.text(12);
+  t.objective = q.real(13);
+  t.feasible = q.integer(14) != 0;
   return t;
 }
 
 constexpr const char* kTrialColumns =
     "SELECT id, number, params_json, scene_hash, fidelity_dp, status, reason, cache_hit, "
-    "attempts, wall_s, study_id, summary_json FROM trials ";
+    "attempts, wall_s, study_id, summary_json, phase, objective, feasible FROM trials ";
 
 constexpr const char* kStudyColumns =
-    "SELECT id, name, kind, spec_hash, spec_json, parameters_json, record_json, created_at "
+    "SELECT id, name, kind, spec_hash, spec_json, parameters_json, record_json, created_at, "
+    "status, status_text "
     "FROM studies ";
 
 }  // namespace
@@ -235,6 +241,7 @@ TrialCounts StudyStore::counts(std::int64_t study_id) {
     if (s == "unstable") c.unstable = n;
     if (s == "failed") c.failed = n;
     if (s == "cancelled") c.cancelled = n;
+    if (s == "pruned") c.pruned = n;
   }
   return c;
 }

@@ -49,12 +49,19 @@ function(shelter_optimizer_test name label)
 endfunction()
 
 shelter_optimizer_test(optimizer_unit_tests unit
-  unit/optimizer_study_test.cpp)
+  unit/optimizer_study_test.cpp
+  unit/optimize_loop_test.cpp)
 
 shelter_optimizer_test(sweep_integration_tests integration
   integration/study_store_test.cpp
-  integration/sweep_cli_test.cpp)
+  integration/sweep_cli_test.cpp
+  support/cli_store_support.cpp)
 add_dependencies(sweep_integration_tests shelter)
+
+shelter_optimizer_test(optimize_integration_tests integration
+  integration/optimize_cli_test.cpp
+  support/cli_store_support.cpp)
+add_dependencies(optimize_integration_tests shelter)
 
 # The HTTP server (issue 7): the real `shelter serve` on a 127.0.0.1 port, a real client.
 shelter_optimizer_test(server_integration_tests integration
