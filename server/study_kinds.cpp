@@ -1,5 +1,14 @@
 #include "study_kinds.h"
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
+#include "optimize_runner.h"
+#include "optimize_spec.h"
+#include "optimize_store.h"
+#include "optimize_study.h"
+#include "scene/scene_json.h"
 #include "study_spec.h"
 #include "sweep_runner.h"
 
@@ -20,7 +29,8 @@ StudyPlan plan_sweep(const nlohmann::json& doc, const SceneLoader& load) {
   return plan;
 }
 
-void run_sweep_job(StudyStore& store, std::int64_t id, const JobControl& control) {
+void run_sweep_job(StudyStore& store, std::int64_t id, const JobControl& control,
+                   const SceneLoader&) {
   SweepOptions options;
   options.jobs = 1;
   options.threads_per_job = control.threads_per_trial;
@@ -31,12 +41,97 @@ void run_sweep_job(StudyStore& store, std::int64_t id, const JobControl& control
   run_sweep(store, id, options);
 }
 
+bool sweep_needs_run(StudyStore& store, const StudyRecord& s) {
+  const TrialCounts c = store.counts(s.id);
+  return c.finished() < c.total;
+}
+
+bool sweep_interrupted(StudyStore& store, const StudyRecord& s) {
+  const TrialCounts c = store.counts(s.id);
+  return c.queued + c.running > 0;
+}
+
+/// The base scene at the study's finest fidelity: the trial whose cost the server caps.
+TrialPoint finest_point(const ResolvedOptimizeStudy& study) {
+  nlohmann::json doc = study.base_scene;
+  const Fidelity& f = study.spec.refine_best > 0 ? study.spec.refine : study.spec.fidelity;
+  if (f.dp) doc["resolution"]["dp"] = *f.dp;
+  if (f.dp_body) doc["resolution"]["dp_body"] = *f.dp_body;
+  const Scene scene = parse_scene(doc, SceneLimits{1e300});
+  TrialPoint p;
+  p.scene = scene_to_json(scene);
+  p.scene_hash = scene.hash;
+  p.fidelity_dp = scene.resolution.dp;
+  return p;
+}
+
+StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
+  auto study = std::make_shared<ResolvedOptimizeStudy>(
+      resolve_optimize_study(parse_optimize_spec(doc), load));
+  StudyPlan plan;
+  plan.name = study->spec.name;
+  plan.points = {finest_point(*study)};
+  plan.create = [study](StudyStore& store, bool& created) {
+    return OptimizeStore(store).open_study(study->spec.name, study->spec.source, study->spec_hash,
+                                           study->parameters, study->spec.record, created);
+  };
+  return plan;
+}
+
+/// NLopt's loop has no "finish this evaluation, then stop": a drain (server shutdown) becomes a
+/// cancel after the evaluation that is running, and the study is left "running" so the next
+/// start resumes it (its stored trials are replayed, not recomputed).
+void run_optimize_job(StudyStore& store, std::int64_t id, const JobControl& control,
+                      const SceneLoader& load) {
+  const auto record = store.study(id);
+  if (!record) return;
+  const ResolvedOptimizeStudy study =
+      resolve_optimize_study(parse_optimize_spec(record->spec), load);
+  std::atomic<bool> stop{false};
+  std::atomic<bool> drained{false};
+  OptimizeRunOptions options;
+  options.threads = control.threads_per_trial;
+  options.cancel = &stop;
+  options.on_evaluation = [&](const Evaluation&, const OptimizeProgress&) {
+    if (control.drain && control.drain->load()) drained = stop = true;
+  };
+  std::thread watch([&] {  // a cancel request ends the running evaluation at once
+    while (!stop.load()) {
+      if (control.cancel && control.cancel->load()) stop = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  try {
+    run_optimize_study(store, study, options);
+  } catch (...) {
+    stop = true;
+    watch.join();
+    throw;
+  }
+  const bool by_drain = drained.load() && !(control.cancel && control.cancel->load());
+  stop = true;
+  watch.join();
+  if (by_drain)
+    OptimizeStore(store).set_status(id, "running",
+                                    "stopped by a server shutdown; resumes at the next start",
+                                    nlohmann::json::object());
+}
+
+bool optimize_needs_run(StudyStore&, const StudyRecord& s) {
+  return s.status != "complete" && s.status != "failed";
+}
+
+bool optimize_interrupted(StudyStore&, const StudyRecord& s) {
+  return s.status == "running";
+}
+
 }  // namespace
 
-/// The registry: one row per kind. Issue 6 adds {"optimize", plan_optimize, run_optimize_job}.
+/// The registry: one row per kind.
 const std::vector<StudyKind>& study_kinds() {
   static const std::vector<StudyKind> table = {
-      {"sweep", plan_sweep, run_sweep_job},
+      {"sweep", plan_sweep, run_sweep_job, sweep_needs_run, sweep_interrupted},
+      {"optimize", plan_optimize, run_optimize_job, optimize_needs_run, optimize_interrupted},
   };
   return table;
 }
@@ -57,12 +152,6 @@ const StudyKind& study_kind_of(const nlohmann::json& doc) {
   if (const StudyKind* k = find_study_kind(kind)) return *k;
   std::string known;
   for (const auto& k : study_kinds()) known += (known.empty() ? "\"" : ", \"") + k.name + "\"";
-  if (kind == "optimize")
-    throw InputError(
-        std::vector<InputProblem>{{"/kind",
-                                   "\"optimize\" studies are not available in this server yet (the "
-                                   "optimiser is not built in); this server runs: " +
-                                       known}});
   throw InputError(std::vector<InputProblem>{
       {"/kind", "unknown study kind \"" + kind + "\"; this server runs: " + known}});
 }

@@ -1,6 +1,6 @@
 #pragma once
-/// The one place where a study's `kind` maps to how it is planned and run. A sweep is
-/// registered; an optimisation (issue 6) is added here as one more row.
+/// The one place where a study's `kind` maps to how it is planned and run: sweeps (every trial
+/// known and stored up front) and optimisations (trials made one at a time by NLopt).
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -34,7 +34,13 @@ struct StudyKind {
   /// Validates a document and resolves its scenes; throws InputError with JSON paths.
   std::function<StudyPlan(const nlohmann::json& doc, const SceneLoader& load)> plan;
   /// Runs the queued trials of a stored study until done, cancelled or drained.
-  std::function<void(StudyStore& store, std::int64_t id, const JobControl& control)> run;
+  std::function<void(StudyStore& store, std::int64_t id, const JobControl& control,
+                     const SceneLoader& load)>
+      run;
+  /// Whether a study just submitted (new or again) has work for a worker.
+  std::function<bool(StudyStore& store, const StudyRecord& study)> needs_run;
+  /// Whether a stored study was interrupted and is resumed when the server starts.
+  std::function<bool(StudyStore& store, const StudyRecord& study)> resume_at_start;
 };
 
 /// Every kind this server runs, in one table.

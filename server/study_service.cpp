@@ -43,9 +43,8 @@ StudyService::StudyService(const ServerConfig& config)
       [this](std::int64_t id, JobEnd end) { job_done(id, end); });
   gate_.with([this](StudyStore& store) {
     for (const auto& s : store.studies()) {
-      const TrialCounts c = store.counts(s.id);
-      if (c.queued + c.running > 0 && find_study_kind(s.kind) && queue_->push(s.id, true))
-        ++resumed_;
+      const StudyKind* kind = find_study_kind(s.kind);
+      if (kind && kind->resume_at_start(store, s) && queue_->push(s.id, true)) ++resumed_;
     }
     return 0;
   });
@@ -61,7 +60,7 @@ void StudyService::run_job(std::int64_t id, const JobControl& control) {
     const auto study = store.study(id);
     const StudyKind* kind = study ? find_study_kind(study->kind) : nullptr;
     if (!kind) return;
-    kind->run(store, id, control);
+    kind->run(store, id, control, presets_.loader());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "study %lld: %s\n", static_cast<long long>(id), e.what());
   }
@@ -120,11 +119,13 @@ SubmitResult StudyService::submit(const std::string& body) {
                             " studies waiting); try again later");
   SubmitResult r;
   r.estimate = estimate;
+  bool needs_run = false;
   const TrialCounts c = gate_.with([&](StudyStore& store) {
     r.id = plan.create(store, r.created);
+    needs_run = kind.needs_run(store, *store.study(r.id));
     return store.counts(r.id);
   });
-  if (c.finished() < c.total) queue_->push(r.id);
+  if (needs_run) queue_->push(r.id);
   r.status = study_status(queue_->place(r.id), c);
   return r;
 }

@@ -169,6 +169,49 @@ TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
   fs::remove_all(dir);
 }
 
+TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
+  const fs::path dir = server_work_dir("optimize");
+  const fs::path db = dir / "s.db";
+  ServerProcess server(db, {"--workers", "1"}, dir / "serve.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  // The streamline quick preset made tiny (714 particles, 0.35 s): four evaluations of bow length.
+  const json spec = {{"kind", "optimize"},
+                     {"name", "served"},
+                     {"base_scene", "paper_stream_fixed_quick"},
+                     {"overrides",
+                      {{"/domain/max/0", 1.25},
+                       {"/domain/max/1", 0.2},
+                       {"/fluid/columns/0/max/0", 0.5},
+                       {"/fluid/columns/0/max/1", 0.2},
+                       {"/shelter/position/0", 0.95},
+                       {"/shelter/position/1", 0.1},
+                       {"/time/end", 0.35},
+                       {"/resolution/dp", 0.03},
+                       {"/resolution/dp_body", 0.02}}},
+                     {"variables", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}}},
+                     {"objective", "fx_max"},
+                     {"max_evals", 4}};
+  const long long id = submit(c, spec);
+  ASSERT_GT(id, 0) << server.log();
+  const json study = wait_for_status(c, id, "complete", 240);
+  ASSERT_EQ(study["status"], "complete") << study.dump(2) << server.log();
+  const auto trials = c.Get(("/api/studies/" + std::to_string(id) + "/trials").c_str());
+  ASSERT_TRUE(trials);
+  ASSERT_EQ(trials->status, 200);
+  const json list = body_json(trials);
+  const json& rows = list.is_array() ? list : list["trials"];
+  EXPECT_GE(rows.size(), 2u);
+  EXPECT_LE(rows.size(), 4u);
+  for (const auto& t : rows) EXPECT_EQ(t["status"], "complete") << t.dump();
+  // The same numbers as the CLI's export of the same file.
+  const json exported = json::parse(run_cli("studies export " + std::to_string(id) + " --format json --db " +
+                                                db.string(),
+                                            dir / "export.json"));
+  EXPECT_EQ(exported["trials"].size(), rows.size()) << exported.dump().substr(0, 400);
+  fs::remove_all(dir);
+}
+
 TEST(Server, TwoHundredConcurrentReadsWhileAStudyRunsAllSucceed) {
   const fs::path dir = server_work_dir("load");
   const fs::path db = dir / "s.db";

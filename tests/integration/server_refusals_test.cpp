@@ -84,9 +84,12 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   store.refused(r, 400, "/name");
   store.refused(r, 400, "/base_scene");
   store.refused(r, 400, "/grid");
-  json optimise = ok;
+  json optimise = ok;  // a sweep's document sent as an optimisation: checked as one
   optimise["kind"] = "optimize";
-  store.refused(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400, "/kind");
+  store.refused(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400, "/variables");
+  json unknown = ok;
+  unknown["kind"] = "anneal";
+  store.refused(c.Post("/api/studies", auth, unknown.dump(), "application/json"), 400, "/kind");
   json by_path = ok;
   by_path["base_scene"] = "../../etc/passwd";
   store.refused(c.Post("/api/studies", auth, by_path.dump(), "application/json"), 400,
