@@ -67,6 +67,7 @@ add_dependencies(optimize_integration_tests shelter)
 shelter_optimizer_test(server_integration_tests integration
   integration/server_harness.cpp
   integration/server_api_test.cpp
-  integration/server_refusals_test.cpp)
+  integration/server_refusals_test.cpp
+  support/cli_store_support.cpp)
 target_link_libraries(server_integration_tests PRIVATE PkgConfig::HTTPLIB)
 add_dependencies(server_integration_tests shelter)

@@ -28,24 +28,8 @@ using shelter::test::query_scalar;
 
 const char* const kBow = "/shelter/hull/bow/length";
 
-// The streamline quick preset made tiny: narrow channel, short column, dp 30 mm, 0.35 s.
 json tiny_study(const std::string& name, json variables) {
-  return {{"kind", "optimize"},
-          {"name", name},
-          {"base_scene", "paper_stream_fixed_quick"},
-          {"overrides",
-           {{"/domain/max/0", 1.25},
-            {"/domain/max/1", 0.2},
-            {"/fluid/columns/0/max/0", 0.5},
-            {"/fluid/columns/0/max/1", 0.2},
-            {"/shelter/position/0", 0.95},
-            {"/shelter/position/1", 0.1},
-            {"/time/end", 0.35},
-            {"/resolution/dp", 0.03},
-            {"/resolution/dp_body", 0.02}}},
-          {"variables", std::move(variables)},
-          {"objective", "fx_max"},
-          {"max_evals", 6}};
+  return shelter::test::tiny_optimize_study(name, std::move(variables));
 }
 
 fs::path write_study(const fs::path& dir, const json& study) {

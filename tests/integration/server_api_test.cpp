@@ -149,7 +149,7 @@ TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
               std::stod(cells[static_cast<std::size_t>(col)]));
   }
   // The same spec again is the stored study: 200, nothing queued or written.
-  const std::string rows = sql_scalar(db, "SELECT count(*) || '/' || sum(attempts) FROM trials");
+  const std::string rows = query_scalar(db, "SELECT count(*) || '/' || sum(attempts) FROM trials");
   const auto again =
       c.Post("/api/studies",
              tiny_study("api", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}).dump(),
@@ -159,7 +159,7 @@ TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
   EXPECT_EQ(body_json(again)["id"], id);
   EXPECT_EQ(body_json(again)["created"], false);
   EXPECT_EQ(body_json(again)["status"], "complete");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) || '/' || sum(attempts) FROM trials"), rows);
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) || '/' || sum(attempts) FROM trials"), rows);
   EXPECT_EQ(rows, "3/3");
   const json health = body_json(c.Get("/api/health"));
   EXPECT_EQ(health["queue_length"], 0);
@@ -175,23 +175,9 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
   ServerProcess server(db, {"--workers", "1"}, dir / "serve.log");
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
-  // The streamline quick preset made tiny (714 particles, 0.35 s): four evaluations of bow length.
-  const json spec = {{"kind", "optimize"},
-                     {"name", "served"},
-                     {"base_scene", "paper_stream_fixed_quick"},
-                     {"overrides",
-                      {{"/domain/max/0", 1.25},
-                       {"/domain/max/1", 0.2},
-                       {"/fluid/columns/0/max/0", 0.5},
-                       {"/fluid/columns/0/max/1", 0.2},
-                       {"/shelter/position/0", 0.95},
-                       {"/shelter/position/1", 0.1},
-                       {"/time/end", 0.35},
-                       {"/resolution/dp", 0.03},
-                       {"/resolution/dp_body", 0.02}}},
-                     {"variables", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}}},
-                     {"objective", "fx_max"},
-                     {"max_evals", 4}};
+  // Four evaluations of bow length on the tiny streamline scene.
+  json spec = tiny_optimize_study("served", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
+  spec["max_evals"] = 4;
   const long long id = submit(c, spec);
   ASSERT_GT(id, 0) << server.log();
   const json study = wait_for_status(c, id, "complete", 240);
@@ -272,7 +258,7 @@ TEST(Server, KilledMidStudyThenRestartedFinishesEveryTrialExactlyOnce) {
     id = submit(c, spec);
     ASSERT_GT(id, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'") < "2" &&
+    while (query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'") < "2" &&
            std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     std::this_thread::sleep_for(std::chrono::milliseconds(150));  // into the next trial
@@ -280,10 +266,10 @@ TEST(Server, KilledMidStudyThenRestartedFinishesEveryTrialExactlyOnce) {
     ASSERT_TRUE(WIFSIGNALED(status)) << server.log();
   }
   const std::string done_at_kill =
-      sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'");
+      query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'");
   EXPECT_GE(done_at_kill, "2");
   EXPECT_LT(done_at_kill, "6") << "the kill came after the study ended";
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'running'"), "1");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'running'"), "1");
 
   ServerProcess again(db, {"--workers", "1"}, dir / "second.log");
   ASSERT_GT(again.port(), 0) << again.log();
@@ -291,16 +277,16 @@ TEST(Server, KilledMidStudyThenRestartedFinishesEveryTrialExactlyOnce) {
   httplib::Client c = again.client();
   const json study = wait_for_status(c, id, "complete", 120);
   ASSERT_EQ(study["status"], "complete") << study.dump(2) << again.log();
-  EXPECT_EQ(sql_scalar(db, "PRAGMA integrity_check"), "ok");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "1");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials"), "6");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(DISTINCT number) FROM trials"), "6");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'"), "6");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM series"), "6");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(DISTINCT trial_id) FROM metrics"), "6");
+  EXPECT_EQ(query_scalar(db, "PRAGMA integrity_check"), "ok");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM studies"), "1");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials"), "6");
+  EXPECT_EQ(query_scalar(db, "SELECT count(DISTINCT number) FROM trials"), "6");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'"), "6");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM series"), "6");
+  EXPECT_EQ(query_scalar(db, "SELECT count(DISTINCT trial_id) FROM metrics"), "6");
   // Only the trial the kill interrupted ran twice; no finished trial ran again.
-  EXPECT_EQ(sql_scalar(db, "SELECT sum(attempts) FROM trials"), "7");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials WHERE attempts = 2"), "1");
+  EXPECT_EQ(query_scalar(db, "SELECT sum(attempts) FROM trials"), "7");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE attempts = 2"), "1");
   EXPECT_EQ(WEXITSTATUS(again.stop(SIGTERM)), 0) << again.log();
   fs::remove_all(dir);
 }
@@ -318,7 +304,7 @@ TEST(Server, SigtermLetsTheRunningTrialFinishAndRequeuesTheRest) {
     id = submit(c, spec);
     ASSERT_GT(id, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'running'") != "1" &&
+    while (query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'running'") != "1" &&
            std::chrono::steady_clock::now() < deadline)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     const int status = server.stop(SIGTERM);
@@ -328,19 +314,19 @@ TEST(Server, SigtermLetsTheRunningTrialFinishAndRequeuesTheRest) {
   // The running trial finished within the grace period; nothing is left running or
   // cancelled, and what did not start is queued for the next start.
   const std::string complete =
-      sql_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'");
+      query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'");
   EXPECT_GE(complete, "1");
   EXPECT_LT(complete, "4");
-  EXPECT_EQ(sql_scalar(db,
+  EXPECT_EQ(query_scalar(db,
                        "SELECT count(*) FROM trials WHERE status IN ('running', "
                        "'cancelled')"),
             "0");
-  EXPECT_EQ(sql_scalar(db, "SELECT sum(attempts) FROM trials"), complete);
+  EXPECT_EQ(query_scalar(db, "SELECT sum(attempts) FROM trials"), complete);
   ServerProcess again(db, {"--workers", "1"}, dir / "second.log");
   ASSERT_GT(again.port(), 0) << again.log();
   httplib::Client c = again.client();
   EXPECT_EQ(wait_for_status(c, id, "complete", 120)["status"], "complete") << again.log();
-  EXPECT_EQ(sql_scalar(db, "SELECT sum(attempts) FROM trials"), "4");
+  EXPECT_EQ(query_scalar(db, "SELECT sum(attempts) FROM trials"), "4");
   fs::remove_all(dir);
 }
 

@@ -153,34 +153,6 @@ json wait_for_status(httplib::Client& c, long long id, const std::string& status
   return doc;
 }
 
-std::vector<std::vector<std::string>> sql_rows(const fs::path& db, const std::string& sql) {
-  sqlite3* h = nullptr;
-  std::vector<std::vector<std::string>> rows;
-  if (sqlite3_open_v2(db.c_str(), &h, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
-    sqlite3_close(h);
-    return rows;
-  }
-  sqlite3_busy_timeout(h, 5000);
-  sqlite3_stmt* st = nullptr;
-  if (sqlite3_prepare_v2(h, sql.c_str(), -1, &st, nullptr) == SQLITE_OK)
-    while (sqlite3_step(st) == SQLITE_ROW) {
-      std::vector<std::string> row;
-      for (int col = 0; col < sqlite3_column_count(st); ++col) {
-        const auto* t = sqlite3_column_text(st, col);
-        row.push_back(t ? reinterpret_cast<const char*>(t) : "NULL");
-      }
-      rows.push_back(row);
-    }
-  sqlite3_finalize(st);
-  sqlite3_close(h);
-  return rows;
-}
-
-std::string sql_scalar(const fs::path& db, const std::string& sql) {
-  const auto rows = sql_rows(db, sql);
-  return rows.empty() || rows[0].empty() ? "" : rows[0][0];
-}
-
 std::string store_fingerprint(const fs::path& db) {
   std::string out;
   for (const char* sql :
@@ -188,7 +160,7 @@ std::string store_fingerprint(const fs::path& db) {
         "SELECT id, study_id, number, status, attempts, reason FROM trials ORDER BY id",
         "SELECT trial_id, name, value FROM metrics ORDER BY trial_id, name",
         "SELECT trial_id, row_count FROM series ORDER BY trial_id"})
-    for (const auto& row : sql_rows(db, sql)) {
+    for (const auto& row : query_rows(db, sql)) {
       for (const auto& cell : row) out += cell + "|";
       out += "\n";
     }

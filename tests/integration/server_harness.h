@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "support/cli_store_support.h"
+
 namespace shelter::test {
 
 /// A fresh, empty temporary directory for one test.
@@ -55,11 +57,6 @@ int raw_get(int port, const std::string& target, std::string& body);
 nlohmann::json wait_for_status(httplib::Client& c, long long id, const std::string& status,
                                double timeout_s);
 
-/// One SQL query on the store file (read-only), rows as text cells ("NULL" for NULL).
-std::vector<std::vector<std::string>> sql_rows(const std::filesystem::path& db,
-                                               const std::string& sql);
-/// The first cell of a query ("" when none).
-std::string sql_scalar(const std::filesystem::path& db, const std::string& sql);
 /// Everything the store holds, as text, to show that a request changed nothing.
 std::string store_fingerprint(const std::filesystem::path& db);
 

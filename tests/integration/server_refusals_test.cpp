@@ -148,9 +148,9 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   const json third = tiny_study("third", {{"/fluid/artificial_viscosity", {0.06}}});
   r = c.Post("/api/studies", auth, third.dump(), "application/json");
   expect_error(r, 429);
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies WHERE name = 'third'"), "0");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "3");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials"), "5");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM studies WHERE name = 'third'"), "0");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM studies"), "3");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials"), "5");
   EXPECT_EQ(body_json(c.Get("/api/health"))["queue_length"], 1);
 
   // Cancelling: the waiting study at once, the running one as its trial ends.
@@ -160,7 +160,7 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   r = c.Post("/api/studies/" + std::to_string(slow_id) + "/cancel", auth, "", "text/plain");
   ASSERT_EQ(r->status, 202) << r->body;
   EXPECT_EQ(wait_for_status(c, slow_id, "cancelled", 30)["status"], "cancelled");
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM trials WHERE status IN ('queued', 'running')"),
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE status IN ('queued', 'running')"),
             "0");
   expect_error(c.Post("/api/studies/1/cancel", auth, "", "text/plain"), 409);
   fs::remove_all(dir);
@@ -178,11 +178,11 @@ TEST(ServerRefusals, MutatingRequestsNeedTheTokenAndReadsDoNot) {
                               bearer("t0ken-42x"), httplib::Headers{{"Authorization", "t0ken-42"}},
                               httplib::Headers{{"Authorization", "Basic t0ken-42"}}}) {
     expect_error(c.Post("/api/studies", headers, spec.dump(), "application/json"), 401);
-    EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "0");
+    EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM studies"), "0");
   }
   const auto r = c.Post("/api/studies", bearer("t0ken-42"), spec.dump(), "application/json");
   ASSERT_EQ(r->status, 201) << r->body;
-  EXPECT_EQ(sql_scalar(db, "SELECT count(*) FROM studies"), "1");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM studies"), "1");
   ASSERT_EQ(wait_for_status(c, 1, "complete", 60)["status"], "complete");
   // Reads need no token, and a wrong one does not stop them.
   for (const auto& headers : {httplib::Headers{}, bearer("wrong")}) {

@@ -62,4 +62,23 @@ std::string query_scalar(const fs::path& db, const std::string& sql) {
   return rows.empty() || rows[0].empty() ? "" : rows[0][0];
 }
 
+nlohmann::json tiny_optimize_study(const std::string& name, nlohmann::json variables) {
+  return {{"kind", "optimize"},
+          {"name", name},
+          {"base_scene", "paper_stream_fixed_quick"},
+          {"overrides",
+           {{"/domain/max/0", 1.25},
+            {"/domain/max/1", 0.2},
+            {"/fluid/columns/0/max/0", 0.5},
+            {"/fluid/columns/0/max/1", 0.2},
+            {"/shelter/position/0", 0.95},
+            {"/shelter/position/1", 0.1},
+            {"/time/end", 0.35},
+            {"/resolution/dp", 0.03},
+            {"/resolution/dp_body", 0.02}}},
+          {"variables", std::move(variables)},
+          {"objective", "fx_max"},
+          {"max_evals", 6}};
+}
+
 }  // namespace shelter::test

@@ -2,6 +2,7 @@
 /// Helpers of the CLI tests on study stores: a scratch directory, the `shelter` binary run as
 /// a user runs it, and read-only queries on the SQLite file it wrote.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,9 @@ std::vector<std::vector<std::string>> query_rows(const std::filesystem::path& db
 
 /// The first cell of a query ("" when there is none).
 std::string query_scalar(const std::filesystem::path& db, const std::string& sql);
+
+/// An optimisation of the streamline quick preset made tiny (714 particles, 0.35 s a run, dp
+/// 30 mm): minimise fx_max over `variables` in at most 6 evaluations.
+nlohmann::json tiny_optimize_study(const std::string& name, nlohmann::json variables);
 
 }  // namespace shelter::test

@@ -1,10 +1,13 @@
 #include "support/test_support.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "run/simulation.h"
 #include "scene/scene_json.h"
 
 namespace shelter::test {
@@ -19,6 +22,14 @@ Scene load_scene(const std::string& name, const std::vector<std::string>& overri
   for (const auto& o : overrides) list.push_back(parse_override(o));
   apply_overrides(doc, list);
   return parse_scene(doc);
+}
+
+RunResult run_preset(const std::string& name, const std::vector<std::string>& overrides) {
+  RunOptions opt;
+  opt.threads = 2;
+  const RunResult r = run_scene(load_scene(name, overrides), opt);
+  EXPECT_EQ(r.status, RunStatus::Ok) << name << ": " << r.reason;
+  return r;
 }
 
 std::pair<std::vector<std::string>, std::vector<std::vector<std::string>>> read_reference_csv(
@@ -43,7 +54,8 @@ std::pair<std::vector<std::string>, std::vector<std::vector<std::string>>> read_
   return {header, rows};
 }
 
-bool interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x, double& y) {
+bool interpolate(const std::vector<double>& xs, const std::vector<double>& ys, double x,
+                 double& y) {
   for (std::size_t i = 1; i < xs.size(); ++i)
     if (xs[i] >= x && xs[i - 1] <= x) {
       const double w = (x - xs[i - 1]) / (xs[i] - xs[i - 1]);
@@ -54,7 +66,8 @@ bool interpolate(const std::vector<double>& xs, const std::vector<double>& ys, d
 }
 
 std::vector<double> series_column(const std::vector<std::string>& names,
-                                  const std::vector<std::vector<double>>& rows, const std::string& name) {
+                                  const std::vector<std::vector<double>>& rows,
+                                  const std::string& name) {
   for (std::size_t c = 0; c < names.size(); ++c)
     if (names[c] == name) {
       std::vector<double> out;

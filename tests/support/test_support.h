@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "run/run_result.h"
 #include "scene/scene.h"
 
 namespace shelter::test {
@@ -14,6 +15,10 @@ nlohmann::json scene_json(const std::string& name);
 
 /// Loads studies/scenes/NAME.json, applies "pointer=value" overrides, parses it.
 Scene load_scene(const std::string& name, const std::vector<std::string>& overrides = {});
+
+/// Runs a preset (with overrides) on 2 threads, expecting it to end ok (a failed expectation
+/// names the reason otherwise).
+RunResult run_preset(const std::string& name, const std::vector<std::string>& overrides = {});
 
 /// Rows of a reference CSV in ../shared/reference (comment lines start with '#'; first
 /// non-comment line is the header). Returns header and rows as strings.
@@ -25,7 +30,8 @@ bool interpolate(const std::vector<double>& xs, const std::vector<double>& ys, d
 
 /// One named column of a run's series.
 std::vector<double> series_column(const std::vector<std::string>& names,
-                                  const std::vector<std::vector<double>>& rows, const std::string& name);
+                                  const std::vector<std::vector<double>>& rows,
+                                  const std::string& name);
 
 /// Mean of the samples of v whose time t is at least t0.
 double mean_after(const std::vector<double>& t, const std::vector<double>& v, double t0);

@@ -12,11 +12,7 @@ namespace shelter {
 namespace {
 
 RunResult run(const std::string& scene, const std::vector<std::string>& overrides = {}) {
-  RunOptions opt;
-  opt.threads = 2;
-  const RunResult r = run_scene(test::load_scene(scene, overrides), opt);
-  EXPECT_EQ(r.status, RunStatus::Ok) << scene << ": " << r.reason;
-  return r;
+  return test::run_preset(scene, overrides);
 }
 
 double range_after(const std::vector<double>& t, const std::vector<double>& v, double t0) {

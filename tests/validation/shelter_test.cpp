@@ -19,10 +19,7 @@ double mean_after(const RunResult& r, const std::string& name, double t0) {
 }
 
 RunResult run(const std::string& scene, const std::vector<std::string>& overrides = {}) {
-  RunOptions opt;
-  opt.threads = 2;
-  const RunResult r = run_scene(test::load_scene(scene, overrides), opt);
-  EXPECT_EQ(r.status, RunStatus::Ok) << scene << ": " << r.reason;
+  const RunResult r = test::run_preset(scene, overrides);
   EXPECT_EQ(r.particles.leaked, 0u) << scene;
   return r;
 }
