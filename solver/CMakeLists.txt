@@ -8,6 +8,10 @@ add_library(shelter_solver
   core/hull_geometry.cpp
   core/rigid_body.cpp
   core/particles.cpp
+  core/float_mirror.cpp
+  core/float_passes.cpp
+  core/pair_loop_portable.cpp
+  core/pair_loop_avx512.cpp
   core/sph_sampling.cpp
   core/line_system.cpp
   core/series_signal.cpp
@@ -41,3 +45,10 @@ add_library(shelter_solver
 target_include_directories(shelter_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_solver PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
                       PRIVATE shelter_warnings)
+
+# The AVX-512 build of the pair loop gets the instruction set whatever -march says; it runs only
+# where cpu_has_avx512() (core/pair_kernel.h).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(core/pair_loop_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-mbmi2")
+endif()

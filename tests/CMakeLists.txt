@@ -25,7 +25,8 @@ shelter_test(unit_tests unit
   unit/sha256_test.cpp
   unit/hull_geometry_test.cpp
   unit/rigid_body_test.cpp
-  unit/line_system_test.cpp)
+  unit/line_system_test.cpp
+  unit/pair_loop_test.cpp)
 
 shelter_test(validation_tests validation
   validation/hydrostatic_test.cpp

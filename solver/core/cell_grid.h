@@ -45,6 +45,8 @@ class CellGrid {
                          std::vector<std::uint32_t>& counts);
   /// First particle of cell c (cell c holds [start(c), start(c + 1))).
   std::uint32_t start(int c) const { return start_[c]; }
+  /// The cell start table (cells + 1 entries; null before the first bin).
+  const std::uint32_t* start_data() const { return start_.empty() ? nullptr : start_.data(); }
   /// Geometry this grid was binned with.
   const GridGeometry& geometry() const { return geom_; }
 

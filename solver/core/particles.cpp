@@ -1,39 +1,40 @@
 #include "core/particles.h"
 
+#include <type_traits>
+
 namespace shelter {
 
 namespace {
+
+/// Zero of a field's element type (Eigen's default constructor leaves a vector uninitialised).
 template <class T>
-void permute_field(std::vector<T>& field, const std::vector<std::uint32_t>& order,
-                   std::size_t keep, std::vector<T>& scratch) {
-  scratch.resize(keep);
-  for (std::size_t k = 0; k < keep; ++k) scratch[k] = field[order[k]];
-  field.swap(scratch);
+T zero_of() {
+  if constexpr (std::is_arithmetic_v<T>) return T(0);
+  else return T::Zero();
 }
+
+template <class V>
+using element_t = typename std::decay_t<V>::value_type;
+
 }  // namespace
 
 void FluidParticles::resize(std::size_t n) {
-  pos.resize(n);
-  vel.resize(n, Eigen::Vector3d::Zero());
-  acc.resize(n, Eigen::Vector3d::Zero());
-  acc_prev.resize(n, Eigen::Vector3d::Zero());
-  rho.resize(n);
-  drho.resize(n, 0.0);
-  drho_prev.resize(n, 0.0);
-  p.resize(n, 0.0);
+  for_each_field([n](auto& v) { v.resize(n, zero_of<element_t<decltype(v)>>()); });
 }
 
 void FluidParticles::permute(const std::vector<std::uint32_t>& order, std::size_t keep) {
-  std::vector<Eigen::Vector3d> v3;
-  permute_field(pos, order, keep, v3);
-  permute_field(vel, order, keep, v3);
-  permute_field(acc, order, keep, v3);
-  permute_field(acc_prev, order, keep, v3);
-  std::vector<double> s;
-  permute_field(rho, order, keep, s);
-  permute_field(drho, order, keep, s);
-  permute_field(drho_prev, order, keep, s);
-  permute_field(p, order, keep, s);
+  for_each_field([&](auto& v) {
+    std::decay_t<decltype(v)> out(keep);
+    for (std::size_t k = 0; k < keep; ++k) out[k] = v[order[k]];
+    v.swap(out);
+  });
+}
+
+std::size_t FluidParticles::bytes_per_particle() {
+  std::size_t bytes = 0;
+  FluidParticles none;
+  none.for_each_field([&](auto& v) { bytes += sizeof(element_t<decltype(v)>); });
+  return bytes;
 }
 
 }  // namespace shelter

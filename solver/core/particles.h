@@ -26,15 +26,21 @@ struct FluidParticles {
   std::vector<double> p;                  ///< pressure (Pa)
   double mass = 0;                        ///< mass of every fluid particle (kg)
 
+  /// Calls f(field) for every per-particle field above: the one list that resize, permute and
+  /// the byte count share, so that a new field cannot be forgotten by one of them.
+  template <class F>
+  void for_each_field(F&& f) {
+    f(pos), f(vel), f(acc), f(acc_prev), f(rho), f(drho), f(drho_prev), f(p);
+  }
   /// Number of particles.
   std::size_t size() const { return pos.size(); }
-  /// Resizes every field.
+  /// Resizes every field (new entries zero).
   void resize(std::size_t n);
   /// Reorders every field so that new index k holds old index order[k]; `keep` of the
   /// new order is kept (a prefix), the rest dropped.
   void permute(const std::vector<std::uint32_t>& order, std::size_t keep);
   /// Bytes held per particle by the fields above.
-  static constexpr std::size_t bytes_per_particle() { return 4 * 24 + 4 * 8; }
+  static std::size_t bytes_per_particle();
 };
 
 /// Fixed boundary particles (walls and obstacles); pressure set from the fluid each step.

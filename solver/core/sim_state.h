@@ -9,6 +9,7 @@
 
 #include "core/cell_grid.h"
 #include "core/eos_tait.h"
+#include "core/float_mirror.h"
 #include "core/kernel_wendland.h"
 #include "core/particles.h"
 
@@ -67,6 +68,11 @@ struct SimState {
   std::size_t wall_contact_corrections = 0;  ///< particle-steps projected out of a wall
   std::size_t mooring_elements = 0;     ///< elements of the mooring lines
   double initial_energy = 0;            ///< kinetic + potential energy at t = 0 (J)
+
+  FloatFluid fluid_f32;         ///< float copy of the fluid (single precision only)
+  FloatBoundary wall_f32;       ///< float copy of the walls (single precision only)
+  FloatBoundary body_f32;       ///< float copy of the hull (single precision only)
+  std::string pair_loop;        ///< build of the fluid pair loop that ran ("double", "single-avx512", ...)
 
   std::optional<Instability> unstable;  ///< set by a health check; ends the run
 

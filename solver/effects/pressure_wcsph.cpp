@@ -138,6 +138,9 @@ void inverse(const std::vector<double>& rho, std::vector<double>& out, int threa
 
 }  // namespace
 
+PressureWcsph::PressureWcsph(const std::string& precision)
+    : single_(precision == "single"), build_(best_float_build()) {}
+
 void PressureWcsph::bind_pair_terms(const PairTerms& terms) {
   terms_ = terms;
   const bool flags[5] = {terms.delta > 0, terms.alpha > 0, terms.nu > 0, terms.no_slip, terms.body};
@@ -148,6 +151,13 @@ void PressureWcsph::run(Stage stage, SimState& st) {
   if (stage == kStagePreForce) {
     FluidParticles& f = st.fluid;
     const long n = static_cast<long>(f.size());
+    if (single_) {
+#pragma omp parallel for schedule(static) num_threads(st.threads)
+      for (long i = 0; i < n; ++i) f.p[i] = st.eos.pressure(f.rho[i]);
+      load_fluid_f32(st);
+      return;
+    }
+    st.pair_loop = "double";
     inv_rho_.resize(f.size());
 #pragma omp parallel for schedule(static) num_threads(st.threads)
     for (long i = 0; i < n; ++i) {
@@ -156,6 +166,7 @@ void PressureWcsph::run(Stage stage, SimState& st) {
     }
     return;
   }
+  if (single_) return pair_loop_f32(st, terms_, build_);
   // Boundary densities were set in this step's PreForce stage (the Adami effects).
   inverse(st.wall.rho, inv_rho_wall_, st.threads);
   if (terms_.body) inverse(st.body.rho, inv_rho_body_, st.threads);

@@ -6,6 +6,14 @@
 /// neighbours. The pair terms of density diffusion and viscosity are evaluated in the same
 /// pass over neighbours; which of them are compiled in is decided once, when the pipeline is
 /// built, so an absent term costs nothing.
+///
+/// Two arithmetics (`resolution.precision`): "double" evaluates the sums below in double over
+/// the Eigen state; "single" (issue 11) evaluates them in float over structure-of-arrays
+/// copies (core/float_passes.h), in the AVX-512 build of the loop when the CPU has it and the
+/// portable build otherwise. Integration, the hull force and the gauges stay in double. In
+/// single precision this effect's PreForce stage refreshes the fluid's float copy, which the
+/// Adami boundary effects after it read.
+#include "core/float_passes.h"
 #include "effects/effect.h"
 
 namespace shelter {
@@ -13,6 +21,8 @@ namespace shelter {
 /// Pressure from density (PreForce), then the fluid pair loop (Force).
 class PressureWcsph : public Effect {
  public:
+  /// precision: "single" or "double" (validated by the scene reader).
+  explicit PressureWcsph(const std::string& precision = "double");
   std::string name() const override { return "pressure_wcsph"; }
   unsigned stages() const override { return kStagePreForce | kStageForce; }
   void bind_pair_terms(const PairTerms& terms) override;
@@ -24,6 +34,8 @@ class PressureWcsph : public Effect {
                            const std::vector<double>& inv_rho_body);
 
  private:
+  bool single_ = false;
+  FloatBuild build_ = FloatBuild::Portable;
   PairTerms terms_;
   std::vector<double> inv_rho_, inv_rho_wall_, inv_rho_body_;  // 1 / rho of this step
   PairLoop loop_ = nullptr;

@@ -95,13 +95,17 @@ const std::vector<EffectEntry>& effect_registry() {
          return std::make_unique<NeighbourGrid>(c.scene);
        }},
       {"pressure_wcsph", wcsph_needed,
-       [](const RunContext&) -> std::unique_ptr<Effect> { return std::make_unique<PressureWcsph>(); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<PressureWcsph>(c.scene.resolution.precision);
+       }},
       {"wall_boundary_adami", walls_needed,
        [](const RunContext& c) -> std::unique_ptr<Effect> {
-         return std::make_unique<WallBoundaryAdami>(c.scene.domain.no_slip);
+         return std::make_unique<WallBoundaryAdami>(c.scene.domain.no_slip, c.scene.resolution.precision == "single");
        }},
       {"body_boundary_adami", shelter_in_fluid,
-       [](const RunContext&) -> std::unique_ptr<Effect> { return std::make_unique<BodyBoundaryAdami>(); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<BodyBoundaryAdami>(c.scene.resolution.precision == "single");
+       }},
       {"density_diffusion",
        [](const RunContext& c) {
          if (!wcsph_needed(c).needed) return no("only the wcsph scheme diffuses density");

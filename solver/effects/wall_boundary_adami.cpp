@@ -4,7 +4,16 @@
 
 namespace shelter {
 
-void WallBoundaryAdami::run(Stage, SimState& st) { adami_boundary_pressure(st, st.wall, no_slip_); }
+void WallBoundaryAdami::init(SimState& st) {
+  st.wall.vel.assign(st.wall.size(), Eigen::Vector3d::Zero());
+  // Walls never move (and were sorted by the neighbour grid's init): their float geometry once.
+  if (single_) load_boundary_geometry_f32(st, st.wall, st.wall_f32);
+}
+
+void WallBoundaryAdami::run(Stage, SimState& st) {
+  if (single_) return adami_boundary_pressure_f32(st, st.wall, st.wall_f32, no_slip_, build_);
+  adami_boundary_pressure(st, st.wall, no_slip_);
+}
 
 void adami_boundary_pressure(SimState& st, WallParticles& w, bool no_slip) {
   const FluidParticles& f = st.fluid;

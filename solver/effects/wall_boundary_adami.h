@@ -6,6 +6,10 @@
 /// along them (no viscous term with walls), as in the seed's side and bottom walls, unless the
 /// scene asks for no slip: then the walls carry the ghost velocity -v_f (Adami Eq. 22) and the
 /// viscous terms act between fluid and walls.
+///
+/// In single precision (`resolution.precision`) the sums run in float (core/float_passes.h) over
+/// the fluid copy that pressure_wcsph refreshed earlier in the same stage.
+#include "core/float_passes.h"
 #include "effects/effect.h"
 
 namespace shelter {
@@ -16,16 +20,17 @@ void adami_boundary_pressure(SimState& st, WallParticles& boundary, bool no_slip
 /// Sets the pressure and density of every boundary particle near the fluid.
 class WallBoundaryAdami : public Effect {
  public:
-  /// no_slip: extrapolate the ghost velocity for viscous wall terms.
-  explicit WallBoundaryAdami(bool no_slip) : no_slip_(no_slip) {}
+  /// no_slip: extrapolate the ghost velocity for viscous wall terms; single: float sums.
+  WallBoundaryAdami(bool no_slip, bool single) : no_slip_(no_slip), single_(single), build_(best_float_build()) {}
   void add_pair_terms(PairTerms& t) const override { t.no_slip = no_slip_; }
   std::string name() const override { return "wall_boundary_adami"; }
   unsigned stages() const override { return kStagePreForce; }
-  void init(SimState& st) override { st.wall.vel.assign(st.wall.size(), Eigen::Vector3d::Zero()); }
+  void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
 
  private:
-  bool no_slip_;
+  bool no_slip_, single_;
+  FloatBuild build_;
 };
 
 }  // namespace shelter

@@ -65,7 +65,8 @@ json summary_json(const RunResult& r, const Scene& scene) {
         {"smoothing_length", r.smoothing_length},
         {"dt_min", r.dt_min},
         {"dt_max", r.dt_max},
-        {"bytes_per_particle", r.bytes_per_particle}}},
+        {"bytes_per_particle", r.bytes_per_particle},
+        {"pair_loop", r.pair_loop}}},
       {"metrics", metrics},
   };
   if (r.instability)

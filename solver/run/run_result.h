@@ -56,6 +56,7 @@ struct RunResult {
   double wall_s = 0;                          ///< wall time of the whole run (s)
   double loop_s = 0;                          ///< wall time of the time-step loop (s)
   int threads = 1;                            ///< OpenMP threads used
+  std::string pair_loop;                      ///< build of the fluid pair loop ("" without fluid)
   double sound_speed = 0;                     ///< c0 used (m/s)
   double smoothing_length = 0;                ///< h (m)
   double dt_min = 0, dt_max = 0;              ///< range of time steps taken (s)

@@ -97,6 +97,7 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   pipeline_.report(r.loop_s, r);
   r.scene_hash = scene_.hash;
   r.threads = st.threads;
+  r.pair_loop = st.pair_loop;
   r.dt_min = dt_max_ > 0 ? dt_min_ : 0;
   r.dt_max = dt_max_;
   r.particles.fluid = st.initial_fluid;
@@ -117,7 +118,8 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   // Particle fields, the sort buffers (order, cell, scratch vector) and the two cell tables.
   const double bytes = static_cast<double>(st.initial_fluid * FluidParticles::bytes_per_particle() +
                                            st.wall.size() * WallParticles::bytes_per_particle()) +
-                       st.initial_fluid * (4.0 + 4.0 + 24.0) + 2.0 * 4.0 * st.geometry.cells();
+                       st.initial_fluid * (4.0 + 4.0 + 24.0) + 2.0 * 4.0 * st.geometry.cells() +
+                       static_cast<double>(st.fluid_f32.bytes() + st.wall_f32.bytes() + st.body_f32.bytes());
   r.bytes_per_particle = n > 0 ? bytes / n : 0;
   pipeline_.add_metrics(st, r.metrics);
   r.series_names = st.series_names;

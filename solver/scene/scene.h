@@ -50,6 +50,8 @@ struct Resolution {
   std::optional<double> dp_body;     ///< body surface spacing (m); unset = dp
   double h_over_dp = 1.3;            ///< smoothing length ratio h/dp
   double cfl = 0.2;                  ///< Courant number
+  /// Arithmetic of the fluid pair loop: "single" (float sums, the default) or "double".
+  std::string precision = "single";
 };
 
 /// What a probe samples.

@@ -151,7 +151,7 @@ void read_fluid(JsonReader& r, const json& j, Scene& s) {
 
 void read_resolution(JsonReader& r, const json& j, Scene& s) {
   const std::string path = "/resolution";
-  if (!r.object(j, path, {"dp", "dp_body", "h_over_dp", "cfl"})) return;
+  if (!r.object(j, path, {"dp", "dp_body", "h_over_dp", "cfl", "precision"})) return;
   Resolution& res = s.resolution;
   if (r.number(j, "dp", path, res.dp)) r.positive(res.dp, path + "/dp");
   if (r.nullable_number(j, "dp_body", path, res.dp_body) && res.dp_body)
@@ -159,6 +159,8 @@ void read_resolution(JsonReader& r, const json& j, Scene& s) {
   if (r.number(j, "h_over_dp", path, res.h_over_dp))
     r.in_range(res.h_over_dp, 1.0, 3.0, false, path + "/h_over_dp");
   if (r.number(j, "cfl", path, res.cfl)) r.in_range(res.cfl, 0.0, 0.5, true, path + "/cfl");
+  if (r.string(j, "precision", path, res.precision) && res.precision != "single" && res.precision != "double")
+    r.fail(path + "/precision", "must be \"single\" or \"double\" (got \"" + res.precision + "\")");
 }
 
 void read_probes(JsonReader& r, const json& arr, Scene& s) {
@@ -515,7 +517,8 @@ json scene_to_json(const Scene& s) {
        {{"dp", s.resolution.dp},
         {"dp_body", opt(s.resolution.dp_body)},
         {"h_over_dp", s.resolution.h_over_dp},
-        {"cfl", s.resolution.cfl}}},
+        {"cfl", s.resolution.cfl},
+        {"precision", s.resolution.precision}}},
       {"obstacles", obstacles},
       {"probes", probes},
       {"time",

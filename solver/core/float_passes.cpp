@@ -1,0 +1,176 @@
+#include "core/float_passes.h"
+
+namespace shelter {
+
+namespace {
+
+template <class... V>
+void resize_all(std::size_t n, V&... v) {
+  (v.resize(n), ...);
+}
+
+const float* ptr(const std::vector<float>& v) { return v.empty() ? nullptr : v.data(); }
+
+/// Position relative to the grid origin, in float.
+void store_position(const GridGeometry& g, const Eigen::Vector3d& x, float& fx, float& fy, float& fz) {
+  fx = static_cast<float>(x.x() - g.origin.x());
+  fy = static_cast<float>(x.y() - g.origin.y());
+  fz = static_cast<float>(x.z() - g.origin.z());
+}
+
+FluidPairView fluid_view(const SimState& st) {
+  const FloatFluid& f = st.fluid_f32;
+  return FluidPairView{ptr(f.x),  ptr(f.y),   ptr(f.z),       ptr(f.vx),   ptr(f.vy),
+                       ptr(f.vz), ptr(f.p),   ptr(f.rel),     ptr(f.inv_rho), f.cell.data(),
+                       st.fluid_grid.start_data(), static_cast<long>(st.fluid.size())};
+}
+
+BoundaryPairView boundary_view(const FloatBoundary& b, const CellGrid& grid, double mass) {
+  return BoundaryPairView{ptr(b.x),  ptr(b.y),  ptr(b.z),  ptr(b.p),  ptr(b.rel), ptr(b.inv_rho),    ptr(b.vx),
+                          ptr(b.vy), ptr(b.vz), ptr(b.mx), ptr(b.my), ptr(b.mz),  grid.start_data(), static_cast<float>(mass)};
+}
+
+PairConstants constants(const SimState& st, const PairTerms& terms) {
+  PairConstants c{};
+  const KernelWendland& k = st.kernel;
+  const GridGeometry& g = st.geometry;
+  const double h = k.h(), c0 = st.eos.c0(), rho0 = st.eos.rho0();
+  c.h = static_cast<float>(h);
+  c.radius = static_cast<float>(k.support());
+  c.inv_h = static_cast<float>(1.0 / h);
+  c.grad_factor = static_cast<float>(k.gradient_over_r(0.0));
+  c.eta2 = static_cast<float>(0.01 * h * h);
+  c.alpha_ch2 = static_cast<float>(2.0 * terms.alpha * c0 * h);  // 2: rho_ab = (rho_a + rho_b) / 2
+  c.visc4 = static_cast<float>(4.0 * terms.nu);
+  c.rho0 = static_cast<float>(rho0);
+  c.diff_coef = static_cast<float>(2.0 * terms.delta * h * c0);
+  c.hydro = static_cast<float>(rho0 * (-st.g.z()) / (c0 * c0));
+  c.alpha = static_cast<float>(k.value(0.0));  // W(0) = alpha
+  c.mass = static_cast<float>(st.fluid.mass);
+  c.gx = static_cast<float>(st.g.x());
+  c.gy = static_cast<float>(st.g.y());
+  c.gz = static_cast<float>(st.g.z());
+  c.nx = g.n[0];
+  c.ny = g.n[1];
+  c.nz = g.n[2];
+  c.reach = g.reach;
+  c.cell_x = static_cast<float>(g.cell.x());
+  c.cell_y = static_cast<float>(g.cell.y());
+  c.cell_z = static_cast<float>(g.cell.z());
+  c.periodic_x = g.periodic[0];
+  c.periodic_y = g.periodic[1];
+  c.period_x = static_cast<float>(g.period.x());
+  c.period_y = static_cast<float>(g.period.y());
+  return c;
+}
+
+}  // namespace
+
+FloatBuild best_float_build() { return cpu_has_avx512() ? FloatBuild::Avx512 : FloatBuild::Portable; }
+
+const char* float_build_name(FloatBuild b) { return b == FloatBuild::Avx512 ? "single-avx512" : "single-portable"; }
+
+void load_fluid_f32(SimState& st) {
+  const FluidParticles& f = st.fluid;
+  FloatFluid& o = st.fluid_f32;
+  const std::size_t n = f.size();
+  resize_all(n, o.x, o.y, o.z, o.vx, o.vy, o.vz, o.p, o.rel, o.inv_rho);
+  o.cell.resize(3 * n);
+  const GridGeometry& g = st.geometry;
+  const double rho0 = st.eos.rho0();
+  const long ln = static_cast<long>(n);
+#pragma omp parallel for schedule(static) num_threads(st.threads)
+  for (long i = 0; i < ln; ++i) {
+    store_position(g, f.pos[i], o.x[i], o.y[i], o.z[i]);
+    o.vx[i] = static_cast<float>(f.vel[i].x());
+    o.vy[i] = static_cast<float>(f.vel[i].y());
+    o.vz[i] = static_cast<float>(f.vel[i].z());
+    o.p[i] = static_cast<float>(f.p[i]);
+    o.rel[i] = static_cast<float>(f.rho[i] - rho0);
+    o.inv_rho[i] = static_cast<float>(1.0 / f.rho[i]);
+    // The cell the double grid binned it in (a float coordinate could round into the next).
+    for (int a = 0; a < 3; ++a) o.cell[3 * i + a] = g.coord(f.pos[i][a], a);
+  }
+}
+
+void load_boundary_geometry_f32(const SimState& st, const WallParticles& w, FloatBoundary& out) {
+  const std::size_t n = w.size();
+  const bool moving = !w.motion.empty();
+  resize_all(n, out.x, out.y, out.z);
+  out.cell.resize(3 * n);
+  if (moving) resize_all(n, out.mx, out.my, out.mz);
+  const GridGeometry& g = st.geometry;
+  const long ln = static_cast<long>(n);
+#pragma omp parallel for schedule(static) num_threads(st.threads)
+  for (long i = 0; i < ln; ++i) {
+    store_position(g, w.pos[i], out.x[i], out.y[i], out.z[i]);
+    for (int a = 0; a < 3; ++a) out.cell[3 * i + a] = g.coord(w.pos[i][a], a);
+    if (moving) {
+      out.mx[i] = static_cast<float>(w.motion[i].x());
+      out.my[i] = static_cast<float>(w.motion[i].y());
+      out.mz[i] = static_cast<float>(w.motion[i].z());
+    }
+  }
+}
+
+void load_boundary_state_f32(const SimState& st, WallParticles& w, FloatBoundary& out, bool ghost_velocity) {
+  const std::size_t n = w.size();
+  resize_all(n, out.p, out.rel, out.inv_rho);
+  w.rho.resize(n);
+  if (ghost_velocity) resize_all(n, out.vx, out.vy, out.vz);
+  const double rho0 = st.eos.rho0();
+  const long ln = static_cast<long>(n);
+#pragma omp parallel for schedule(static) num_threads(st.threads)
+  for (long i = 0; i < ln; ++i) {
+    const double rho = w.p[i] > 0 ? st.eos.density(w.p[i]) : rho0;  // most walls are dry: no pow
+    w.rho[i] = rho;
+    out.p[i] = static_cast<float>(w.p[i]);
+    out.rel[i] = static_cast<float>(rho - rho0);
+    out.inv_rho[i] = static_cast<float>(1.0 / rho);
+    if (ghost_velocity) {
+      out.vx[i] = static_cast<float>(w.vel[i].x());
+      out.vy[i] = static_cast<float>(w.vel[i].y());
+      out.vz[i] = static_cast<float>(w.vel[i].z());
+    }
+  }
+}
+
+void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& out, bool no_slip, FloatBuild b) {
+  w.p.resize(w.size());
+  if (no_slip) w.vel.resize(w.size(), Eigen::Vector3d::Zero());
+  AdamiArgs a{};
+  a.fluid = fluid_view(st);
+  a.x = ptr(out.x);
+  a.y = ptr(out.y);
+  a.z = ptr(out.z);
+  a.cell = out.cell.data();
+  a.n = static_cast<long>(w.size());
+  a.accel = w.accel.empty() ? nullptr : w.accel.front().data();
+  a.c = constants(st, PairTerms{});
+  a.p = w.p.data();
+  a.ghost_velocity = no_slip && !w.vel.empty() ? w.vel.front().data() : nullptr;
+  a.threads = st.threads;
+  if (a.n > 0 && a.fluid.start) {
+    if (b == FloatBuild::Avx512) adami_pass_avx512(a);
+    else adami_pass_portable(a);
+  }
+  load_boundary_state_f32(st, w, out, no_slip);
+}
+
+void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b) {
+  PairLoopArgs a{};
+  a.fluid = fluid_view(st);
+  a.wall = boundary_view(st.wall_f32, st.wall_grid, st.wall.mass);
+  if (terms.body) a.body = boundary_view(st.body_f32, st.body_grid, st.body.mass);
+  a.c = constants(st, terms);
+  a.flags = PairFlags{terms.delta > 0, terms.alpha > 0, terms.nu > 0, terms.no_slip, terms.body};
+  if (st.fluid.size() == 0) return;
+  a.acc = st.fluid.acc.front().data();
+  a.drho = st.fluid.drho.data();
+  a.threads = st.threads;
+  st.pair_loop = float_build_name(b);
+  if (b == FloatBuild::Avx512) pair_loop_avx512(a);
+  else pair_loop_portable(a);
+}
+
+}  // namespace shelter

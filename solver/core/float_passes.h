@@ -1,0 +1,32 @@
+#pragma once
+/// The single-precision passes over the float copies of core/float_mirror.h (issue 11): the
+/// copies are refreshed from the double state, the neighbour sums run in float (pair_kernel.h),
+/// and their results go back into the double state.
+#include "core/pair_kernel.h"
+#include "core/sim_state.h"
+#include "effects/effect.h"
+
+namespace shelter {
+
+/// Which build of the float loops runs.
+enum class FloatBuild { Portable, Avx512 };
+
+/// The fastest build this CPU runs.
+FloatBuild best_float_build();
+/// "single-portable" or "single-avx512", as summary.json reports it.
+const char* float_build_name(FloatBuild b);
+
+/// Refreshes st.fluid_f32 from the fluid (after the sort, with this step's pressure).
+void load_fluid_f32(SimState& st);
+/// Refreshes the positions and cells of a boundary's copy (and its motion when it has one).
+void load_boundary_geometry_f32(const SimState& st, const WallParticles& w, FloatBoundary& out);
+/// Refreshes w.rho from w.p (equation of state) and the copy's p, rho - rho0, 1/rho and, with
+/// ghost_velocity, its no-slip velocity.
+void load_boundary_state_f32(const SimState& st, WallParticles& w, FloatBoundary& out, bool ghost_velocity);
+/// Adami et al. (2012) Eq. 27 in float for boundary w (its copy out, geometry loaded): sets
+/// w.p, w.rho, with no slip w.vel, and the copy's state.
+void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& out, bool no_slip, FloatBuild b);
+/// The fluid pair loop in float: sets st.fluid.acc and st.fluid.drho.
+void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b);
+
+}  // namespace shelter

@@ -1,0 +1,94 @@
+#pragma once
+/// The single-precision WCSPH pair loop (issue 11): plain arrays in, accelerations and density
+/// rates out. Two builds of one formula (pair_math.h): a portable one and an AVX-512 one chosen
+/// at run time when the CPU has it. This header holds no Eigen or std templates so that the
+/// AVX-512 translation unit shares no inline code with the rest of the program.
+#include <cstdint>
+
+namespace shelter {
+
+/// Fluid particles as float structure-of-arrays, positions relative to the grid origin and
+/// density as rho - rho0 (a float keeps about seven digits of the difference, not three).
+struct FluidPairView {
+  const float *x, *y, *z;     ///< position - grid origin (m)
+  const float *vx, *vy, *vz;  ///< velocity (m/s)
+  const float* p;             ///< pressure (Pa)
+  const float* rel;           ///< rho - rho0 (kg/m^3)
+  const float* inv_rho;       ///< 1 / rho
+  const std::int32_t* cell;   ///< cell coordinates x, y, z per particle (3 per particle)
+  const std::uint32_t* start; ///< cell start offsets (cells + 1)
+  long n;                     ///< particle count
+};
+
+/// Boundary particles (walls or the hull) as float structure-of-arrays.
+struct BoundaryPairView {
+  const float *x, *y, *z;     ///< position - grid origin (m)
+  const float* p;             ///< extrapolated pressure (Pa)
+  const float* rel;           ///< rho - rho0 of the extrapolated pressure
+  const float* inv_rho;       ///< 1 / rho
+  const float *vx, *vy, *vz;  ///< no-slip ghost velocity (null when unused)
+  const float *mx, *my, *mz;  ///< velocity of a moving boundary (null when at rest)
+  const std::uint32_t* start; ///< cell start offsets (cells + 1)
+  float mass;                 ///< particle mass (kg)
+};
+
+/// Which optional terms the loop evaluates (each compiled in or out).
+struct PairFlags {
+  bool diffusion = false;    ///< Fourtakas delta-SPH
+  bool artificial = false;   ///< Monaghan artificial viscosity
+  bool laminar = false;      ///< Lo & Shao laminar viscosity
+  bool no_slip = false;      ///< viscous terms against walls
+  bool body = false;         ///< a hull takes part
+};
+
+/// Constants of one force pass and the grid they are evaluated on.
+struct PairConstants {
+  float h, radius, inv_h, grad_factor, eta2, alpha_ch2, visc4;  ///< kernel and viscosity
+  float rho0, diff_coef, hydro;  ///< rho0, 2 delta h c0, rho0 g / c0^2
+  float alpha;                   ///< kernel normalisation 21 / (16 pi h^3)
+  float mass;                    ///< fluid particle mass (kg)
+  float gx, gy, gz;              ///< gravity (m/s^2)
+  int nx, ny, nz, reach;         ///< cells per axis, cells searched each side
+  float cell_x, cell_y, cell_z;  ///< cell size per axis (m)
+  bool periodic_x, periodic_y;   ///< wrapped axes (z never is)
+  float period_x, period_y;      ///< wrapped lengths (m)
+};
+
+/// Everything the loop reads and writes.
+struct PairLoopArgs {
+  FluidPairView fluid;     ///< fluid particles
+  BoundaryPairView wall;   ///< walls and obstacles
+  BoundaryPairView body;   ///< the hull (used when flags.body)
+  PairConstants c;         ///< constants
+  PairFlags flags;         ///< optional terms
+  double* acc;             ///< out: acceleration, 3 per fluid particle (m/s^2, gravity included)
+  double* drho;            ///< out: density rate per fluid particle
+  int threads;             ///< OpenMP threads
+};
+
+/// The boundary pass of Adami et al. (2012) Eq. 27: pressure (and ghost velocity) of each
+/// boundary particle extrapolated from its fluid neighbours.
+struct AdamiArgs {
+  FluidPairView fluid;          ///< fluid particles
+  const float *x, *y, *z;       ///< boundary positions - grid origin (m)
+  const std::int32_t* cell;     ///< boundary cell coordinates, 3 per particle
+  long n;                       ///< boundary particle count
+  const double* accel;          ///< acceleration of a moving boundary, 3 per particle (null: at rest)
+  PairConstants c;              ///< constants (kernel, grid, gravity)
+  double* p;                    ///< out: pressure, clipped at 0 (Pa)
+  double* ghost_velocity;       ///< out: -sum W v_f / sum W, 3 per particle (null: not wanted)
+  int threads;                  ///< OpenMP threads
+};
+
+/// The portable build of the loop (any x86-64 or other CPU).
+void pair_loop_portable(const PairLoopArgs& a);
+/// The AVX-512 build of the loop; call only when cpu_has_avx512().
+void pair_loop_avx512(const PairLoopArgs& a);
+/// The portable build of the boundary pass.
+void adami_pass_portable(const AdamiArgs& a);
+/// The AVX-512 build of the boundary pass; call only when cpu_has_avx512().
+void adami_pass_avx512(const AdamiArgs& a);
+/// True when this CPU runs the AVX-512 build (F, BW, DQ, VL).
+bool cpu_has_avx512();
+
+}  // namespace shelter

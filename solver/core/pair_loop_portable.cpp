@@ -1,0 +1,62 @@
+/// The portable build of the single-precision pair loop: one pair at a time, with the
+/// candidates compacted without branches (the "is it a neighbour?" test stays out of the branch
+/// predictor).
+#include <cmath>
+#include <cstdint>
+
+#include "core/pair_kernel.h"
+#include "core/pair_math.h"
+
+namespace shelter {
+
+namespace {
+
+/// A lane of one float.
+struct LaneScalar {
+  static constexpr int kWidth = 1;
+  using F = float;
+  using M = bool;
+  using I = std::uint32_t;
+  static F set(float a) { return a; }
+  static M tail(int) { return true; }
+  static I index(const std::uint32_t* p, M) { return *p; }
+  static F gather(const float* base, I j, M) { return base[j]; }
+  static F sqrt(F a) { return std::sqrt(a); }
+  static F rcp(F a) { return 1.f / a; }
+  static M less(F a, F b) { return a < b; }
+  static F select(M m, F a, F b) { return m ? a : b; }
+  static F zero_unless(M, F a) { return a; }
+  static float sum(F a) { return a; }
+  /// No search of its own: the scalar one serves.
+  static bool search_rows(const PairConstants&, const int*, float, float, float, RowList&) { return false; }
+  /// Indices j in [b, e), j != self, with |p - x_j|^2 < r2max, appended to out; returns how many.
+  static int scan(const float* x, const float* y, const float* z, std::uint32_t b, std::uint32_t e, float px,
+                  float py, float pz, float r2max, std::uint32_t self, std::uint32_t* out) {
+    int n = 0;
+    for (std::uint32_t j = b; j < e; ++j) {
+      const float rx = px - x[j], ry = py - y[j], rz = pz - z[j];
+      const float r2 = rx * rx + ry * ry + rz * rz;
+      out[n] = j;
+      n += (r2 < r2max) & (j != self) ? 1 : 0;
+    }
+    return n;
+  }
+};
+
+}  // namespace
+
+void pair_loop_portable(const PairLoopArgs& a) { run_pair_loop<LaneScalar>(a); }
+
+void adami_pass_portable(const AdamiArgs& a) { run_adami_pass<LaneScalar>(a); }
+
+bool cpu_has_avx512() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+#else
+  return false;
+#endif
+}
+
+}  // namespace shelter

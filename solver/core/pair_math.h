@@ -1,0 +1,487 @@
+#pragma once
+/// The pair formulas of the single-precision WCSPH loop, written once over a "lane" type: a
+/// plain float (portable build) or 16 floats of an AVX-512 register. Included only by the two
+/// pair_loop_*.cpp files; everything here has internal linkage, so each build keeps its own
+/// copy compiled for its own instruction set.
+///
+/// The physics is that of PressureWcsph (its class comment cites the equations): Monaghan's
+/// symmetric pressure term, continuity, Monaghan (1992) artificial viscosity, Lo & Shao (2002)
+/// laminar viscosity, Fourtakas et al. (2019) density diffusion, and the Adami et al. (2012)
+/// boundary particles. A fluid particle's candidates are scanned one row of cells at a time
+/// (distances only, the hits compacted into a small index buffer), then the hits are evaluated
+/// a full lane at a time. Each particle's sums are its own (a gather loop), in a fixed order,
+/// so 1 and N threads give identical results.
+#include <cmath>
+#include <cstdint>
+
+#include "core/pair_kernel.h"
+
+namespace shelter {
+namespace {
+
+/// Room for the hits of one particle before they are evaluated (and the buffer reused).
+constexpr int kHitCapacity = 2048;
+/// Candidates scanned in one call (so that a scan always fits the buffer).
+constexpr std::uint32_t kScanChunk = 1024;
+
+/// Constants broadcast into lanes once per pass.
+template <class L>
+struct LaneConstants {
+  using F = typename L::F;
+  F zero, one, half_inv_h, grad_factor, eta2, alpha_ch2, rho0, two_rho0, hydro;
+  float r2max;
+  explicit LaneConstants(const PairConstants& c)
+      : zero(L::set(0.f)), one(L::set(1.f)), half_inv_h(L::set(0.5f * c.inv_h)),
+        grad_factor(L::set(c.grad_factor)), eta2(L::set(c.eta2)), alpha_ch2(L::set(c.alpha_ch2)),
+        rho0(L::set(c.rho0)), two_rho0(L::set(2.f * c.rho0)), hydro(L::set(c.hydro)), r2max(c.radius * c.radius) {}
+};
+
+/// The particle whose sums are being taken, broadcast into lanes.
+template <class L>
+struct Self {
+  using F = typename L::F;
+  F x, y, z, vx, vy, vz, p, p_wall, rel, inv_rho;
+};
+
+/// Running sums of one particle against one kind of neighbour.
+template <class L>
+struct Sums {
+  using F = typename L::F;
+  F ax, ay, az, drho, vx, vy, vz, diff;
+  explicit Sums(F zero) : ax(zero), ay(zero), az(zero), drho(zero), vx(zero), vy(zero), vz(zero), diff(zero) {}
+};
+
+/// Kernel gradient factor F(r) (grad_a W = F r_ab) of Wendland C2, zero outside the lanes in use.
+template <class L>
+inline typename L::F kernel_f(const LaneConstants<L>& c, typename L::F r2, typename L::M m) {
+  const typename L::F t = c.one - c.half_inv_h * L::sqrt(r2);
+  return L::zero_unless(m, c.grad_factor * t * t * t);
+}
+
+/// Fluid neighbours: pressure, continuity, and the optional viscosity and diffusion terms.
+template <class L, bool kDiff, bool kArt, bool kLam>
+inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n, const Self<L>& me_in,
+                       const LaneConstants<L>& c_in, Sums<L>& s_out) {
+  using F = typename L::F;
+  // Local copies: with no address taken they stay in registers through the loop (the
+  // references could alias the float arrays, which __m512's may_alias forbids assuming).
+  const Self<L> me = me_in;
+  const LaneConstants<L> c = c_in;
+  Sums<L> s = s_out;
+  for (int k = 0; k < n; k += L::kWidth) {
+    const auto m = L::tail(n - k);
+    const auto j = L::index(idx + k, m);
+    const F rx = me.x - L::gather(f.x, j, m), ry = me.y - L::gather(f.y, j, m),
+            rz = me.z - L::gather(f.z, j, m);
+    const F r2 = rx * rx + ry * ry + rz * rz;
+    const F fr = kernel_f(c, r2, m);
+    const F vx = me.vx - L::gather(f.vx, j, m), vy = me.vy - L::gather(f.vy, j, m),
+            vz = me.vz - L::gather(f.vz, j, m);
+    const F vr = vx * rx + vy * ry + vz * rz;
+    const F relj = L::gather(f.rel, j, m);
+    const F inv_rhoj = L::rcp(c.rho0 + relj);  // cheaper than a gather of 1/rho
+    s.drho = s.drho + fr * vr;
+    F sc = (me.p + L::gather(f.p, j, m)) * me.inv_rho * inv_rhoj;
+    if constexpr (kArt || kLam || kDiff) {
+      const F inv_r2eta = L::rcp(r2 + c.eta2);
+      if constexpr (kArt || kLam) {
+        const F inv_sum_rho = L::rcp(c.two_rho0 + me.rel + relj);
+        if constexpr (kArt)
+          sc = sc - L::select(L::less(vr, c.zero), c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho, c.zero);
+        if constexpr (kLam) {
+          const F w = fr * r2 * inv_r2eta * inv_sum_rho;
+          s.vx = s.vx + w * vx;
+          s.vy = s.vy + w * vy;
+          s.vz = s.vz + w * vz;
+        }
+      }
+      if constexpr (kDiff) s.diff = s.diff + ((me.rel - relj) + c.hydro * rz) * fr * r2 * inv_r2eta * inv_rhoj;
+    }
+    const F fs = fr * sc;
+    s.ax = s.ax - fs * rx;
+    s.ay = s.ay - fs * ry;
+    s.az = s.az - fs * rz;
+  }
+  s_out = s;
+}
+
+/// Boundary neighbours (Adami et al. 2012): pressure, continuity against the boundary's own
+/// velocity, and with no slip the viscous terms against the ghost velocity.
+template <class L, bool kNoSlip, bool kArt, bool kLam, bool kMoving>
+inline void boundary_hits(const BoundaryPairView& w, const std::uint32_t* idx, int n, const Self<L>& me_in,
+                          const LaneConstants<L>& c_in, Sums<L>& s_out) {
+  using F = typename L::F;
+  // Local copies: with no address taken they stay in registers through the loop (the
+  // references could alias the float arrays, which __m512's may_alias forbids assuming).
+  const Self<L> me = me_in;
+  const LaneConstants<L> c = c_in;
+  Sums<L> s = s_out;
+  for (int k = 0; k < n; k += L::kWidth) {
+    const auto m = L::tail(n - k);
+    const auto j = L::index(idx + k, m);
+    const F rx = me.x - L::gather(w.x, j, m), ry = me.y - L::gather(w.y, j, m),
+            rz = me.z - L::gather(w.z, j, m);
+    const F r2 = rx * rx + ry * ry + rz * rz;
+    const F fr = kernel_f(c, r2, m);
+    if constexpr (kMoving) {
+      const F dvx = me.vx - L::gather(w.mx, j, m), dvy = me.vy - L::gather(w.my, j, m),
+              dvz = me.vz - L::gather(w.mz, j, m);
+      s.drho = s.drho + fr * (dvx * rx + dvy * ry + dvz * rz);
+    } else {
+      s.drho = s.drho + fr * (me.vx * rx + me.vy * ry + me.vz * rz);
+    }
+    F sc = (me.p_wall + L::gather(w.p, j, m)) * me.inv_rho * L::gather(w.inv_rho, j, m);
+    if constexpr (kNoSlip && (kArt || kLam)) {
+      const F vx = me.vx - L::gather(w.vx, j, m), vy = me.vy - L::gather(w.vy, j, m),
+              vz = me.vz - L::gather(w.vz, j, m);
+      const F vr = vx * rx + vy * ry + vz * rz;
+      const F inv_r2eta = L::rcp(r2 + c.eta2);
+      const F inv_sum_rho = L::rcp(c.two_rho0 + me.rel + L::gather(w.rel, j, m));
+      if constexpr (kArt)
+        sc = sc - L::select(L::less(vr, c.zero), c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho, c.zero);
+      if constexpr (kLam) {
+        const F wv = fr * r2 * inv_r2eta * inv_sum_rho;
+        s.vx = s.vx + wv * vx;
+        s.vy = s.vy + wv * vy;
+        s.vz = s.vz + wv * vz;
+      }
+    }
+    const F fs = fr * sc;
+    s.ax = s.ax - fs * rx;
+    s.ay = s.ay - fs * ry;
+    s.az = s.az - fs * rz;
+  }
+  s_out = s;
+}
+
+/// The rows a search visits, each a run of cells contiguous in x [c0, c1) with the periodic
+/// shift of its particles: at most (2 reach + 1)^2 rows, or (2 reach + 1)^3 single cells when
+/// x is periodic. Structure of arrays, with room for a full lane of writes past the last row.
+struct RowList {
+  static constexpr int kMax = 7 * 7 * 7 + 16;  // reach <= 3
+  alignas(64) int c0[kMax];
+  alignas(64) int c1[kMax];
+  float sx[kMax], sy[kMax];
+  int n = 0;
+  bool shifted = false;  ///< some row has a periodic shift
+};
+
+inline float max_f(float a, float b) { return a > b ? a : b; }
+inline float min_f(float a, float b) { return a < b ? a : b; }
+
+/// Distance from coordinate v to cell c of an axis of n cells of size s (c unwrapped on a
+/// periodic axis). The edge cells of a bounded axis reach to infinity: they hold what lies
+/// beyond the grid.
+inline float slab_distance(float v, int c, int n, float s, bool periodic) {
+  float lo = static_cast<float>(c) * s;
+  float hi = lo + s;
+  lo = c <= 0 && !periodic ? -3.0e38f : lo;
+  hi = c >= n - 1 && !periodic ? 3.0e38f : hi;
+  return max_f(max_f(lo - v, v - hi), 0.f);
+}
+
+/// The rows of cells that can hold a neighbour of the point (x, y, z) in cell `cell`, once for
+/// all kinds of neighbour. Rows whose y-z distance exceeds the radius are dropped and each row
+/// is trimmed in x to the chord of the search sphere, so the scan sees about half the
+/// candidates of the full (2 reach + 1)^3 block; the margin keeps the trimming conservative
+/// under float rounding. Branch-free in the common case: the row is written, then kept or not.
+inline void search_rows_scalar(const PairConstants& c, const int* cell, float x, float y, float z, RowList& out) {
+  out.shifted = c.periodic_x || c.periodic_y;
+  const int k = c.reach, cx = cell[0], cy = cell[1], cz = cell[2];
+  const float r2 = c.radius * c.radius * 1.0001f, margin = 1e-4f * c.cell_x, inv_cell_x = 1.f / c.cell_x;
+  const float last_x = static_cast<float>(c.nx - 1);
+  int n = 0;
+  for (int dz = -k; dz <= k; ++dz) {
+    const int zc = cz + dz;
+    if (zc < 0 || zc >= c.nz) continue;
+    const float dzd = slab_distance(z, zc, c.nz, c.cell_z, false);
+    const float dz2 = dzd * dzd;
+    for (int dy = -k; dy <= k; ++dy) {
+      const int yu = cy + dy;
+      int yc = yu;
+      float sy = 0.f;
+      if (yu < 0 || yu >= c.ny) {
+        if (!c.periodic_y) continue;
+        sy = yu < 0 ? -c.period_y : c.period_y;
+        yc = yu < 0 ? yu + c.ny : yu - c.ny;
+      }
+      const float dyd = slab_distance(y, yu, c.ny, c.cell_y, c.periodic_y);
+      const float d2 = dz2 + dyd * dyd;
+      const int row = c.nx * (yc + c.ny * zc);
+      if (!c.periodic_x) {
+        const float ext = std::sqrt(max_f(r2 - d2, 0.f)) + margin;
+        int x0 = static_cast<int>(min_f(max_f((x - ext) * inv_cell_x, 0.f), last_x));
+        int x1 = static_cast<int>(min_f(max_f((x + ext) * inv_cell_x, 0.f), last_x));
+        x0 = x0 > cx - k ? x0 : cx - k;
+        x1 = x1 < cx + k ? x1 : cx + k;
+        out.c0[n] = row + x0;
+        out.c1[n] = row + x1 + 1;
+        out.sx[n] = 0.f;
+        out.sy[n] = sy;
+        n += (d2 < r2) & (x0 <= x1) ? 1 : 0;
+      } else {
+        for (int dx = -k; dx <= k; ++dx) {
+          const int xu = cx + dx;
+          const float dxd = slab_distance(x, xu, c.nx, c.cell_x, true);
+          const int xc = xu < 0 ? xu + c.nx : (xu >= c.nx ? xu - c.nx : xu);
+          const float sx = xu < 0 ? -c.period_x : (xu >= c.nx ? c.period_x : 0.f);
+          out.c0[n] = row + xc;
+          out.c1[n] = row + xc + 1;
+          out.sx[n] = sx;
+          out.sy[n] = sy;
+          n += d2 + dxd * dxd < r2 ? 1 : 0;
+        }
+      }
+    }
+  }
+  out.n = n;
+}
+
+/// The rows around a point: the lane's own search where it has one for this grid, else the
+/// scalar one.
+template <class L>
+inline void search_rows(const PairConstants& c, const int* cell, float x, float y, float z, RowList& out) {
+  if (!L::search_rows(c, cell, x, y, z, out)) search_rows_scalar(c, cell, x, y, z, out);
+}
+
+/// True when any cell of the untrimmed (2 reach + 1)^3 block around `cell` holds a particle of
+/// the grid `start`: a few loads, so that a dry wall particle costs no row search at all.
+inline bool any_near(const PairConstants& c, const int* cell, const std::uint32_t* start) {
+  const int k = c.reach, cx = cell[0], cy = cell[1], cz = cell[2];
+  const int x0 = cx - k > 0 ? cx - k : 0, x1 = cx + k < c.nx - 1 ? cx + k : c.nx - 1;
+  std::uint32_t any = 0;
+  for (int dz = -k; dz <= k; ++dz) {
+    const int zc = cz + dz;
+    if (zc < 0 || zc >= c.nz) continue;
+    for (int dy = -k; dy <= k; ++dy) {
+      int yc = cy + dy;
+      if (yc < 0 || yc >= c.ny) {
+        if (!c.periodic_y) continue;
+        yc = yc < 0 ? yc + c.ny : yc - c.ny;
+      }
+      const int row = c.nx * (yc + c.ny * zc);
+      if (c.periodic_x) any |= start[row + c.nx] - start[row];  // the whole row: a rare case
+      else any |= start[row + x1 + 1] - start[row + x0];
+    }
+  }
+  return any != 0;
+}
+
+/// The hits of one particle against one kind of neighbour, collected row by row and handed to
+/// eval(idx, count, shift_x, shift_y) whenever the buffer fills or the periodic shift changes.
+template <class L, class Eval>
+inline void collect_hits(const RowList& rows, const std::uint32_t* start, const float* x, const float* y,
+                         const float* z, float xi, float yi, float zi, float r2max, std::uint32_t self,
+                         std::uint32_t* buf, Eval&& eval) {
+  int count = 0;
+  float bsx = 0.f, bsy = 0.f;
+  for (int r = 0; r < rows.n; ++r) {
+    std::uint32_t b = start[rows.c0[r]];
+    const std::uint32_t e = start[rows.c1[r]];
+    if (b == e) continue;
+    if (rows.shifted && (rows.sx[r] != bsx || rows.sy[r] != bsy)) {
+      if (count) eval(buf, count, bsx, bsy);
+      count = 0;
+      bsx = rows.sx[r];
+      bsy = rows.sy[r];
+    }
+    while (b < e) {
+      const std::uint32_t len = e - b < kScanChunk ? e - b : kScanChunk;
+      if (count + static_cast<int>(len) + L::kWidth > kHitCapacity) {
+        eval(buf, count, bsx, bsy);
+        count = 0;
+      }
+      count += L::scan(x, y, z, b, b + len, xi - bsx, yi - bsy, zi, r2max, self, buf + count);
+      b += len;
+    }
+  }
+  if (count) eval(buf, count, bsx, bsy);
+}
+
+/// The whole pass over the fluid with the optional terms chosen at compile time.
+template <class L, bool kDiff, bool kArt, bool kLam, bool kNoSlip, bool kBody>
+void pair_pass(const PairLoopArgs& a) {
+  const PairConstants& pc = a.c;
+  const FluidPairView& f = a.fluid;
+  const LaneConstants<L> c(pc);
+  const long n = f.n;
+#pragma omp parallel num_threads(a.threads)
+  {
+    alignas(64) std::uint32_t buf[kHitCapacity + 16];
+#pragma omp for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+      const float pi = f.p[i];
+      Self<L> me;
+      me.z = L::set(zi);
+      me.vx = L::set(f.vx[i]);
+      me.vy = L::set(f.vy[i]);
+      me.vz = L::set(f.vz[i]);
+      me.p = L::set(pi);
+      // A boundary cannot pull on the water: tension in the fluid does not draw it into a wall.
+      me.p_wall = L::set(pi > 0.f ? pi : 0.f);
+      me.rel = L::set(f.rel[i]);
+      me.inv_rho = L::set(f.inv_rho[i]);
+      RowList rows;
+      search_rows<L>(pc, f.cell + 3 * i, xi, yi, zi, rows);
+      Sums<L> sf(c.zero), sw(c.zero), sb(c.zero);
+      auto shifted = [&](float sx, float sy) {
+        me.x = L::set(xi - sx);
+        me.y = L::set(yi - sy);
+      };
+      collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max, static_cast<std::uint32_t>(i), buf,
+                      [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
+                        shifted(sx, sy);
+                        fluid_hits<L, kDiff, kArt, kLam>(f, idx, cnt, me, c, sf);
+                      });
+      const BoundaryPairView& w = a.wall;
+      if (w.start)
+        collect_hits<L>(rows, w.start, w.x, w.y, w.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
+                      [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
+                        shifted(sx, sy);
+                        boundary_hits<L, kNoSlip, kArt, kLam, false>(w, idx, cnt, me, c, sw);
+                      });
+      if constexpr (kBody) {  // the hull: free slip, moving
+        const BoundaryPairView& b = a.body;
+        collect_hits<L>(rows, b.start, b.x, b.y, b.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
+                        [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
+                          shifted(sx, sy);
+                          boundary_hits<L, false, kArt, kLam, true>(b, idx, cnt, me, c, sb);
+                        });
+      }
+      const double m = pc.mass, mw = w.mass;
+      double ax = m * L::sum(sf.ax) + mw * L::sum(sw.ax), ay = m * L::sum(sf.ay) + mw * L::sum(sw.ay),
+             az = m * L::sum(sf.az) + mw * L::sum(sw.az);
+      double dr = m * L::sum(sf.drho) + mw * L::sum(sw.drho);
+      if constexpr (kLam) {
+        const double mv = m * pc.visc4;
+        ax += mv * L::sum(sf.vx);
+        ay += mv * L::sum(sf.vy);
+        az += mv * L::sum(sf.vz);
+      }
+      if constexpr (kNoSlip && kLam) {
+        const double mv = mw * pc.visc4;
+        ax += mv * L::sum(sw.vx);
+        ay += mv * L::sum(sw.vy);
+        az += mv * L::sum(sw.vz);
+      }
+      if constexpr (kDiff) dr += static_cast<double>(pc.diff_coef) * m * L::sum(sf.diff);
+      if constexpr (kBody) {
+        const double mb = a.body.mass;
+        ax += mb * L::sum(sb.ax);
+        ay += mb * L::sum(sb.ay);
+        az += mb * L::sum(sb.az);
+        dr += mb * L::sum(sb.drho);
+      }
+      a.acc[3 * i] = ax + pc.gx;
+      a.acc[3 * i + 1] = ay + pc.gy;
+      a.acc[3 * i + 2] = az + pc.gz;
+      a.drho[i] = dr;
+    }
+  }
+}
+
+/// Adami et al. (2012) Eq. 27 for every boundary particle: kernel-weighted sums of the fluid
+/// pressure, of rho_f r_wf (the hydrostatic correction, with g - a_w for a moving boundary)
+/// and, with no slip, of the fluid velocity (Eq. 22).
+template <class L, bool kGhost, bool kMoving>
+void adami_pass_impl(const AdamiArgs& a) {
+  using F = typename L::F;
+  const PairConstants& pc = a.c;
+  const FluidPairView& f = a.fluid;
+  const LaneConstants<L> c(pc);
+  const F alpha = L::set(pc.alpha), two = L::set(2.f), half = L::set(0.5f), inv_h = L::set(pc.inv_h),
+          rho0 = L::set(pc.rho0);
+#pragma omp parallel num_threads(a.threads)
+  {
+    alignas(64) std::uint32_t buf[kHitCapacity + 16];
+#pragma omp for schedule(static)
+    for (long i = 0; i < a.n; ++i) {
+      const float xi = a.x[i], yi = a.y[i], zi = a.z[i];
+      F sw = c.zero, sp = c.zero, srx = c.zero, sry = c.zero, srz = c.zero, svx = c.zero, svy = c.zero,
+        svz = c.zero;
+      if (!any_near(pc, a.cell + 3 * i, f.start)) {  // dry: no fluid within reach
+        a.p[i] = 0.0;
+        if constexpr (kGhost) a.ghost_velocity[3 * i] = a.ghost_velocity[3 * i + 1] = a.ghost_velocity[3 * i + 2] = 0.0;
+        continue;
+      }
+      const F z = L::set(zi);
+      RowList rows;
+      search_rows<L>(pc, a.cell + 3 * i, xi, yi, zi, rows);
+      collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
+                      [&](const std::uint32_t* idx, int n, float sx, float sy) {
+                        const F x = L::set(xi - sx), y = L::set(yi - sy);
+                        for (int k = 0; k < n; k += L::kWidth) {
+                          const auto m = L::tail(n - k);
+                          const auto j = L::index(idx + k, m);
+                          const F rx = x - L::gather(f.x, j, m), ry = y - L::gather(f.y, j, m),
+                                  rz = z - L::gather(f.z, j, m);
+                          const F q = L::sqrt(rx * rx + ry * ry + rz * rz) * inv_h;
+                          const F t = c.one - half * q;
+                          const F t2 = t * t;
+                          const F w = L::zero_unless(m, alpha * t2 * t2 * (two * q + c.one));
+                          sw = sw + w;
+                          sp = sp + w * L::gather(f.p, j, m);
+                          const F wr = w * (rho0 + L::gather(f.rel, j, m));
+                          srx = srx + wr * rx;
+                          sry = sry + wr * ry;
+                          srz = srz + wr * rz;
+                          if constexpr (kGhost) {
+                            svx = svx + w * L::gather(f.vx, j, m);
+                            svy = svy + w * L::gather(f.vy, j, m);
+                            svz = svz + w * L::gather(f.vz, j, m);
+                          }
+                        }
+                      });
+      const double sum_w = L::sum(sw);
+      double gx = pc.gx, gy = pc.gy, gz = pc.gz;
+      if constexpr (kMoving) {  // a moving boundary feels g - a_w
+        gx -= a.accel[3 * i];
+        gy -= a.accel[3 * i + 1];
+        gz -= a.accel[3 * i + 2];
+      }
+      double p = 0;
+      if (sum_w > 0) p = (L::sum(sp) + gx * L::sum(srx) + gy * L::sum(sry) + gz * L::sum(srz)) / sum_w;
+      // A wall does not pull on the fluid: negative extrapolated pressure is clipped.
+      a.p[i] = p > 0 ? p : 0.0;
+      if constexpr (kGhost) {
+        const double s = sum_w > 0 ? -1.0 / sum_w : 0.0;
+        a.ghost_velocity[3 * i] = s * L::sum(svx);
+        a.ghost_velocity[3 * i + 1] = s * L::sum(svy);
+        a.ghost_velocity[3 * i + 2] = s * L::sum(svz);
+      }
+    }
+  }
+}
+
+/// Entry of one build: the boundary pass for the outputs `a` asks for.
+template <class L>
+void run_adami_pass(const AdamiArgs& a) {
+  const bool ghost = a.ghost_velocity != nullptr, moving = a.accel != nullptr;
+  if (ghost && moving) adami_pass_impl<L, true, true>(a);
+  else if (ghost) adami_pass_impl<L, true, false>(a);
+  else if (moving) adami_pass_impl<L, false, true>(a);
+  else adami_pass_impl<L, false, false>(a);
+}
+
+/// Runs the pass compiled for the given flags, one flag at a time.
+template <class L, bool... kFlags>
+void dispatch_pass(const PairLoopArgs& a, const bool* flags) {
+  if constexpr (sizeof...(kFlags) == 5) {
+    (void)flags;
+    pair_pass<L, kFlags...>(a);
+  } else {
+    if (flags[0]) dispatch_pass<L, kFlags..., true>(a, flags + 1);
+    else dispatch_pass<L, kFlags..., false>(a, flags + 1);
+  }
+}
+
+/// Entry of one build: the pass for the flags of `a`.
+template <class L>
+void run_pair_loop(const PairLoopArgs& a) {
+  const bool flags[5] = {a.flags.diffusion, a.flags.artificial, a.flags.laminar, a.flags.no_slip, a.flags.body};
+  dispatch_pass<L>(a, flags);
+}
+
+}  // namespace
+}  // namespace shelter
