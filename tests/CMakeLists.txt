@@ -35,7 +35,8 @@ shelter_test(validation_tests validation
   validation/shelter_test.cpp
   validation/free_shelter_test.cpp
   validation/mooring_lines_test.cpp
-  validation/mooring_test.cpp)
+  validation/mooring_test.cpp
+  validation/precision_test.cpp)
 
 shelter_test(integration_tests integration
   integration/cli_run_test.cpp)

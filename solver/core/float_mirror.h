@@ -7,15 +7,15 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/pair_kernel.h"
+
 namespace shelter {
 
-/// Float copy of the fluid.
+/// Float copy of the fluid: positions as arrays for the neighbour scan, and every field a
+/// neighbour's terms read packed in 32 bytes (one load of a neighbour instead of eight).
 struct FloatFluid {
   std::vector<float> x, y, z;     ///< position - grid origin (m)
-  std::vector<float> vx, vy, vz;  ///< velocity (m/s)
-  std::vector<float> p;           ///< pressure (Pa)
-  std::vector<float> rel;         ///< rho - rho0 (kg/m^3)
-  std::vector<float> inv_rho;     ///< 1 / rho
+  std::vector<float> packed;      ///< x, y, z, p (Pa), vx, vy, vz (m/s), rho - rho0, per particle
   std::vector<std::int32_t> cell; ///< cell coordinates of the double grid, 3 per particle
   /// Bytes held.
   std::size_t bytes() const;

@@ -20,9 +20,8 @@ void store_position(const GridGeometry& g, const Eigen::Vector3d& x, float& fx, 
 
 FluidPairView fluid_view(const SimState& st) {
   const FloatFluid& f = st.fluid_f32;
-  return FluidPairView{ptr(f.x),  ptr(f.y),   ptr(f.z),       ptr(f.vx),   ptr(f.vy),
-                       ptr(f.vz), ptr(f.p),   ptr(f.rel),     ptr(f.inv_rho), f.cell.data(),
-                       st.fluid_grid.start_data(), static_cast<long>(st.fluid.size())};
+  return FluidPairView{ptr(f.x),         ptr(f.y), ptr(f.z), ptr(f.packed), f.cell.data(), st.fluid_grid.start_data(),
+                       static_cast<long>(st.fluid.size())};
 }
 
 BoundaryPairView boundary_view(const FloatBoundary& b, const CellGrid& grid, double mass) {
@@ -74,7 +73,8 @@ void load_fluid_f32(SimState& st) {
   const FluidParticles& f = st.fluid;
   FloatFluid& o = st.fluid_f32;
   const std::size_t n = f.size();
-  resize_all(n, o.x, o.y, o.z, o.vx, o.vy, o.vz, o.p, o.rel, o.inv_rho);
+  resize_all(n, o.x, o.y, o.z);
+  o.packed.resize(kPackedFields * n);
   o.cell.resize(3 * n);
   const GridGeometry& g = st.geometry;
   const double rho0 = st.eos.rho0();
@@ -82,12 +82,15 @@ void load_fluid_f32(SimState& st) {
 #pragma omp parallel for schedule(static) num_threads(st.threads)
   for (long i = 0; i < ln; ++i) {
     store_position(g, f.pos[i], o.x[i], o.y[i], o.z[i]);
-    o.vx[i] = static_cast<float>(f.vel[i].x());
-    o.vy[i] = static_cast<float>(f.vel[i].y());
-    o.vz[i] = static_cast<float>(f.vel[i].z());
-    o.p[i] = static_cast<float>(f.p[i]);
-    o.rel[i] = static_cast<float>(f.rho[i] - rho0);
-    o.inv_rho[i] = static_cast<float>(1.0 / f.rho[i]);
+    float* q = o.packed.data() + kPackedFields * i;
+    q[kPx] = o.x[i];
+    q[kPy] = o.y[i];
+    q[kPz] = o.z[i];
+    q[kPp] = static_cast<float>(f.p[i]);
+    q[kPvx] = static_cast<float>(f.vel[i].x());
+    q[kPvy] = static_cast<float>(f.vel[i].y());
+    q[kPvz] = static_cast<float>(f.vel[i].z());
+    q[kPrel] = static_cast<float>(f.rho[i] - rho0);
     // The cell the double grid binned it in (a float coordinate could round into the next).
     for (int a = 0; a < 3; ++a) o.cell[3 * i + a] = g.coord(f.pos[i][a], a);
   }

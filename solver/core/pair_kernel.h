@@ -7,14 +7,14 @@
 
 namespace shelter {
 
+/// Fields of a fluid particle in the packed array (FluidPairView::packed), in this order.
+enum PackedField { kPx, kPy, kPz, kPp, kPvx, kPvy, kPvz, kPrel, kPackedFields };
+
 /// Fluid particles as float structure-of-arrays, positions relative to the grid origin and
 /// density as rho - rho0 (a float keeps about seven digits of the difference, not three).
 struct FluidPairView {
   const float *x, *y, *z;     ///< position - grid origin (m)
-  const float *vx, *vy, *vz;  ///< velocity (m/s)
-  const float* p;             ///< pressure (Pa)
-  const float* rel;           ///< rho - rho0 (kg/m^3)
-  const float* inv_rho;       ///< 1 / rho
+  const float* packed;        ///< 8 per particle: x, y, z, p, vx, vy, vz, rho - rho0 (float_mirror.h)
   const std::int32_t* cell;   ///< cell coordinates x, y, z per particle (3 per particle)
   const std::uint32_t* start; ///< cell start offsets (cells + 1)
   long n;                     ///< particle count

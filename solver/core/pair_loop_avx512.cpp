@@ -9,6 +9,7 @@
 // GCC 12 reports its own intrinsics' "undefined" placeholders (avx512fintrin.h, `__Y = __Y`)
 // as maybe uninitialised when they are inlined here; the warning is about the header, not us.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <immintrin.h>
 
 #include "core/pair_math.h"
@@ -36,6 +37,36 @@ struct LaneAvx512 {
   static I index(const std::uint32_t* p, M m) { return _mm512_maskz_loadu_epi32(m, p); }
   static F gather(const float* base, I j, M m) {
     return {_mm512_mask_i32gather_ps(_mm512_setzero_ps(), m, j, base, 4)};
+  }
+  /// The 8 packed fields of neighbours idx[0..15] (all valid indices), transposed into one
+  /// register per field: 16 loads of 32 bytes and an 8 x 8 transpose in each 256-bit half
+  /// (lane l holds neighbour l), in place of 8 gathers.
+  static void load_packed(const float* packed, const std::uint32_t* idx, F* out) {
+    __m512 t[8];
+    for (int l = 0; l < 8; ++l) {
+      const __m256 lo = _mm256_loadu_ps(packed + kPackedFields * static_cast<std::size_t>(idx[l]));
+      const __m256 hi = _mm256_loadu_ps(packed + kPackedFields * static_cast<std::size_t>(idx[l + 8]));
+      t[l] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
+    }
+    const __m512 u0 = _mm512_unpacklo_ps(t[0], t[1]), u1 = _mm512_unpackhi_ps(t[0], t[1]);
+    const __m512 u2 = _mm512_unpacklo_ps(t[2], t[3]), u3 = _mm512_unpackhi_ps(t[2], t[3]);
+    const __m512 u4 = _mm512_unpacklo_ps(t[4], t[5]), u5 = _mm512_unpackhi_ps(t[4], t[5]);
+    const __m512 u6 = _mm512_unpacklo_ps(t[6], t[7]), u7 = _mm512_unpackhi_ps(t[6], t[7]);
+    const __m512 s0 = _mm512_shuffle_ps(u0, u2, 0x44), s1 = _mm512_shuffle_ps(u0, u2, 0xEE);
+    const __m512 s2 = _mm512_shuffle_ps(u1, u3, 0x44), s3 = _mm512_shuffle_ps(u1, u3, 0xEE);
+    const __m512 s4 = _mm512_shuffle_ps(u4, u6, 0x44), s5 = _mm512_shuffle_ps(u4, u6, 0xEE);
+    const __m512 s6 = _mm512_shuffle_ps(u5, u7, 0x44), s7 = _mm512_shuffle_ps(u5, u7, 0xEE);
+    // 128-bit blocks: (a0, b0, a2, b2) gives fields 0-3, (a1, b1, a3, b3) fields 4-7.
+    const __m512i low = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27);
+    const __m512i high = _mm512_setr_epi32(4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31);
+    out[0].v = _mm512_permutex2var_ps(s0, low, s4);
+    out[1].v = _mm512_permutex2var_ps(s1, low, s5);
+    out[2].v = _mm512_permutex2var_ps(s2, low, s6);
+    out[3].v = _mm512_permutex2var_ps(s3, low, s7);
+    out[4].v = _mm512_permutex2var_ps(s0, high, s4);
+    out[5].v = _mm512_permutex2var_ps(s1, high, s5);
+    out[6].v = _mm512_permutex2var_ps(s2, high, s6);
+    out[7].v = _mm512_permutex2var_ps(s3, high, s7);
   }
   static F sqrt(F a) { return {_mm512_sqrt_ps(a.v)}; }
   /// 1/a from the 14-bit estimate and one Newton step (about 23 bits).

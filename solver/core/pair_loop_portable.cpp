@@ -21,6 +21,11 @@ struct LaneScalar {
   static M tail(int) { return true; }
   static I index(const std::uint32_t* p, M) { return *p; }
   static F gather(const float* base, I j, M) { return base[j]; }
+  /// The packed fields of neighbour idx[0].
+  static void load_packed(const float* packed, const std::uint32_t* idx, F* out) {
+    const float* q = packed + kPackedFields * static_cast<std::size_t>(*idx);
+    for (int f = 0; f < kPackedFields; ++f) out[f] = q[f];
+  }
   static F sqrt(F a) { return std::sqrt(a); }
   static F rcp(F a) { return 1.f / a; }
   static M less(F a, F b) { return a < b; }

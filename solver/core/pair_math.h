@@ -70,18 +70,17 @@ inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n, 
   Sums<L> s = s_out;
   for (int k = 0; k < n; k += L::kWidth) {
     const auto m = L::tail(n - k);
-    const auto j = L::index(idx + k, m);
-    const F rx = me.x - L::gather(f.x, j, m), ry = me.y - L::gather(f.y, j, m),
-            rz = me.z - L::gather(f.z, j, m);
+    F q[kPackedFields];  // the neighbours' packed fields, one lane each
+    L::load_packed(f.packed, idx + k, q);
+    const F rx = me.x - q[kPx], ry = me.y - q[kPy], rz = me.z - q[kPz];
     const F r2 = rx * rx + ry * ry + rz * rz;
     const F fr = kernel_f(c, r2, m);
-    const F vx = me.vx - L::gather(f.vx, j, m), vy = me.vy - L::gather(f.vy, j, m),
-            vz = me.vz - L::gather(f.vz, j, m);
+    const F vx = me.vx - q[kPvx], vy = me.vy - q[kPvy], vz = me.vz - q[kPvz];
     const F vr = vx * rx + vy * ry + vz * rz;
-    const F relj = L::gather(f.rel, j, m);
+    const F relj = q[kPrel];
     const F inv_rhoj = L::rcp(c.rho0 + relj);  // cheaper than a gather of 1/rho
     s.drho = s.drho + fr * vr;
-    F sc = (me.p + L::gather(f.p, j, m)) * me.inv_rho * inv_rhoj;
+    F sc = (me.p + q[kPp]) * me.inv_rho * inv_rhoj;
     if constexpr (kArt || kLam || kDiff) {
       const F inv_r2eta = L::rcp(r2 + c.eta2);
       if constexpr (kArt || kLam) {
@@ -275,27 +274,29 @@ inline void collect_hits(const RowList& rows, const std::uint32_t* start, const 
                          std::uint32_t* buf, Eval&& eval) {
   int count = 0;
   float bsx = 0.f, bsy = 0.f;
+  // The lanes past the last hit read a real particle (the first hit) and are masked out.
+  auto flush = [&] {
+    for (int q = 0; q < L::kWidth; ++q) buf[count + q] = buf[0];
+    eval(buf, count, bsx, bsy);
+    count = 0;
+  };
   for (int r = 0; r < rows.n; ++r) {
     std::uint32_t b = start[rows.c0[r]];
     const std::uint32_t e = start[rows.c1[r]];
     if (b == e) continue;
     if (rows.shifted && (rows.sx[r] != bsx || rows.sy[r] != bsy)) {
-      if (count) eval(buf, count, bsx, bsy);
-      count = 0;
+      if (count) flush();
       bsx = rows.sx[r];
       bsy = rows.sy[r];
     }
     while (b < e) {
       const std::uint32_t len = e - b < kScanChunk ? e - b : kScanChunk;
-      if (count + static_cast<int>(len) + L::kWidth > kHitCapacity) {
-        eval(buf, count, bsx, bsy);
-        count = 0;
-      }
+      if (count + static_cast<int>(len) + L::kWidth > kHitCapacity) flush();
       count += L::scan(x, y, z, b, b + len, xi - bsx, yi - bsy, zi, r2max, self, buf + count);
       b += len;
     }
   }
-  if (count) eval(buf, count, bsx, bsy);
+  if (count) flush();
 }
 
 /// The whole pass over the fluid with the optional terms chosen at compile time.
@@ -311,17 +312,18 @@ void pair_pass(const PairLoopArgs& a) {
 #pragma omp for schedule(static)
     for (long i = 0; i < n; ++i) {
       const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
-      const float pi = f.p[i];
+      const float* qi = f.packed + kPackedFields * i;
+      const float pi = qi[kPp];
       Self<L> me;
       me.z = L::set(zi);
-      me.vx = L::set(f.vx[i]);
-      me.vy = L::set(f.vy[i]);
-      me.vz = L::set(f.vz[i]);
+      me.vx = L::set(qi[kPvx]);
+      me.vy = L::set(qi[kPvy]);
+      me.vz = L::set(qi[kPvz]);
       me.p = L::set(pi);
       // A boundary cannot pull on the water: tension in the fluid does not draw it into a wall.
       me.p_wall = L::set(pi > 0.f ? pi : 0.f);
-      me.rel = L::set(f.rel[i]);
-      me.inv_rho = L::set(f.inv_rho[i]);
+      me.rel = L::set(qi[kPrel]);
+      me.inv_rho = L::set(1.f / (pc.rho0 + qi[kPrel]));
       RowList rows;
       search_rows<L>(pc, f.cell + 3 * i, xi, yi, zi, rows);
       Sums<L> sf(c.zero), sw(c.zero), sb(c.zero);
@@ -413,23 +415,23 @@ void adami_pass_impl(const AdamiArgs& a) {
                         const F x = L::set(xi - sx), y = L::set(yi - sy);
                         for (int k = 0; k < n; k += L::kWidth) {
                           const auto m = L::tail(n - k);
-                          const auto j = L::index(idx + k, m);
-                          const F rx = x - L::gather(f.x, j, m), ry = y - L::gather(f.y, j, m),
-                                  rz = z - L::gather(f.z, j, m);
+                          F fj[kPackedFields];
+                          L::load_packed(f.packed, idx + k, fj);
+                          const F rx = x - fj[kPx], ry = y - fj[kPy], rz = z - fj[kPz];
                           const F q = L::sqrt(rx * rx + ry * ry + rz * rz) * inv_h;
                           const F t = c.one - half * q;
                           const F t2 = t * t;
                           const F w = L::zero_unless(m, alpha * t2 * t2 * (two * q + c.one));
                           sw = sw + w;
-                          sp = sp + w * L::gather(f.p, j, m);
-                          const F wr = w * (rho0 + L::gather(f.rel, j, m));
+                          sp = sp + w * fj[kPp];
+                          const F wr = w * (rho0 + fj[kPrel]);
                           srx = srx + wr * rx;
                           sry = sry + wr * ry;
                           srz = srz + wr * rz;
                           if constexpr (kGhost) {
-                            svx = svx + w * L::gather(f.vx, j, m);
-                            svy = svy + w * L::gather(f.vy, j, m);
-                            svz = svz + w * L::gather(f.vz, j, m);
+                            svx = svx + w * fj[kPvx];
+                            svy = svy + w * fj[kPvy];
+                            svz = svz + w * fj[kPvz];
                           }
                         }
                       });
