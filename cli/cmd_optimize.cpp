@@ -8,6 +8,7 @@
 #include "optimize_runner.h"
 #include "progress_bar.h"
 #include "scene_files.h"
+#include "store_writer.h"
 
 namespace shelter::cli {
 
@@ -41,8 +42,9 @@ int optimize(const OptimizeArgs& a) {
     return kExitBadInput;
   }
   const OptimizeSpec& spec = study.spec;
+  long long study_id = 0;
   try {
-    StudyStore store(a.db);
+    StoreWriter writer(a.db);  // this process's one writing connection
     std::signal(SIGINT, on_optimize_signal);
     std::signal(SIGTERM, on_optimize_signal);
     const bool interactive = ProgressBar::stderr_is_terminal();
@@ -51,6 +53,7 @@ int optimize(const OptimizeArgs& a) {
     options.threads = a.threads;
     options.cancel = &g_stop;
     options.on_open = [&](std::int64_t id, bool created) {
+      study_id = static_cast<long long>(id);
       std::printf("study %lld %s (%s): %s, %zu run(s) of at most %d evaluations, refine %d\n",
                   static_cast<long long>(id), spec.name.c_str(), created ? "new" : "resumed",
                   spec.algorithm.c_str(), spec.combinations(),
@@ -70,12 +73,17 @@ int optimize(const OptimizeArgs& a) {
                       p.evaluations, p.planned);
       bar.update(static_cast<double>(p.evaluations) / p.planned, p.elapsed_s, status);
     };
-    const OptimizeRun run = run_optimize_study(store, study, options);
+    const OptimizeRun run = run_optimize_study(writer, study, options);
     bar.done();
     print_report(run.report, spec, static_cast<long long>(run.study_id), run.replayed);
     return run.report.status == "cancelled" ? kExitCancelled : kExitOk;
-  } catch (const StoreError& e) {
-    std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
+  } catch (const std::exception& e) {
+    if (study_id == 0) {
+      std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
+    } else {  // stored: `studies show` and the API say the same
+      std::fprintf(stderr, "\n");
+      std::printf("study %lld %s: failed: %s\n", study_id, spec.name.c_str(), e.what());
+    }
     return kExitError;
   }
 }

@@ -1,4 +1,4 @@
-// `shelter studies list|show ID|export ID --format csv|json [--series] --db FILE`
+// `shelter studies list|show ID|export ID --format csv|json [--series]|retry ID --db FILE`
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -27,13 +27,14 @@ std::string date_text(double unix_s) {
 }
 
 int list(StudyStore& store) {
-  std::printf("%-4s %-24s %-6s %6s %8s %8s %6s %6s  %s\n", "id", "name", "kind", "trials",
-              "complete", "unstable", "failed", "queued", "created");
+  std::printf("%-4s %-24s %-8s %-11s %6s %8s %8s %6s %6s  %s\n", "id", "name", "kind", "status",
+              "trials", "complete", "unstable", "failed", "queued", "created");
   for (const auto& s : store.studies()) {
     const TrialCounts c = store.counts(s.id);
-    std::printf("%-4lld %-24s %-6s %6d %8d %8d %6d %6d  %s\n", static_cast<long long>(s.id),
-                s.name.c_str(), s.kind.c_str(), c.total, c.complete, c.unstable, c.failed,
-                c.queued + c.running + c.cancelled, date_text(s.created_at).c_str());
+    std::printf("%-4lld %-24s %-8s %-11s %6d %8d %8d %6d %6d  %s\n", static_cast<long long>(s.id),
+                s.name.c_str(), s.kind.c_str(), s.status.empty() ? "-" : s.status.c_str(), c.total,
+                c.complete, c.unstable, c.failed, c.queued + c.running + c.cancelled,
+                date_text(s.created_at).c_str());
   }
   return kExitOk;
 }
@@ -47,7 +48,9 @@ int show(StudyStore& store, const StudyRecord& s) {
       "%d running, %d cancelled\n",
       c.total, c.complete, c.cache_hits, c.unstable, c.failed, c.pruned, c.queued, c.running,
       c.cancelled);
-  if (!s.status.empty()) std::printf("status    %s: %s\n", s.status.c_str(), s.status_text.c_str());
+  if (!s.status.empty())
+    std::printf("status    %s%s%s\n", s.status.c_str(), s.status_text.empty() ? "" : ": ",
+                s.status_text.c_str());
   const auto trials = store.trials(s.id, false);
   const auto metrics = export_metric_names(s, trials);
   for (const auto& t : trials) {
@@ -66,6 +69,20 @@ int show(StudyStore& store, const StudyRecord& s) {
   return kExitOk;
 }
 
+/// Marks a failed study queued again: the next `shelter serve` start runs it.
+int retry(StudyStore& store, const StudyRecord& s, const std::string& db) {
+  if (s.status != "failed") {
+    std::fprintf(stderr, "error: ID: study %lld is %s; only a failed study can be retried\n",
+                 static_cast<long long>(s.id), s.status.empty() ? "not failed" : s.status.c_str());
+    return kExitBadInput;
+  }
+  store.set_study_status(s.id, "queued", "retry requested after: " + s.status_text);
+  std::printf(
+      "study %lld %s: queued for a retry; `shelter serve --db %s` runs it at its next start\n",
+      static_cast<long long>(s.id), s.name.c_str(), db.c_str());
+  return kExitOk;
+}
+
 int exporting(StudyStore& store, const StudyRecord& s, const StudiesArgs& a) {
   const auto trials = store.trials(s.id, a.series);
   if (a.format == "json")
@@ -75,7 +92,8 @@ int exporting(StudyStore& store, const StudyRecord& s, const StudiesArgs& a) {
   return kExitOk;
 }
 
-int studies(const StudiesArgs& a, const CLI::App* list_cmd, const CLI::App* show_cmd) {
+int studies(const StudiesArgs& a, const CLI::App* list_cmd, const CLI::App* show_cmd,
+            const CLI::App* retry_cmd) {
   if (!std::filesystem::is_regular_file(a.db)) {
     std::fprintf(stderr, "error: --db: %s: no such store\n", a.db.c_str());
     return kExitBadInput;
@@ -89,6 +107,7 @@ int studies(const StudiesArgs& a, const CLI::App* list_cmd, const CLI::App* show
                    a.db.c_str());
       return kExitBadInput;
     }
+    if (*retry_cmd) return retry(store, *s, a.db);
     return *show_cmd ? show(store, *s) : exporting(store, *s, a);
   } catch (const StoreError& e) {
     std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
@@ -105,15 +124,17 @@ Runner add_studies_command(CLI::App& app) {
   CLI::App* list_cmd = cmd->add_subcommand("list", "Studies with their trial counts");
   CLI::App* show_cmd = cmd->add_subcommand("show", "One study and its trials");
   CLI::App* export_cmd = cmd->add_subcommand("export", "One study's trials as CSV or JSON");
-  for (CLI::App* sub : {list_cmd, show_cmd, export_cmd})
+  CLI::App* retry_cmd =
+      cmd->add_subcommand("retry", "Queue a failed study again (the next serve start runs it)");
+  for (CLI::App* sub : {list_cmd, show_cmd, export_cmd, retry_cmd})
     sub->add_option("--db", args->db, "SQLite store")->required();
-  show_cmd->add_option("id", args->id, "Study id")->required();
-  export_cmd->add_option("id", args->id, "Study id")->required();
+  for (CLI::App* sub : {show_cmd, export_cmd, retry_cmd})
+    sub->add_option("id", args->id, "Study id")->required();
   export_cmd->add_option("--format", args->format, "csv or json")
       ->check(CLI::IsMember({"csv", "json"}));
   export_cmd->add_flag("--series", args->series, "Export the series (CSV: long form) too");
-  return [args, cmd, list_cmd, show_cmd]() -> int {
-    return *cmd ? studies(*args, list_cmd, show_cmd) : -1;
+  return [args, cmd, list_cmd, show_cmd, retry_cmd]() -> int {
+    return *cmd ? studies(*args, list_cmd, show_cmd, retry_cmd) : -1;
   };
 }
 

@@ -9,8 +9,8 @@
 #include "progress_bar.h"
 #include "scene/scene_json.h"
 #include "scene_files.h"
+#include "store_writer.h"
 #include "study_points.h"
-#include "study_store.h"
 #include "sweep_runner.h"
 
 namespace shelter::cli {
@@ -86,11 +86,14 @@ int sweep(const SweepArgs& a) {
   opt.lease_s = a.lease_s;
   opt.heartbeat_s = a.lease_s / 4;
   opt.cancel = &g_interrupted;
+  long long failed_id = 0;
   try {
-    StudyStore store(a.db);
+    StoreWriter writer(a.db);  // this process's one writing connection
     bool created = false;
-    const std::int64_t id = store.open_study(study, created);
-    const TrialCounts start = store.counts(id);
+    const std::int64_t id =
+        writer.with([&](StudyStore& s) { return s.open_study(study, created); });
+    failed_id = static_cast<long long>(id);
+    const TrialCounts start = writer.with([&](StudyStore& s) { return s.counts(id); });
     const int to_run = start.total - start.finished();
     std::printf("study %lld %s: %d trials, %d to run (%s), %d job(s) x %d thread(s)\n",
                 static_cast<long long>(id), study.spec.name.c_str(), start.total, to_run,
@@ -113,7 +116,7 @@ int sweep(const SweepArgs& a) {
       const int done = e.counts.finished() - already;
       bar.update(to_run > 0 ? static_cast<double>(done) / to_run : 1.0, e.elapsed_s, status);
     };
-    const SweepReport r = run_sweep(store, id, opt);
+    const SweepReport r = run_sweep(writer, id, opt);
     bar.done();
     std::printf(
         "study %lld %s: %d trials: %d complete, %d unstable, %d failed, %d queued; computed %d, "
@@ -123,6 +126,8 @@ int sweep(const SweepArgs& a) {
         r.cache_hits, r.requeued, r.wall_s, r.cancelled ? " (interrupted; re-run to resume)" : "");
     return r.cancelled ? kExitCancelled : kExitOk;
   } catch (const StoreError& e) {
+    if (failed_id > 0)  // stored as the study's error: `studies show` and the API say the same
+      std::printf("study %lld %s: failed: %s\n", failed_id, study.spec.name.c_str(), e.what());
     std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
     return kExitError;
   }

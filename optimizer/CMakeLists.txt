@@ -8,6 +8,8 @@ add_library(shelter_optimizer
   sqlite_db.cpp
   store_schema.cpp
   lease_owner.cpp
+  lease_keeper.cpp
+  scene_resolution.cpp
   series_blob.cpp
   study_store.cpp
   sweep_runner.cpp

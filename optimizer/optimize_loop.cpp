@@ -41,6 +41,22 @@ json combination(const OptimizeSpec& spec, std::size_t n) {
   return c;
 }
 
+/// The design at unit coordinates `x` with the discrete `choice`.
+json design_at(const OptimizeSpec& spec, const json& choice, const std::vector<double>& x) {
+  json params = choice;
+  for (std::size_t i = 0; i < spec.variables.size(); ++i)
+    params[spec.variables[i].pointer] = from_unit(spec.variables[i], x[i]);
+  return params;
+}
+
+/// The unit coordinates NLopt starts from.
+std::vector<double> unit_start(const OptimizeSpec& spec, const std::vector<double>& initial) {
+  std::vector<double> u(spec.variables.size());
+  for (std::size_t i = 0; i < u.size(); ++i)
+    u[i] = std::clamp(to_unit(spec.variables[i], initial[i]), 0.0, 1.0);
+  return u;
+}
+
 std::string describe(const json& params) {
   std::string s;
   for (const auto& [k, v] : params.items()) s += (s.empty() ? "" : ", ") + k + "=" + v.dump();
@@ -257,9 +273,7 @@ class Loop {
     opt.set_xtol_rel(spec_.xtol_rel);
     if (spec_.algorithm.rfind("GN_", 0) != 0)
       opt.set_xtol_abs(std::vector<double>(n, spec_.xtol_rel));
-    std::vector<double> u(n);
-    for (unsigned i = 0; i < n; ++i)
-      u[i] = std::clamp(to_unit(spec_.variables[i], initial[i]), 0.0, 1.0);
+    std::vector<double> u = unit_start(spec_, initial);
     std::exception_ptr failure;  // an evaluator error, carried through NLopt's C callback
     struct Memo {  // the point last evaluated: NLopt asks for its constraints separately
       std::function<void(const std::vector<double>&)> evaluate;
@@ -270,9 +284,7 @@ class Loop {
     memo.evaluate = [&](const std::vector<double>& x) {
       if (memo.valid && x == memo.u) return;
       check_stop();
-      json params = choice;
-      for (unsigned i = 0; i < n; ++i)
-        params[spec_.variables[i].pointer] = from_unit(spec_.variables[i], x[i]);
+      const json params = design_at(spec_, choice, x);
       try {
         const Evaluation& e = evaluate(params, "search", run);
         memo.objective = e.objective;
@@ -347,6 +359,10 @@ std::vector<double> initial_point(
     x.push_back(s ? std::clamp(*s, v.min, v.max) : from_unit(v, 0.5));
   }
   return x;
+}
+
+json initial_design(const OptimizeSpec& spec, const std::vector<double>& initial, std::size_t n) {
+  return design_at(spec, combination(spec, n), unit_start(spec, initial));
 }
 
 OptimizeReport run_optimization(const OptimizeSpec& spec, const std::vector<double>& initial,

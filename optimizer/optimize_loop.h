@@ -55,6 +55,11 @@ std::vector<double> initial_point(
     const OptimizeSpec& spec,
     const std::function<std::optional<double>(const std::string&)>& start = nullptr);
 
+/// The design the loop asks for first in combination `n` when NLopt starts at `initial`: the
+/// choices of `n` with each continuous value taken through the unit box as NLopt sees it.
+nlohmann::json initial_design(const OptimizeSpec& spec, const std::vector<double>& initial,
+                              std::size_t n);
+
 /// Runs the study against `evaluator`; throws only what the evaluator throws (store errors).
 OptimizeReport run_optimization(const OptimizeSpec& spec, const std::vector<double>& initial,
                                 DesignEvaluator& evaluator, const OptimizeOptions& options = {});

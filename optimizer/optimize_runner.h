@@ -1,15 +1,17 @@
 #pragma once
 /// Runs a resolved optimisation study against the store and the solver: opens (or resumes) the
-/// study, evaluates by simulation, stores the outcome in words and the report as JSON. The
-/// entry point for the CLI and, later, the HTTP server.
+/// study, requeues its stale trials, keeps its leases, evaluates by simulation, stores the
+/// outcome in words and the report as JSON; a run that throws ends the study `failed` with
+/// the message stored. The entry point for the CLI and the HTTP server.
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 
 #include "optimize_loop.h"
 #include "optimize_study.h"
-#include "study_store.h"
+#include "store_writer.h"
 
 namespace shelter {
 
@@ -17,6 +19,9 @@ namespace shelter {
 struct OptimizeRunOptions {
   int threads = 0;                            ///< OpenMP threads per simulation (0 = all)
   const std::atomic<bool>* cancel = nullptr;  ///< set to stop (the study ends cancelled)
+  double lease_s = 30;                        ///< lease of a running trial (s)
+  /// Optional: wraps the simulation evaluator (tests put a named test double around it).
+  std::function<std::unique_ptr<DesignEvaluator>(DesignEvaluator& simulation)> wrap_evaluator;
   /// Called once the study is open, before the first evaluation.
   std::function<void(std::int64_t study_id, bool created)> on_open;
   /// Called after each evaluation.
@@ -31,12 +36,14 @@ struct OptimizeRun {
   OptimizeReport report;      ///< the loop's report
 };
 
-/// Runs the study to its end, its budget or cancellation; throws StoreError.
-OptimizeRun run_optimize_study(StudyStore& store, const ResolvedOptimizeStudy& study,
+/// Runs the study to its end, its budget or cancellation. What the run throws (a store error,
+/// an evaluator's error) is stored first: the study ends `failed` with the message, its
+/// running trials are requeued; then it is rethrown.
+OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy& study,
                                const OptimizeRunOptions& options);
 
 /// The answer, the best search design, the refined designs and the runs, as stored in
-/// studies.result_json.
-nlohmann::json optimize_report_json(const OptimizeReport& report);
+/// studies.result_json; each design with its constraint margins (met when >= 0).
+nlohmann::json optimize_report_json(const OptimizeReport& report, const OptimizeSpec& spec);
 
 }  // namespace shelter

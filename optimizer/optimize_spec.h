@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene/scene_json.h"
+#include "scene_resolution.h"
 
 namespace shelter {
 
@@ -42,12 +43,6 @@ struct MetricConstraint {
   bool upper = true;   ///< true: metric <= limit; false: metric >= limit
   double limit = 0;    ///< the bound
   std::string text;    ///< as written, e.g. "ax_max_g <= 0.2"
-};
-
-/// Resolution of a phase: overrides of /resolution/dp and /resolution/dp_body.
-struct Fidelity {
-  std::optional<double> dp;       ///< fluid particle spacing (m); empty = the base scene's
-  std::optional<double> dp_body;  ///< body particle spacing (m); empty = the base scene's
 };
 
 /// The optimisation study as written.

@@ -17,7 +17,7 @@ std::map<std::string, double> read_metrics(SqliteDb& db, std::int64_t trial_id) 
 }
 
 constexpr const char* kTrialColumns =
-    "SELECT id, scene_hash, status, reason, fidelity_dp, wall_s, cache_hit FROM trials ";
+    "SELECT id, scene_hash, status, reason, fidelity_dp, wall_s, cache_hit, owner FROM trials ";
 
 StoredTrial read_trial(SqliteDb& db, const SqliteStmt& q) {
   StoredTrial t;
@@ -28,6 +28,7 @@ StoredTrial read_trial(SqliteDb& db, const SqliteStmt& q) {
   t.fidelity_dp = q.real(4);
   t.wall_s = q.real(5);
   t.cache_hit = q.integer(6) != 0;
+  t.owner = q.text(7);
   t.metrics = read_metrics(db, t.id);
   return t;
 }
@@ -82,19 +83,29 @@ void OptimizeStore::remove_trial(std::int64_t trial_id) {
 }
 
 std::int64_t OptimizeStore::start_trial(std::int64_t study_id, const NewTrial& t,
-                                        const std::string& owner, double now) {
+                                        const std::string& owner, double now, double lease_s) {
   SqliteStmt q(store_.db(),
                "INSERT INTO trials (study_id, number, params_json, scene_json, scene_hash, "
-               "fidelity_dp, status, queued_at, started_at, heartbeat_at, owner, attempts, "
-               "phase, run_index) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 'running', ?7, ?7, ?7, ?8, 1, "
-               "?9, ?10) RETURNING id");
+               "fidelity_dp, status, queued_at, started_at, heartbeat_at, lease_until, owner, "
+               "attempts, phase, run_index) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 'running', ?7, ?7, "
+               "?7, ?7 + ?11, ?8, 1, ?9, ?10) RETURNING id");
   q.bind(1, study_id).bind(2, static_cast<std::int64_t>(t.number)).bind(3, t.params.dump());
   q.bind(4, t.scene.dump()).bind(5, t.scene_hash).bind(6, t.fidelity_dp).bind(7, now);
-  q.bind(8, owner).bind(9, t.phase).bind(10, static_cast<std::int64_t>(t.run));
+  q.bind(8, owner).bind(9, t.phase).bind(10, static_cast<std::int64_t>(t.run)).bind(11, lease_s);
   q.step();
   const std::int64_t id = q.integer(0);
   q.reset();
   return id;
+}
+
+bool OptimizeStore::restart_trial(std::int64_t trial_id, const std::string& owner, double now,
+                                  double lease_s) {
+  SqliteStmt q(store_.db(),
+               "UPDATE trials SET status = 'running', owner = ?1, started_at = ?2, "
+               "heartbeat_at = ?2, lease_until = ?2 + ?3, attempts = attempts + 1, reason = NULL "
+               "WHERE id = ?4 AND status IN ('queued', 'cancelled')");
+  q.bind(1, owner).bind(2, now).bind(3, lease_s).bind(4, trial_id).run();
+  return store_.db().changes() == 1;
 }
 
 std::optional<StoredTrial> OptimizeStore::reusable(const std::string& scene_hash,
@@ -117,14 +128,17 @@ std::optional<StoredTrial> OptimizeStore::reusable(const std::string& scene_hash
   return std::nullopt;
 }
 
-void OptimizeStore::copy_result(std::int64_t trial_id, std::int64_t source_id, double now) {
+bool OptimizeStore::copy_result(std::int64_t trial_id, std::int64_t source_id,
+                                const std::string& owner, double now) {
   SqliteDb& db = store_.db();
   SqliteTransaction tx(db);
   SqliteStmt up(db,
                 "UPDATE trials SET (status, reason, summary_json) = (SELECT status, reason, "
                 "summary_json FROM trials WHERE id = ?1), cache_hit = 1, cached_from = ?1, "
-                "wall_s = 0, finished_at = ?2, lease_until = NULL WHERE id = ?3");
-  up.bind(1, source_id).bind(2, now).bind(3, trial_id).run();
+                "wall_s = 0, finished_at = ?2, lease_until = NULL "
+                "WHERE id = ?3 AND owner = ?4 AND status = 'running'");
+  up.bind(1, source_id).bind(2, now).bind(3, trial_id).bind(4, owner).run();
+  if (db.changes() != 1) return false;
   SqliteStmt m(db, "INSERT INTO metrics SELECT ?1, name, value FROM metrics WHERE trial_id = ?2");
   m.bind(1, trial_id).bind(2, source_id).run();
   SqliteStmt s(db,
@@ -132,6 +146,7 @@ void OptimizeStore::copy_result(std::int64_t trial_id, std::int64_t source_id, d
                "WHERE trial_id = ?2");
   s.bind(1, trial_id).bind(2, source_id).run();
   tx.commit();
+  return true;
 }
 
 void OptimizeStore::judge(std::int64_t trial_id, double objective, bool feasible) {

@@ -21,6 +21,7 @@ struct StoredTrial {
   double fidelity_dp = 0;                 ///< particle spacing (m)
   double wall_s = 0;                      ///< run wall time (s)
   bool cache_hit = false;                 ///< result copied from an earlier trial
+  std::string owner;                      ///< who holds it while running
   std::map<std::string, double> metrics;  ///< named metrics
 };
 
@@ -49,18 +50,24 @@ class OptimizeStore {
   std::optional<StoredTrial> trial(std::int64_t study_id, int number);
   /// Removes a trial (an unfinished one from an interrupted run, before it is redone).
   void remove_trial(std::int64_t trial_id);
-  /// Inserts a trial in state running, held by `owner`; returns its id.
+  /// Inserts a trial in state running, held by `owner` under a lease of `lease_s` (renewed
+  /// by heartbeat like a sweep's claim); returns its id.
   std::int64_t start_trial(std::int64_t study_id, const NewTrial& t, const std::string& owner,
-                           double now);
+                           double now, double lease_s);
+  /// Claims a requeued (queued or cancelled) trial again for `owner` under a new lease, one
+  /// more attempt; false when it is not waiting (a live owner still holds it).
+  bool restart_trial(std::int64_t trial_id, const std::string& owner, double now, double lease_s);
   /// A finished trial of the same scene in any study whose result can stand for this one:
   /// complete or unstable, or pruned above `prune_above` when given.
   std::optional<StoredTrial> reusable(const std::string& scene_hash, std::int64_t except,
                                       std::optional<double> prune_above);
-  /// Completes a running trial with a copy of `source`'s status, metrics, series and summary.
-  void copy_result(std::int64_t trial_id, std::int64_t source_id, double now);
+  /// Completes the owner's running trial with a copy of `source`'s status, metrics, series
+  /// and summary; false (nothing written) when the owner lost its lease.
+  bool copy_result(std::int64_t trial_id, std::int64_t source_id, const std::string& owner,
+                   double now);
   /// Stores the value given to NLopt and the feasibility of a trial.
   void judge(std::int64_t trial_id, double objective, bool feasible);
-  /// Stores the study's status and its outcome in words (and the answer as JSON).
+  /// Stores the study's status and its outcome in words (and the report as JSON).
   void set_status(std::int64_t study_id, const std::string& status, const std::string& text,
                   const nlohmann::json& result);
 

@@ -46,19 +46,19 @@ std::vector<double> initial_from_scene(const OptimizeSpec& spec, const SceneLoad
   return initial_point(spec, start);
 }
 
-json fidelity_doc(json doc, const Fidelity& f) {
-  if (f.dp) doc["resolution"]["dp"] = *f.dp;
-  if (f.dp_body) doc["resolution"]["dp_body"] = *f.dp_body;
-  return doc;
-}
-
 }  // namespace
+
+ResolvedScene design_scene(const ResolvedOptimizeStudy& study, const json& params,
+                           const std::string& phase, const SceneLimits& limits) {
+  return resolve_scene(study.base_scene, params,
+                       phase == "refine" ? study.spec.refine : study.spec.fidelity, limits);
+}
 
 ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const SceneLoader& load,
                                              const SceneLimits& limits) {
   const StudyBase base = load_study_base(spec.base_scene, spec.overrides, load, limits);
   std::vector<InputProblem> problems;
-  ResolvedOptimizeStudy study{spec, base.document, {}, "", {}};
+  ResolvedOptimizeStudy study{spec, base.document, {}, "", {}, {}};
   for (const auto& v : spec.variables) {
     study.parameters.push_back(v.pointer);
     if (!study_field_exists(base, v.pointer))
@@ -86,42 +86,35 @@ ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const Sce
   if (!problems.empty()) throw InputError(problems);
 
   // The initial design with each combination of choices, at both fidelities, must be a scene.
-  std::size_t combos = spec.combinations();
-  for (std::size_t n = 0; n < combos; ++n) {
-    std::vector<Override> overrides;
-    for (std::size_t i = 0; i < spec.variables.size(); ++i)
-      overrides.push_back({spec.variables[i].pointer, study.initial[i]});
-    std::size_t rest = n;
-    for (auto it = spec.choices.rbegin(); it != spec.choices.rend(); ++it) {
-      overrides.push_back({it->pointer, it->choices[rest % it->choices.size()]});
-      rest /= it->choices.size();
-    }
-    json doc = base.document;
-    try {
-      apply_overrides(doc, overrides);
-    } catch (const InputError& e) {
-      problems.push_back({"/variables", e.what()});
-      break;
-    }
-    const bool refine = spec.refine_best > 0;
-    for (int phase = 0; phase < (refine ? 2 : 1); ++phase) {
+  const std::size_t combos = spec.combinations();
+  for (std::size_t n = 0; n < combos && problems.empty(); ++n) {
+    const json params = initial_design(spec, study.initial, n);
+    for (const std::string phase : {"search", "refine"}) {
+      if (phase == "refine" && spec.refine_best <= 0) continue;
+      const Fidelity& f = phase == "search" ? spec.fidelity : spec.refine;
       const std::string where =
-          phase == 0 ? (spec.fidelity.dp || spec.fidelity.dp_body ? "/fidelity" : "/variables")
-                     : "/refine";
+          phase == "refine" ? "/refine" : (f.dp || f.dp_body ? "/fidelity" : "/variables");
       try {
-        parse_scene(fidelity_doc(doc, phase == 0 ? spec.fidelity : spec.refine), limits);
+        ResolvedScene r = resolve_scene(study.base_scene, params, f, limits);
+        TrialPoint p;
+        p.number = static_cast<int>(n);
+        p.params = params;
+        p.scene = std::move(r.resolved);
+        p.scene_hash = r.scene.hash;
+        p.fidelity_dp = r.scene.resolution.dp;
+        p.parsed = std::move(r.scene);
+        study.initial_scenes.push_back(std::move(p));
       } catch (const InputError& e) {
         for (const auto& p : e.problems()) {
           std::string path = where;
-          for (const auto& o : overrides)
-            if (p.path.rfind(o.pointer, 0) == 0) path = "/variables/" + pointer_escape(o.pointer);
+          for (const auto& [pointer, value] : params.items())
+            if (p.path.rfind(pointer, 0) == 0) path = "/variables/" + pointer_escape(pointer);
           problems.push_back({path, "the initial design (combination " + std::to_string(n) +
                                         ") is not a valid scene: " +
                                         (p.path.empty() ? "/" : p.path) + ": " + p.message});
         }
       }
     }
-    if (!problems.empty()) break;
   }
   if (!problems.empty()) throw InputError(problems);
   study.spec_hash = sha256_hex(spec.source.dump() + "\n" + base.scene.hash);

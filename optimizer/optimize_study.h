@@ -17,7 +17,16 @@ struct ResolvedOptimizeStudy {
   std::vector<double> initial;          ///< starting values of the continuous variables
   std::string spec_hash;                ///< identifies the study: spec plus the resolved base
   std::vector<std::string> parameters;  ///< the variables' pointers, continuous then discrete
+  /// The first design of each combination at the search fidelity, and at the refine fidelity
+  /// when the study refines: the scenes validated here and judged by a cost cap, resolved by
+  /// the same resolve_scene call as the trials that run (number = combination).
+  std::vector<TrialPoint> initial_scenes;
 };
+
+/// The scene of a design at a phase's fidelity ("search" or "refine"): the one resolution
+/// path of an optimisation (scene_resolution.h); throws InputError.
+ResolvedScene design_scene(const ResolvedOptimizeStudy& study, const nlohmann::json& params,
+                           const std::string& phase, const SceneLimits& limits = {});
 
 /// Resolves and validates; throws InputError with paths into the study file.
 ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const SceneLoader& load,

@@ -2,7 +2,7 @@
 
 #include "core/hull_geometry.h"
 #include "guarded_run.h"
-#include "lease_owner.h"
+#include "lease_keeper.h"
 #include "sweep_runner.h"
 
 namespace shelter {
@@ -11,37 +11,45 @@ using nlohmann::json;
 
 namespace {
 
-double unix_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
-
 bool final_status(const std::string& s) {
   return s == "complete" || s == "unstable" || s == "failed" || s == "pruned";
 }
 
-void apply_fidelity(json& doc, const Fidelity& f) {
-  if (f.dp) apply_overrides(doc, {{"/resolution/dp", *f.dp}});
-  if (f.dp_body) apply_overrides(doc, {{"/resolution/dp_body", *f.dp_body}});
-}
-
 }  // namespace
 
-SimulationEvaluator::SimulationEvaluator(StudyStore& store, SimulationEvaluatorConfig config)
-    : store_(store), optimize_(store), config_(std::move(config)), owner_(this_lease_owner()) {}
-
-json SimulationEvaluator::scene_document(const json& params, const std::string& phase) const {
-  json doc = config_.base_scene;
-  std::vector<Override> overrides;
-  for (const auto& [ptr, v] : params.items()) overrides.push_back({ptr, v});
-  apply_overrides(doc, overrides);
-  apply_fidelity(doc, phase == "refine" ? config_.refine : config_.search);
-  return doc;
-}
+SimulationEvaluator::SimulationEvaluator(StoreWriter& writer, SimulationEvaluatorConfig config)
+    : writer_(writer), config_(std::move(config)) {}
 
 std::map<std::string, double> SimulationEvaluator::design_metrics(const json& params) {
-  const Scene scene = parse_scene(scene_document(params, "search"), config_.limits);
+  const Scene scene = design_scene(*config_.study, params, "search", config_.limits).scene;
   if (!scene.shelter) return {};
   return {{"capacity_m3", HullGeometry(scene.shelter->hull).volume()}};
+}
+
+std::int64_t SimulationEvaluator::open_trial(const NewTrial& t,
+                                             const std::optional<StoredTrial>& old) {
+  const double now = lease_clock_now();
+  return store([&](StudyStore&, OptimizeStore& o) -> std::int64_t {
+    if (old && old->scene_hash == t.scene_hash) {  // the same design, requeued: claim it again
+      if (o.restart_trial(old->id, config_.owner, now, config_.lease_s)) return old->id;
+      throw StoreError("trial " + std::to_string(t.number) + " of study " +
+                       std::to_string(config_.study_id) + " is held by " + old->owner +
+                       " under a live lease: is the study running in another process?");
+    }
+    if (old) o.remove_trial(old->id);  // an unfinished trial of another design
+    return o.start_trial(config_.study_id, t, config_.owner, now, config_.lease_s);
+  });
+}
+
+void SimulationEvaluator::finish(std::int64_t id, const TrialOutcome& outcome, int number) {
+  const bool stored = store([&](StudyStore& s, OptimizeStore&) {
+    return s.finish(id, config_.owner, outcome, lease_clock_now());
+  });
+  if (!stored)
+    throw LeaseLostError("trial " + std::to_string(number) + " of study " +
+                         std::to_string(config_.study_id) +
+                         ": its lease ran out before the result came back; the result was not "
+                         "stored (trials.lease_lost counts it)");
 }
 
 Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
@@ -54,14 +62,14 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
   std::optional<Scene> scene;
   std::string invalid;
   try {
-    const json doc = scene_document(req.params, req.phase);
-    t.scene = doc;
-    scene = parse_scene(doc, config_.limits);
-    t.scene = scene_to_json(*scene);
-    t.scene_hash = scene->hash;
-    t.fidelity_dp = scene->resolution.dp;
+    ResolvedScene r = design_scene(*config_.study, req.params, req.phase, config_.limits);
+    t.scene = std::move(r.resolved);
+    t.scene_hash = r.scene.hash;
+    t.fidelity_dp = r.scene.resolution.dp;
+    scene = std::move(r.scene);
   } catch (const InputError& err) {
     invalid = std::string("invalid design: ") + err.what();
+    t.scene = req.params;
     t.scene_hash = sha256_hex(t.scene.dump());
   }
   e.fidelity_dp = t.fidelity_dp;
@@ -76,27 +84,35 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
       e.pruned_bound = s.metrics.at(prune_key);
     return e;
   };
-  if (const auto old = optimize_.trial(config_.study_id, e.trial)) {
-    if (old->scene_hash == t.scene_hash && final_status(old->status)) {
-      ++replayed_;
-      trial_ids_[e.trial] = old->id;
-      return from_stored(*old, false);
-    }
-    optimize_.remove_trial(old->id);  // unfinished (interrupted), or a different design
+  auto stored = [&] {
+    return *store(
+        [&](StudyStore&, OptimizeStore& o) { return o.trial(config_.study_id, e.trial); });
+  };
+  const auto old =
+      store([&](StudyStore&, OptimizeStore& o) { return o.trial(config_.study_id, e.trial); });
+  if (old && old->scene_hash == t.scene_hash && final_status(old->status)) {
+    ++replayed_;
+    trial_ids_[e.trial] = old->id;
+    return from_stored(*old, false);
   }
-  const std::int64_t id = optimize_.start_trial(config_.study_id, t, owner_, unix_now());
+  const std::int64_t id = open_trial(t, old);
   trial_ids_[e.trial] = id;
   TrialOutcome outcome;
   if (!invalid.empty() || !req.skip_reason.empty()) {
     outcome.status = invalid.empty() ? "pruned" : "failed";
     outcome.reason = invalid.empty() ? req.skip_reason : invalid;
     outcome.metrics = req.design_metrics;
-    store_.finish(id, owner_, outcome, unix_now());
-    return from_stored(*optimize_.trial(config_.study_id, e.trial), false);
+    finish(id, outcome, e.trial);
+    return from_stored(stored(), false);
   }
-  if (const auto src = optimize_.reusable(t.scene_hash, id, req.prune_above)) {
-    optimize_.copy_result(id, src->id, unix_now());
-    return from_stored(*optimize_.trial(config_.study_id, e.trial), true);
+  const auto src = store(
+      [&](StudyStore&, OptimizeStore& o) { return o.reusable(t.scene_hash, id, req.prune_above); });
+  if (src) {
+    if (!store([&](StudyStore&, OptimizeStore& o) {
+          return o.copy_result(id, src->id, config_.owner, lease_clock_now());
+        }))
+      throw LeaseLostError("trial " + std::to_string(e.trial) + ": lease lost before its copy");
+    return from_stored(stored(), true);
   }
   std::optional<PruneRule> rule;
   if (!config_.prune_metric.empty() && req.prune_above)
@@ -104,7 +120,10 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
   const GuardedRun run =
       run_guarded(*scene, config_.threads, config_.cancel, config_.deadline, rule);
   if (run.cancelled) {
-    store_.release(id, owner_, "cancelled", "optimisation stopped during the run");
+    store([&](StudyStore& s, OptimizeStore&) {
+      s.release(id, config_.owner, "cancelled", "optimisation stopped during the run");
+      return 0;
+    });
     e.status = "cancelled";
     return e;
   }
@@ -114,14 +133,18 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
     outcome.metrics = req.design_metrics;
     outcome.metrics[prune_key] = run.bound;
   }
-  store_.finish(id, owner_, outcome, unix_now());
+  finish(id, outcome, e.trial);
   e.simulated = true;
-  return from_stored(*optimize_.trial(config_.study_id, e.trial), false);
+  return from_stored(stored(), false);
 }
 
 void SimulationEvaluator::judged(const Evaluation& e) {
   const auto it = trial_ids_.find(e.trial);
-  if (it != trial_ids_.end()) optimize_.judge(it->second, e.objective, e.feasible);
+  if (it == trial_ids_.end()) return;
+  store([&](StudyStore&, OptimizeStore& o) {
+    o.judge(it->second, e.objective, e.feasible);
+    return 0;
+  });
 }
 
 }  // namespace shelter

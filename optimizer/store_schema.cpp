@@ -71,6 +71,11 @@ ALTER TABLE trials ADD COLUMN run_index INTEGER;
 ALTER TABLE trials ADD COLUMN objective REAL;
 ALTER TABLE trials ADD COLUMN feasible INTEGER;
 )sql",
+    // 2 -> 3 (issue 12): one lease model. How many results came back from an owner that had
+    // lost the trial's lease (stored as such, never over the new owner's result).
+    R"sql(
+ALTER TABLE trials ADD COLUMN lease_lost INTEGER NOT NULL DEFAULT 0;
+)sql",
 };
 
 int user_version(SqliteDb& db) {

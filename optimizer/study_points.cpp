@@ -1,6 +1,7 @@
 #include "study_points.h"
 
 #include "scene/json_reader.h"
+#include "scene_resolution.h"
 
 namespace shelter {
 
@@ -105,21 +106,17 @@ ResolvedStudy resolve_study(const StudySpec& spec, const SceneLoader& load,
     TrialPoint point;
     point.number = static_cast<int>(n);
     point.params = json::object();
-    std::vector<Override> overrides;
     std::size_t rest = n;
     for (auto axis = spec.grid.rbegin(); axis != spec.grid.rend(); ++axis) {
-      const json& v = axis->values[rest % axis->values.size()];
+      point.params[axis->pointer] = axis->values[rest % axis->values.size()];
       rest /= axis->values.size();
-      overrides.insert(overrides.begin(), Override{axis->pointer, v});
-      point.params[axis->pointer] = v;
     }
     try {
-      json scene_doc = doc;
-      apply_overrides(scene_doc, overrides);
-      const Scene scene = parse_scene(scene_doc, limits);
-      point.scene = scene_to_json(scene);
-      point.scene_hash = scene.hash;
-      point.fidelity_dp = scene.resolution.dp;
+      ResolvedScene r = resolve_scene(doc, point.params, Fidelity{}, limits);
+      point.scene = std::move(r.resolved);
+      point.scene_hash = r.scene.hash;
+      point.fidelity_dp = r.scene.resolution.dp;
+      point.parsed = std::move(r.scene);
       study.points.push_back(std::move(point));
     } catch (const InputError& e) {
       if (++failed_points > kMaxReported) continue;

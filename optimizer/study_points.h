@@ -34,6 +34,7 @@ struct TrialPoint {
   nlohmann::json scene;    ///< the resolved scene (every default filled in)
   std::string scene_hash;  ///< sha256 of the resolved scene
   double fidelity_dp = 0;  ///< particle spacing of the point (m)
+  Scene parsed;            ///< the scene itself (resolve_scene's), for the cost cap
 };
 
 /// A study whose every point is a valid scene.

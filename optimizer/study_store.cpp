@@ -28,6 +28,7 @@ StudyRecord read_study(const SqliteStmt& q) {
   s.created_at = q.real(7);
   s.status = q.text(8);
   s.status_text = q.text(9);
+  if (!q.is_null(10)) s.result = json::parse(q.text(10));
   return s;
 }
 
@@ -55,7 +56,7 @@ constexpr const char* kTrialColumns =
 
 constexpr const char* kStudyColumns =
     "SELECT id, name, kind, spec_hash, spec_json, parameters_json, record_json, created_at, "
-    "status, status_text "
+    "status, status_text, result_json "
     "FROM studies ";
 
 }  // namespace
@@ -102,9 +103,12 @@ int StudyStore::requeue_stale(std::int64_t study_id, double now) {
   SqliteTransaction tx(db_);
   std::vector<std::int64_t> stale;
   {
-    SqliteStmt q(db_, "SELECT id, owner, lease_until FROM trials WHERE status = 'running'");
+    SqliteStmt q(db_,
+                 "SELECT id, owner, lease_until FROM trials WHERE study_id = ? AND "
+                 "status = 'running'");
+    q.bind(1, study_id);
     while (q.step())
-      if (q.real(2) < now || !lease_owner_alive(q.text(1))) stale.push_back(q.integer(0));
+      if (!(q.real(2) >= now) || !lease_owner_alive(q.text(1))) stale.push_back(q.integer(0));
   }
   SqliteStmt up(db_,
                 "UPDATE trials SET status = 'queued', owner = NULL, lease_until = NULL, "
@@ -167,11 +171,12 @@ bool StudyStore::complete_from_cache(const ClaimedTrial& t, const std::string& o
   return true;
 }
 
-void StudyStore::heartbeat(const std::string& owner, double now, double lease_s) {
+void StudyStore::heartbeat(std::int64_t study_id, const std::string& owner, double now,
+                           double lease_s) {
   SqliteStmt q(db_,
                "UPDATE trials SET heartbeat_at = ?1, lease_until = ?1 + ?2 "
-               "WHERE owner = ?3 AND status = 'running'");
-  q.bind(1, now).bind(2, lease_s).bind(3, owner).run();
+               "WHERE study_id = ?4 AND owner = ?3 AND status = 'running'");
+  q.bind(1, now).bind(2, lease_s).bind(3, owner).bind(4, study_id).run();
 }
 
 bool StudyStore::finish(std::int64_t trial_id, const std::string& owner,
@@ -191,7 +196,12 @@ bool StudyStore::finish(std::int64_t trial_id, const std::string& owner,
   else
     up.bind(5, outcome.summary_json);
   up.run();
-  if (db_.changes() != 1) return false;  // lease lost: someone else owns it now
+  if (db_.changes() != 1) {  // lease lost: the trial was requeued; keep its new owner's result
+    SqliteStmt lost(db_, "UPDATE trials SET lease_lost = lease_lost + 1 WHERE id = ?");
+    lost.bind(1, trial_id).run();
+    tx.commit();
+    return false;
+  }
   SqliteStmt m(db_, "INSERT INTO metrics (trial_id, name, value) VALUES (?, ?, ?)");
   for (const auto& [name, value] : outcome.metrics) {
     m.bind(1, trial_id).bind(2, name).bind(3, value).run();
@@ -214,6 +224,21 @@ void StudyStore::release(std::int64_t trial_id, const std::string& owner, const 
                "UPDATE trials SET status = ?1, reason = ?2, owner = NULL, lease_until = NULL "
                "WHERE id = ?3 AND owner = ?4 AND status = 'running'");
   q.bind(1, status).bind(2, reason).bind(3, trial_id).bind(4, owner).run();
+}
+
+int StudyStore::release_all(std::int64_t study_id, const std::string& owner,
+                            const std::string& reason) {
+  SqliteStmt q(db_,
+               "UPDATE trials SET status = 'queued', reason = ?1, owner = NULL, lease_until = NULL "
+               "WHERE study_id = ?2 AND owner = ?3 AND status = 'running'");
+  q.bind(1, reason).bind(2, study_id).bind(3, owner).run();
+  return db_.changes();
+}
+
+void StudyStore::set_study_status(std::int64_t study_id, const std::string& status,
+                                  const std::string& text) {
+  SqliteStmt q(db_, "UPDATE studies SET status = ?, status_text = ? WHERE id = ?");
+  q.bind(1, status).bind(2, text).bind(3, study_id).run();
 }
 
 int StudyStore::cancel_queued(std::int64_t study_id, const std::string& reason) {

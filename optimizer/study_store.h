@@ -1,6 +1,8 @@
 #pragma once
 /// The study store (DESIGN §4): studies, trials, metrics and series in one SQLite file,
-/// written through one connection; each finished trial is one transaction.
+/// written by one connection per process (store_writer.h); each finished trial is one
+/// transaction. Sweep and optimisation trials share one lease model: claimed or started with a
+/// lease, renewed by heartbeat, requeued per study when the lease runs out or the owner dies.
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -23,8 +25,10 @@ struct StudyRecord {
   std::vector<std::string> parameters;  ///< grid or variable pointers, in order
   std::vector<std::string> record;      ///< metrics to show (empty = all)
   double created_at = 0;                ///< unix seconds
-  std::string status;       ///< optimisation: "running", "complete", ... ("" for sweeps)
-  std::string status_text;  ///< optimisation: how its NLopt runs ended, in words
+  std::string status;       ///< queued, running, complete, cancelled, failed, out of time
+                            ///< ("" for a study stored before issue 12)
+  std::string status_text;  ///< how it ended in words; a failed study's error message
+  nlohmann::json result;    ///< optimisation: the stored report (result_json), else null
 };
 
 /// Trials of a study by state.
@@ -92,21 +96,27 @@ class StudyStore {
 
   /// The study with this spec hash, created with all its trials queued when new.
   std::int64_t open_study(const ResolvedStudy& study, bool& created);
-  /// Sends running trials with an expired lease or a dead owner, and cancelled trials of
-  /// `study_id`, back to the queue; returns how many.
+  /// Sends the running trials of `study_id` whose lease ran out or whose owner is dead, and
+  /// its cancelled trials, back to the queue; no other study's trials; returns how many.
   int requeue_stale(std::int64_t study_id, double now);
   /// Claims the next queued trial (UPDATE ... RETURNING); a trial whose scene is already
   /// complete elsewhere is completed from that result at once (cached = true).
   std::optional<ClaimedTrial> claim(std::int64_t study_id, const std::string& owner, double now,
                                     double lease_s);
-  /// Renews the leases of the owner's running trials.
-  void heartbeat(const std::string& owner, double now, double lease_s);
-  /// Writes a finished trial in one transaction; false when the owner no longer holds it.
+  /// Renews the leases of the owner's running trials of one study.
+  void heartbeat(std::int64_t study_id, const std::string& owner, double now, double lease_s);
+  /// Writes a finished trial in one transaction; false when the owner no longer holds it, in
+  /// which case nothing of the outcome is written but the trial's lease_lost count grows.
   bool finish(std::int64_t trial_id, const std::string& owner, const TrialOutcome& outcome,
               double now);
   /// Ends the owner's hold on a trial that did not finish: status "cancelled" or "queued".
   void release(std::int64_t trial_id, const std::string& owner, const std::string& status,
                const std::string& reason);
+
+  /// Ends the owner's hold on every running trial of a study (after a failed run): queued.
+  int release_all(std::int64_t study_id, const std::string& owner, const std::string& reason);
+  /// Stores a study's status and its text (a failed study's error message).
+  void set_study_status(std::int64_t study_id, const std::string& status, const std::string& text);
 
   /// Marks the queued trials of a study cancelled with `reason`; returns how many.
   int cancel_queued(std::int64_t study_id, const std::string& reason);

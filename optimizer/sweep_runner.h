@@ -1,13 +1,14 @@
 #pragma once
-/// Runs the queued trials of a study: a few worker threads, one store connection behind a
-/// mutex (the coordinator), leases renewed by heartbeat, clean stop on cancellation.
+/// Runs the queued trials of a study: a few worker threads that hand every store access to the
+/// process's one writer (store_writer.h), leases renewed by a LeaseKeeper, clean stop on
+/// cancellation, and the study's status (running, complete, cancelled, queued, failed) stored.
 #include <atomic>
 #include <functional>
 #include <optional>
 
 #include "run/run_result.h"
 #include "scene/scene.h"
-#include "study_store.h"
+#include "store_writer.h"
 
 namespace shelter {
 
@@ -41,12 +42,14 @@ struct SweepReport {
   int requeued = 0;        ///< stale or cancelled trials sent back to the queue at the start
   int computed = 0;        ///< trials run
   int cache_hits = 0;      ///< trials completed from stored results (including already final)
+  int lease_lost = 0;      ///< results not stored because their lease had run out
   bool cancelled = false;  ///< stopped by the cancel flag
   double wall_s = 0;       ///< wall time of the sweep
 };
 
-/// Runs every queued trial of `study_id` until none is left or the sweep is cancelled.
-SweepReport run_sweep(StudyStore& store, std::int64_t study_id, const SweepOptions& options);
+/// Runs every queued trial of `study_id` until none is left or the sweep is cancelled; a
+/// store error ends the study `failed` with the message and is rethrown.
+SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOptions& options);
 
 /// The outcome a run result leaves in the store ("cancelled" when it was stopped).
 TrialOutcome outcome_from_result(const RunResult& r, const Scene& scene);

@@ -9,6 +9,7 @@ add_library(shelter_server
   job_queue.cpp
   study_service.cpp
   api_views.cpp
+  study_best.cpp
   request_params.cpp
   meta_handlers.cpp
   study_handlers.cpp

@@ -18,10 +18,12 @@ void get_presets(StudyService& s, const httplib::Request& req, httplib::Response
 void get_studies(StudyService& s, const httplib::Request& req, httplib::Response& res);
 /// POST /api/studies: submit a study document; 201 with its id (200 when already stored).
 void post_study(StudyService& s, const httplib::Request& req, httplib::Response& res);
-/// GET /api/studies/{id}: status, progress, spec and best.
+/// GET /api/studies/{id}?best_by=M&best_direction=min|max: status, error, progress, spec, best.
 void get_study(StudyService& s, const httplib::Request& req, httplib::Response& res);
 /// POST /api/studies/{id}/cancel.
 void post_cancel(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// POST /api/studies/{id}/retry: queue a failed study again.
+void post_retry(StudyService& s, const httplib::Request& req, httplib::Response& res);
 /// GET /api/studies/{id}/trials?after=N&status=a,b.
 void get_study_trials(StudyService& s, const httplib::Request& req, httplib::Response& res);
 

@@ -27,6 +27,7 @@ const std::vector<Route>& routes() {
       {R"(/api/studies)", get_studies, post_study},
       {R"(/api/studies/([^/]+))", get_study, nullptr},
       {R"(/api/studies/([^/]+)/cancel)", nullptr, post_cancel},
+      {R"(/api/studies/([^/]+)/retry)", nullptr, post_retry},
       {R"(/api/studies/([^/]+)/trials)", get_study_trials, nullptr},
       {R"(/api/trials/([^/]+))", get_trial, nullptr},
       {R"(/api/trials/([^/]+)/series)", get_trial_series, nullptr},

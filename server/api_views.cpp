@@ -63,7 +63,9 @@ json study_view(const StudyRecord& s, const TrialCounts& c, const std::string& s
   v["parameters"] = s.parameters;
   v["record"] = s.record;
   v["spec"] = s.spec;
-  v["best"] = nullptr;  // an optimisation's best trial (issue 6); a sweep has no objective
+  v["status_text"] = s.status_text;
+  v["error"] = status == "failed" ? json(s.status_text) : json(nullptr);
+  v["best"] = nullptr;  // filled by the handler (study_best.h)
   return v;
 }
 

@@ -20,7 +20,8 @@ double mean_trial_seconds(const std::vector<TrialRecord>& trials);
 nlohmann::json study_summary_view(const StudyRecord& study, const TrialCounts& counts,
                                   const std::string& status);
 
-/// One study in full: the summary plus parameters, record, spec and best (null for a sweep).
+/// One study in full: the summary plus status_text, error (a failed study's message),
+/// parameters, record, spec and best (null here; study_best.h fills it).
 nlohmann::json study_view(const StudyRecord& study, const TrialCounts& counts,
                           const std::string& status, double mean_trial_s);
 

@@ -1,7 +1,11 @@
 #pragma once
 /// Settings of one `shelter serve` process.
 #include <cstddef>
+#include <functional>
+#include <memory>
 #include <string>
+
+#include "design_evaluator.h"
 
 namespace shelter {
 
@@ -23,6 +27,9 @@ struct ServerConfig {
   int io_timeout_s = 10;           ///< socket read and write timeouts
   std::string scenes_dir;          ///< where preset scenes are
   std::string web_dir;             ///< the static pages served at /
+  /// Optional: wraps each optimisation's simulation evaluator (a test double's seam; the
+  /// `shelter serve` program leaves it empty).
+  std::function<std::unique_ptr<DesignEvaluator>(DesignEvaluator&)> wrap_evaluator;
 };
 
 }  // namespace shelter

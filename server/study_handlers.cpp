@@ -1,4 +1,4 @@
-// The study endpoints: list, submit, show, cancel, and a study's trials.
+// The study endpoints: list, submit, show, cancel, retry, and a study's trials.
 #include <algorithm>
 #include <set>
 
@@ -6,6 +6,7 @@
 #include "api_handlers.h"
 #include "api_views.h"
 #include "request_params.h"
+#include "study_best.h"
 
 namespace shelter {
 
@@ -26,7 +27,7 @@ void get_studies(StudyService& s, const httplib::Request&, httplib::Response& re
   s.store().with([&](StudyStore& store) {
     for (const auto& study : store.studies()) {
       const TrialCounts c = store.counts(study.id);
-      out.push_back(study_summary_view(study, c, s.status(study.id, c)));
+      out.push_back(study_summary_view(study, c, study_status(study, c)));
     }
     return 0;
   });
@@ -43,7 +44,8 @@ void post_study(StudyService& s, const httplib::Request& req, httplib::Response&
               {"estimate",
                {{"particles", r.estimate.particles},
                 {"steps", r.estimate.steps},
-                {"cost", r.estimate.cost}}}});
+                {"cost", r.estimate.cost},
+                {"scene_hash", r.estimate.scene_hash}}}});
 }
 
 void get_study(StudyService& s, const httplib::Request& req, httplib::Response& res) {
@@ -52,7 +54,12 @@ void get_study(StudyService& s, const httplib::Request& req, httplib::Response& 
     const auto study = store.study(id);
     if (!study) return nullptr;
     const TrialCounts c = store.counts(id);
-    return study_view(*study, c, s.status(id, c), mean_trial_seconds(store.trials(id, false)));
+    const auto trials = store.trials(id, false);
+    const BestQuery q =
+        best_query(*study, req.get_param_value("best_by"), req.get_param_value("best_direction"));
+    json v = study_view(*study, c, study_status(*study, c), mean_trial_seconds(trials));
+    v["best"] = study_best(*study, trials, q);
+    return v;
   });
   if (v.is_null()) throw ApiError(404, "no study " + std::to_string(id));
   reply_json(res, 200, v);
@@ -62,6 +69,11 @@ void post_cancel(StudyService& s, const httplib::Request& req, httplib::Response
   const std::int64_t id = path_id(req, "study");
   const std::string status = s.cancel(id);
   reply_json(res, status == "cancelling" ? 202 : 200, {{"id", id}, {"status", status}});
+}
+
+void post_retry(StudyService& s, const httplib::Request& req, httplib::Response& res) {
+  const std::int64_t id = path_id(req, "study");
+  reply_json(res, 200, {{"id", id}, {"status", s.retry(id)}});
 }
 
 void get_study_trials(StudyService& s, const httplib::Request& req, httplib::Response& res) {

@@ -29,7 +29,7 @@ StudyPlan plan_sweep(const nlohmann::json& doc, const SceneLoader& load) {
   return plan;
 }
 
-void run_sweep_job(StudyStore& store, std::int64_t id, const JobControl& control,
+void run_sweep_job(StoreWriter& writer, std::int64_t id, const JobControl& control,
                    const SceneLoader&) {
   SweepOptions options;
   options.jobs = 1;
@@ -38,7 +38,7 @@ void run_sweep_job(StudyStore& store, std::int64_t id, const JobControl& control
   options.heartbeat_s = control.lease_s / 4;
   options.cancel = control.cancel;
   options.drain = control.drain;
-  run_sweep(store, id, options);
+  run_sweep(writer, id, options);
 }
 
 bool sweep_needs_run(StudyStore& store, const StudyRecord& s) {
@@ -48,21 +48,7 @@ bool sweep_needs_run(StudyStore& store, const StudyRecord& s) {
 
 bool sweep_interrupted(StudyStore& store, const StudyRecord& s) {
   const TrialCounts c = store.counts(s.id);
-  return c.queued + c.running > 0;
-}
-
-/// The base scene at the study's finest fidelity: the trial whose cost the server caps.
-TrialPoint finest_point(const ResolvedOptimizeStudy& study) {
-  nlohmann::json doc = study.base_scene;
-  const Fidelity& f = study.spec.refine_best > 0 ? study.spec.refine : study.spec.fidelity;
-  if (f.dp) doc["resolution"]["dp"] = *f.dp;
-  if (f.dp_body) doc["resolution"]["dp_body"] = *f.dp_body;
-  const Scene scene = parse_scene(doc, SceneLimits{1e300});
-  TrialPoint p;
-  p.scene = scene_to_json(scene);
-  p.scene_hash = scene.hash;
-  p.fidelity_dp = scene.resolution.dp;
-  return p;
+  return s.status != "failed" && c.queued + c.running > 0;
 }
 
 StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
@@ -70,7 +56,9 @@ StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
       resolve_optimize_study(parse_optimize_spec(doc), load));
   StudyPlan plan;
   plan.name = study->spec.name;
-  plan.points = {finest_point(*study)};
+  // The cost cap judges the very scenes the first evaluations run: the initial design of each
+  // combination at the search fidelity and, when refining, at the refine fidelity.
+  plan.points = study->initial_scenes;
   plan.create = [study](StudyStore& store, bool& created) {
     return OptimizeStore(store).open_study(study->spec.name, study->spec.source, study->spec_hash,
                                            study->parameters, study->spec.record, created);
@@ -79,11 +67,11 @@ StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
 }
 
 /// NLopt's loop has no "finish this evaluation, then stop": a drain (server shutdown) becomes a
-/// cancel after the evaluation that is running, and the study is left "running" so the next
+/// cancel after the evaluation that is running, and the study is left "queued" so the next
 /// start resumes it (its stored trials are replayed, not recomputed).
-void run_optimize_job(StudyStore& store, std::int64_t id, const JobControl& control,
+void run_optimize_job(StoreWriter& writer, std::int64_t id, const JobControl& control,
                       const SceneLoader& load) {
-  const auto record = store.study(id);
+  const auto record = writer.with([&](StudyStore& s) { return s.study(id); });
   if (!record) return;
   const ResolvedOptimizeStudy study =
       resolve_optimize_study(parse_optimize_spec(record->spec), load);
@@ -92,6 +80,8 @@ void run_optimize_job(StudyStore& store, std::int64_t id, const JobControl& cont
   OptimizeRunOptions options;
   options.threads = control.threads_per_trial;
   options.cancel = &stop;
+  options.lease_s = control.lease_s;
+  options.wrap_evaluator = control.wrap_evaluator;
   options.on_evaluation = [&](const Evaluation&, const OptimizeProgress&) {
     if (control.drain && control.drain->load()) drained = stop = true;
   };
@@ -102,7 +92,7 @@ void run_optimize_job(StudyStore& store, std::int64_t id, const JobControl& cont
     }
   });
   try {
-    run_optimize_study(store, study, options);
+    run_optimize_study(writer, study, options);
   } catch (...) {
     stop = true;
     watch.join();
@@ -112,9 +102,12 @@ void run_optimize_job(StudyStore& store, std::int64_t id, const JobControl& cont
   stop = true;
   watch.join();
   if (by_drain)
-    OptimizeStore(store).set_status(id, "running",
-                                    "stopped by a server shutdown; resumes at the next start",
-                                    nlohmann::json::object());
+    writer.with([&](StudyStore& s) {
+      OptimizeStore(s).set_status(id, "queued",
+                                  "stopped by a server shutdown; resumes at the next start",
+                                  nlohmann::json::object());
+      return 0;
+    });
 }
 
 bool optimize_needs_run(StudyStore&, const StudyRecord& s) {
@@ -122,7 +115,7 @@ bool optimize_needs_run(StudyStore&, const StudyRecord& s) {
 }
 
 bool optimize_interrupted(StudyStore&, const StudyRecord& s) {
-  return s.status == "running";
+  return s.status == "running" || s.status == "queued";
 }
 
 }  // namespace

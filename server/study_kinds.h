@@ -4,12 +4,14 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "design_evaluator.h"
+#include "store_writer.h"
 #include "study_points.h"
-#include "study_store.h"
 
 namespace shelter {
 
@@ -26,6 +28,8 @@ struct JobControl {
   const std::atomic<bool>* drain = nullptr;   ///< set: claim nothing more, let running finish
   int threads_per_trial = 1;                  ///< OpenMP threads of each trial
   double lease_s = 30;                        ///< lease of a running trial
+  /// Optional: wraps an optimisation's evaluator (ServerConfig::wrap_evaluator).
+  std::function<std::unique_ptr<DesignEvaluator>(DesignEvaluator&)> wrap_evaluator;
 };
 
 /// One kind of study.
@@ -33,13 +37,15 @@ struct StudyKind {
   std::string name;  ///< the `kind` of a study document
   /// Validates a document and resolves its scenes; throws InputError with JSON paths.
   std::function<StudyPlan(const nlohmann::json& doc, const SceneLoader& load)> plan;
-  /// Runs the queued trials of a stored study until done, cancelled or drained.
-  std::function<void(StudyStore& store, std::int64_t id, const JobControl& control,
+  /// Runs a stored study until done, cancelled or drained, through the process's one writer;
+  /// stores the study's status (running, then complete, cancelled, queued or failed).
+  std::function<void(StoreWriter& writer, std::int64_t id, const JobControl& control,
                      const SceneLoader& load)>
       run;
   /// Whether a study just submitted (new or again) has work for a worker.
   std::function<bool(StudyStore& store, const StudyRecord& study)> needs_run;
-  /// Whether a stored study was interrupted and is resumed when the server starts.
+  /// Whether a stored study was interrupted and is resumed when the server starts (a failed
+  /// study never is: it waits for a retry).
   std::function<bool(StudyStore& store, const StudyRecord& study)> resume_at_start;
 };
 

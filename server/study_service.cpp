@@ -27,24 +27,25 @@ constexpr std::size_t kMaxCostProblems = 20;
 
 }  // namespace
 
-std::string study_status(JobPlace place, const TrialCounts& c) {
-  if (place == JobPlace::Running) return "running";
-  if (place == JobPlace::Waiting) return "queued";
+std::string study_status(const StudyRecord& s, const TrialCounts& c) {
+  if (!s.status.empty()) return s.status;
   if (c.total > 0 && c.finished() == c.total) return "complete";
   if (c.cancelled > 0 && c.queued + c.running == 0) return "cancelled";
   return "interrupted";
 }
 
 StudyService::StudyService(const ServerConfig& config)
-    : config_(config), gate_(config.db), presets_(config.scenes_dir) {
+    : config_(config), writer_(config.db), presets_(config.scenes_dir) {
   queue_ = std::make_unique<JobQueue>(
       config_.workers, config_.max_queue, config_.threads_per_trial, config_.lease_s,
       [this](std::int64_t id, const JobControl& c) { run_job(id, c); },
       [this](std::int64_t id, JobEnd end) { job_done(id, end); });
-  gate_.with([this](StudyStore& store) {
+  writer_.with([this](StudyStore& store) {
     for (const auto& s : store.studies()) {
       const StudyKind* kind = find_study_kind(s.kind);
-      if (kind && kind->resume_at_start(store, s) && queue_->push(s.id, true)) ++resumed_;
+      if (!kind || !kind->resume_at_start(store, s)) continue;
+      store.set_study_status(s.id, "queued", "resumed at the server's start");
+      if (queue_->push(s.id, true)) ++resumed_;
     }
     return 0;
   });
@@ -56,21 +57,42 @@ StudyService::~StudyService() {
 
 void StudyService::run_job(std::int64_t id, const JobControl& control) {
   try {
-    StudyStore store(config_.db);  // each worker writes through its own connection
-    const auto study = store.study(id);
+    const auto study = writer_.with([&](StudyStore& store) { return store.study(id); });
     const StudyKind* kind = study ? find_study_kind(study->kind) : nullptr;
     if (!kind) return;
-    kind->run(store, id, control, presets_.loader());
+    JobControl c = control;
+    c.wrap_evaluator = config_.wrap_evaluator;
+    kind->run(writer_, id, c, presets_.loader());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "study %lld: %s\n", static_cast<long long>(id), e.what());
+    // Errors are data: the study ends failed with the message (the runners store it too;
+    // this also covers what throws before they start) and waits for a retry.
+    std::fprintf(stderr, "study %lld failed: %s\n", static_cast<long long>(id), e.what());
+    try {
+      writer_.with([&](StudyStore& store) {
+        store.set_study_status(id, "failed", e.what());
+        return 0;
+      });
+    } catch (const std::exception& again) {
+      std::fprintf(stderr, "study %lld: %s\n", static_cast<long long>(id), again.what());
+    }
   }
 }
 
 void StudyService::job_done(std::int64_t id, JobEnd end) {
   try {
-    gate_.with([&](StudyStore& store) {
-      if (end == JobEnd::Cancelled) return store.cancel_queued(id, "cancelled by request");
-      if (end == JobEnd::Stopped) return store.requeue_stale(id, unix_now());
+    writer_.with([&](StudyStore& store) {
+      const auto s = store.study(id);
+      if (!s || s->status == "failed" || end == JobEnd::Finished) return 0;
+      if (end == JobEnd::Cancelled) {
+        store.cancel_queued(id, "cancelled by request");
+        if (s->status != "complete")
+          store.set_study_status(id, "cancelled", "cancelled by request");
+        return 0;
+      }
+      store.requeue_stale(id, unix_now());  // stopped: resumes at the next start
+      if (s->status != "complete")
+        store.set_study_status(id, "queued",
+                               "stopped by a server shutdown; resumes at the next start");
       return 0;
     });
   } catch (const std::exception& e) {
@@ -83,7 +105,8 @@ CostEstimate StudyService::check_cost(const StudyPlan& plan) const {
   std::vector<InputProblem> problems;
   std::size_t over = 0;
   for (const auto& p : plan.points) {
-    const CostEstimate e = estimate_cost(parse_scene(p.scene, SceneLimits{1e300}));
+    CostEstimate e = estimate_cost(p.parsed);  // the scene resolve_scene made: the one that runs
+    e.scene_hash = p.scene_hash;
     if (e.cost > worst.cost) worst = e;
     if (e.cost <= config_.max_cost && e.particles <= config_.max_particles) continue;
     if (++over > kMaxCostProblems) continue;
@@ -120,33 +143,57 @@ SubmitResult StudyService::submit(const std::string& body) {
   SubmitResult r;
   r.estimate = estimate;
   bool needs_run = false;
-  const TrialCounts c = gate_.with([&](StudyStore& store) {
+  writer_.with([&](StudyStore& store) {
     r.id = plan.create(store, r.created);
     needs_run = kind.needs_run(store, *store.study(r.id));
-    return store.counts(r.id);
+    if (needs_run && queue_->place(r.id) == JobPlace::None)
+      store.set_study_status(r.id, "queued", "");
+    return 0;
   });
   if (needs_run) queue_->push(r.id);
-  r.status = study_status(queue_->place(r.id), c);
+  r.status = writer_.with(
+      [&](StudyStore& store) { return study_status(*store.study(r.id), store.counts(r.id)); });
   return r;
 }
 
 std::string StudyService::cancel(std::int64_t id) {
-  const auto c = gate_.with([&](StudyStore& store) -> std::optional<TrialCounts> {
-    if (!store.study(id)) return std::nullopt;
-    return store.counts(id);
+  const auto found = writer_.with([&](StudyStore& store) {
+    const auto s = store.study(id);
+    return s ? std::optional(std::pair(*s, store.counts(id))) : std::nullopt;
   });
-  if (!c) throw ApiError(404, "no study " + std::to_string(id));
+  if (!found) throw ApiError(404, "no study " + std::to_string(id));
+  const auto& [study, c] = *found;
   const JobPlace was = queue_->cancel(id);
   if (was == JobPlace::Running) return "cancelling";
-  if (was == JobPlace::None && c->queued + c->running == 0)
-    throw ApiError(409, "study " + std::to_string(id) + " is " + study_status(was, *c) +
+  if (was == JobPlace::None && c.queued + c.running == 0 && study.status != "queued")
+    throw ApiError(409, "study " + std::to_string(id) + " is " + study_status(study, c) +
                             "; there is nothing to cancel");
-  gate_.with([&](StudyStore& store) { return store.cancel_queued(id, "cancelled by request"); });
+  writer_.with([&](StudyStore& store) {
+    store.cancel_queued(id, "cancelled by request");
+    store.set_study_status(id, "cancelled", "cancelled by request");
+    return 0;
+  });
   return "cancelled";
 }
 
-std::string StudyService::status(std::int64_t id, const TrialCounts& counts) const {
-  return study_status(queue_->place(id), counts);
+std::string StudyService::retry(std::int64_t id) {
+  const auto study = writer_.with([&](StudyStore& store) { return store.study(id); });
+  if (!study) throw ApiError(404, "no study " + std::to_string(id));
+  if (study->status != "failed")
+    throw ApiError(409, "study " + std::to_string(id) + " is " +
+                            (study->status.empty() ? "not failed" : study->status) +
+                            "; only a failed study can be retried");
+  std::lock_guard lock(submit_mutex_);
+  if (queue_->full())
+    throw ApiError(429, "the job queue is full (" + std::to_string(queue_->waiting()) +
+                            " studies waiting); try again later");
+  writer_.with([&](StudyStore& store) {
+    store.requeue_stale(id, unix_now());
+    store.set_study_status(id, "queued", "retry requested after: " + study->status_text);
+    return 0;
+  });
+  queue_->push(id);
+  return "queued";
 }
 
 void StudyService::stop(double grace_s) {

@@ -1,6 +1,7 @@
 #pragma once
 /// The server's studies: submission (checked in full before anything is written), the job
-/// queue that runs them, cancellation, resumption at start and the graceful stop.
+/// queue that runs them, cancellation, retry of a failed study, resumption at start and the
+/// graceful stop. Every write of the process goes through its one StoreWriter.
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -10,7 +11,7 @@
 #include "job_queue.h"
 #include "scene_presets.h"
 #include "server_config.h"
-#include "store_gate.h"
+#include "store_writer.h"
 
 namespace shelter {
 
@@ -22,8 +23,10 @@ struct SubmitResult {
   CostEstimate estimate;  ///< the estimate of its costliest trial
 };
 
-/// A study's status as the API shows it: queued, running, complete, cancelled, interrupted.
-std::string study_status(JobPlace place, const TrialCounts& counts);
+/// A study's status as the API shows it: the stored status (queued, running, complete,
+/// cancelled, failed, out of time); for a study stored before statuses were (issue 12), one
+/// derived from its trial counts (complete, cancelled, interrupted).
+std::string study_status(const StudyRecord& study, const TrialCounts& counts);
 
 /// Studies, store and job queue of one server process.
 class StudyService {
@@ -38,15 +41,16 @@ class StudyService {
   /// Cancels a study; throws ApiError 404 (unknown) or 409 (already finished). Returns its
   /// status: "cancelled", or "cancelling" while its running trials end.
   std::string cancel(std::int64_t id);
-  /// The status of a stored study.
-  std::string status(std::int64_t id, const TrialCounts& counts) const;
+  /// Queues a failed study again (its error cleared); throws ApiError 404, 409 (not failed)
+  /// or 429 (queue full). Returns its status: "queued".
+  std::string retry(std::int64_t id);
   /// Studies re-queued at start.
   int resumed() const { return resumed_; }
   /// Stops the workers: running trials may finish for `grace_s`, the rest is re-queued.
   void stop(double grace_s);
 
-  /// The HTTP side's store connection.
-  StoreGate& store() { return gate_; }
+  /// The process's one writing connection (request threads read through it too).
+  StoreWriter& store() { return writer_; }
   /// The job queue.
   const JobQueue& queue() const { return *queue_; }
   /// The preset scenes.
@@ -60,7 +64,7 @@ class StudyService {
   CostEstimate check_cost(const StudyPlan& plan) const;
 
   ServerConfig config_;
-  StoreGate gate_;
+  StoreWriter writer_;
   ScenePresets presets_;
   std::mutex submit_mutex_;
   int resumed_ = 0;

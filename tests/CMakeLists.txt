@@ -50,11 +50,15 @@ endfunction()
 
 shelter_optimizer_test(optimizer_unit_tests unit
   unit/optimizer_study_test.cpp
-  unit/optimize_loop_test.cpp)
+  unit/optimize_loop_test.cpp
+  support/cli_store_support.cpp)
 
 shelter_optimizer_test(sweep_integration_tests integration
   integration/study_store_test.cpp
+  integration/store_writer_test.cpp
+  integration/lease_model_test.cpp
   integration/sweep_cli_test.cpp
+  support/store_fixtures.cpp
   support/cli_store_support.cpp)
 add_dependencies(sweep_integration_tests shelter)
 
@@ -64,10 +68,21 @@ shelter_optimizer_test(optimize_integration_tests integration
 add_dependencies(optimize_integration_tests shelter)
 
 # The HTTP server (issue 7): the real `shelter serve` on a 127.0.0.1 port, a real client.
+# The real server with a named test double around the optimisation evaluator (issue 12).
+add_executable(shelter_throwing_serve support/throwing_evaluator_serve.cpp)
+target_link_libraries(shelter_throwing_serve PRIVATE shelter_server shelter_warnings)
+target_compile_definitions(shelter_throwing_serve PRIVATE
+                           SHELTER_SCENES_DIR="${SHELTER_SCENES_DIR}"
+                           SHELTER_SOURCE_WEB_DIR="${CMAKE_SOURCE_DIR}/web")
+
 shelter_optimizer_test(server_integration_tests integration
   integration/server_harness.cpp
   integration/server_api_test.cpp
   integration/server_refusals_test.cpp
+  integration/server_truth_test.cpp
+  integration/server_leases_test.cpp
   support/cli_store_support.cpp)
 target_link_libraries(server_integration_tests PRIVATE PkgConfig::HTTPLIB)
-add_dependencies(server_integration_tests shelter)
+target_compile_definitions(server_integration_tests PRIVATE
+                           SHELTER_THROWING_SERVE="$<TARGET_FILE:shelter_throwing_serve>")
+add_dependencies(server_integration_tests shelter shelter_throwing_serve)

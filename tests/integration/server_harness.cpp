@@ -32,9 +32,9 @@ fs::path server_work_dir(const std::string& name) {
 }
 
 ServerProcess::ServerProcess(const fs::path& db, const std::vector<std::string>& args,
-                             const fs::path& log)
+                             const fs::path& log, const std::string& program)
     : log_(log) {
-  std::vector<std::string> words = {SHELTER_BINARY, "serve", "--db", db.string(), "--port", "0"};
+  std::vector<std::string> words = {program, "serve", "--db", db.string(), "--port", "0"};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());

@@ -19,9 +19,10 @@ std::filesystem::path server_work_dir(const std::string& name);
 /// A `shelter serve` process; SIGKILLed by the destructor when still running.
 class ServerProcess {
  public:
-  /// Starts `shelter serve --db DB --port 0 ARGS...` and waits until it listens.
+  /// Starts `PROGRAM serve --db DB --port 0 ARGS...` (PROGRAM: `shelter`, or a test build of
+  /// the server) and waits until it listens.
   ServerProcess(const std::filesystem::path& db, const std::vector<std::string>& args,
-                const std::filesystem::path& log);
+                const std::filesystem::path& log, const std::string& program = SHELTER_BINARY);
   ~ServerProcess();
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;

@@ -3,42 +3,22 @@
 #include "study_store.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 
 #include "scene/scene_json.h"
 #include "store_schema.h"
-#include "support/test_support.h"
+#include "support/store_fixtures.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using shelter::StudyStore;
 
-fs::path fresh_db(const std::string& name) {
-  const fs::path f =
-      fs::temp_directory_path() / ("shelter_" + name + "_" + std::to_string(getpid()) + ".db");
-  for (const char* s : {"", "-wal", "-shm"}) fs::remove(f.string() + s);
-  return f;
-}
+using shelter::test::fresh_db;
 
 shelter::ResolvedStudy two_point_study() {
-  shelter::ResolvedStudy s;
-  s.spec.name = "store";
-  s.spec.source = {{"name", "store"}};
-  s.spec.grid = {{"/fluid/artificial_viscosity", {0.01, 0.02}}};
-  s.spec_hash = "spec-hash";
-  for (int i = 0; i < 2; ++i) {
-    const auto scene = shelter::test::load_scene(
-        "hydrostatic", {"/fluid/artificial_viscosity=" + std::to_string(0.01 * (i + 1))});
-    s.points.push_back({i,
-                        {{"/fluid/artificial_viscosity", 0.01 * (i + 1)}},
-                        shelter::scene_to_json(scene),
-                        scene.hash,
-                        scene.resolution.dp});
-  }
-  return s;
+  return shelter::test::synthetic_study(2);
 }
 
 TEST(StudyStore, MigratesToTheCurrentSchemaAndReopensAStudyBySpecHash) {
@@ -73,7 +53,7 @@ TEST(StudyStore, ClaimsAreExclusiveAcrossConnectionsAndExpiredLeasesGoBackToTheQ
   EXPECT_NE(ta->number, tb->number);
   EXPECT_FALSE(a.claim(id, "hostA:1", 1000.0, 30.0));  // nothing left to claim
   EXPECT_EQ(a.counts(id).running, 2);
-  a.heartbeat("hostA:1", 1020.0, 30.0);  // A renews to 1050; B's lease ends 1030
+  a.heartbeat(id, "hostA:1", 1020.0, 30.0);  // A renews to 1050; B's lease ends 1030
   EXPECT_EQ(a.requeue_stale(id, 1040.0), 1);
   EXPECT_EQ(a.counts(id).queued, 1);
   shelter::TrialOutcome late;

@@ -10,6 +10,9 @@
 #include <cmath>
 
 #include "optimize_spec.h"
+#include "optimize_study.h"
+#include "support/cli_store_support.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -267,6 +270,40 @@ TEST(OptimizeSpec, ConstraintsReadBothDirections) {
   EXPECT_TRUE(c.upper);
   EXPECT_EQ(c.metric, "ax_max_g");
   EXPECT_FALSE(shelter::parse_metric_constraint("ax_max_g <= 0.2x", c));
+}
+
+}  // namespace
+
+namespace {
+
+// One resolution path (issue 12): the design the loop asks for first is initial_design(), and
+// the scene the server's cost cap judges (ResolvedOptimizeStudy::initial_scenes) is the one
+// design_scene() makes of it for the run, byte for byte (by hash), at both fidelities.
+TEST(OptimizeLoop, TheFirstDesignAskedForIsTheInitialDesignWhoseSceneTheCostCapJudges) {
+  for (const char* algorithm : {"LN_COBYLA", "LN_SBPLX"}) {
+    const auto spec = shelter::parse_optimize_spec(analytic_spec(algorithm, 4));
+    const auto initial = shelter::initial_point(spec);
+    AnalyticSolverDouble solver;
+    shelter::run_optimization(spec, initial, solver);
+    ASSERT_FALSE(solver.requests.empty());
+    EXPECT_EQ(solver.requests[0].params, shelter::initial_design(spec, initial, 0)) << algorithm;
+  }
+  json doc = shelter::test::tiny_optimize_study(
+      "judged", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
+  doc["refine"] = {{"best", 1}, {"dp", 0.025}};
+  const auto study = shelter::resolve_optimize_study(
+      shelter::parse_optimize_spec(doc),
+      [](const std::string& n) { return shelter::test::scene_json(n); });
+  ASSERT_EQ(study.initial_scenes.size(), 2u);
+  const json first = shelter::initial_design(study.spec, study.initial, 0);
+  const auto search = shelter::design_scene(study, first, "search");
+  const auto refine = shelter::design_scene(study, first, "refine");
+  EXPECT_EQ(study.initial_scenes[0].scene_hash, search.scene.hash);
+  EXPECT_EQ(study.initial_scenes[1].scene_hash, refine.scene.hash);
+  EXPECT_EQ(study.initial_scenes[1].fidelity_dp, 0.025);
+  EXPECT_EQ(study.initial_scenes[0].scene.dump(), search.resolved.dump());
+  // What is stored and re-parsed to run is a fixed point: the same hash again.
+  EXPECT_EQ(shelter::parse_scene(search.resolved).hash, search.scene.hash);
 }
 
 }  // namespace
