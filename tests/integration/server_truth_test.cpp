@@ -217,7 +217,7 @@ TEST(ServerTruth, TheSceneTheCostCapJudgedIsTheSceneThatRan) {
   EXPECT_EQ(judged.size(), 64u) << opt->body;
   // A sweep: the costliest of its points (the finest dp) is judged.
   const auto sweep = c.Post("/api/studies",
-                            tiny_study("judged_sweep", {{"/resolution/dp", {0.006, 0.005}}}).dump(),
+                            tiny_study("judged_sweep", {{"/resolution/dp", {0.005, 0.0045}}}).dump(),
                             "application/json");
   ASSERT_TRUE(sweep);
   ASSERT_EQ(sweep->status, 201) << sweep->body;
