@@ -43,7 +43,7 @@ void run_sweep_job(StoreWriter& writer, std::int64_t id, const JobControl& contr
 
 bool sweep_needs_run(StudyStore& store, const StudyRecord& s) {
   const TrialCounts c = store.counts(s.id);
-  return c.finished() < c.total;
+  return s.status != "failed" && c.finished() < c.total;  // a failed one waits for a retry
 }
 
 bool sweep_interrupted(StudyStore& store, const StudyRecord& s) {
