@@ -153,6 +153,15 @@ json wait_for_status(httplib::Client& c, long long id, const std::string& status
   return doc;
 }
 
+int open_descriptors(pid_t pid, const fs::path& file) {
+  std::error_code ec;
+  const fs::path target = fs::canonical(file, ec);
+  int n = 0;
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec))
+    if (fs::read_symlink(fd.path(), ec) == target) ++n;
+  return n;
+}
+
 std::string store_fingerprint(const fs::path& db) {
   std::string out;
   for (const char* sql :

@@ -27,6 +27,8 @@ class ServerProcess {
   ServerProcess(const ServerProcess&) = delete;
   ServerProcess& operator=(const ServerProcess&) = delete;
 
+  /// Its process id (-1 when not running).
+  pid_t pid() const { return pid_; }
   /// The port it listens on (0 when it did not start).
   int port() const { return port_; }
   /// A client for it.
@@ -57,6 +59,9 @@ int raw_get(int port, const std::string& target, std::string& body);
 /// last study document.
 nlohmann::json wait_for_status(httplib::Client& c, long long id, const std::string& status,
                                double timeout_s);
+
+/// How many file descriptors of process `pid` are open on `file` (its SQLite connections).
+int open_descriptors(pid_t pid, const std::filesystem::path& file);
 
 /// Everything the store holds, as text, to show that a request changed nothing.
 std::string store_fingerprint(const std::filesystem::path& db);

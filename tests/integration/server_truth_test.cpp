@@ -216,9 +216,9 @@ TEST(ServerTruth, TheSceneTheCostCapJudgedIsTheSceneThatRan) {
   const std::string judged = body_json(opt)["estimate"]["scene_hash"];
   EXPECT_EQ(judged.size(), 64u) << opt->body;
   // A sweep: the costliest of its points (the finest dp) is judged.
-  const auto sweep = c.Post("/api/studies",
-                            tiny_study("judged_sweep", {{"/resolution/dp", {0.005, 0.0045}}}).dump(),
-                            "application/json");
+  const auto sweep = c.Post(
+      "/api/studies", tiny_study("judged_sweep", {{"/resolution/dp", {0.005, 0.0045}}}).dump(),
+      "application/json");
   ASSERT_TRUE(sweep);
   ASSERT_EQ(sweep->status, 201) << sweep->body;
   const long long sid = body_json(sweep)["id"].get<long long>();
