@@ -86,8 +86,7 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   store.refused(r, 400, "/grid");
   json optimise = ok;  // a sweep's document sent as an optimisation: checked as one
   optimise["kind"] = "optimize";
-  store.refused(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400,
-                "/variables");
+  store.refused(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400, "/variables");
   json unknown = ok;
   unknown["kind"] = "anneal";
   store.refused(c.Post("/api/studies", auth, unknown.dump(), "application/json"), 400, "/kind");

@@ -71,8 +71,7 @@ std::string scalar(const fs::path& db, const std::string& sql) {
 
 /// Starts `shelter sweep STUDY --db DB --jobs 1` in the background, output to `log`.
 pid_t spawn_sweep(const fs::path& study, const fs::path& db, const fs::path& log) {
-  const std::string bin = SHELTER_BINARY, file = study.string(), dbs = db.string(),
-                    logs = log.string();
+  const std::string bin = SHELTER_BINARY, file = study.string(), dbs = db.string(), logs = log.string();
   std::vector<const char*> argv = {bin.c_str(), "sweep", file.c_str(),        "--db", dbs.c_str(),
                                    "--jobs",    "1",     "--threads-per-job", "1",    nullptr};
   posix_spawn_file_actions_t io;
@@ -80,8 +79,7 @@ pid_t spawn_sweep(const fs::path& study, const fs::path& db, const fs::path& log
   posix_spawn_file_actions_addopen(&io, 1, logs.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&io, 1, 2);
   pid_t pid = 0;
-  const int rc =
-      posix_spawn(&pid, bin.c_str(), &io, nullptr, const_cast<char**>(argv.data()), environ);
+  const int rc = posix_spawn(&pid, bin.c_str(), &io, nullptr, const_cast<char**>(argv.data()), environ);
   posix_spawn_file_actions_destroy(&io);
   return rc == 0 ? pid : -1;
 }
