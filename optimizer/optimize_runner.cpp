@@ -94,6 +94,10 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
   try {
     LeaseKeeper keeper(writer, run.study_id, {owner, options.lease_s, options.lease_s / 4});
     run.report = run_optimization(spec, study.initial, evaluator, loop_options);
+  } catch (const StudyHeldError&) {  // another process runs it: its status is that one's
+    writer.with(
+        [&](StudyStore& s) { return s.release_all(run.study_id, owner, "held elsewhere"); });
+    throw;
   } catch (const std::exception& e) {
     const std::string message = e.what();
     with_optimize(writer, [&](StudyStore& s, OptimizeStore&) {

@@ -32,9 +32,9 @@ std::int64_t SimulationEvaluator::open_trial(const NewTrial& t,
   return store([&](StudyStore&, OptimizeStore& o) -> std::int64_t {
     if (old && old->scene_hash == t.scene_hash) {  // the same design, requeued: claim it again
       if (o.restart_trial(old->id, config_.owner, now, config_.lease_s)) return old->id;
-      throw StoreError("trial " + std::to_string(t.number) + " of study " +
-                       std::to_string(config_.study_id) + " is held by " + old->owner +
-                       " under a live lease: is the study running in another process?");
+      throw StudyHeldError("trial " + std::to_string(t.number) + " of study " +
+                           std::to_string(config_.study_id) + " is held by " + old->owner +
+                           " under a live lease: is the study running in another process?");
     }
     if (old) o.remove_trial(old->id);  // an unfinished trial of another design
     return o.start_trial(config_.study_id, t, config_.owner, now, config_.lease_s);

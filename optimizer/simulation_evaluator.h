@@ -37,6 +37,14 @@ class LeaseLostError : public StoreError {
   explicit LeaseLostError(const std::string& message) : StoreError(message) {}
 };
 
+/// Thrown when a trial of the study is held under a live lease by another owner: another
+/// process runs the study now. The study's status is left as that process keeps it.
+class StudyHeldError : public StoreError {
+ public:
+  /// Builds the error from a message.
+  explicit StudyHeldError(const std::string& message) : StoreError(message) {}
+};
+
 /// Evaluates designs by simulation, one trial each.
 class SimulationEvaluator : public DesignEvaluator {
  public:

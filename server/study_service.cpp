@@ -6,6 +6,7 @@
 #include "api_error.h"
 #include "cost_estimate.h"
 #include "scene/scene_json.h"
+#include "simulation_evaluator.h"
 
 namespace shelter {
 
@@ -63,6 +64,8 @@ void StudyService::run_job(std::int64_t id, const JobControl& control) {
     JobControl c = control;
     c.wrap_evaluator = config_.wrap_evaluator;
     kind->run(writer_, id, c, presets_.loader());
+  } catch (const StudyHeldError& e) {  // another process runs it; its status is that one's
+    std::fprintf(stderr, "study %lld: %s\n", static_cast<long long>(id), e.what());
   } catch (const std::exception& e) {
     // Errors are data: the study ends failed with the message (the runners store it too;
     // this also covers what throws before they start) and waits for a retry.
