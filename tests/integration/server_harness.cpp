@@ -32,9 +32,9 @@ fs::path server_work_dir(const std::string& name) {
 }
 
 ServerProcess::ServerProcess(const fs::path& db, const std::vector<std::string>& args,
-                             const fs::path& log)
+                             const fs::path& log, const std::string& program)
     : log_(log) {
-  std::vector<std::string> words = {SHELTER_BINARY, "serve", "--db", db.string(), "--port", "0"};
+  std::vector<std::string> words = {program, "serve", "--db", db.string(), "--port", "0"};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& w : words) argv.push_back(w.data());
@@ -151,6 +151,15 @@ json wait_for_status(httplib::Client& c, long long id, const std::string& status
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   } while (std::chrono::steady_clock::now() < deadline);
   return doc;
+}
+
+int open_descriptors(pid_t pid, const fs::path& file) {
+  std::error_code ec;
+  const fs::path target = fs::canonical(file, ec);
+  int n = 0;
+  for (const auto& fd : fs::directory_iterator("/proc/" + std::to_string(pid) + "/fd", ec))
+    if (fs::read_symlink(fd.path(), ec) == target) ++n;
+  return n;
 }
 
 std::string store_fingerprint(const fs::path& db) {
