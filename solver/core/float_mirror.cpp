@@ -11,7 +11,9 @@ std::size_t bytes_of(const V&... v) {
 
 }  // namespace
 
-std::size_t FloatFluid::bytes() const { return bytes_of(x, y, z, packed, cell); }
+std::size_t FloatFluid::bytes() const {
+  return bytes_of(x, y, z, packed, cell);
+}
 
 std::size_t FloatBoundary::bytes() const {
   return bytes_of(x, y, z, cell, p, rel, inv_rho, vx, vy, vz, mx, my, mz);

@@ -9,10 +9,13 @@ void resize_all(std::size_t n, V&... v) {
   (v.resize(n), ...);
 }
 
-const float* ptr(const std::vector<float>& v) { return v.empty() ? nullptr : v.data(); }
+const float* ptr(const std::vector<float>& v) {
+  return v.empty() ? nullptr : v.data();
+}
 
 /// Position relative to the grid origin, in float.
-void store_position(const GridGeometry& g, const Eigen::Vector3d& x, float& fx, float& fy, float& fz) {
+void store_position(const GridGeometry& g, const Eigen::Vector3d& x, float& fx, float& fy,
+                    float& fz) {
   fx = static_cast<float>(x.x() - g.origin.x());
   fy = static_cast<float>(x.y() - g.origin.y());
   fz = static_cast<float>(x.z() - g.origin.z());
@@ -20,13 +23,23 @@ void store_position(const GridGeometry& g, const Eigen::Vector3d& x, float& fx, 
 
 FluidPairView fluid_view(const SimState& st) {
   const FloatFluid& f = st.fluid_f32;
-  return FluidPairView{ptr(f.x),         ptr(f.y), ptr(f.z), ptr(f.packed), f.cell.data(), st.fluid_grid.start_data(),
+  return FluidPairView{ptr(f.x),
+                       ptr(f.y),
+                       ptr(f.z),
+                       ptr(f.packed),
+                       f.cell.data(),
+                       st.fluid_grid.start_data(),
                        static_cast<long>(st.fluid.size())};
 }
 
 BoundaryPairView boundary_view(const FloatBoundary& b, const CellGrid& grid, double mass) {
-  return BoundaryPairView{ptr(b.x),  ptr(b.y),  ptr(b.z),  ptr(b.p),  ptr(b.rel), ptr(b.inv_rho),    ptr(b.vx),
-                          ptr(b.vy), ptr(b.vz), ptr(b.mx), ptr(b.my), ptr(b.mz),  grid.start_data(), static_cast<float>(mass)};
+  return BoundaryPairView{ptr(b.x),          ptr(b.y),
+                          ptr(b.z),          ptr(b.p),
+                          ptr(b.rel),        ptr(b.inv_rho),
+                          ptr(b.vx),         ptr(b.vy),
+                          ptr(b.vz),         ptr(b.mx),
+                          ptr(b.my),         ptr(b.mz),
+                          grid.start_data(), static_cast<float>(mass)};
 }
 
 PairConstants constants(const SimState& st, const PairTerms& terms) {
@@ -65,9 +78,13 @@ PairConstants constants(const SimState& st, const PairTerms& terms) {
 
 }  // namespace
 
-FloatBuild best_float_build() { return cpu_has_avx512() ? FloatBuild::Avx512 : FloatBuild::Portable; }
+FloatBuild best_float_build() {
+  return cpu_has_avx512() ? FloatBuild::Avx512 : FloatBuild::Portable;
+}
 
-const char* float_build_name(FloatBuild b) { return b == FloatBuild::Avx512 ? "single-avx512" : "single-portable"; }
+const char* float_build_name(FloatBuild b) {
+  return b == FloatBuild::Avx512 ? "single-avx512" : "single-portable";
+}
 
 void load_fluid_f32(SimState& st) {
   const FluidParticles& f = st.fluid;
@@ -116,7 +133,8 @@ void load_boundary_geometry_f32(const SimState& st, const WallParticles& w, Floa
   }
 }
 
-void load_boundary_state_f32(const SimState& st, WallParticles& w, FloatBoundary& out, bool ghost_velocity) {
+void load_boundary_state_f32(const SimState& st, WallParticles& w, FloatBoundary& out,
+                             bool ghost_velocity) {
   const std::size_t n = w.size();
   resize_all(n, out.p, out.rel, out.inv_rho);
   w.rho.resize(n);
@@ -138,7 +156,8 @@ void load_boundary_state_f32(const SimState& st, WallParticles& w, FloatBoundary
   }
 }
 
-void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& out, bool no_slip, FloatBuild b) {
+void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& out, bool no_slip,
+                                 FloatBuild b) {
   w.p.resize(w.size());
   if (no_slip) w.vel.resize(w.size(), Eigen::Vector3d::Zero());
   AdamiArgs a{};
@@ -154,8 +173,10 @@ void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& 
   a.ghost_velocity = no_slip && !w.vel.empty() ? w.vel.front().data() : nullptr;
   a.threads = st.threads;
   if (a.n > 0 && a.fluid.start) {
-    if (b == FloatBuild::Avx512) adami_pass_avx512(a);
-    else adami_pass_portable(a);
+    if (b == FloatBuild::Avx512)
+      adami_pass_avx512(a);
+    else
+      adami_pass_portable(a);
   }
   load_boundary_state_f32(st, w, out, no_slip);
 }
@@ -172,8 +193,10 @@ void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b) {
   a.drho = st.fluid.drho.data();
   a.threads = st.threads;
   st.pair_loop = float_build_name(b);
-  if (b == FloatBuild::Avx512) pair_loop_avx512(a);
-  else pair_loop_portable(a);
+  if (b == FloatBuild::Avx512)
+    pair_loop_avx512(a);
+  else
+    pair_loop_portable(a);
 }
 
 }  // namespace shelter

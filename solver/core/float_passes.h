@@ -22,10 +22,12 @@ void load_fluid_f32(SimState& st);
 void load_boundary_geometry_f32(const SimState& st, const WallParticles& w, FloatBoundary& out);
 /// Refreshes w.rho from w.p (equation of state) and the copy's p, rho - rho0, 1/rho and, with
 /// ghost_velocity, its no-slip velocity.
-void load_boundary_state_f32(const SimState& st, WallParticles& w, FloatBoundary& out, bool ghost_velocity);
+void load_boundary_state_f32(const SimState& st, WallParticles& w, FloatBoundary& out,
+                             bool ghost_velocity);
 /// Adami et al. (2012) Eq. 27 in float for boundary w (its copy out, geometry loaded): sets
 /// w.p, w.rho, with no slip w.vel, and the copy's state.
-void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& out, bool no_slip, FloatBuild b);
+void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& out, bool no_slip,
+                                 FloatBuild b);
 /// The fluid pair loop in float: sets st.fluid.acc and st.fluid.drho.
 void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b);
 

@@ -13,32 +13,32 @@ enum PackedField { kPx, kPy, kPz, kPp, kPvx, kPvy, kPvz, kPrel, kPackedFields };
 /// Fluid particles as float structure-of-arrays, positions relative to the grid origin and
 /// density as rho - rho0 (a float keeps about seven digits of the difference, not three).
 struct FluidPairView {
-  const float *x, *y, *z;     ///< position - grid origin (m)
-  const float* packed;        ///< 8 per particle: x, y, z, p, vx, vy, vz, rho - rho0 (float_mirror.h)
-  const std::int32_t* cell;   ///< cell coordinates x, y, z per particle (3 per particle)
-  const std::uint32_t* start; ///< cell start offsets (cells + 1)
-  long n;                     ///< particle count
+  const float *x, *y, *z;  ///< position - grid origin (m)
+  const float* packed;     ///< 8 per particle: x, y, z, p, vx, vy, vz, rho - rho0 (float_mirror.h)
+  const std::int32_t* cell;    ///< cell coordinates x, y, z per particle (3 per particle)
+  const std::uint32_t* start;  ///< cell start offsets (cells + 1)
+  long n;                      ///< particle count
 };
 
 /// Boundary particles (walls or the hull) as float structure-of-arrays.
 struct BoundaryPairView {
-  const float *x, *y, *z;     ///< position - grid origin (m)
-  const float* p;             ///< extrapolated pressure (Pa)
-  const float* rel;           ///< rho - rho0 of the extrapolated pressure
-  const float* inv_rho;       ///< 1 / rho
-  const float *vx, *vy, *vz;  ///< no-slip ghost velocity (null when unused)
-  const float *mx, *my, *mz;  ///< velocity of a moving boundary (null when at rest)
-  const std::uint32_t* start; ///< cell start offsets (cells + 1)
-  float mass;                 ///< particle mass (kg)
+  const float *x, *y, *z;      ///< position - grid origin (m)
+  const float* p;              ///< extrapolated pressure (Pa)
+  const float* rel;            ///< rho - rho0 of the extrapolated pressure
+  const float* inv_rho;        ///< 1 / rho
+  const float *vx, *vy, *vz;   ///< no-slip ghost velocity (null when unused)
+  const float *mx, *my, *mz;   ///< velocity of a moving boundary (null when at rest)
+  const std::uint32_t* start;  ///< cell start offsets (cells + 1)
+  float mass;                  ///< particle mass (kg)
 };
 
 /// Which optional terms the loop evaluates (each compiled in or out).
 struct PairFlags {
-  bool diffusion = false;    ///< Fourtakas delta-SPH
-  bool artificial = false;   ///< Monaghan artificial viscosity
-  bool laminar = false;      ///< Lo & Shao laminar viscosity
-  bool no_slip = false;      ///< viscous terms against walls
-  bool body = false;         ///< a hull takes part
+  bool diffusion = false;   ///< Fourtakas delta-SPH
+  bool artificial = false;  ///< Monaghan artificial viscosity
+  bool laminar = false;     ///< Lo & Shao laminar viscosity
+  bool no_slip = false;     ///< viscous terms against walls
+  bool body = false;        ///< a hull takes part
 };
 
 /// Constants of one force pass and the grid they are evaluated on.
@@ -56,28 +56,28 @@ struct PairConstants {
 
 /// Everything the loop reads and writes.
 struct PairLoopArgs {
-  FluidPairView fluid;     ///< fluid particles
-  BoundaryPairView wall;   ///< walls and obstacles
-  BoundaryPairView body;   ///< the hull (used when flags.body)
-  PairConstants c;         ///< constants
-  PairFlags flags;         ///< optional terms
-  double* acc;             ///< out: acceleration, 3 per fluid particle (m/s^2, gravity included)
-  double* drho;            ///< out: density rate per fluid particle
-  int threads;             ///< OpenMP threads
+  FluidPairView fluid;    ///< fluid particles
+  BoundaryPairView wall;  ///< walls and obstacles
+  BoundaryPairView body;  ///< the hull (used when flags.body)
+  PairConstants c;        ///< constants
+  PairFlags flags;        ///< optional terms
+  double* acc;            ///< out: acceleration, 3 per fluid particle (m/s^2, gravity included)
+  double* drho;           ///< out: density rate per fluid particle
+  int threads;            ///< OpenMP threads
 };
 
 /// The boundary pass of Adami et al. (2012) Eq. 27: pressure (and ghost velocity) of each
 /// boundary particle extrapolated from its fluid neighbours.
 struct AdamiArgs {
-  FluidPairView fluid;          ///< fluid particles
-  const float *x, *y, *z;       ///< boundary positions - grid origin (m)
-  const std::int32_t* cell;     ///< boundary cell coordinates, 3 per particle
-  long n;                       ///< boundary particle count
-  const double* accel;          ///< acceleration of a moving boundary, 3 per particle (null: at rest)
-  PairConstants c;              ///< constants (kernel, grid, gravity)
-  double* p;                    ///< out: pressure, clipped at 0 (Pa)
-  double* ghost_velocity;       ///< out: -sum W v_f / sum W, 3 per particle (null: not wanted)
-  int threads;                  ///< OpenMP threads
+  FluidPairView fluid;       ///< fluid particles
+  const float *x, *y, *z;    ///< boundary positions - grid origin (m)
+  const std::int32_t* cell;  ///< boundary cell coordinates, 3 per particle
+  long n;                    ///< boundary particle count
+  const double* accel;       ///< acceleration of a moving boundary, 3 per particle (null: at rest)
+  PairConstants c;           ///< constants (kernel, grid, gravity)
+  double* p;                 ///< out: pressure, clipped at 0 (Pa)
+  double* ghost_velocity;    ///< out: -sum W v_f / sum W, 3 per particle (null: not wanted)
+  int threads;               ///< OpenMP threads
 };
 
 /// The portable build of the loop (any x86-64 or other CPU).

@@ -4,8 +4,8 @@
 /// cpu_has_avx512(). Uses no inline code from outside this file (see pair_kernel.h).
 #include "core/pair_kernel.h"
 
-#if defined(__x86_64__) && defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512DQ__) && \
-    defined(__AVX512VL__)
+#if defined(__x86_64__) && defined(__AVX512F__) && defined(__AVX512BW__) && \
+    defined(__AVX512DQ__) && defined(__AVX512VL__)
 // GCC 12 reports its own intrinsics' "undefined" placeholders (avx512fintrin.h, `__Y = __Y`)
 // as maybe uninitialised when they are inlined here; the warning is about the header, not us.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -22,9 +22,15 @@ namespace {
 struct V16 {
   __m512 v;
 };
-inline V16 operator+(V16 a, V16 b) { return {_mm512_add_ps(a.v, b.v)}; }
-inline V16 operator-(V16 a, V16 b) { return {_mm512_sub_ps(a.v, b.v)}; }
-inline V16 operator*(V16 a, V16 b) { return {_mm512_mul_ps(a.v, b.v)}; }
+inline V16 operator+(V16 a, V16 b) {
+  return {_mm512_add_ps(a.v, b.v)};
+}
+inline V16 operator-(V16 a, V16 b) {
+  return {_mm512_sub_ps(a.v, b.v)};
+}
+inline V16 operator*(V16 a, V16 b) {
+  return {_mm512_mul_ps(a.v, b.v)};
+}
 
 /// A lane of 16 floats in one AVX-512 register.
 struct LaneAvx512 {
@@ -45,7 +51,8 @@ struct LaneAvx512 {
     __m512 t[8];
     for (int l = 0; l < 8; ++l) {
       const __m256 lo = _mm256_loadu_ps(packed + kPackedFields * static_cast<std::size_t>(idx[l]));
-      const __m256 hi = _mm256_loadu_ps(packed + kPackedFields * static_cast<std::size_t>(idx[l + 8]));
+      const __m256 hi =
+          _mm256_loadu_ps(packed + kPackedFields * static_cast<std::size_t>(idx[l + 8]));
       t[l] = _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1);
     }
     const __m512 u0 = _mm512_unpacklo_ps(t[0], t[1]), u1 = _mm512_unpackhi_ps(t[0], t[1]);
@@ -58,7 +65,8 @@ struct LaneAvx512 {
     const __m512 s6 = _mm512_shuffle_ps(u5, u7, 0x44), s7 = _mm512_shuffle_ps(u5, u7, 0xEE);
     // 128-bit blocks: (a0, b0, a2, b2) gives fields 0-3, (a1, b1, a3, b3) fields 4-7.
     const __m512i low = _mm512_setr_epi32(0, 1, 2, 3, 16, 17, 18, 19, 8, 9, 10, 11, 24, 25, 26, 27);
-    const __m512i high = _mm512_setr_epi32(4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31);
+    const __m512i high =
+        _mm512_setr_epi32(4, 5, 6, 7, 20, 21, 22, 23, 12, 13, 14, 15, 28, 29, 30, 31);
     out[0].v = _mm512_permutex2var_ps(s0, low, s4);
     out[1].v = _mm512_permutex2var_ps(s1, low, s5);
     out[2].v = _mm512_permutex2var_ps(s2, low, s6);
@@ -81,21 +89,25 @@ struct LaneAvx512 {
   /// The 25 rows of a reach-2 search on a grid with no periodic axis, 16 at a time: the same
   /// culling and trimming as search_rows_scalar (pair_math.h), then the kept rows compacted.
   /// Other grids return false (the scalar search serves them).
-  static bool search_rows(const PairConstants& c, const int* cell, float x, float y, float z, RowList& out) {
+  static bool search_rows(const PairConstants& c, const int* cell, float x, float y, float z,
+                          RowList& out) {
     if (c.reach != 2 || c.periodic_x || c.periodic_y) return false;
     out.shifted = false;
     const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     const __m512 r2 = _mm512_set1_ps(c.radius * c.radius * 1.0001f), zero = _mm512_setzero_ps();
     const __m512 big = _mm512_set1_ps(3.0e38f), nbig = _mm512_set1_ps(-3.0e38f);
-    const __m512 inv_cell_x = _mm512_set1_ps(1.f / c.cell_x), last_x = _mm512_set1_ps(static_cast<float>(c.nx - 1));
+    const __m512 inv_cell_x = _mm512_set1_ps(1.f / c.cell_x),
+                 last_x = _mm512_set1_ps(static_cast<float>(c.nx - 1));
     const __m512 margin = _mm512_set1_ps(1e-4f * c.cell_x);
     const __m512 vx = _mm512_set1_ps(x), vy = _mm512_set1_ps(y), vz = _mm512_set1_ps(z);
     // Distance from v to cell index ci (int lanes) of an axis with n cells of size s.
     auto slab = [&](__m512i ci, int n, float s, __m512 v) {
       const __m512 lo0 = _mm512_mul_ps(_mm512_cvtepi32_ps(ci), _mm512_set1_ps(s));
       const __m512 hi0 = _mm512_add_ps(lo0, _mm512_set1_ps(s));
-      const __m512 lo = _mm512_mask_blend_ps(_mm512_cmple_epi32_mask(ci, _mm512_setzero_si512()), lo0, nbig);
-      const __m512 hi = _mm512_mask_blend_ps(_mm512_cmpge_epi32_mask(ci, _mm512_set1_epi32(n - 1)), hi0, big);
+      const __m512 lo =
+          _mm512_mask_blend_ps(_mm512_cmple_epi32_mask(ci, _mm512_setzero_si512()), lo0, nbig);
+      const __m512 hi =
+          _mm512_mask_blend_ps(_mm512_cmpge_epi32_mask(ci, _mm512_set1_epi32(n - 1)), hi0, big);
       return _mm512_max_ps(_mm512_max_ps(_mm512_sub_ps(lo, v), _mm512_sub_ps(v, hi)), zero);
     };
     int n = 0;
@@ -114,19 +126,23 @@ struct LaneAvx512 {
       const __m512 dzd = slab(zc, c.nz, c.cell_z, vz), dyd = slab(yc, c.ny, c.cell_y, vy);
       const __m512 d2 = _mm512_fmadd_ps(dzd, dzd, _mm512_mul_ps(dyd, dyd));
       keep &= _mm512_cmp_ps_mask(d2, r2, _CMP_LT_OQ);
-      const __m512 ext = _mm512_add_ps(_mm512_sqrt_ps(_mm512_max_ps(_mm512_sub_ps(r2, d2), zero)), margin);
+      const __m512 ext =
+          _mm512_add_ps(_mm512_sqrt_ps(_mm512_max_ps(_mm512_sub_ps(r2, d2), zero)), margin);
       auto cell_of = [&](__m512 v) {
-        return _mm512_cvttps_epi32(_mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(v, inv_cell_x), zero), last_x));
+        return _mm512_cvttps_epi32(
+            _mm512_min_ps(_mm512_max_ps(_mm512_mul_ps(v, inv_cell_x), zero), last_x));
       };
       __m512i x0 = cell_of(_mm512_sub_ps(vx, ext)), x1 = cell_of(_mm512_add_ps(vx, ext));
       x0 = _mm512_max_epi32(x0, _mm512_set1_epi32(cell[0] - 2));
       x1 = _mm512_min_epi32(x1, _mm512_set1_epi32(cell[0] + 2));
       keep &= _mm512_cmple_epi32_mask(x0, x1);
-      const __m512i row = _mm512_mullo_epi32(_mm512_set1_epi32(c.nx),
-                                             _mm512_add_epi32(yc, _mm512_mullo_epi32(zc, _mm512_set1_epi32(c.ny))));
+      const __m512i row =
+          _mm512_mullo_epi32(_mm512_set1_epi32(c.nx),
+                             _mm512_add_epi32(yc, _mm512_mullo_epi32(zc, _mm512_set1_epi32(c.ny))));
       _mm512_storeu_si512(out.c0 + n, _mm512_maskz_compress_epi32(keep, _mm512_add_epi32(row, x0)));
-      _mm512_storeu_si512(out.c1 + n,
-                          _mm512_maskz_compress_epi32(keep, _mm512_add_epi32(row, _mm512_add_epi32(x1, _mm512_set1_epi32(1)))));
+      _mm512_storeu_si512(
+          out.c1 + n, _mm512_maskz_compress_epi32(
+                          keep, _mm512_add_epi32(row, _mm512_add_epi32(x1, _mm512_set1_epi32(1)))));
       n += __builtin_popcount(keep);
     }
     out.n = n;
@@ -134,8 +150,9 @@ struct LaneAvx512 {
   }
   /// Indices j in [b, e), j != self, with |p - x_j|^2 < r2max, appended to out (which has room
   /// for 16 more than the hits); returns how many.
-  static int scan(const float* x, const float* y, const float* z, std::uint32_t b, std::uint32_t e, float px,
-                  float py, float pz, float r2max, std::uint32_t self, std::uint32_t* out) {
+  static int scan(const float* x, const float* y, const float* z, std::uint32_t b, std::uint32_t e,
+                  float px, float py, float pz, float r2max, std::uint32_t self,
+                  std::uint32_t* out) {
     const __m512 vpx = _mm512_set1_ps(px), vpy = _mm512_set1_ps(py), vpz = _mm512_set1_ps(pz);
     const __m512 vr2 = _mm512_set1_ps(r2max);
     const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
@@ -159,9 +176,13 @@ struct LaneAvx512 {
 
 }  // namespace
 
-void pair_loop_avx512(const PairLoopArgs& a) { run_pair_loop<LaneAvx512>(a); }
+void pair_loop_avx512(const PairLoopArgs& a) {
+  run_pair_loop<LaneAvx512>(a);
+}
 
-void adami_pass_avx512(const AdamiArgs& a) { run_adami_pass<LaneAvx512>(a); }
+void adami_pass_avx512(const AdamiArgs& a) {
+  run_adami_pass<LaneAvx512>(a);
+}
 
 }  // namespace shelter
 
@@ -171,8 +192,12 @@ void adami_pass_avx512(const AdamiArgs& a) { run_adami_pass<LaneAvx512>(a); }
 
 namespace shelter {
 // Built without AVX-512 support in the compiler: cpu_has_avx512() callers never reach here.
-void pair_loop_avx512(const PairLoopArgs&) { std::abort(); }
-void adami_pass_avx512(const AdamiArgs&) { std::abort(); }
+void pair_loop_avx512(const PairLoopArgs&) {
+  std::abort();
+}
+void adami_pass_avx512(const AdamiArgs&) {
+  std::abort();
+}
 }  // namespace shelter
 
 #endif

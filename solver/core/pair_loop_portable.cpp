@@ -33,10 +33,13 @@ struct LaneScalar {
   static F zero_unless(M, F a) { return a; }
   static float sum(F a) { return a; }
   /// No search of its own: the scalar one serves.
-  static bool search_rows(const PairConstants&, const int*, float, float, float, RowList&) { return false; }
+  static bool search_rows(const PairConstants&, const int*, float, float, float, RowList&) {
+    return false;
+  }
   /// Indices j in [b, e), j != self, with |p - x_j|^2 < r2max, appended to out; returns how many.
-  static int scan(const float* x, const float* y, const float* z, std::uint32_t b, std::uint32_t e, float px,
-                  float py, float pz, float r2max, std::uint32_t self, std::uint32_t* out) {
+  static int scan(const float* x, const float* y, const float* z, std::uint32_t b, std::uint32_t e,
+                  float px, float py, float pz, float r2max, std::uint32_t self,
+                  std::uint32_t* out) {
     int n = 0;
     for (std::uint32_t j = b; j < e; ++j) {
       const float rx = px - x[j], ry = py - y[j], rz = pz - z[j];
@@ -50,9 +53,13 @@ struct LaneScalar {
 
 }  // namespace
 
-void pair_loop_portable(const PairLoopArgs& a) { run_pair_loop<LaneScalar>(a); }
+void pair_loop_portable(const PairLoopArgs& a) {
+  run_pair_loop<LaneScalar>(a);
+}
 
-void adami_pass_portable(const AdamiArgs& a) { run_adami_pass<LaneScalar>(a); }
+void adami_pass_portable(const AdamiArgs& a) {
+  run_adami_pass<LaneScalar>(a);
+}
 
 bool cpu_has_avx512() {
 #if defined(__x86_64__) && defined(__GNUC__)

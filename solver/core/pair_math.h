@@ -31,9 +31,16 @@ struct LaneConstants {
   F zero, one, half_inv_h, grad_factor, eta2, alpha_ch2, rho0, two_rho0, hydro;
   float r2max;
   explicit LaneConstants(const PairConstants& c)
-      : zero(L::set(0.f)), one(L::set(1.f)), half_inv_h(L::set(0.5f * c.inv_h)),
-        grad_factor(L::set(c.grad_factor)), eta2(L::set(c.eta2)), alpha_ch2(L::set(c.alpha_ch2)),
-        rho0(L::set(c.rho0)), two_rho0(L::set(2.f * c.rho0)), hydro(L::set(c.hydro)), r2max(c.radius * c.radius) {}
+      : zero(L::set(0.f)),
+        one(L::set(1.f)),
+        half_inv_h(L::set(0.5f * c.inv_h)),
+        grad_factor(L::set(c.grad_factor)),
+        eta2(L::set(c.eta2)),
+        alpha_ch2(L::set(c.alpha_ch2)),
+        rho0(L::set(c.rho0)),
+        two_rho0(L::set(2.f * c.rho0)),
+        hydro(L::set(c.hydro)),
+        r2max(c.radius * c.radius) {}
 };
 
 /// The particle whose sums are being taken, broadcast into lanes.
@@ -48,7 +55,8 @@ template <class L>
 struct Sums {
   using F = typename L::F;
   F ax, ay, az, drho, vx, vy, vz, diff;
-  explicit Sums(F zero) : ax(zero), ay(zero), az(zero), drho(zero), vx(zero), vy(zero), vz(zero), diff(zero) {}
+  explicit Sums(F zero)
+      : ax(zero), ay(zero), az(zero), drho(zero), vx(zero), vy(zero), vz(zero), diff(zero) {}
 };
 
 /// Kernel gradient factor F(r) (grad_a W = F r_ab) of Wendland C2, zero outside the lanes in use.
@@ -60,8 +68,8 @@ inline typename L::F kernel_f(const LaneConstants<L>& c, typename L::F r2, typen
 
 /// Fluid neighbours: pressure, continuity, and the optional viscosity and diffusion terms.
 template <class L, bool kDiff, bool kArt, bool kLam>
-inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n, const Self<L>& me_in,
-                       const LaneConstants<L>& c_in, Sums<L>& s_out) {
+inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n,
+                       const Self<L>& me_in, const LaneConstants<L>& c_in, Sums<L>& s_out) {
   using F = typename L::F;
   // Local copies: with no address taken they stay in registers through the loop (the
   // references could alias the float arrays, which __m512's may_alias forbids assuming).
@@ -86,7 +94,8 @@ inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n, 
       if constexpr (kArt || kLam) {
         const F inv_sum_rho = L::rcp(c.two_rho0 + me.rel + relj);
         if constexpr (kArt)
-          sc = sc - L::select(L::less(vr, c.zero), c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho, c.zero);
+          sc = sc -
+               L::select(L::less(vr, c.zero), c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho, c.zero);
         if constexpr (kLam) {
           const F w = fr * r2 * inv_r2eta * inv_sum_rho;
           s.vx = s.vx + w * vx;
@@ -94,7 +103,8 @@ inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n, 
           s.vz = s.vz + w * vz;
         }
       }
-      if constexpr (kDiff) s.diff = s.diff + ((me.rel - relj) + c.hydro * rz) * fr * r2 * inv_r2eta * inv_rhoj;
+      if constexpr (kDiff)
+        s.diff = s.diff + ((me.rel - relj) + c.hydro * rz) * fr * r2 * inv_r2eta * inv_rhoj;
     }
     const F fs = fr * sc;
     s.ax = s.ax - fs * rx;
@@ -107,8 +117,8 @@ inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n, 
 /// Boundary neighbours (Adami et al. 2012): pressure, continuity against the boundary's own
 /// velocity, and with no slip the viscous terms against the ghost velocity.
 template <class L, bool kNoSlip, bool kArt, bool kLam, bool kMoving>
-inline void boundary_hits(const BoundaryPairView& w, const std::uint32_t* idx, int n, const Self<L>& me_in,
-                          const LaneConstants<L>& c_in, Sums<L>& s_out) {
+inline void boundary_hits(const BoundaryPairView& w, const std::uint32_t* idx, int n,
+                          const Self<L>& me_in, const LaneConstants<L>& c_in, Sums<L>& s_out) {
   using F = typename L::F;
   // Local copies: with no address taken they stay in registers through the loop (the
   // references could alias the float arrays, which __m512's may_alias forbids assuming).
@@ -137,7 +147,8 @@ inline void boundary_hits(const BoundaryPairView& w, const std::uint32_t* idx, i
       const F inv_r2eta = L::rcp(r2 + c.eta2);
       const F inv_sum_rho = L::rcp(c.two_rho0 + me.rel + L::gather(w.rel, j, m));
       if constexpr (kArt)
-        sc = sc - L::select(L::less(vr, c.zero), c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho, c.zero);
+        sc =
+            sc - L::select(L::less(vr, c.zero), c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho, c.zero);
       if constexpr (kLam) {
         const F wv = fr * r2 * inv_r2eta * inv_sum_rho;
         s.vx = s.vx + wv * vx;
@@ -165,8 +176,12 @@ struct RowList {
   bool shifted = false;  ///< some row has a periodic shift
 };
 
-inline float max_f(float a, float b) { return a > b ? a : b; }
-inline float min_f(float a, float b) { return a < b ? a : b; }
+inline float max_f(float a, float b) {
+  return a > b ? a : b;
+}
+inline float min_f(float a, float b) {
+  return a < b ? a : b;
+}
 
 /// Distance from coordinate v to cell c of an axis of n cells of size s (c unwrapped on a
 /// periodic axis). The edge cells of a bounded axis reach to infinity: they hold what lies
@@ -184,10 +199,12 @@ inline float slab_distance(float v, int c, int n, float s, bool periodic) {
 /// is trimmed in x to the chord of the search sphere, so the scan sees about half the
 /// candidates of the full (2 reach + 1)^3 block; the margin keeps the trimming conservative
 /// under float rounding. Branch-free in the common case: the row is written, then kept or not.
-inline void search_rows_scalar(const PairConstants& c, const int* cell, float x, float y, float z, RowList& out) {
+inline void search_rows_scalar(const PairConstants& c, const int* cell, float x, float y, float z,
+                               RowList& out) {
   out.shifted = c.periodic_x || c.periodic_y;
   const int k = c.reach, cx = cell[0], cy = cell[1], cz = cell[2];
-  const float r2 = c.radius * c.radius * 1.0001f, margin = 1e-4f * c.cell_x, inv_cell_x = 1.f / c.cell_x;
+  const float r2 = c.radius * c.radius * 1.0001f, margin = 1e-4f * c.cell_x,
+              inv_cell_x = 1.f / c.cell_x;
   const float last_x = static_cast<float>(c.nx - 1);
   int n = 0;
   for (int dz = -k; dz <= k; ++dz) {
@@ -239,7 +256,8 @@ inline void search_rows_scalar(const PairConstants& c, const int* cell, float x,
 /// The rows around a point: the lane's own search where it has one for this grid, else the
 /// scalar one.
 template <class L>
-inline void search_rows(const PairConstants& c, const int* cell, float x, float y, float z, RowList& out) {
+inline void search_rows(const PairConstants& c, const int* cell, float x, float y, float z,
+                        RowList& out) {
   if (!L::search_rows(c, cell, x, y, z, out)) search_rows_scalar(c, cell, x, y, z, out);
 }
 
@@ -259,8 +277,10 @@ inline bool any_near(const PairConstants& c, const int* cell, const std::uint32_
         yc = yc < 0 ? yc + c.ny : yc - c.ny;
       }
       const int row = c.nx * (yc + c.ny * zc);
-      if (c.periodic_x) any |= start[row + c.nx] - start[row];  // the whole row: a rare case
-      else any |= start[row + x1 + 1] - start[row + x0];
+      if (c.periodic_x)
+        any |= start[row + c.nx] - start[row];  // the whole row: a rare case
+      else
+        any |= start[row + x1 + 1] - start[row + x0];
     }
   }
   return any != 0;
@@ -269,9 +289,9 @@ inline bool any_near(const PairConstants& c, const int* cell, const std::uint32_
 /// The hits of one particle against one kind of neighbour, collected row by row and handed to
 /// eval(idx, count, shift_x, shift_y) whenever the buffer fills or the periodic shift changes.
 template <class L, class Eval>
-inline void collect_hits(const RowList& rows, const std::uint32_t* start, const float* x, const float* y,
-                         const float* z, float xi, float yi, float zi, float r2max, std::uint32_t self,
-                         std::uint32_t* buf, Eval&& eval) {
+inline void collect_hits(const RowList& rows, const std::uint32_t* start, const float* x,
+                         const float* y, const float* z, float xi, float yi, float zi, float r2max,
+                         std::uint32_t self, std::uint32_t* buf, Eval&& eval) {
   int count = 0;
   float bsx = 0.f, bsy = 0.f;
   // The lanes past the last hit read a real particle (the first hit) and are masked out.
@@ -331,7 +351,8 @@ void pair_pass(const PairLoopArgs& a) {
         me.x = L::set(xi - sx);
         me.y = L::set(yi - sy);
       };
-      collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max, static_cast<std::uint32_t>(i), buf,
+      collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max,
+                      static_cast<std::uint32_t>(i), buf,
                       [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
                         shifted(sx, sy);
                         fluid_hits<L, kDiff, kArt, kLam>(f, idx, cnt, me, c, sf);
@@ -339,10 +360,10 @@ void pair_pass(const PairLoopArgs& a) {
       const BoundaryPairView& w = a.wall;
       if (w.start)
         collect_hits<L>(rows, w.start, w.x, w.y, w.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
-                      [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
-                        shifted(sx, sy);
-                        boundary_hits<L, kNoSlip, kArt, kLam, false>(w, idx, cnt, me, c, sw);
-                      });
+                        [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
+                          shifted(sx, sy);
+                          boundary_hits<L, kNoSlip, kArt, kLam, false>(w, idx, cnt, me, c, sw);
+                        });
       if constexpr (kBody) {  // the hull: free slip, moving
         const BoundaryPairView& b = a.body;
         collect_hits<L>(rows, b.start, b.x, b.y, b.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
@@ -352,7 +373,8 @@ void pair_pass(const PairLoopArgs& a) {
                         });
       }
       const double m = pc.mass, mw = w.mass;
-      double ax = m * L::sum(sf.ax) + mw * L::sum(sw.ax), ay = m * L::sum(sf.ay) + mw * L::sum(sw.ay),
+      double ax = m * L::sum(sf.ax) + mw * L::sum(sw.ax),
+             ay = m * L::sum(sf.ay) + mw * L::sum(sw.ay),
              az = m * L::sum(sf.az) + mw * L::sum(sw.az);
       double dr = m * L::sum(sf.drho) + mw * L::sum(sw.drho);
       if constexpr (kLam) {
@@ -392,19 +414,20 @@ void adami_pass_impl(const AdamiArgs& a) {
   const PairConstants& pc = a.c;
   const FluidPairView& f = a.fluid;
   const LaneConstants<L> c(pc);
-  const F alpha = L::set(pc.alpha), two = L::set(2.f), half = L::set(0.5f), inv_h = L::set(pc.inv_h),
-          rho0 = L::set(pc.rho0);
+  const F alpha = L::set(pc.alpha), two = L::set(2.f), half = L::set(0.5f),
+          inv_h = L::set(pc.inv_h), rho0 = L::set(pc.rho0);
 #pragma omp parallel num_threads(a.threads)
   {
     alignas(64) std::uint32_t buf[kHitCapacity + 16];
 #pragma omp for schedule(static)
     for (long i = 0; i < a.n; ++i) {
       const float xi = a.x[i], yi = a.y[i], zi = a.z[i];
-      F sw = c.zero, sp = c.zero, srx = c.zero, sry = c.zero, srz = c.zero, svx = c.zero, svy = c.zero,
-        svz = c.zero;
+      F sw = c.zero, sp = c.zero, srx = c.zero, sry = c.zero, srz = c.zero, svx = c.zero,
+        svy = c.zero, svz = c.zero;
       if (!any_near(pc, a.cell + 3 * i, f.start)) {  // dry: no fluid within reach
         a.p[i] = 0.0;
-        if constexpr (kGhost) a.ghost_velocity[3 * i] = a.ghost_velocity[3 * i + 1] = a.ghost_velocity[3 * i + 2] = 0.0;
+        if constexpr (kGhost)
+          a.ghost_velocity[3 * i] = a.ghost_velocity[3 * i + 1] = a.ghost_velocity[3 * i + 2] = 0.0;
         continue;
       }
       const F z = L::set(zi);
@@ -443,7 +466,8 @@ void adami_pass_impl(const AdamiArgs& a) {
         gz -= a.accel[3 * i + 2];
       }
       double p = 0;
-      if (sum_w > 0) p = (L::sum(sp) + gx * L::sum(srx) + gy * L::sum(sry) + gz * L::sum(srz)) / sum_w;
+      if (sum_w > 0)
+        p = (L::sum(sp) + gx * L::sum(srx) + gy * L::sum(sry) + gz * L::sum(srz)) / sum_w;
       // A wall does not pull on the fluid: negative extrapolated pressure is clipped.
       a.p[i] = p > 0 ? p : 0.0;
       if constexpr (kGhost) {
@@ -460,10 +484,14 @@ void adami_pass_impl(const AdamiArgs& a) {
 template <class L>
 void run_adami_pass(const AdamiArgs& a) {
   const bool ghost = a.ghost_velocity != nullptr, moving = a.accel != nullptr;
-  if (ghost && moving) adami_pass_impl<L, true, true>(a);
-  else if (ghost) adami_pass_impl<L, true, false>(a);
-  else if (moving) adami_pass_impl<L, false, true>(a);
-  else adami_pass_impl<L, false, false>(a);
+  if (ghost && moving)
+    adami_pass_impl<L, true, true>(a);
+  else if (ghost)
+    adami_pass_impl<L, true, false>(a);
+  else if (moving)
+    adami_pass_impl<L, false, true>(a);
+  else
+    adami_pass_impl<L, false, false>(a);
 }
 
 /// Runs the pass compiled for the given flags, one flag at a time.
@@ -473,15 +501,18 @@ void dispatch_pass(const PairLoopArgs& a, const bool* flags) {
     (void)flags;
     pair_pass<L, kFlags...>(a);
   } else {
-    if (flags[0]) dispatch_pass<L, kFlags..., true>(a, flags + 1);
-    else dispatch_pass<L, kFlags..., false>(a, flags + 1);
+    if (flags[0])
+      dispatch_pass<L, kFlags..., true>(a, flags + 1);
+    else
+      dispatch_pass<L, kFlags..., false>(a, flags + 1);
   }
 }
 
 /// Entry of one build: the pass for the flags of `a`.
 template <class L>
 void run_pair_loop(const PairLoopArgs& a) {
-  const bool flags[5] = {a.flags.diffusion, a.flags.artificial, a.flags.laminar, a.flags.no_slip, a.flags.body};
+  const bool flags[5] = {a.flags.diffusion, a.flags.artificial, a.flags.laminar, a.flags.no_slip,
+                         a.flags.body};
   dispatch_pass<L>(a, flags);
 }
 

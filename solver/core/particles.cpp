@@ -9,8 +9,10 @@ namespace {
 /// Zero of a field's element type (Eigen's default constructor leaves a vector uninitialised).
 template <class T>
 T zero_of() {
-  if constexpr (std::is_arithmetic_v<T>) return T(0);
-  else return T::Zero();
+  if constexpr (std::is_arithmetic_v<T>)
+    return T(0);
+  else
+    return T::Zero();
 }
 
 template <class V>
@@ -35,6 +37,11 @@ std::size_t FluidParticles::bytes_per_particle() {
   FluidParticles none;
   none.for_each_field([&](auto& v) { bytes += sizeof(element_t<decltype(v)>); });
   return bytes;
+}
+
+std::size_t WallParticles::bytes() const {
+  return pos.capacity() * sizeof(Eigen::Vector3d) + (p.capacity() + rho.capacity()) * sizeof(double) +
+         (vel.capacity() + motion.capacity() + accel.capacity()) * sizeof(Eigen::Vector3d);
 }
 
 }  // namespace shelter

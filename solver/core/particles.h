@@ -48,15 +48,15 @@ struct WallParticles {
   std::vector<Eigen::Vector3d> pos;  ///< position (m)
   std::vector<double> p;             ///< extrapolated pressure (Pa)
   std::vector<double> rho;           ///< density from the EOS of p
-  std::vector<Eigen::Vector3d> vel;  ///< no-slip ghost velocity 2 v_wall - v_fluid (Adami Eq. 22)
+  std::vector<Eigen::Vector3d> vel;  ///< no-slip ghost velocity (Adami Eq. 22; empty with free slip)
   std::vector<Eigen::Vector3d> motion;  ///< velocity of a moving boundary (empty: at rest)
   std::vector<Eigen::Vector3d> accel;   ///< acceleration of a moving boundary (empty: at rest)
-  double mass = 0;                   ///< mass used in the fluid equations (rho0 dp^3)
+  double mass = 0;                      ///< mass used in the fluid equations (rho0 dp^3)
 
   /// Number of particles.
   std::size_t size() const { return pos.size(); }
-  /// Bytes held per particle by the fields above.
-  static constexpr std::size_t bytes_per_particle() { return 24 + 8 + 8 + 24; }
+  /// Bytes held by the fields above (the ghost velocity and motion only where allocated).
+  std::size_t bytes() const;
 };
 
 }  // namespace shelter

@@ -20,7 +20,6 @@ void ShelterHull::init(SimState& st) {
   for (const auto& p : local) b.pos.push_back(pose_.origin + pose_.rotation * p);
   b.p.assign(b.pos.size(), 0.0);
   b.rho.assign(b.pos.size(), st.eos.rho0());
-  b.vel.assign(b.pos.size(), Eigen::Vector3d::Zero());
   b.motion.assign(b.pos.size(), Eigen::Vector3d::Zero());  // at rest until a 6-DOF effect moves it
   b.mass = st.eos.rho0() * spacing_ * spacing_ * spacing_;
   // No fluid inside the hull or closer than half a fluid spacing to it.

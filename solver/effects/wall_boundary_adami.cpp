@@ -5,7 +5,7 @@
 namespace shelter {
 
 void WallBoundaryAdami::init(SimState& st) {
-  st.wall.vel.assign(st.wall.size(), Eigen::Vector3d::Zero());
+  if (no_slip_) st.wall.vel.assign(st.wall.size(), Eigen::Vector3d::Zero());  // free slip needs none
   // Walls never move (and were sorted by the neighbour grid's init): their float geometry once.
   if (single_) load_boundary_geometry_f32(st, st.wall, st.wall_f32);
 }

@@ -21,7 +21,8 @@ void adami_boundary_pressure(SimState& st, WallParticles& boundary, bool no_slip
 class WallBoundaryAdami : public Effect {
  public:
   /// no_slip: extrapolate the ghost velocity for viscous wall terms; single: float sums.
-  WallBoundaryAdami(bool no_slip, bool single) : no_slip_(no_slip), single_(single), build_(best_float_build()) {}
+  WallBoundaryAdami(bool no_slip, bool single)
+      : no_slip_(no_slip), single_(single), build_(best_float_build()) {}
   void add_pair_terms(PairTerms& t) const override { t.no_slip = no_slip_; }
   std::string name() const override { return "wall_boundary_adami"; }
   unsigned stages() const override { return kStagePreForce; }

@@ -115,11 +115,11 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   r.sound_speed = st.eos.c0();
   r.smoothing_length = st.kernel.h();
   const double n = static_cast<double>(st.initial_fluid + st.wall.size());
-  // Particle fields, the sort buffers (order, cell, scratch vector) and the two cell tables.
-  const double bytes = static_cast<double>(st.initial_fluid * FluidParticles::bytes_per_particle() +
-                                           st.wall.size() * WallParticles::bytes_per_particle()) +
+  // Particle fields, the sort buffers (order, cell, scratch vector), the two cell tables and the
+  // float copies of single precision.
+  const double bytes = static_cast<double>(st.initial_fluid * FluidParticles::bytes_per_particle() + st.wall.bytes()) +
                        st.initial_fluid * (4.0 + 4.0 + 24.0) + 2.0 * 4.0 * st.geometry.cells() +
-                       static_cast<double>(st.fluid_f32.bytes() + st.wall_f32.bytes() + st.body_f32.bytes());
+                       static_cast<double>(st.fluid_f32.bytes() + st.wall_f32.bytes());
   r.bytes_per_particle = n > 0 ? bytes / n : 0;
   pipeline_.add_metrics(st, r.metrics);
   r.series_names = st.series_names;

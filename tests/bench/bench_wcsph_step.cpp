@@ -19,7 +19,8 @@ namespace {
 /// The benchmark scene at spacing dp (the column and tank as in bench_dambreak_3d.json).
 Scene bench_scene(double dp, const char* precision) {
   nlohmann::json doc = read_json_file(std::string(SHELTER_SCENES_DIR) + "/bench_dambreak_3d.json");
-  apply_overrides(doc, {{"/resolution/dp", dp}, {"/time/end", 10.0}, {"/resolution/precision", precision}});
+  apply_overrides(
+      doc, {{"/resolution/dp", dp}, {"/time/end", 10.0}, {"/resolution/precision", precision}});
   return parse_scene(doc);
 }
 
@@ -51,10 +52,12 @@ void BM_WcsphStep(benchmark::State& bs) {
   bs.SetLabel(r.pair_loop);
   bs.counters["fluid"] = static_cast<double>(r.particles.fluid);
   bs.counters["wall"] = static_cast<double>(r.particles.wall);
-  bs.counters["particle_steps_per_s"] = benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate);
-  bs.counters["fluid_steps_per_s"] =
-      benchmark::Counter(static_cast<double>(r.particles.fluid), benchmark::Counter::kIsIterationInvariantRate);
-  bs.counters["interactions_per_s"] = benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
+  bs.counters["particle_steps_per_s"] =
+      benchmark::Counter(particles, benchmark::Counter::kIsIterationInvariantRate);
+  bs.counters["fluid_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(r.particles.fluid), benchmark::Counter::kIsIterationInvariantRate);
+  bs.counters["interactions_per_s"] =
+      benchmark::Counter(pairs, benchmark::Counter::kIsIterationInvariantRate);
   bs.counters["neighbours_per_fluid"] = pairs / static_cast<double>(r.particles.fluid);
   bs.counters["bytes_per_particle"] = r.bytes_per_particle;
 }
@@ -83,8 +86,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     std::printf("\nsingle / double precision, same run (speed-up of one step):\n");
     for (const auto& [key, t] : seconds_)
       if (t.count(0) && t.count(1))
-        std::printf("  size %d, %d thread(s): %.2f ms -> %.2f ms, %.2fx\n", std::get<0>(key), std::get<1>(key),
-                    t.at(0), t.at(1), t.at(0) / t.at(1));
+        std::printf("  size %d, %d thread(s): %.2f ms -> %.2f ms, %.2fx\n", std::get<0>(key),
+                    std::get<1>(key), t.at(0), t.at(1), t.at(0) / t.at(1));
   }
 
  private:

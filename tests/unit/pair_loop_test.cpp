@@ -46,7 +46,9 @@ SimState random_state(bool periodic_y, unsigned seed) {
     }
   for (double y = 0.005; y < 0.08; y += kDp)
     for (double z = 0.005; z < 0.09; z += kDp) wall.push_back(Eigen::Vector3d(-0.005, y, z));
-  for (int k = 0; k < 60; ++k) body.push_back(Eigen::Vector3d(0.06 + 0.02 * u(rng), 0.04 + 0.035 * u(rng), 0.05 + 0.02 * u(rng)));
+  for (int k = 0; k < 60; ++k)
+    body.push_back(
+        Eigen::Vector3d(0.06 + 0.02 * u(rng), 0.04 + 0.035 * u(rng), 0.05 + 0.02 * u(rng)));
 
   const double pad = 4 * kH;
   const Eigen::Vector3d lo(kLo.x() - pad, kLo.y() - (periodic_y ? 0 : pad), kLo.z() - pad);
@@ -110,7 +112,9 @@ Rates brute_force(SimState st, const PairTerms& t, bool periodic_y) {
       double s = (pi + f.p[j]) / (rhoi * f.rho[j]);
       if (t.alpha > 0 && vr < 0) s -= 2 * t.alpha * kC0 * kH * vr / (r2 + eta2) / (rhoi + f.rho[j]);
       if (t.nu > 0) visc += fr * r2 / (r2 + eta2) / (rhoi + f.rho[j]) * vij;
-      if (t.delta > 0) diff += ((rhoi - f.rho[j]) + kRho0 * kG * r.z() / (kC0 * kC0)) * fr * r2 / (r2 + eta2) / f.rho[j];
+      if (t.delta > 0)
+        diff += ((rhoi - f.rho[j]) + kRho0 * kG * r.z() / (kC0 * kC0)) * fr * r2 / (r2 + eta2) /
+                f.rho[j];
       acc -= m * fr * s * r;
     }
     acc += 4 * t.nu * m * visc;
@@ -126,7 +130,8 @@ Rates brute_force(SimState st, const PairTerms& t, bool periodic_y) {
         if (no_slip) {
           const Eigen::Vector3d vij = f.vel[i] - w.vel[j];
           const double vr = vij.dot(r);
-          if (t.alpha > 0 && vr < 0) s -= 2 * t.alpha * kC0 * kH * vr / (r2 + eta2) / (rhoi + w.rho[j]);
+          if (t.alpha > 0 && vr < 0)
+            s -= 2 * t.alpha * kC0 * kH * vr / (r2 + eta2) / (rhoi + w.rho[j]);
           if (t.nu > 0) acc += 4 * t.nu * w.mass * fr * r2 / (r2 + eta2) / (rhoi + w.rho[j]) * vij;
         }
         acc -= w.mass * fr * s * r;
@@ -140,7 +145,9 @@ Rates brute_force(SimState st, const PairTerms& t, bool periodic_y) {
   return out;
 }
 
-Rates rates_of(const SimState& st) { return {st.fluid.acc, st.fluid.drho}; }
+Rates rates_of(const SimState& st) {
+  return {st.fluid.acc, st.fluid.drho};
+}
 
 /// The double build through the effect itself (its PreForce sets p and 1/rho).
 Rates run_double(SimState st, const PairTerms& t, int threads) {
@@ -156,7 +163,8 @@ Rates run_double(SimState st, const PairTerms& t, int threads) {
 /// A single-precision build on the float copies of the state.
 Rates run_single(SimState st, const PairTerms& t, int threads, FloatBuild build) {
   st.threads = threads;
-  for (std::size_t i = 0; i < st.fluid.size(); ++i) st.fluid.p[i] = st.eos.pressure(st.fluid.rho[i]);
+  for (std::size_t i = 0; i < st.fluid.size(); ++i)
+    st.fluid.p[i] = st.eos.pressure(st.fluid.rho[i]);
   load_fluid_f32(st);
   load_boundary_geometry_f32(st, st.wall, st.wall_f32);
   load_boundary_state_f32(st, st.wall, st.wall_f32, t.no_slip);
@@ -179,7 +187,9 @@ std::pair<double, double> relative_error(const Rates& a, const Rates& ref) {
   return {ea / sa, ed / sd};
 }
 
-bool identical(const Rates& a, const Rates& b) { return a.acc == b.acc && a.drho == b.drho; }
+bool identical(const Rates& a, const Rates& b) {
+  return a.acc == b.acc && a.drho == b.drho;
+}
 
 class PairLoop : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
@@ -202,7 +212,8 @@ TEST_P(PairLoop, EveryBuildMatchesBruteForceAndIsThreadCountIndependent) {
   EXPECT_LT(ded, 1e-12);
   EXPECT_TRUE(identical(d1, d2));
 
-  const Rates p1 = run_single(st, t, 1, FloatBuild::Portable), p2 = run_single(st, t, 2, FloatBuild::Portable);
+  const Rates p1 = run_single(st, t, 1, FloatBuild::Portable),
+              p2 = run_single(st, t, 2, FloatBuild::Portable);
   const auto [pea, ped] = relative_error(p1, ref);
   EXPECT_LT(pea, kFloatTolerance) << "portable single, acc";
   EXPECT_LT(ped, kFloatTolerance) << "portable single, drho";
@@ -210,7 +221,8 @@ TEST_P(PairLoop, EveryBuildMatchesBruteForceAndIsThreadCountIndependent) {
   EXPECT_TRUE(identical(p1, p2));
 
   if (!cpu_has_avx512()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable build runs";
-  const Rates v1 = run_single(st, t, 1, FloatBuild::Avx512), v2 = run_single(st, t, 2, FloatBuild::Avx512);
+  const Rates v1 = run_single(st, t, 1, FloatBuild::Avx512),
+              v2 = run_single(st, t, 2, FloatBuild::Avx512);
   const auto [vea, ved] = relative_error(v1, ref);
   EXPECT_LT(vea, kFloatTolerance) << "AVX-512 single, acc";
   EXPECT_LT(ved, kFloatTolerance) << "AVX-512 single, drho";
@@ -225,7 +237,8 @@ struct BoundaryState {
 
 BoundaryState adami(SimState st, bool single, FloatBuild build, bool hull, int threads) {
   st.threads = threads;
-  for (std::size_t i = 0; i < st.fluid.size(); ++i) st.fluid.p[i] = st.eos.pressure(st.fluid.rho[i]);
+  for (std::size_t i = 0; i < st.fluid.size(); ++i)
+    st.fluid.p[i] = st.eos.pressure(st.fluid.rho[i]);
   WallParticles& w = hull ? st.body : st.wall;
   if (hull) {  // a moving hull feels g - a_w
     w.accel.assign(w.size(), Eigen::Vector3d(1.5, -0.5, 3.0));
@@ -276,7 +289,8 @@ TEST(AdamiPass, FloatBuildsMatchTheDoublePassOnWallsAndAMovingHull) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllTerms, PairLoop, ::testing::Combine(::testing::Range(0, 32), ::testing::Bool()));
+INSTANTIATE_TEST_SUITE_P(AllTerms, PairLoop,
+                         ::testing::Combine(::testing::Range(0, 32), ::testing::Bool()));
 
 }  // namespace
 }  // namespace shelter

@@ -12,7 +12,8 @@
 namespace shelter {
 namespace {
 
-RunResult run_in(const std::string& scene, const char* precision, std::vector<std::string> overrides = {}) {
+RunResult run_in(const std::string& scene, const char* precision,
+                 std::vector<std::string> overrides = {}) {
   overrides.push_back(std::string("/resolution/precision=\"") + precision + "\"");
   const RunResult r = test::run_preset(scene, overrides);
   EXPECT_EQ(r.particles.leaked, 0u) << scene << " " << precision;
@@ -28,29 +29,35 @@ TEST(Precision, DamBreakFrontWithinOnePercentOfDouble) {
   const std::vector<std::string> o = {"/resolution/dp=0.0035714", "/domain/max/1=0.028571",
                                       "/fluid/columns/0/max/1=0.028571", "/probes/0/at/1=0.014286",
                                       "/probes/1/at/1=0.014286"};
-  const RunResult s = run_in("dambreak_martin_moyce", "single", o), d = run_in("dambreak_martin_moyce", "double", o);
+  const RunResult s = run_in("dambreak_martin_moyce", "single", o),
+                  d = run_in("dambreak_martin_moyce", "double", o);
   const auto fs = test::series_column(s.series_names, s.series, "front_x");
   const auto fd = test::series_column(d.series_names, d.series, "front_x");
   const auto t = test::series_column(d.series_names, d.series, "t");
   ASSERT_EQ(fs.size(), fd.size());
   double worst = 0;
-  for (std::size_t i = 0; i < fd.size(); ++i) worst = std::max(worst, std::abs(fs[i] - fd[i]) / fd[i]);
-  std::printf("dam break front, single against double: worst %.3f%% over %zu samples (to t = %.2f s); "
-              "wall %.1f s single, %.1f s double\n",
-              100 * worst, fd.size(), t.back(), s.wall_s, d.wall_s);
+  for (std::size_t i = 0; i < fd.size(); ++i)
+    worst = std::max(worst, std::abs(fs[i] - fd[i]) / fd[i]);
+  std::printf(
+      "dam break front, single against double: worst %.3f%% over %zu samples (to t = %.2f s); "
+      "wall %.1f s single, %.1f s double\n",
+      100 * worst, fd.size(), t.back(), s.wall_s, d.wall_s);
   EXPECT_GT(fd.back(), 2 * fd.front());  // the front has run out
   EXPECT_LT(worst, 0.01);
 }
 
 // The fixed rectangular shelter of the quick preset: mean force within 2% and peak within 5%.
 TEST(Precision, FixedShelterForcesWithinTwoAndFivePercentOfDouble) {
-  const RunResult s = run_in("paper_rect_fixed_quick", "single"), d = run_in("paper_rect_fixed_quick", "double");
+  const RunResult s = run_in("paper_rect_fixed_quick", "single"),
+                  d = run_in("paper_rect_fixed_quick", "double");
   const double mean_s = s.metrics.at("fx_mean"), mean_d = d.metrics.at("fx_mean");
   const double max_s = s.metrics.at("fx_max"), max_d = d.metrics.at("fx_max");
-  std::printf("paper_rect_fixed_quick: fx_mean %.4f N single, %.4f N double (%+.2f%%); fx_max %.4f N single, "
-              "%.4f N double (%+.2f%%); wall %.1f s single, %.1f s double\n",
-              mean_s, mean_d, 100 * (mean_s / mean_d - 1), max_s, max_d, 100 * (max_s / max_d - 1), s.wall_s,
-              d.wall_s);
+  std::printf(
+      "paper_rect_fixed_quick: fx_mean %.4f N single, %.4f N double (%+.2f%%); fx_max %.4f N "
+      "single, "
+      "%.4f N double (%+.2f%%); wall %.1f s single, %.1f s double\n",
+      mean_s, mean_d, 100 * (mean_s / mean_d - 1), max_s, max_d, 100 * (max_s / max_d - 1),
+      s.wall_s, d.wall_s);
   EXPECT_GT(mean_d, 0.5);  // the bore reached the shelter
   EXPECT_NEAR(mean_s, mean_d, 0.02 * mean_d);
   EXPECT_NEAR(max_s, max_d, 0.05 * max_d);
