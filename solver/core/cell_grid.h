@@ -10,12 +10,12 @@ namespace shelter {
 
 /// Geometry of the grid: origin, cell size per axis, cell counts and periodic axes.
 struct GridGeometry {
-  Eigen::Vector3d origin{0, 0, 0};      ///< lower corner
-  Eigen::Vector3d cell{1, 1, 1};        ///< cell size per axis (>= search radius)
-  std::array<int, 3> n{1, 1, 1};        ///< cells per axis
+  Eigen::Vector3d origin{0, 0, 0};                    ///< lower corner
+  Eigen::Vector3d cell{1, 1, 1};                      ///< cell size per axis (>= search radius)
+  std::array<int, 3> n{1, 1, 1};                      ///< cells per axis
   std::array<bool, 3> periodic{false, false, false};  ///< wrapped axes
-  Eigen::Vector3d period{0, 0, 0};      ///< domain length along periodic axes
-  int reach = 1;                        ///< cells searched each side (cell >= radius / reach)
+  Eigen::Vector3d period{0, 0, 0};                    ///< domain length along periodic axes
+  int reach = 1;  ///< cells searched each side (cell >= radius / reach)
 
   /// Builds a grid covering [lo, hi] with cells of at least radius / reach, so that a search
   /// visits (2 reach + 1)^3 cells; periodic axes span exactly [lo, hi) and need at least
@@ -109,8 +109,8 @@ void CellGrid::for_each_near(const Eigen::Vector3d& p, double radius,
       if (!g.periodic[0]) {
         const int x0 = cx - k > 0 ? cx - k : 0;
         const int x1 = cx + k < g.n[0] ? cx + k : g.n[0] - 1;
-        scan_range(start_[g.index(x0, y, z)], start_[g.index(x1, y, z) + 1], p.x(),
-                   p.y() - shift_y, p.z(), r2max, pos, f);
+        scan_range(start_[g.index(x0, y, z)], start_[g.index(x1, y, z) + 1], p.x(), p.y() - shift_y,
+                   p.z(), r2max, pos, f);
       } else {
         for (int dx = -k; dx <= k; ++dx) {
           int x = cx + dx;
@@ -123,7 +123,8 @@ void CellGrid::for_each_near(const Eigen::Vector3d& p, double radius,
             shift_x = g.period.x();
           }
           const int c = g.index(x, y, z);
-          scan_range(start_[c], start_[c + 1], p.x() - shift_x, p.y() - shift_y, p.z(), r2max, pos, f);
+          scan_range(start_[c], start_[c + 1], p.x() - shift_x, p.y() - shift_y, p.z(), r2max, pos,
+                     f);
         }
       }
     }

@@ -76,6 +76,36 @@ PairConstants constants(const SimState& st, const PairTerms& terms) {
   return c;
 }
 
+/// For every cell, whether the fluid grid holds a particle in the (2 reach + 1)^3 block around
+/// it: the occupancy dilated by `reach` along x, y and z in turn (wrapped on periodic axes).
+void mark_fluid_near(const SimState& st, std::vector<std::uint8_t>& near) {
+  const GridGeometry& g = st.geometry;
+  const std::uint32_t* start = st.fluid_grid.start_data();
+  const long cells = g.cells();
+  std::vector<std::uint8_t> in(static_cast<std::size_t>(cells));
+  near.resize(in.size());
+  for (long c = 0; c < cells; ++c) in[c] = start && start[c + 1] != start[c];
+  const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
+  for (int a = 0; a < 3; ++a) {
+    const int n = g.n[a], k = g.reach;
+#pragma omp parallel for schedule(static) num_threads(st.threads)
+    for (long c = 0; c < cells; ++c) {
+      const int coord = static_cast<int>((c / stride[a]) % n);
+      std::uint8_t any = 0;
+      for (int d = -k; d <= k; ++d) {
+        int q = coord + d;
+        if (q < 0 || q >= n) {
+          if (!g.periodic[a]) continue;
+          q = q < 0 ? q + n : q - n;
+        }
+        any |= in[c + static_cast<long>(q - coord) * stride[a]];
+      }
+      near[c] = any;
+    }
+    if (a < 2) in.swap(near);
+  }
+}
+
 }  // namespace
 
 FloatBuild best_float_build() {
@@ -111,6 +141,7 @@ void load_fluid_f32(SimState& st) {
     // The cell the double grid binned it in (a float coordinate could round into the next).
     for (int a = 0; a < 3; ++a) o.cell[3 * i + a] = g.coord(f.pos[i][a], a);
   }
+  mark_fluid_near(st, o.near);
 }
 
 void load_boundary_geometry_f32(const SimState& st, const WallParticles& w, FloatBoundary& out) {
@@ -166,6 +197,7 @@ void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& 
   a.y = ptr(out.y);
   a.z = ptr(out.z);
   a.cell = out.cell.data();
+  a.near = st.fluid_f32.near.data();
   a.n = static_cast<long>(w.size());
   a.accel = w.accel.empty() ? nullptr : w.accel.front().data();
   a.c = constants(st, PairTerms{});

@@ -9,7 +9,9 @@ class KernelWendland {
  public:
   /// Builds the kernel for smoothing length h.
   explicit KernelWendland(double h)
-      : h_(h), inv_h_(1.0 / h), alpha_(21.0 / (16.0 * std::numbers::pi * h * h * h)),
+      : h_(h),
+        inv_h_(1.0 / h),
+        alpha_(21.0 / (16.0 * std::numbers::pi * h * h * h)),
         grad_factor_(-5.0 * alpha_ / (h * h)) {}
 
   /// Smoothing length h.

@@ -72,6 +72,7 @@ struct AdamiArgs {
   FluidPairView fluid;       ///< fluid particles
   const float *x, *y, *z;    ///< boundary positions - grid origin (m)
   const std::int32_t* cell;  ///< boundary cell coordinates, 3 per particle
+  const std::uint8_t* near;  ///< per grid cell: fluid within the search reach (else dry: p = 0)
   long n;                    ///< boundary particle count
   const double* accel;       ///< acceleration of a moving boundary, 3 per particle (null: at rest)
   PairConstants c;           ///< constants (kernel, grid, gravity)

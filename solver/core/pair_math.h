@@ -261,31 +261,6 @@ inline void search_rows(const PairConstants& c, const int* cell, float x, float 
   if (!L::search_rows(c, cell, x, y, z, out)) search_rows_scalar(c, cell, x, y, z, out);
 }
 
-/// True when any cell of the untrimmed (2 reach + 1)^3 block around `cell` holds a particle of
-/// the grid `start`: a few loads, so that a dry wall particle costs no row search at all.
-inline bool any_near(const PairConstants& c, const int* cell, const std::uint32_t* start) {
-  const int k = c.reach, cx = cell[0], cy = cell[1], cz = cell[2];
-  const int x0 = cx - k > 0 ? cx - k : 0, x1 = cx + k < c.nx - 1 ? cx + k : c.nx - 1;
-  std::uint32_t any = 0;
-  for (int dz = -k; dz <= k; ++dz) {
-    const int zc = cz + dz;
-    if (zc < 0 || zc >= c.nz) continue;
-    for (int dy = -k; dy <= k; ++dy) {
-      int yc = cy + dy;
-      if (yc < 0 || yc >= c.ny) {
-        if (!c.periodic_y) continue;
-        yc = yc < 0 ? yc + c.ny : yc - c.ny;
-      }
-      const int row = c.nx * (yc + c.ny * zc);
-      if (c.periodic_x)
-        any |= start[row + c.nx] - start[row];  // the whole row: a rare case
-      else
-        any |= start[row + x1 + 1] - start[row + x0];
-    }
-  }
-  return any != 0;
-}
-
 /// The hits of one particle against one kind of neighbour, collected row by row and handed to
 /// eval(idx, count, shift_x, shift_y) whenever the buffer fills or the periodic shift changes.
 template <class L, class Eval>
@@ -329,7 +304,7 @@ void pair_pass(const PairLoopArgs& a) {
 #pragma omp parallel num_threads(a.threads)
   {
     alignas(64) std::uint32_t buf[kHitCapacity + 16];
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 64)
     for (long i = 0; i < n; ++i) {
       const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
       const float* qi = f.packed + kPackedFields * i;
@@ -419,12 +394,13 @@ void adami_pass_impl(const AdamiArgs& a) {
 #pragma omp parallel num_threads(a.threads)
   {
     alignas(64) std::uint32_t buf[kHitCapacity + 16];
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 64)
     for (long i = 0; i < a.n; ++i) {
       const float xi = a.x[i], yi = a.y[i], zi = a.z[i];
       F sw = c.zero, sp = c.zero, srx = c.zero, sry = c.zero, srz = c.zero, svx = c.zero,
         svy = c.zero, svz = c.zero;
-      if (!any_near(pc, a.cell + 3 * i, f.start)) {  // dry: no fluid within reach
+      const int* ci = a.cell + 3 * i;
+      if (!a.near[ci[0] + pc.nx * (ci[1] + pc.ny * ci[2])]) {  // dry: no fluid within reach
         a.p[i] = 0.0;
         if constexpr (kGhost)
           a.ghost_velocity[3 * i] = a.ghost_velocity[3 * i + 1] = a.ghost_velocity[3 * i + 2] = 0.0;

@@ -24,10 +24,13 @@ void FluidParticles::resize(std::size_t n) {
   for_each_field([n](auto& v) { v.resize(n, zero_of<element_t<decltype(v)>>()); });
 }
 
-void FluidParticles::permute(const std::vector<std::uint32_t>& order, std::size_t keep) {
+void FluidParticles::permute(const std::vector<std::uint32_t>& order, std::size_t keep,
+                             int threads) {
+  const long n = static_cast<long>(keep);
   for_each_field([&](auto& v) {
     std::decay_t<decltype(v)> out(keep);
-    for (std::size_t k = 0; k < keep; ++k) out[k] = v[order[k]];
+#pragma omp parallel for schedule(static) num_threads(threads)
+    for (long k = 0; k < n; ++k) out[k] = v[order[k]];
     v.swap(out);
   });
 }
@@ -40,7 +43,8 @@ std::size_t FluidParticles::bytes_per_particle() {
 }
 
 std::size_t WallParticles::bytes() const {
-  return pos.capacity() * sizeof(Eigen::Vector3d) + (p.capacity() + rho.capacity()) * sizeof(double) +
+  return pos.capacity() * sizeof(Eigen::Vector3d) +
+         (p.capacity() + rho.capacity()) * sizeof(double) +
          (vel.capacity() + motion.capacity() + accel.capacity()) * sizeof(Eigen::Vector3d);
 }
 

@@ -37,8 +37,8 @@ struct FluidParticles {
   /// Resizes every field (new entries zero).
   void resize(std::size_t n);
   /// Reorders every field so that new index k holds old index order[k]; `keep` of the
-  /// new order is kept (a prefix), the rest dropped.
-  void permute(const std::vector<std::uint32_t>& order, std::size_t keep);
+  /// new order is kept (a prefix), the rest dropped. Copies on `threads` OpenMP threads.
+  void permute(const std::vector<std::uint32_t>& order, std::size_t keep, int threads = 1);
   /// Bytes held per particle by the fields above.
   static std::size_t bytes_per_particle();
 };
@@ -48,7 +48,8 @@ struct WallParticles {
   std::vector<Eigen::Vector3d> pos;  ///< position (m)
   std::vector<double> p;             ///< extrapolated pressure (Pa)
   std::vector<double> rho;           ///< density from the EOS of p
-  std::vector<Eigen::Vector3d> vel;  ///< no-slip ghost velocity (Adami Eq. 22; empty with free slip)
+  std::vector<Eigen::Vector3d>
+      vel;  ///< no-slip ghost velocity (Adami Eq. 22; empty with free slip)
   std::vector<Eigen::Vector3d> motion;  ///< velocity of a moving boundary (empty: at rest)
   std::vector<Eigen::Vector3d> accel;   ///< acceleration of a moving boundary (empty: at rest)
   double mass = 0;                      ///< mass used in the fluid equations (rho0 dp^3)

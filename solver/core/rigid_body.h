@@ -12,14 +12,15 @@ namespace shelter {
 
 /// State and mass properties of one rigid body.
 struct RigidBody {
-  double mass = 1;                                           ///< kg
-  Eigen::Matrix3d inertia_body = Eigen::Matrix3d::Identity();  ///< about the centre of gravity, body axes
-  Eigen::Vector3d x{0, 0, 0};                                ///< centre of gravity (world)
-  Eigen::Vector3d v{0, 0, 0};                                ///< its velocity
-  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();     ///< body-to-world attitude
-  Eigen::Vector3d angular_momentum{0, 0, 0};                 ///< L (world)
-  Eigen::Vector3d acceleration{0, 0, 0};                     ///< dV/dt of the last step
-  Eigen::Vector3d angular_acceleration{0, 0, 0};             ///< d omega/dt of the last step
+  double mass = 1;  ///< kg
+  Eigen::Matrix3d inertia_body =
+      Eigen::Matrix3d::Identity();  ///< about the centre of gravity, body axes
+  Eigen::Vector3d x{0, 0, 0};       ///< centre of gravity (world)
+  Eigen::Vector3d v{0, 0, 0};       ///< its velocity
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();  ///< body-to-world attitude
+  Eigen::Vector3d angular_momentum{0, 0, 0};              ///< L (world)
+  Eigen::Vector3d acceleration{0, 0, 0};                  ///< dV/dt of the last step
+  Eigen::Vector3d angular_acceleration{0, 0, 0};          ///< d omega/dt of the last step
 
   /// Body-to-world rotation matrix.
   Eigen::Matrix3d rotation() const { return q.toRotationMatrix(); }
@@ -30,7 +31,9 @@ struct RigidBody {
   /// Advances by dt under total force f and torque t about the centre of gravity (world).
   void step(double dt, const Eigen::Vector3d& f, const Eigen::Vector3d& t);
   /// Velocity of a world point rigidly attached to the body.
-  Eigen::Vector3d point_velocity(const Eigen::Vector3d& p) const { return v + omega().cross(p - x); }
+  Eigen::Vector3d point_velocity(const Eigen::Vector3d& p) const {
+    return v + omega().cross(p - x);
+  }
   /// Roll, pitch, yaw (degrees; z-y-x convention), for reporting only.
   Eigen::Vector3d roll_pitch_yaw_deg() const;
 };

@@ -13,7 +13,8 @@ double fluid_fraction(const SimState& st, const Eigen::Vector3d& x);
 
 /// Free-surface height over (x, y): the highest z in [z_lo, z_hi] where the fluid fraction is
 /// at least 1/2, found from above in steps of dz and refined linearly; z_lo when dry.
-double surface_elevation(const SimState& st, double x, double y, double z_lo, double z_hi, double dz);
+double surface_elevation(const SimState& st, double x, double y, double z_lo, double z_hi,
+                         double dz);
 
 /// Shepard-normalised SPH velocity at a point (zero where there is no fluid).
 Eigen::Vector3d sample_velocity(const SimState& st, const Eigen::Vector3d& x);

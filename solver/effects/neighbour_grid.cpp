@@ -50,7 +50,7 @@ void NeighbourGrid::run(Stage, SimState& st) {
 
 void NeighbourGrid::sort_fluid(SimState& st) {
   CellGrid::sort_order(st.geometry, st.fluid.pos, order_, cell_, counts_);
-  st.fluid.permute(order_, order_.size());
+  st.fluid.permute(order_, order_.size(), st.threads);
   st.fluid_grid.bin_sorted(st.geometry, st.fluid.pos);
 }
 

@@ -152,6 +152,7 @@ void build_particles(const Scene& s, SimState& st) {
         }
   }
   st.wall.pos = std::move(wall);
+  st.wall.pos.shrink_to_fit();  // pushed one by one: give back the growth slack
   st.wall.p.assign(st.wall.pos.size(), 0.0);
   st.wall.rho.assign(st.wall.pos.size(), rho0);
   st.wall.mass = st.fluid.mass;

@@ -5,6 +5,7 @@
 // printed at the end: a ratio measured in one run, since the machine is shared and noisy.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -63,11 +64,19 @@ void BM_WcsphStep(benchmark::State& bs) {
 }
 
 BENCHMARK(BM_WcsphStep)
+    ->ComputeStatistics("min",
+                        [](const std::vector<double>& v) {
+                          return *std::min_element(v.begin(), v.end());
+                        })
     ->ArgNames({"size", "threads", "single"})
     ->ArgsProduct({{50, 200}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
-    ->MinTime(3.0);
+    // The same 30 steps (4 to 33) for both precisions: with a minimum time instead, the faster
+    // path would run further into the dam break, where the flow is wider and a step costlier.
+    ->Iterations(30)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 /// The console reporter, keeping each run's time per step to print the ratios afterwards.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -76,7 +85,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const auto& r : runs) {
       const auto& a = r.run_name.args;  // "size:50/threads:1/single:0"
       int size = 0, threads = 0, single = 0;
-      if (std::sscanf(a.c_str(), "size:%d/threads:%d/single:%d", &size, &threads, &single) == 3)
+      // The fastest of the repetitions: the one least disturbed by the rest of the machine.
+      if (r.aggregate_name == "min" &&
+          std::sscanf(a.c_str(), "size:%d/threads:%d/single:%d", &size, &threads, &single) == 3)
         seconds_[{size, threads}][single] = r.GetAdjustedRealTime();
     }
     ConsoleReporter::ReportRuns(runs);
