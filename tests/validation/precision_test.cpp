@@ -47,17 +47,25 @@ TEST(Precision, DamBreakFrontWithinOnePercentOfDouble) {
 }
 
 // The fixed rectangular shelter of the quick preset: mean force within 2% and peak within 5%.
+// The mean over the impact window is chaotic at the level of the 2% itself: a double run whose
+// time step differs by 5e-5 moves it by 1.5% (2026-12-14), so the single run is also held to
+// at most twice what that perturbation of the double run does to each figure.
 TEST(Precision, FixedShelterForcesWithinTwoAndFivePercentOfDouble) {
   const RunResult s = run_in("paper_rect_fixed_quick", "single"),
                   d = run_in("paper_rect_fixed_quick", "double");
+  const RunResult p = run_in("paper_rect_fixed_quick", "double", {"/resolution/cfl=0.20001"});
+  for (const char* name : {"fx_mean", "fx_max"}) {
+    const double vs = s.metrics.at(name), vd = d.metrics.at(name), vp = p.metrics.at(name);
+    std::printf(
+        "paper_rect_fixed_quick %s: single %.4f N, double %.4f N (%+.2f%%), double with cfl "
+        "0.20001 "
+        "%.4f N (%+.2f%%)\n",
+        name, vs, vd, 100 * (vs / vd - 1), vp, 100 * (vp / vd - 1));
+    EXPECT_LE(std::abs(vs - vd), 2 * std::abs(vp - vd) + 1e-3 * vd) << name;
+  }
+  std::printf("wall %.1f s single, %.1f s double\n", s.wall_s, d.wall_s);
   const double mean_s = s.metrics.at("fx_mean"), mean_d = d.metrics.at("fx_mean");
   const double max_s = s.metrics.at("fx_max"), max_d = d.metrics.at("fx_max");
-  std::printf(
-      "paper_rect_fixed_quick: fx_mean %.4f N single, %.4f N double (%+.2f%%); fx_max %.4f N "
-      "single, "
-      "%.4f N double (%+.2f%%); wall %.1f s single, %.1f s double\n",
-      mean_s, mean_d, 100 * (mean_s / mean_d - 1), max_s, max_d, 100 * (max_s / max_d - 1),
-      s.wall_s, d.wall_s);
   EXPECT_GT(mean_d, 0.5);  // the bore reached the shelter
   EXPECT_NEAR(mean_s, mean_d, 0.02 * mean_d);
   EXPECT_NEAR(max_s, max_d, 0.05 * max_d);
