@@ -68,14 +68,9 @@ inline typename L::F kernel_f(const LaneConstants<L>& c, typename L::F r2, typen
 
 /// Fluid neighbours: pressure, continuity, and the optional viscosity and diffusion terms.
 template <class L, bool kDiff, bool kArt, bool kLam>
-inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n,
-                       const Self<L>& me_in, const LaneConstants<L>& c_in, Sums<L>& s_out) {
+inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n, const Self<L>& me,
+                       const LaneConstants<L>& c, Sums<L>& s) {
   using F = typename L::F;
-  // Local copies: with no address taken they stay in registers through the loop (the
-  // references could alias the float arrays, which __m512's may_alias forbids assuming).
-  const Self<L> me = me_in;
-  const LaneConstants<L> c = c_in;
-  Sums<L> s = s_out;
   for (int k = 0; k < n; k += L::kWidth) {
     const auto m = L::tail(n - k);
     F q[kPackedFields];  // the neighbours' packed fields, one lane each
@@ -111,20 +106,14 @@ inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n,
     s.ay = s.ay - fs * ry;
     s.az = s.az - fs * rz;
   }
-  s_out = s;
 }
 
 /// Boundary neighbours (Adami et al. 2012): pressure, continuity against the boundary's own
 /// velocity, and with no slip the viscous terms against the ghost velocity.
 template <class L, bool kNoSlip, bool kArt, bool kLam, bool kMoving>
 inline void boundary_hits(const BoundaryPairView& w, const std::uint32_t* idx, int n,
-                          const Self<L>& me_in, const LaneConstants<L>& c_in, Sums<L>& s_out) {
+                          const Self<L>& me, const LaneConstants<L>& c, Sums<L>& s) {
   using F = typename L::F;
-  // Local copies: with no address taken they stay in registers through the loop (the
-  // references could alias the float arrays, which __m512's may_alias forbids assuming).
-  const Self<L> me = me_in;
-  const LaneConstants<L> c = c_in;
-  Sums<L> s = s_out;
   for (int k = 0; k < n; k += L::kWidth) {
     const auto m = L::tail(n - k);
     const auto j = L::index(idx + k, m);
@@ -161,7 +150,6 @@ inline void boundary_hits(const BoundaryPairView& w, const std::uint32_t* idx, i
     s.ay = s.ay - fs * ry;
     s.az = s.az - fs * rz;
   }
-  s_out = s;
 }
 
 /// The rows a search visits, each a run of cells contiguous in x [c0, c1) with the periodic
