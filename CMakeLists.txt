@@ -41,8 +41,8 @@ find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-# Where the shared reference data and scenes live, for tests.
-set(SHELTER_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "Reference data")
+# Where the reference data (tests/data) and scenes live, for tests.
+set(SHELTER_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/tests/data" CACHE PATH "Reference data (copied into tests/data with their sources)")
 set(SHELTER_SCENES_DIR "${CMAKE_SOURCE_DIR}/studies/scenes")
 
 add_subdirectory(solver)

@@ -22,7 +22,7 @@ namespace shelter {
 class PressureWcsph : public Effect {
  public:
   /// precision: "single" or "double" (validated by the scene reader).
-  explicit PressureWcsph(const std::string& precision = "double");
+  explicit PressureWcsph(const std::string& precision);
   std::string name() const override { return "pressure_wcsph"; }
   unsigned stages() const override { return kStagePreForce | kStageForce; }
   void bind_pair_terms(const PairTerms& terms) override;

@@ -20,7 +20,7 @@ Scene load_scene(const std::string& name, const std::vector<std::string>& overri
 /// names the reason otherwise).
 RunResult run_preset(const std::string& name, const std::vector<std::string>& overrides = {});
 
-/// Rows of a reference CSV in ../shared/reference (comment lines start with '#'; first
+/// Rows of a reference CSV in tests/data (comment lines start with '#'; first
 /// non-comment line is the header). Returns header and rows as strings.
 std::pair<std::vector<std::string>, std::vector<std::vector<std::string>>> read_reference_csv(
     const std::string& file);
