@@ -1,7 +1,7 @@
 // The EDEM line elements on their own (issue 4, validations 2-4): Hertz impact of two elements,
 // restitution against the damping ratio, bond breaking at its threshold, a broken line coming
-// to rest on the ground, and the energy of an undamped swinging line. Reference formulas:
-// ../shared/reference/README.md (Hertz, after Johnson 1985).
+// to rest on the ground, and the energy of an undamped swinging line. Reference formulas: Hertz
+// contact after Johnson (1985), Contact Mechanics, Ch. 4 (closed form, no data file).
 #include <gtest/gtest.h>
 
 #include <cmath>
