@@ -105,7 +105,7 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
       s.set_study_status(run.study_id, "failed", message);
       return 0;
     });
-    throw;
+    throw StudyFailedError(message);
   }
   run.replayed = simulation.replayed();
   with_optimize(writer, [&](StudyStore&, OptimizeStore& o) {

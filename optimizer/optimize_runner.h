@@ -38,8 +38,8 @@ struct OptimizeRun {
 
 /// Runs the study to its end, its budget or cancellation. What the run throws (a store error,
 /// an evaluator's error) is stored first: the study ends `failed` with the message, its
-/// running trials are requeued; then it is rethrown. StudyHeldError (another process runs
-/// the study) leaves the status to that process.
+/// running trials are requeued; then StudyFailedError is thrown with it. StudyHeldError (another
+/// process runs the study) leaves the status to that process.
 OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy& study,
                                const OptimizeRunOptions& options);
 

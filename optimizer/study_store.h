@@ -15,6 +15,14 @@
 
 namespace shelter {
 
+/// Thrown by a study's runner after it has stored the study `failed` with this message: the
+/// caller reports it and writes nothing more (a retry may already have queued the study again).
+class StudyFailedError : public StoreError {
+ public:
+  /// Builds the error from the stored message.
+  explicit StudyFailedError(const std::string& message) : StoreError(message) {}
+};
+
 /// A study as stored.
 struct StudyRecord {
   std::int64_t id = 0;                  ///< row id

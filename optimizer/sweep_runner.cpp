@@ -202,7 +202,7 @@ SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOpt
       store.set_study_status(study_id, "failed", c.error);
       return 0;
     });
-    throw StoreError(c.error);
+    throw StudyFailedError(c.error);
   }
   report.counts = c.counts();
   report.computed = c.computed;

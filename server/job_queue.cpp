@@ -46,6 +46,19 @@ JobPlace JobQueue::cancel(std::int64_t id) {
   return JobPlace::None;
 }
 
+bool JobQueue::push_again(std::int64_t id) {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return false;
+    const auto running = running_.find(id);
+    if (running != running_.end()) {
+      running->second->again = true;
+      return true;
+    }
+  }
+  return push(id, true);
+}
+
 JobPlace JobQueue::place(std::int64_t id) const {
   std::lock_guard lock(mutex_);
   if (running_.count(id)) return JobPlace::Running;
@@ -101,6 +114,9 @@ void JobQueue::work() {
     done_(id, end);
     std::lock_guard lock(mutex_);
     running_.erase(id);
+    if (job->again && !stopping_ && !job->by_request) {
+      waiting_.push_back(id);  // this worker takes it at the top of the loop
+    }
   }
 }
 

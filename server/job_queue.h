@@ -43,6 +43,9 @@ class JobQueue {
   /// Queues a study unless it is already waiting or running; false when the queue is full
   /// (a resumed study passes `force` to be queued regardless) or the queue is stopping.
   bool push(std::int64_t id, bool force = false);
+  /// Queues a study to run again (a retry): like push(), but when it is running now (a failed
+  /// run still winding down) it is queued once that run has ended, not dropped.
+  bool push_again(std::int64_t id);
   /// Cancels a waiting study (removed at once) or a running one (its trials end now).
   JobPlace cancel(std::int64_t id);
   /// Where the study is.
@@ -64,6 +67,7 @@ class JobQueue {
     std::atomic<bool> cancel{false};
     std::atomic<bool> drain{false};
     bool by_request = false;
+    bool again = false;  // push_again() while running: queue it once this run ends
   };
   void work();
 

@@ -66,9 +66,11 @@ void StudyService::run_job(std::int64_t id, const JobControl& control) {
     kind->run(writer_, id, c, presets_.loader());
   } catch (const StudyHeldError& e) {  // another process runs it; its status is that one's
     std::fprintf(stderr, "study %lld: %s\n", static_cast<long long>(id), e.what());
+  } catch (const StudyFailedError& e) {  // the runner stored it; a retry may have followed
+    std::fprintf(stderr, "study %lld failed: %s\n", static_cast<long long>(id), e.what());
   } catch (const std::exception& e) {
-    // Errors are data: the study ends failed with the message (the runners store it too;
-    // this also covers what throws before they start) and waits for a retry.
+    // Errors are data: what throws before a runner starts ends the study failed with the
+    // message, and it waits for a retry.
     std::fprintf(stderr, "study %lld failed: %s\n", static_cast<long long>(id), e.what());
     try {
       writer_.with([&](StudyStore& store) {
@@ -195,7 +197,7 @@ std::string StudyService::retry(std::int64_t id) {
     store.set_study_status(id, "queued", "retry requested after: " + study->status_text);
     return 0;
   });
-  queue_->push(id);
+  queue_->push_again(id);  // the failed run may still be winding down: queued after it ends
   return "queued";
 }
 
