@@ -26,7 +26,8 @@ shelter_test(unit_tests unit
   unit/hull_geometry_test.cpp
   unit/rigid_body_test.cpp
   unit/line_system_test.cpp
-  unit/pair_loop_test.cpp)
+  unit/pair_loop_test.cpp
+  unit/series_signal_test.cpp)
 
 shelter_test(validation_tests validation
   validation/hydrostatic_test.cpp

@@ -15,4 +15,17 @@ std::vector<double> series_column(const SimState& st, const std::string& name);
 std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& v,
                                    double width);
 
+/// Zero-phase low-pass of v(t): a second-order Butterworth filter (bilinear transform) run
+/// forward and backward, as SAE J211-1 (2007, Appendix C) and ISO 6487 prescribe for impact
+/// accelerations. The design frequency is raised by 1 / (sqrt(2) - 1)^(1/4) so that the two
+/// passes together are 3 dB down at `cutoff_hz` (Winter 2009, Biomechanics and Motor Control
+/// of Human Movement, 4th ed., §3.4.4.3), after pre-warping. The samples are taken as evenly spaced
+/// at their mean interval; the ends are extended by their first and last values. Needs cutoff_hz
+/// below 0.4 times the sampling rate: returns v unchanged otherwise (see low_pass_applies).
+std::vector<double> low_pass(const std::vector<double>& t, const std::vector<double>& v,
+                             double cutoff_hz);
+
+/// True when the series is sampled finely enough for low_pass at `cutoff_hz`.
+bool low_pass_applies(const std::vector<double>& t, double cutoff_hz);
+
 }  // namespace shelter

@@ -67,6 +67,13 @@ struct SimState {
   std::size_t leaked = 0;                    ///< fluid particles that crossed a wall (removed)
   std::size_t left_domain = 0;               ///< fluid particles that left through an open face
   std::size_t wall_contact_corrections = 0;  ///< particle-steps projected out of a wall
+  /// Momentum the wall_contact safeguard took from fluid moving into the hull, summed over the
+  /// run (N s, world axes): the impulse the hull would have felt from it
+  Eigen::Vector3d hull_contact_impulse = Eigen::Vector3d::Zero();
+  /// The same over this step alone, and its moment about the centre of gravity (N m s):
+  /// fluid_body_force adds them to the hull's load as impulse / dt
+  Eigen::Vector3d hull_contact_step_impulse = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hull_contact_step_moment = Eigen::Vector3d::Zero();
   std::size_t mooring_elements = 0;          ///< elements of the mooring lines
   double initial_energy = 0;                 ///< kinetic + potential energy at t = 0 (J)
 

@@ -15,15 +15,26 @@ double fluid_fraction(const SimState& st, const Eigen::Vector3d& x) {
   return sum;
 }
 
-double surface_elevation(const SimState& st, double x, double y, double z_lo, double z_hi, double dz) {
-  double above = fluid_fraction(st, Eigen::Vector3d(x, y, z_hi));
-  if (above >= 0.5) return z_hi;
-  for (double z = z_hi - dz; z >= z_lo - 1e-12; z -= dz) {
-    const double here = fluid_fraction(st, Eigen::Vector3d(x, y, z));
-    if (here >= 0.5) return z + dz * (here - 0.5) / (here - above);
-    above = here;
+double water_fraction(const SimState& st, const Eigen::Vector3d& x) {
+  double in_wall = 0;
+  const auto& w = st.wall;
+  st.wall_grid.for_each_near(x, st.kernel.support(), w.pos,
+                             [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
+                               in_wall += w.mass / w.rho[j] * st.kernel.value(std::sqrt(r2));
+                             });
+  return fluid_fraction(st, x) / std::max(1.0 - in_wall, 0.1);
+}
+
+double water_column_depth(const SimState& st, double x, double y, double z_lo, double z_hi,
+                          double dz) {
+  double below = water_fraction(st, Eigen::Vector3d(x, y, z_lo + dz));
+  if (below < 0.5) return 0.0;
+  for (double z = z_lo + 2.0 * dz; z <= z_hi + 1e-12; z += dz) {
+    const double here = water_fraction(st, Eigen::Vector3d(x, y, z));
+    if (here < 0.5) return z - dz + dz * (below - 0.5) / (below - here) - z_lo;
+    below = here;
   }
-  return z_lo;
+  return z_hi - z_lo;
 }
 
 Eigen::Vector3d sample_velocity(const SimState& st, const Eigen::Vector3d& x) {
@@ -43,13 +54,13 @@ double sample_pressure(const SimState& st, const Eigen::Vector3d& x) {
   double sum_w = 0, sum_p = 0, fluid_w = 0;
   const auto& f = st.fluid;
   const auto& w = st.wall;
-  st.fluid_grid.for_each_near(x, st.kernel.support(), f.pos,
-                              [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
-                                const double wk = f.mass / f.rho[j] * st.kernel.value(std::sqrt(r2));
-                                sum_w += wk;
-                                fluid_w += wk;
-                                sum_p += wk * f.p[j];
-                              });
+  st.fluid_grid.for_each_near(
+      x, st.kernel.support(), f.pos, [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
+        const double wk = f.mass / f.rho[j] * st.kernel.value(std::sqrt(r2));
+        sum_w += wk;
+        fluid_w += wk;
+        sum_p += wk * f.p[j];
+      });
   st.wall_grid.for_each_near(x, st.kernel.support(), w.pos,
                              [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
                                const double wk = w.mass / w.rho[j] * st.kernel.value(std::sqrt(r2));

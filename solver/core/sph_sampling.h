@@ -11,10 +11,18 @@ namespace shelter {
 /// the water, 1/2 on its free surface, 0 in air).
 double fluid_fraction(const SimState& st, const Eigen::Vector3d& x);
 
-/// Free-surface height over (x, y): the highest z in [z_lo, z_hi] where the fluid fraction is
-/// at least 1/2, found from above in steps of dz and refined linearly; z_lo when dry.
-double surface_elevation(const SimState& st, double x, double y, double z_lo, double z_hi,
-                         double dz);
+/// Fluid fraction corrected for a kernel cut by a wall: phi_f / (1 - phi_w), with phi_w the
+/// same sum over the wall particles (the part of the kernel that lies in the wall). About 1
+/// inside the water also against a wall or the floor, 1/2 on the free surface, 0 in air.
+double water_fraction(const SimState& st, const Eigen::Vector3d& x);
+
+/// Depth over (x, y) of the water column connected to the floor, as a resistance or
+/// capacitance wave gauge reads it: from z_lo + dz upward in steps of dz to the first z where
+/// the water fraction falls below 1/2, refined linearly. Spray or a sheet of water passing
+/// above an air gap is not counted. 0 when the fraction is below 1/2 just above the floor
+/// (dry, or a film thinner than about one particle spacing); at most z_hi - z_lo.
+double water_column_depth(const SimState& st, double x, double y, double z_lo, double z_hi,
+                          double dz);
 
 /// Shepard-normalised SPH velocity at a point (zero where there is no fluid).
 Eigen::Vector3d sample_velocity(const SimState& st, const Eigen::Vector3d& x);

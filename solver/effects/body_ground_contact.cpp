@@ -14,12 +14,15 @@ BodyGroundContact::BodyGroundContact(const Scene& s)
   const double x0 = g.bow_x(0), x1 = g.stern_x(0);
   for (int i = 0; i < 7; ++i)
     for (int j = 0; j < 3; ++j)
-      points_.push_back(Eigen::Vector3d(x0 + (x1 - x0) * i / 6.0, -0.5 * h.breadth + h.breadth * j / 2.0, 0.0) - c);
+      points_.push_back(
+          Eigen::Vector3d(x0 + (x1 - x0) * i / 6.0, -0.5 * h.breadth + h.breadth * j / 2.0, 0.0) -
+          c);
   shear_.assign(points_.size(), Eigen::Vector3d::Zero());
   const double n = static_cast<double>(points_.size());
-  const double g0 = s.fluid.gravity > 0 ? s.fluid.gravity : 9.81;
-  kn_ = s.shelter->mass * g0 / (kStaticSink * n);
-  cn_ = 2.0 * kDampingRatio * std::sqrt(kn_ * s.shelter->mass / n);
+  const GroundContact& pad = s.shelter->ground_contact;
+  const double keel_area = std::abs(x1 - x0) * h.breadth;
+  kn_ = pad.modulus * keel_area / pad.thickness / n;
+  cn_ = 2.0 * pad.damping_ratio * std::sqrt(kn_ * s.shelter->mass / n);
   kt_ = kn_ / (2.0 * (1.0 + kPoisson));
   ct_ = cn_ / std::sqrt(2.0 * (1.0 + kPoisson));
 }

@@ -1,6 +1,10 @@
 #pragma once
-/// Body-ground contact: spring-dashpots at points of the keel against the floor, normal
-/// stiffness set so the shelter's weight sinks it 2e-5 m, damping ratio 0.7, and a tangential
+/// Body-ground contact: spring-dashpots at points of the keel against the floor. The normal
+/// springs are an elastomeric pad between keel and ground (scene /shelter/ground_contact;
+/// default neoprene, E = 5 MPa, 5 mm), a layer of stiffness E A / t over the keel area A
+/// (the compression stiffness E_c A / t of a rubber layer, Gent (ed.) 2001, Engineering with
+/// Rubber, 2nd ed., here with E_c = E: the pad is not bonded, so it bulges freely), with the
+/// stated damping ratio of the whole hull on the pad; a tangential
 /// spring with Coulomb friction (Cundall & Strack 1979, Geotechnique 29, 47-65; the shear
 /// spring and dashpot ratios k_s = k_n / (2 (1 + nu)), c_s = c_n / sqrt(2 (1 + nu)) of the
 /// seed's Eqs. 18-20). The shelter rests on dry ground until the water lifts it. The contact's
@@ -26,16 +30,13 @@ class BodyGroundContact : public Effect, public BodyLoad {
                 Eigen::Vector3d& ground) override;
   double stiffest_frequency(const RigidBody& body) const override;
 
-  /// Static sinkage of the shelter under its own weight (m).
-  static constexpr double kStaticSink = 2e-5;
-  /// Damping ratio of the normal dashpots.
-  static constexpr double kDampingRatio = 0.7;
   /// Poisson ratio in the shear spring and dashpot ratios.
   static constexpr double kPoisson = 0.3;
 
  private:
-  std::vector<Eigen::Vector3d> points_;    // contact points relative to the centre of gravity, body axes
-  std::vector<Eigen::Vector3d> shear_;     // tangential spring extension per point
+  std::vector<Eigen::Vector3d>
+      points_;  // contact points relative to the centre of gravity, body axes
+  std::vector<Eigen::Vector3d> shear_;  // tangential spring extension per point
   double floor_, mu_, kn_, cn_, kt_, ct_;
   bool carries_support_;
 };

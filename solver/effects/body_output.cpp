@@ -7,14 +7,16 @@
 
 namespace shelter {
 
-
 BodyOutput::BodyOutput(const Scene& s)
-    : geometry_(s.shelter->hull), heading_rad_(s.shelter->heading_deg * M_PI / 180.0),
-      rho_g_(s.fluid.density * s.fluid.gravity), dry_depth_(2.0 * s.resolution.dp),
+    : geometry_(s.shelter->hull),
+      heading_rad_(s.shelter->heading_deg * M_PI / 180.0),
+      rho_g_(s.fluid.density * s.fluid.gravity),
+      dry_depth_(2.0 * s.resolution.dp),
       fixed_(s.shelter->support == Support::Fixed) {}
 
 void BodyOutput::init(SimState& st) {
-  for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz", "support_x", "support_y"}) st.series_names.push_back(c);
+  for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz", "support_x", "support_y"})
+    st.series_names.push_back(c);
 }
 
 void BodyOutput::run(Stage, SimState& st) {
@@ -24,13 +26,15 @@ void BodyOutput::run(Stage, SimState& st) {
   // Held fixed, the whole horizontal load goes to the ground through the dynamometer; a free
   // shelter loads the ground through its contact.
   const Eigen::Vector3d support = fixed_ ? f : st.body_support;
-  st.pending_row.insert(st.pending_row.end(), {f.x(), f.y(), f.z(), m.x(), m.y(), m.z(), support.x(), support.y()});
+  st.pending_row.insert(st.pending_row.end(),
+                        {f.x(), f.y(), f.z(), m.x(), m.y(), m.z(), support.x(), support.y()});
 }
 
 void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& metrics) const {
   const auto t = series_column(st, "t"), fx_raw = series_column(st, "fx");
   const auto sx_raw = series_column(st, "support_x"), sy_raw = series_column(st, "support_y");
   const auto depth = series_column(st, "front"), u = series_column(st, "front_u");
+  const auto toe = series_column(st, "toe"), toe_u = series_column(st, "toe_u");
   metrics["capacity_m3"] = geometry_.volume();
   if (t.empty()) return;
   // Peaks are read from the force as a dynamometer of kFilterS response would see it: a
@@ -59,16 +63,50 @@ void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& 
   metrics["support_max"] = support_max;
   metrics["support_mean"] = support_sum / n;
   metrics["impact_start_s"] = open < t.size() ? t[open] : t.back();
-  // Incident bore at the front gauge: its highest depth, and its highest speed while wet.
-  double h2 = 0, u2 = 0;
-  for (std::size_t i = 0; i < depth.size(); ++i) {
-    h2 = std::max(h2, depth[i]);
-    if (depth[i] > dry_depth_) u2 = std::max(u2, u[i]);
+  // The share of the fluid's impulse on the hull, integral of Fx dt (trapezoid over the
+  // samples), that came through the wall_contact safeguard (included in Fx).
+  double impulse_x = 0;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    impulse_x += 0.5 * (fx_raw[i] + fx_raw[i - 1]) * (t[i] - t[i - 1]);
+  metrics["fx_impulse_ns"] = impulse_x;
+  metrics["hull_contact_impulse_x_ns"] = st.hull_contact_impulse.x();
+  metrics["hull_contact_impulse_ratio"] =
+      std::abs(impulse_x) > 0 ? std::abs(st.hull_contact_impulse.x()) / std::abs(impulse_x) : 0.0;
+  // Incident bore (seed §4.1): H2 and U2 at the toe gauge, mean depth and speed over the
+  // kToeWindowS before the impact starts, when nothing the hull reflects can have reached it.
+  const double t_impact = open < t.size() ? t[open] : t.back();
+  double h2 = 0, u2 = 0, n_toe = 0;
+  for (std::size_t i = 0; i < toe.size(); ++i)
+    if (t[i] >= t_impact - kToeWindowS && t[i] <= t_impact) {
+      h2 += toe[i];
+      u2 += toe_u[i];
+      n_toe += 1;
+    }
+  if (n_toe > 0) {
+    h2 /= n_toe;
+    u2 /= n_toe;
   }
   metrics["h2"] = h2;
   metrics["u2"] = u2;
+  // At the hull's upstream edge: the highest depth, and the highest speed while wet.
+  double h2_local = 0, u2_local = 0;
+  for (std::size_t i = 0; i < depth.size(); ++i) {
+    h2_local = std::max(h2_local, depth[i]);
+    if (depth[i] > dry_depth_) u2_local = std::max(u2_local, u[i]);
+  }
+  metrics["h2_local"] = h2_local;
+  metrics["u2_local"] = u2_local;
+  // Mean attitude over the impact window, as the seed averages pitch (Fig. 13).
+  for (const char* angle : {"roll", "pitch"}) {
+    const auto a = series_column(st, angle);
+    if (a.empty()) continue;
+    double sum = 0;
+    for (std::size_t i = open; i < a.size(); ++i) sum += std::abs(a[i]);
+    metrics[std::string(angle) + "_mean_deg"] = sum / n;
+  }
   const Hull& hull = geometry_.hull();
-  const double width = hull.length * std::abs(std::sin(heading_rad_)) + hull.breadth * std::abs(std::cos(heading_rad_));
+  const double width = hull.length * std::abs(std::sin(heading_rad_)) +
+                       hull.breadth * std::abs(std::cos(heading_rad_));
   const double a_front = width * std::min(hull.height, h2);
   metrics["a_front_m2"] = a_front;
   if (h2 > dry_depth_) {

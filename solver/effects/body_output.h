@@ -1,7 +1,9 @@
 #pragma once
-/// The shelter's series (fx fy fz mx my mz support_x support_y) and metrics (DESIGN §3.6): peak and mean
-/// force over the impact window, their values normalised by rho g H2 A_front, the support load,
-/// the capacity and the incident bore (h2, u2) at the `front` gauge. Definitions: docs/solver.md.
+/// The shelter's series (fx fy fz mx my mz support_x support_y) and metrics (DESIGN §3.6): peak and
+/// mean force over the impact window, their values normalised by rho g H2 A_front, the support
+/// load, the capacity, the incident bore (h2, u2) at the `toe` gauge where the seed measures H2
+/// (Ardianti et al. 2017, §4.1 and Fig. 11), the bore at the hull's edge (h2_local, u2_local at
+/// the `front` gauge) and the mean roll and pitch. Definitions: docs/solver.md.
 #include "core/hull_geometry.h"
 #include "effects/effect.h"
 #include "scene/scene.h"
@@ -23,6 +25,8 @@ class BodyOutput : public Effect {
   static constexpr double kWindowOpen = 0.1;
   /// Width (s) of the moving average through which peak loads are read.
   static constexpr double kFilterS = 0.01;
+  /// Length (s) of the window before the impact starts over which H2 and U2 are averaged.
+  static constexpr double kToeWindowS = 0.1;
 
  private:
   HullGeometry geometry_;

@@ -5,7 +5,9 @@
 namespace shelter {
 
 Probes::Probes(const Scene& s)
-    : probes_(s.probes), z_lo_(s.domain.box.min[2]), z_hi_(s.domain.box.max[2]),
+    : probes_(s.probes),
+      z_lo_(s.domain.box.min[2]),
+      z_hi_(s.domain.box.max[2]),
       dz_(0.25 * s.resolution.dp) {}
 
 void Probes::init(SimState& st) {
@@ -22,7 +24,7 @@ void Probes::run(Stage, SimState& st) {
     const Eigen::Vector3d at(p.at[0], p.at[1], p.at[2]);
     switch (p.kind) {
       case ProbeKind::Elevation:
-        st.pending_row.push_back(surface_elevation(st, at.x(), at.y(), z_lo_, z_hi_, dz_) - z_lo_);
+        st.pending_row.push_back(water_column_depth(st, at.x(), at.y(), z_lo_, z_hi_, dz_));
         break;
       case ProbeKind::Velocity: {
         const Eigen::Vector3d v = sample_velocity(st, at);
@@ -35,7 +37,7 @@ void Probes::run(Stage, SimState& st) {
       case ProbeKind::Bore: {
         // Depth, and the velocity at 0.4 of the depth (about the depth-averaged velocity of a
         // logarithmic or uniform profile); zero velocity while the point is dry.
-        const double depth = surface_elevation(st, at.x(), at.y(), z_lo_, z_hi_, dz_) - z_lo_;
+        const double depth = water_column_depth(st, at.x(), at.y(), z_lo_, z_hi_, dz_);
         const Eigen::Vector3d v =
             depth > 0 ? sample_velocity(st, Eigen::Vector3d(at.x(), at.y(), z_lo_ + 0.4 * depth))
                       : Eigen::Vector3d::Zero();

@@ -1,18 +1,22 @@
 #include "effects/rigid_body_6dof.h"
 
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "core/hull_geometry.h"
 #include "core/series_signal.h"
-#include "effects/body_output.h"
 #include "effects/shelter_hull.h"
 
 namespace shelter {
 
 RigidBody6dof::RigidBody6dof(const Scene& s)
     : gravity_(0, 0, -s.fluid.gravity),
-      applied_force_(s.shelter->applied_force[0], s.shelter->applied_force[1], s.shelter->applied_force[2]),
-      domain_(s.domain.box), t_end_(s.time.end), fluid_(has_fluid(s)) {
+      applied_force_(s.shelter->applied_force[0], s.shelter->applied_force[1],
+                     s.shelter->applied_force[2]),
+      domain_(s.domain.box),
+      t_end_(s.time.end),
+      fluid_(has_fluid(s)) {
   const HullGeometry g(s.shelter->hull);
   body_.mass = s.shelter->mass;
   body_.inertia_body = g.inertia(s.shelter->mass);
@@ -34,7 +38,8 @@ void RigidBody6dof::init(SimState& st) {
   st.body.motion.assign(st.body.size(), Eigen::Vector3d::Zero());
   st.body.accel.assign(st.body.size(), Eigen::Vector3d::Zero());
   st.body_cog = body_.x;
-  for (const char* c : {"x", "y", "z", "roll", "pitch", "yaw", "ax", "ay", "az"}) st.series_names.push_back(c);
+  for (const char* c : {"x", "y", "z", "roll", "pitch", "yaw", "ax", "ay", "az"})
+    st.series_names.push_back(c);
 }
 
 void RigidBody6dof::run(Stage stage, SimState& st) {
@@ -42,9 +47,15 @@ void RigidBody6dof::run(Stage stage, SimState& st) {
   if (stage == kStagePreForce) move_particles(st);
   if (stage == kStagePostStep && st.sample_now) {
     const Eigen::Vector3d rpy = body_.roll_pitch_yaw_deg();
-    const Eigen::Vector3d& a = body_.acceleration;
-    st.pending_row.insert(st.pending_row.end(),
-                          {body_.x.x(), body_.x.y(), body_.x.z(), rpy.x(), rpy.y(), rpy.z(), a.x(), a.y(), a.z()});
+    // The mean acceleration since the last sample, as an accelerometer integrates it: a
+    // sample of the instantaneous value would alias the solid sub-steps' contact ringing.
+    const Eigen::Vector3d a = st.t > t_sampled_
+                                  ? Eigen::Vector3d((body_.v - v_sampled_) / (st.t - t_sampled_))
+                                  : body_.acceleration;
+    v_sampled_ = body_.v;
+    t_sampled_ = st.t;
+    st.pending_row.insert(st.pending_row.end(), {body_.x.x(), body_.x.y(), body_.x.z(), rpy.x(),
+                                                 rpy.y(), rpy.z(), a.x(), a.y(), a.z()});
   }
 }
 
@@ -57,10 +68,12 @@ void RigidBody6dof::advance(SimState& st) {
   const double h = st.dt / n;
   Eigen::Vector3d ground_sum = Eigen::Vector3d::Zero();
   for (int k = 0; k < n; ++k) {
-    Eigen::Vector3d f = st.body_force + body_.mass * gravity_ + applied_force_, t = st.body_moment, ground = Eigen::Vector3d::Zero();
+    Eigen::Vector3d f = st.body_force + body_.mass * gravity_ + applied_force_, t = st.body_moment,
+                    ground = Eigen::Vector3d::Zero();
     for (BodyLoad* l : loads_) l->add_load(body_, h, f, t, ground);
     body_.step(h, f, t);
     ground_sum += ground;
+    for (int a = 0; a < 3; ++a) a_max_[a] = std::max(a_max_[a], std::abs(body_.acceleration[a]));
   }
   substeps_ += n;
   st.body_support = ground_sum / n;
@@ -70,18 +83,17 @@ void RigidBody6dof::advance(SimState& st) {
   st.body_cog = body_.x;
   st.body_velocity = body_.v;
   st.body_omega = body_.omega();
-  if (!std::isfinite(body_.x.squaredNorm() + body_.v.squaredNorm() + body_.angular_momentum.squaredNorm()))
+  if (!std::isfinite(body_.x.squaredNorm() + body_.v.squaredNorm() +
+                     body_.angular_momentum.squaredNorm()))
     return st.fail("non-finite shelter state");
-  if (std::abs(body_.q.norm() - 1.0) > 1e-9) return st.fail("shelter attitude quaternion lost its unit norm");
+  if (std::abs(body_.q.norm() - 1.0) > 1e-9)
+    return st.fail("shelter attitude quaternion lost its unit norm");
   for (int a = 0; a < 3; ++a)
     if (body_.x[a] < domain_.min[a] || body_.x[a] > domain_.max[a])
-      return st.fail(std::string("the shelter left the domain through ") + static_cast<char>('x' + a) +
-                     (body_.x[a] < domain_.min[a] ? "-" : "+"));
+      return st.fail(std::string("the shelter left the domain through ") +
+                     static_cast<char>('x' + a) + (body_.x[a] < domain_.min[a] ? "-" : "+"));
   const Eigen::Vector3d rpy = body_.roll_pitch_yaw_deg();
-  for (int a = 0; a < 3; ++a) {
-    a_max_[a] = std::max(a_max_[a], std::abs(body_.acceleration[a]));
-    angle_max_[a] = std::max(angle_max_[a], std::abs(rpy[a]));
-  }
+  for (int a = 0; a < 3; ++a) angle_max_[a] = std::max(angle_max_[a], std::abs(rpy[a]));
 }
 
 void RigidBody6dof::move_particles(SimState& st) {
@@ -105,17 +117,25 @@ void RigidBody6dof::move_particles(SimState& st) {
 
 void RigidBody6dof::add_metrics(const SimState& st, std::map<std::string, double>& metrics) const {
   const double g = gravity_.norm() > 0 ? gravity_.norm() : 9.81;
-  // Peaks as an accelerometer of BodyOutput::kFilterS response reads them (as fx_max): a line
-  // coming taut or the keel touching down gives one-step spikes that no occupant feels.
+  // Peaks as the seed's motion sensor reads them: through the stated low-pass; a line coming
+  // taut or the keel touching down rings at the contact's frequency, which no occupant feels.
+  // The cut-off at two more values shows how the metric depends on it (docs/solver.md).
   const auto t = series_column(st, "t");
   const char* names[3] = {"ax", "ay", "az"};
   for (int a = 0; a < 3; ++a) {
-    const auto filtered = moving_average(t, series_column(st, names[a]), BodyOutput::kFilterS);
-    double peak = 0;
-    for (double v : filtered) peak = std::max(peak, std::abs(v));
-    metrics[std::string(names[a]) + "_max_g"] = peak / g;
-    metrics[std::string(names[a]) + "_max_g_raw"] = a_max_[a] / g;
+    const auto series = series_column(st, names[a]);
+    const std::string name = names[a];
+    const std::pair<double, const char*> cutoffs[] = {{kAccelCutoffHz, "_max_g"},
+                                                      {0.5 * kAccelCutoffHz, "_max_g_5hz"},
+                                                      {2.0 * kAccelCutoffHz, "_max_g_20hz"}};
+    for (const auto& [cutoff, suffix] : cutoffs) {
+      double peak = 0;
+      for (double v : low_pass(t, series, cutoff)) peak = std::max(peak, std::abs(v));
+      metrics[name + suffix] = peak / g;
+    }
+    metrics[name + "_max_g_raw"] = a_max_[a] / g;
   }
+  metrics["accel_cutoff_hz"] = low_pass_applies(t, kAccelCutoffHz) ? kAccelCutoffHz : 0.0;
   metrics["roll_max_deg"] = angle_max_[0];
   metrics["pitch_max_deg"] = angle_max_[1];
   metrics["yaw_max_deg"] = angle_max_[2];

@@ -9,6 +9,8 @@
 ///     re-sort them by cell; body_boundary_adami then sets their pressure with that acceleration;
 ///  3. force: the fluid pass sees the moving hull; fluid_body_force sums the new load.
 /// A body whose centre leaves the domain, or a non-finite state, ends the run unstable.
+/// Series ax, ay, az are the mean accelerations over each output interval; the metrics
+/// `*_max_g` read them through a zero-phase low-pass at kAccelCutoffHz (SAE J211-1).
 #include <vector>
 
 #include "core/rigid_body.h"
@@ -30,6 +32,11 @@ class RigidBody6dof : public Effect {
   void run(Stage stage, SimState& st) override;
   void add_metrics(const SimState& st, std::map<std::string, double>& metrics) const override;
 
+  /// Low-pass cut-off (Hz, model scale) through which `*_max_g` are read: 1.8 Hz at full
+  /// scale for the seed's 1/30 and 1.0 Hz for 1/100 (Froude: f scales as 1 / sqrt(scale)),
+  /// the band of whole-body motion that ship motion criteria limit.
+  static constexpr double kAccelCutoffHz = 10.0;  // metric suffixes _5hz, _20hz follow from it
+
   /// Sub-steps taken so far.
   long substeps() const { return substeps_; }
 
@@ -47,6 +54,8 @@ class RigidBody6dof : public Effect {
   long substeps_ = 0;
   double a_max_[3] = {0, 0, 0};
   double angle_max_[3] = {0, 0, 0};
+  Eigen::Vector3d v_sampled_ = Eigen::Vector3d::Zero();  // velocity at the last sample
+  double t_sampled_ = 0;
   std::vector<std::uint32_t> order_, cells_, counts_;
 };
 

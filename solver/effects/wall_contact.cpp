@@ -5,7 +5,9 @@
 namespace shelter {
 
 WallContact::WallContact(const Scene& s)
-    : box_(s.domain.box), walls_(s.domain.walls), obstacles_(s.obstacles),
+    : box_(s.domain.box),
+      walls_(s.domain.walls),
+      obstacles_(s.obstacles),
       clearance_(0.25 * s.resolution.dp) {
   if (s.shelter) hull_.emplace(s.shelter->hull);
 }
@@ -14,6 +16,7 @@ void WallContact::run(Stage, SimState& st) {
   FluidParticles& f = st.fluid;
   const long n = static_cast<long>(f.size());
   std::size_t corrected = 0;
+  if (hull_) taken_.assign(f.size(), Eigen::Vector3d::Zero());
 #pragma omp parallel for schedule(static) num_threads(st.threads) reduction(+ : corrected)
   for (long i = 0; i < n; ++i) {
     Eigen::Vector3d& x = f.pos[i];
@@ -53,7 +56,10 @@ void WallContact::run(Stage, SimState& st) {
           x += (clearance_ - d) * normal;
           const Eigen::Vector3d v_hull = st.body_velocity + st.body_omega.cross(x - st.body_cog);
           const double vn = (v - v_hull).dot(normal);
-          if (vn < 0) v -= vn * normal;
+          if (vn < 0) {
+            v -= vn * normal;
+            taken_[i] = f.mass * vn * normal;  // momentum into the hull, taken from the fluid
+          }
           moved = true;
         }
       }
@@ -61,6 +67,17 @@ void WallContact::run(Stage, SimState& st) {
     corrected += moved ? 1 : 0;
   }
   st.wall_contact_corrections += corrected;
+  if (!hull_) return;
+  // Summed in particle order, so the load does not depend on the thread count.
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
+  for (long i = 0; i < n; ++i)
+    if (taken_[i].squaredNorm() > 0) {
+      impulse += taken_[i];
+      moment += (f.pos[i] - st.body_cog).cross(taken_[i]);
+    }
+  st.hull_contact_step_impulse = impulse;
+  st.hull_contact_step_moment = moment;
+  st.hull_contact_impulse += impulse;
 }
 
 }  // namespace shelter

@@ -94,6 +94,14 @@ struct Hull {
   double plan_rounding = 0.0;  ///< plan-view corner rounding (reserved: only 0 for now)
 };
 
+/// The layer between the keel and the ground: an elastomeric pad, compressed as a layer of
+/// stiffness E / t per unit keel area, with a damping ratio from the material's loss factor.
+struct GroundContact {
+  double modulus = 5e6;        ///< compression modulus E of the pad (Pa): neoprene, Shore A 60
+  double thickness = 0.005;    ///< pad thickness t (m)
+  double damping_ratio = 0.1;  ///< fraction of critical damping (about half the loss factor 0.2)
+};
+
 /// How the shelter is held.
 enum class Support { Fixed, Free, Moored };
 
@@ -106,6 +114,10 @@ struct Shelter {
   double mass = 1.7;                    ///< kg
   Support support = Support::Fixed;     ///< fixed (dynamometer), free (6 DOF) or moored (6 DOF on lines)
   double friction = 0.5;                ///< Coulomb coefficient between keel and ground
+  GroundContact ground_contact;         ///< the keel-ground layer of free and moored shelters
+  /// x from the `toe` bore gauge to the hull's centre; unset: the seed's 0.95 m (§4.1), or
+  /// the domain's upstream end where that is nearer
+  std::optional<double> toe_distance;
   Vec3d applied_force{0, 0, 0};         ///< steady external load through the centre of gravity (N, world)
 };
 

@@ -226,7 +226,7 @@ void read_hull_end(JsonReader& r, const json& j, const std::string& path, HullEn
 void read_shelter(JsonReader& r, const json& j, Scene& s) {
   const std::string path = "/shelter";
   if (!r.object(j, path, {"hull", "position", "elevation", "heading_deg", "mass", "support", "friction",
-                           "applied_force"}))
+                           "ground_contact", "toe_distance", "applied_force"}))
     return;
   Shelter sh;
   if (j.contains("hull")) {
@@ -267,6 +267,19 @@ void read_shelter(JsonReader& r, const json& j, Scene& s) {
   }
   if (r.number(j, "friction", path, sh.friction) && sh.friction < 0)
     r.fail(path + "/friction", "must be >= 0");
+  if (j.contains("ground_contact")) {
+    const json& c = j["ground_contact"];
+    const std::string cp = path + "/ground_contact";
+    if (r.object(c, cp, {"modulus", "thickness", "damping_ratio"})) {
+      GroundContact& g = sh.ground_contact;
+      if (r.number(c, "modulus", cp, g.modulus)) r.positive(g.modulus, cp + "/modulus");
+      if (r.number(c, "thickness", cp, g.thickness)) r.positive(g.thickness, cp + "/thickness");
+      if (r.number(c, "damping_ratio", cp, g.damping_ratio) && (g.damping_ratio < 0 || g.damping_ratio >= 1))
+        r.fail(cp + "/damping_ratio", "must be in [0, 1) (a fraction of critical damping)");
+    }
+  }
+  if (r.nullable_number(j, "toe_distance", path, sh.toe_distance) && sh.toe_distance && *sh.toe_distance < 0)
+    r.fail(path + "/toe_distance", "must be >= 0 (the toe gauge lies upstream of the hull's centre)");
   if (j.contains("applied_force")) r.vec(j["applied_force"], path + "/applied_force", 3, sh.applied_force);
   s.shelter = sh;
 }
@@ -338,6 +351,9 @@ std::array<double, 2> footprint_half(const Shelter& sh) {
           hl * std::abs(std::sin(a)) + hb * std::abs(std::cos(a))};
 }
 
+/// Distance from the toe of the slope, where H2 is measured, to the shelter's centre (seed §4.1).
+constexpr double kSeedToeDistance = 0.95;
+
 void check_shelter(JsonReader& r, Scene& s) {
   if (!s.shelter) return;
   const Shelter& sh = *s.shelter;
@@ -350,17 +366,21 @@ void check_shelter(JsonReader& r, Scene& s) {
     r.fail("/shelter/elevation", "the hull reaches above the domain");
   if (body_spacing(s) > 0.5 * std::min({sh.hull.length, sh.hull.breadth, sh.hull.height}))
     r.fail("/resolution/dp_body", "must be at most half the hull's smallest dimension");
-  // The incident bore gauge `front` sits just upstream of the hull unless the scene places it.
-  bool has_front = false;
-  for (const auto& p : s.probes) has_front = has_front || p.name == "front";
-  if (!has_front) {
-    Probe front;
-    front.name = "front";
-    front.kind = ProbeKind::Bore;
-    const double x = std::max(d.min[0], sh.position[0] - half[0] - 2.0 * smoothing_length(s));
-    front.at = {x, sh.position[1], 0.0};
-    s.probes.push_back(front);
-  }
+  // Two bore gauges unless the scene places them: `toe`, toe_distance upstream of the hull's
+  // centre (where the seed measures H2), and `front`, just upstream of the hull's footprint.
+  auto add_bore_gauge = [&](const std::string& name, double x) {
+    for (const auto& p : s.probes)
+      if (p.name == name) return;
+    Probe gauge;
+    gauge.name = name;
+    gauge.kind = ProbeKind::Bore;
+    gauge.at = {std::max(x, d.min[0]), sh.position[1], 0.0};
+    s.probes.push_back(gauge);
+  };
+  if (sh.toe_distance && sh.position[0] - *sh.toe_distance < d.min[0])
+    r.fail("/shelter/toe_distance", "puts the `toe` gauge upstream of the domain");
+  add_bore_gauge("toe", sh.position[0] - sh.toe_distance.value_or(kSeedToeDistance));
+  add_bore_gauge("front", std::max(d.min[0], sh.position[0] - half[0] - 2.0 * smoothing_length(s)));
 }
 
 void check_mooring(JsonReader& r, const Scene& s) {
@@ -542,6 +562,11 @@ json scene_to_json(const Scene& s) {
         {"mass", sh.mass},
         {"support", sh.support == Support::Fixed ? "fixed" : sh.support == Support::Free ? "free" : "moored"},
         {"friction", sh.friction},
+        {"ground_contact",
+         {{"modulus", sh.ground_contact.modulus},
+          {"thickness", sh.ground_contact.thickness},
+          {"damping_ratio", sh.ground_contact.damping_ratio}}},
+        {"toe_distance", sh.toe_distance ? json(*sh.toe_distance) : json(nullptr)},
         {"applied_force", sh.applied_force}};
   }
   if (s.mooring) {

@@ -56,6 +56,29 @@ TEST(FreeShelter, DroppedFromOneCentimetreSettles) {
   EXPECT_GT(drop.metrics.at("az_max_g"), 0.9);  // it fell (1 g) and was stopped by the ground
 }
 
+// Issue 13: the landing a motion sensor reads (through the 10 Hz low-pass) is set by the
+// momentum the ground takes, not by the contact law: halving or doubling the pad's stiffness
+// moves the peak deceleration of a hull dropped 1 cm by under 10%. The raw peak, set by the
+// contact's frequency, moves by about sqrt(2) and is printed for contrast.
+TEST(FreeShelter, LandingDecelerationDoesNotDependOnTheContactStiffness) {
+  const std::vector<std::string> drop = {"/shelter/elevation=0.01", "/time/end=0.5",
+                                         "/time/output_every=0.001"};
+  auto landing = [&](double modulus) {
+    auto o = drop;
+    o.push_back("/shelter/ground_contact/modulus=" + std::to_string(modulus));
+    return run("shelter_on_ground", o).metrics;
+  };
+  const auto base = landing(5e6), soft = landing(2.5e6), stiff = landing(1e7);
+  for (const auto* m : {&soft, &base, &stiff})
+    std::printf("pad modulus: az_max_g %.3f (10 Hz), %.3f (5 Hz), %.3f (20 Hz), raw %.1f g\n",
+                m->at("az_max_g"), m->at("az_max_g_5hz"), m->at("az_max_g_20hz"), m->at("az_max_g_raw"));
+  EXPECT_EQ(base.at("accel_cutoff_hz"), 10.0);
+  EXPECT_GT(base.at("az_max_g"), 0.5);  // a 0.44 m/s landing, not nothing
+  EXPECT_LT(std::abs(soft.at("az_max_g") / base.at("az_max_g") - 1.0), 0.1);
+  EXPECT_LT(std::abs(stiff.at("az_max_g") / base.at("az_max_g") - 1.0), 0.1);
+  EXPECT_GT(stiff.at("az_max_g_raw"), 1.2 * base.at("az_max_g_raw"));  // the raw peak is the law's
+}
+
 TEST(FreeShelter, FloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
   const Scene s = test::load_scene("floating_box");
   const RunResult r = run("floating_box");

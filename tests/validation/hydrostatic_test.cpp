@@ -1,6 +1,7 @@
 // Validation 1: still water in a tank settles to the hydrostatic pressure p = rho g (h - z).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -39,6 +40,34 @@ TEST(Hydrostatic, PressureMatchesRhoGDepthAndNothingLeaves) {
         EXPECT_NEAR(z, depth, 0.5 * s.resolution.dp);
     }
   }
+}
+
+// Issue 13: an elevation gauge reads the water column connected to the floor, as a wave gauge
+// does, not a sheet of water flying above it. A 1 cm sheet is released 0.1 m over the still
+// water; the gauge under it, the gauge beside it and the gauge against the side wall all read
+// the still water's depth while the sheet is in the air.
+TEST(Hydrostatic, ElevationGaugeReadsTheWaterNotASheetAboveIt) {
+  const Scene s = test::load_scene(
+      "hydrostatic",
+      {"/domain/max/2=0.3", "/time/end=0.08", "/time/output_every=0.005",
+       R"(/fluid/columns=[{"min": [0, 0, 0], "max": [0.1, 0.04, 0.1]},
+                         {"min": [0.03, 0, 0.2], "max": [0.07, 0.04, 0.21]}])",
+       R"(/probes=[{"name": "under", "kind": "elevation", "at": [0.05, 0.02]},
+                   {"name": "wall", "kind": "elevation", "at": [0.0, 0.02]}])"});
+  RunOptions opt;
+  opt.threads = 2;
+  const RunResult r = run_scene(s, opt);
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.reason;
+  const auto t = test::series_column(r.series_names, r.series, "t");
+  for (const char* gauge : {"under", "wall"}) {
+    const auto z = test::series_column(r.series_names, r.series, gauge);
+    double worst = 0;
+    for (std::size_t i = 0; i < z.size(); ++i) worst = std::max(worst, std::abs(z[i] - 0.1));
+    std::printf("gauge %s with a sheet 0.1 m above the water: worst |depth - 0.1| = %.4f m (%.2f dp)\n", gauge,
+                worst, worst / s.resolution.dp);
+    EXPECT_LT(worst, 0.5 * s.resolution.dp) << gauge;  // not 0.21 m: the sheet is not the surface
+  }
+  EXPECT_LT(t.back(), 0.09);  // the sheet (falling 0.1 m takes 0.14 s) is still in the air
 }
 
 }  // namespace

@@ -41,6 +41,7 @@ TEST(FixedShelter, SubmergedBoxFeelsArchimedes) {
 
 struct ShapeResult {
   double fx_max, fx_mean, fx_max_star, h2, u2, wall_s;
+  double toe_ritter;  ///< mean toe depth over t sqrt(g / H0) in [3.5, 5], over Ritter's 4/9 H0
 };
 
 ShapeResult shape(const std::string& name, const std::vector<std::string>& overrides = {}) {
@@ -49,16 +50,36 @@ ShapeResult shape(const std::string& name, const std::vector<std::string>& overr
   std::filesystem::create_directories(dir);
   write_file_atomic(dir + "/" + name + ".csv", series_csv(r));
   ShapeResult s{r.metrics.at("fx_max"), r.metrics.at("fx_mean"), r.metrics.at("fx_max_star"),
-                r.metrics.at("h2"),     r.metrics.at("u2"),      r.wall_s};
+                r.metrics.at("h2"),     r.metrics.at("u2"),      r.wall_s, 0.0};
   // The normalised force is F / (rho g H2 A_front) with A_front = B min(d, H2).
   const Scene scene = test::load_scene(name, overrides);
+  // The toe gauge stands at the column's front face, where Ritter's solution holds the depth
+  // at 4/9 H0 once the column has collapsed, until the back wall's reflection returns.
+  const double h0 = scene.fluid.columns[0].max[2], t0 = std::sqrt(h0 / scene.fluid.gravity);
+  const auto t = test::series_column(r.series_names, r.series, "t");
+  const auto toe = test::series_column(r.series_names, r.series, "toe");
+  double sum = 0, n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 3.5 * t0 && t[i] <= 5.0 * t0) {
+      sum += toe[i];
+      n += 1;
+    }
+  s.toe_ritter = n > 0 ? sum / n / (4.0 / 9.0 * h0) : 0.0;
+  // The momentum the wall_contact safeguard took from fluid moving into the hull is part of
+  // the hull's load: positive (along the bore) and a share, not all, of its impulse.
+  const double through_safeguard = r.metrics.at("hull_contact_impulse_x_ns");
+  EXPECT_GT(through_safeguard, 0.0);
+  EXPECT_LT(through_safeguard, r.metrics.at("fx_impulse_ns"));
+  EXPECT_NEAR(r.metrics.at("hull_contact_impulse_ratio"), through_safeguard / r.metrics.at("fx_impulse_ns"), 1e-12);
   const Hull& hull = scene.shelter->hull;
   const double a_front = hull.breadth * std::min(hull.height, s.h2);
   EXPECT_NEAR(s.fx_max_star, s.fx_max / (1000 * 9.81 * s.h2 * a_front), 1e-9 * s.fx_max_star);
   EXPECT_LE(s.fx_max, r.metrics.at("fx_max_raw"));
-  std::printf("%s: fx_max %.3f N, fx_mean %.3f N, fx_max* %.3f, fx_mean* %.3f, h2 %.4f m, u2 %.3f m/s, "
+  std::printf("%s: fx_max %.3f N, fx_mean %.3f N, fx_max* %.3f, fx_mean* %.3f, h2 %.4f m (local %.4f), "
+              "u2 %.3f m/s, toe/Ritter %.3f, through the safeguard %.1f%%, "
               "%zu fluid + %zu wall + %zu body particles, %.1f s wall\n",
-              name.c_str(), s.fx_max, s.fx_mean, s.fx_max_star, r.metrics.at("fx_mean_star"), s.h2, s.u2,
+              name.c_str(), s.fx_max, s.fx_mean, s.fx_max_star, r.metrics.at("fx_mean_star"), s.h2,
+              r.metrics.at("h2_local"), s.u2, s.toe_ritter, 100 * r.metrics.at("hull_contact_impulse_ratio"),
               r.particles.fluid, r.particles.wall, r.particles.body, r.wall_s);
   return s;
 }
@@ -78,6 +99,9 @@ TEST(FixedShelter, QuickPresetsStreamlineBelowRectangularAndRefinement) {
     EXPECT_GT(s->h2, 0.03);  // a bore reached the shelter
     EXPECT_LT(s->u2, 2.0);   // the seed's range: u2 below 2 m/s
     EXPECT_GE(s->fx_max, s->fx_mean);
+    EXPECT_NEAR(s->toe_ritter, 1.0, 0.06);  // Ritter's 4/9 H0 at the toe (issue 13)
+    // H2 is the incident bore: the hull's shape, 0.95 m downstream, does not change it.
+    EXPECT_NEAR(s->h2, rect.h2, 0.03 * rect.h2);
   }
   EXPECT_LT(stream.fx_max, rect.fx_max);
   EXPECT_LT(stream.fx_mean, 0.75 * rect.fx_mean);
