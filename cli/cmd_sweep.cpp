@@ -1,4 +1,4 @@
-// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]`
+// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M] | --dry-run`
 #include <algorithm>
 #include <atomic>
 #include <csignal>
@@ -11,6 +11,7 @@
 #include "scene_files.h"
 #include "store_writer.h"
 #include "study_points.h"
+#include "sweep_plan.h"
 #include "sweep_runner.h"
 
 namespace shelter::cli {
@@ -35,6 +36,7 @@ struct SweepArgs {
   int threads_per_job = 0;
   double lease_s = 30;
   bool quiet = false;
+  bool dry_run = false;
 };
 
 void print_problems(const InputError& e) {
@@ -72,6 +74,15 @@ int sweep(const SweepArgs& a) {
     study = resolve_study(parse_study_spec(read_json_file(a.study)), study_scene_loader(a.study));
   } catch (const InputError& e) {
     print_problems(e);
+    return kExitBadInput;
+  }
+  if (a.dry_run) {
+    print_sweep_plan(study);
+    return kExitOk;
+  }
+  if (a.db.empty()) {
+    std::fprintf(stderr,
+                 "error: --db: required (a SQLite store; or --dry-run to list the trials)\n");
     return kExitBadInput;
   }
   if (a.jobs < 0 || a.threads_per_job < 0 || !(a.lease_s > 0)) {
@@ -140,12 +151,15 @@ Runner add_sweep_command(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("sweep", "Run every grid point of a study into a SQLite store");
   cmd->add_option("study", args->study, "Study file (*.study.json)")->required();
-  cmd->add_option("--db", args->db, "SQLite store (created when absent)")->required();
+  cmd->add_option("--db", args->db, "SQLite store (created when absent; not with --dry-run)");
   cmd->add_option("--jobs", args->jobs, "Trials run at once (0 = default, 2 on this machine)");
   cmd->add_option("--threads-per-job", args->threads_per_job,
                   "OpenMP threads per trial (0 = default)");
   cmd->add_option("--lease-s", args->lease_s, "Lease of a running trial in seconds");
   cmd->add_flag("--quiet", args->quiet, "No per-trial lines or progress bar");
+  cmd->add_flag("--dry-run", args->dry_run,
+                "List the trials (scene hash, dp, estimated particles and steps, repeated "
+                "scenes) without a store or a run");
   return [args, cmd]() -> int { return *cmd ? sweep(*args) : -1; };
 }
 

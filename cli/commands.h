@@ -16,7 +16,7 @@ using Runner = std::function<int()>;
 Runner add_run_command(CLI::App& app);
 /// `shelter presets`
 Runner add_presets_command(CLI::App& app);
-/// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]`
+/// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]` or `--dry-run`
 Runner add_sweep_command(CLI::App& app);
 /// `shelter optimize STUDY.json --db FILE [--threads N]`
 Runner add_optimize_command(CLI::App& app);

@@ -23,7 +23,8 @@ add_library(shelter_optimizer
   optimize_store.cpp
   simulation_evaluator.cpp
   optimize_study.cpp
-  optimize_runner.cpp)
+  optimize_runner.cpp
+  paper_cases.cpp)
 target_include_directories(shelter_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_optimizer PUBLIC shelter_solver NLopt::nlopt_cxx SQLite::SQLite3
                       PRIVATE shelter_warnings)

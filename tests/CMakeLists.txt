@@ -53,6 +53,8 @@ endfunction()
 shelter_optimizer_test(optimizer_unit_tests unit
   unit/optimizer_study_test.cpp
   unit/optimize_loop_test.cpp
+  unit/paper_study_files_test.cpp
+  support/paper_store_fixture.cpp
   support/cli_store_support.cpp)
 
 shelter_optimizer_test(sweep_integration_tests integration
