@@ -22,6 +22,8 @@ Runner add_sweep_command(CLI::App& app);
 Runner add_optimize_command(CLI::App& app);
 /// `shelter studies list|show ID|export ID --db FILE`
 Runner add_studies_command(CLI::App& app);
+/// `shelter report paper --db FILE [--dp M] [--fine-dp M] [--json | --cases]`
+Runner add_report_command(CLI::App& app);
 /// `shelter serve --db FILE [--host H] [--port P] [--workers N] [--token-file F] ...`
 Runner add_serve_command(CLI::App& app);
 

@@ -24,7 +24,11 @@ add_library(shelter_optimizer
   simulation_evaluator.cpp
   optimize_study.cpp
   optimize_runner.cpp
-  paper_cases.cpp)
+  paper_cases.cpp
+  paper_trials.cpp
+  paper_checks.cpp
+  paper_statements.cpp
+  paper_report_json.cpp)
 target_include_directories(shelter_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_optimizer PUBLIC shelter_solver NLopt::nlopt_cxx SQLite::SQLite3
                       PRIVATE shelter_warnings)

@@ -105,4 +105,18 @@ void migrate_store(SqliteDb& db) {
   }
 }
 
+int stored_schema_version(const std::string& file) {
+  sqlite3* h = nullptr;
+  int rc = sqlite3_open_v2(file.c_str(), &h, SQLITE_OPEN_READONLY, nullptr);
+  sqlite3_stmt* q = nullptr;
+  if (rc == SQLITE_OK) rc = sqlite3_prepare_v2(h, "PRAGMA user_version", -1, &q, nullptr);
+  int version = -1;
+  if (rc == SQLITE_OK && sqlite3_step(q) == SQLITE_ROW) version = sqlite3_column_int(q, 0);
+  const std::string message = h ? sqlite3_errmsg(h) : sqlite3_errstr(rc);
+  sqlite3_finalize(q);
+  sqlite3_close(h);
+  if (version < 0) throw StoreError("cannot read " + file + ": " + message);
+  return version;
+}
+
 }  // namespace shelter

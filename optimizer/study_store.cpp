@@ -333,4 +333,12 @@ std::optional<TrialDetail> StudyStore::trial(std::int64_t trial_id) {
   return d;
 }
 
+std::map<std::int64_t, json> StudyStore::trial_scenes(std::int64_t study_id) {
+  std::map<std::int64_t, json> out;
+  SqliteStmt q(db_, "SELECT id, scene_json FROM trials WHERE study_id = ?");
+  q.bind(1, study_id);
+  while (q.step()) out[q.integer(0)] = json::parse(q.text(1));
+  return out;
+}
+
 }  // namespace shelter

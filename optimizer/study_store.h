@@ -139,6 +139,8 @@ class StudyStore {
   std::vector<TrialRecord> trials(std::int64_t study_id, bool with_series);
   /// One trial by row id, with metrics, series and summary; empty when there is none.
   std::optional<TrialDetail> trial(std::int64_t trial_id);
+  /// The resolved scene of each trial of a study, by trial row id.
+  std::map<std::int64_t, nlohmann::json> trial_scenes(std::int64_t study_id);
   /// The connection, for the optimisation store's statements (optimize_store.h).
   SqliteDb& db() { return db_; }
 

@@ -71,6 +71,14 @@ shelter_optimizer_test(optimize_integration_tests integration
   support/cli_store_support.cpp)
 add_dependencies(optimize_integration_tests shelter)
 
+# The paper report (issue 13): `shelter report paper` on stores written from the real seed
+# study files with hand-chosen metrics (no simulation).
+shelter_optimizer_test(paper_report_integration_tests integration
+  integration/paper_report_cli_test.cpp
+  support/paper_store_fixture.cpp
+  support/cli_store_support.cpp)
+add_dependencies(paper_report_integration_tests shelter)
+
 # The HTTP server (issue 7): the real `shelter serve` on a 127.0.0.1 port, a real client.
 # The real server with a named test double around the optimisation evaluator (issue 12).
 add_executable(shelter_throwing_serve support/throwing_evaluator_serve.cpp)
