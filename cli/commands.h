@@ -16,12 +16,14 @@ using Runner = std::function<int()>;
 Runner add_run_command(CLI::App& app);
 /// `shelter presets`
 Runner add_presets_command(CLI::App& app);
-/// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]`
+/// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]` or `--dry-run`
 Runner add_sweep_command(CLI::App& app);
 /// `shelter optimize STUDY.json --db FILE [--threads N]`
 Runner add_optimize_command(CLI::App& app);
 /// `shelter studies list|show ID|export ID --db FILE`
 Runner add_studies_command(CLI::App& app);
+/// `shelter report paper --db FILE [--dp M] [--fine-dp M] [--json | --cases]`
+Runner add_report_command(CLI::App& app);
 /// `shelter serve --db FILE [--host H] [--port P] [--workers N] [--token-file F] ...`
 Runner add_serve_command(CLI::App& app);
 
