@@ -20,14 +20,28 @@ void BodyOutput::init(SimState& st) {
 }
 
 void BodyOutput::run(Stage, SimState& st) {
-  if (!st.sample_now) return;
-  const Eigen::Vector3d& f = st.body_force;
-  const Eigen::Vector3d& m = st.body_moment;
   // Held fixed, the whole horizontal load goes to the ground through the dynamometer; a free
   // shelter loads the ground through its contact.
-  const Eigen::Vector3d support = fixed_ ? f : st.body_support;
+  const Eigen::Vector3d support = fixed_ ? st.body_force : st.body_support;
+  // Each sample is the mean load since the last one, as a dynamometer integrates it: a sample
+  // of one step's load would alias the one-step spikes (acoustic, and the safeguard's impulse).
+  if (st.dt > 0) {
+    impulse_ += st.dt * st.body_force;
+    moment_impulse_ += st.dt * st.body_moment;
+    support_impulse_ += st.dt * support;
+    elapsed_ += st.dt;
+  }
+  if (!st.sample_now) return;
+  const Eigen::Vector3d f = elapsed_ > 0 ? Eigen::Vector3d(impulse_ / elapsed_) : st.body_force;
+  const Eigen::Vector3d m =
+      elapsed_ > 0 ? Eigen::Vector3d(moment_impulse_ / elapsed_) : st.body_moment;
+  const Eigen::Vector3d sup = elapsed_ > 0 ? Eigen::Vector3d(support_impulse_ / elapsed_) : support;
+  impulse_.setZero();
+  moment_impulse_.setZero();
+  support_impulse_.setZero();
+  elapsed_ = 0;
   st.pending_row.insert(st.pending_row.end(),
-                        {f.x(), f.y(), f.z(), m.x(), m.y(), m.z(), support.x(), support.y()});
+                        {f.x(), f.y(), f.z(), m.x(), m.y(), m.z(), sup.x(), sup.y()});
 }
 
 void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& metrics) const {

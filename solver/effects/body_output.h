@@ -3,7 +3,8 @@
 /// mean force over the impact window, their values normalised by rho g H2 A_front, the support
 /// load, the capacity, the incident bore (h2, u2) at the `toe` gauge where the seed measures H2
 /// (Ardianti et al. 2017, §4.1 and Fig. 11), the bore at the hull's edge (h2_local, u2_local at
-/// the `front` gauge) and the mean roll and pitch. Definitions: docs/solver.md.
+/// the `front` gauge) and the mean roll and pitch. Each sample of the loads is their mean over
+/// the output interval. Definitions: docs/solver.md.
 #include "core/hull_geometry.h"
 #include "effects/effect.h"
 #include "scene/scene.h"
@@ -16,7 +17,7 @@ class BodyOutput : public Effect {
   /// Reads the hull, its heading and the fluid density.
   explicit BodyOutput(const Scene& scene);
   std::string name() const override { return "body_output"; }
-  unsigned stages() const override { return kStagePostStep; }
+  unsigned stages() const override { return kStagePostStep; }  // every step: it integrates
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
   void add_metrics(const SimState& st, std::map<std::string, double>& metrics) const override;
@@ -30,6 +31,10 @@ class BodyOutput : public Effect {
 
  private:
   HullGeometry geometry_;
+  Eigen::Vector3d impulse_ = Eigen::Vector3d::Zero();  // since the last sample (N s)
+  Eigen::Vector3d moment_impulse_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d support_impulse_ = Eigen::Vector3d::Zero();
+  double elapsed_ = 0;
   double heading_rad_, rho_g_, dry_depth_;
   bool fixed_;
 };

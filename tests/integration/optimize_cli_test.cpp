@@ -164,6 +164,9 @@ TEST(Optimize, AnUnstableTrialIsStoredWithItsReasonPenalisedAndTheStudyGoesOn) {
   json doc = tiny_study("unstable",
                         {{"/fluid/sound_speed", {{"min", 1.0}, {"max", 30.0}, {"initial", 1.0}}}});
   doc["max_evals"] = 4;
+  // Above every valid fx_max of this scene (18 N at 8.25 m/s): with the default penalty of 10
+  // the unstable start looked better than the valid designs and the search went back to it.
+  doc["penalty"] = 100.0;
   const auto r = optimize(write_study(dir, doc), db, dir);
   ASSERT_EQ(r.code, 0) << r.output;
   const auto rows =
@@ -172,8 +175,8 @@ TEST(Optimize, AnUnstableTrialIsStoredWithItsReasonPenalisedAndTheStudyGoesOn) {
   EXPECT_EQ(rows[0][0], "unstable");
   EXPECT_NE(rows[0][1].find("weakly compressible"), std::string::npos) << rows[0][1];
   EXPECT_EQ(rows[0][3], "0");
-  // No valid value before it: the default penalty 10, times 1 + its distance to the centre.
-  EXPECT_DOUBLE_EQ(std::stod(rows[0][2]), 10.0 * 1.5);
+  // No valid value before it: the study's penalty, times 1 + its distance to the centre.
+  EXPECT_DOUBLE_EQ(std::stod(rows[0][2]), 100.0 * 1.5);
   int complete = 0;
   for (std::size_t i = 1; i < rows.size(); ++i) complete += rows[i][0] == "complete";
   EXPECT_GE(complete, 2);

@@ -25,8 +25,8 @@ TEST(Conservation, MassIsExactExceptWhatTheOutflowRemoved) {
   EXPECT_EQ(r.particles.leaked, 0u);
   EXPECT_EQ(r.particles.fluid_final + r.particles.removed_by_outflow + r.particles.left_domain,
             r.particles.fluid);
-  std::printf("conservation: %zu fluid particles, %zu removed by outflow, %zu left\n", r.particles.fluid,
-              r.particles.removed_by_outflow, r.particles.fluid_final);
+  std::printf("conservation: %zu fluid particles, %zu removed by outflow, %zu left\n",
+              r.particles.fluid, r.particles.removed_by_outflow, r.particles.fluid_final);
 }
 
 TEST(Conservation, ClosedTankKeepsEveryParticle) {

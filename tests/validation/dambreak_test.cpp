@@ -18,11 +18,11 @@ constexpr double kA = 0.05715;  // column width a (m), from the reference file's
 constexpr double kG = 9.81;
 
 struct DamBreakErrors {
-  double front_rms = 0;      // RMS of (Z_sim - Z_exp) / Z_exp over the experiment's T <= 3.3
-  double below_experiment = 0;  // worst (Z_exp - Z_sim) / Z_exp (front behind the experiment)
-  double above_ritter = -1e9;   // worst (Z_sim - Z_ritter) / Z_ritter (front past the bound)
+  double front_rms = 0;          // RMS of (Z_sim - Z_exp) / Z_exp over the experiment's T <= 3.3
+  double below_experiment = 0;   // worst (Z_exp - Z_sim) / Z_exp (front behind the experiment)
+  double above_ritter = -1e9;    // worst (Z_sim - Z_ritter) / Z_ritter (front past the bound)
   std::vector<double> t, front;  // the simulated front, for the convergence check
-  double residual_max = 0;   // max |H_sim - H_exp| / H_exp over the simulated time
+  double residual_max = 0;       // max |H_sim - H_exp| / H_exp over the simulated time
   double dp = 0;
   double wall_s = 0;
   long steps = 0;
@@ -33,12 +33,12 @@ struct DamBreakErrors {
 DamBreakErrors run_and_compare(double dp, const std::string& csv_out) {
   char thick[32];
   std::snprintf(thick, sizeof(thick), "%.6g", 8 * dp);
-  const Scene s = test::load_scene("dambreak_martin_moyce",
-                                   {"/resolution/dp=" + std::to_string(dp),
-                                    std::string("/domain/max/1=") + thick,
-                                    std::string("/fluid/columns/0/max/1=") + thick,
-                                    std::string("/probes/0/at/1=") + std::to_string(4 * dp),
-                                    std::string("/probes/1/at/1=") + std::to_string(4 * dp)});
+  const Scene s = test::load_scene(
+      "dambreak_martin_moyce",
+      {"/resolution/dp=" + std::to_string(dp), std::string("/domain/max/1=") + thick,
+       std::string("/fluid/columns/0/max/1=") + thick,
+       std::string("/probes/0/at/1=") + std::to_string(4 * dp),
+       std::string("/probes/1/at/1=") + std::to_string(4 * dp)});
   RunOptions opt;
   opt.threads = 2;
   const RunResult r = run_scene(s, opt);
@@ -81,11 +81,12 @@ DamBreakErrors run_and_compare(double dp, const std::string& csv_out) {
     if (!test::interpolate(t, residual, tau / std::sqrt(kG / kA), eta)) continue;
     e.residual_max = std::max(e.residual_max, std::abs(eta / (2 * kA) - H) / H);
   }
-  std::printf("martin_moyce dp = %.4f m (a/dp = %.1f): front RMS error %.2f%% (worst lag %.2f%%, "
-              "worst lead over Ritter %.2f%%), residual max error %.2f%%, %zu particles, %ld steps, "
-              "%.1f s wall\n",
-              dp, kA / dp, 100 * e.front_rms, 100 * e.below_experiment, 100 * e.above_ritter,
-              100 * e.residual_max, e.particles, e.steps, e.wall_s);
+  std::printf(
+      "martin_moyce dp = %.4f m (a/dp = %.1f): front RMS error %.2f%% (worst lag %.2f%%, "
+      "worst lead over Ritter %.2f%%), residual max error %.2f%%, %zu particles, %ld steps, "
+      "%.1f s wall\n",
+      dp, kA / dp, 100 * e.front_rms, 100 * e.below_experiment, 100 * e.above_ritter,
+      100 * e.residual_max, e.particles, e.steps, e.wall_s);
   return e;
 }
 
@@ -104,7 +105,8 @@ TEST(MartinMoyce, FrontBetweenExperimentAndRitterResidualConverges) {
   EXPECT_LE(fine.below_experiment, 0.05) << "front behind the experiment";
   EXPECT_LE(fine.front_rms, 0.15) << "front far ahead of the experiment";
   for (const DamBreakErrors* e : {&coarse, &medium, &fine})
-    EXPECT_LE(e->above_ritter, 0.0) << "dp = " << e->dp << ": front faster than shallow-water theory";
+    EXPECT_LE(e->above_ritter, 0.0)
+        << "dp = " << e->dp << ": front faster than shallow-water theory";
   EXPECT_LE(fine.residual_max, 0.10);
   EXPECT_LT(fine.residual_max, medium.residual_max);
   EXPECT_LT(medium.residual_max, coarse.residual_max);

@@ -35,8 +35,9 @@ TEST(FreeShelter, RestsOnDryGroundWithoutDriftOrJitter) {
   }
   const auto z = test::series_column(r.series_names, r.series, "z");
   for (double x : z) sink = std::max(sink, std::abs(x - z.front()));
-  std::printf("on ground: horizontal drift %.3g m, sink %.3g m, z range over the last 0.5 s %.3g m\n", drift,
-              sink, range_after(t, z, 0.5));
+  std::printf(
+      "on ground: horizontal drift %.3g m, sink %.3g m, z range over the last 0.5 s %.3g m\n",
+      drift, sink, range_after(t, z, 0.5));
   EXPECT_LT(drift, 1e-4);
   EXPECT_LT(sink, 1e-4);
   EXPECT_LT(range_after(t, z, 0.5), 1e-7);  // no jitter once settled
@@ -71,7 +72,8 @@ TEST(FreeShelter, LandingDecelerationDoesNotDependOnTheContactStiffness) {
   const auto base = landing(5e6), soft = landing(2.5e6), stiff = landing(1e7);
   for (const auto* m : {&soft, &base, &stiff})
     std::printf("pad modulus: az_max_g %.3f (10 Hz), %.3f (5 Hz), %.3f (20 Hz), raw %.1f g\n",
-                m->at("az_max_g"), m->at("az_max_g_5hz"), m->at("az_max_g_20hz"), m->at("az_max_g_raw"));
+                m->at("az_max_g"), m->at("az_max_g_5hz"), m->at("az_max_g_20hz"),
+                m->at("az_max_g_raw"));
   EXPECT_EQ(base.at("accel_cutoff_hz"), 10.0);
   EXPECT_GT(base.at("az_max_g"), 0.5);  // a 0.44 m/s landing, not nothing
   EXPECT_LT(std::abs(soft.at("az_max_g") / base.at("az_max_g") - 1.0), 0.1);
@@ -110,10 +112,11 @@ TEST(FreeShelter, FloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
   double mean_first, swing_first, mean_last, swing_last;
   period_stats(minima[0], minima[1], mean_first, swing_first);
   period_stats(minima[minima.size() - 2], minima.back(), mean_last, swing_last);
-  std::printf("floating box: draft %.5f m over the last period (Archimedes %.5f m, %+.1f%%), heave swing "
-              "%.4f m -> %.4f m, period %.3f s\n",
-              mean_last, draft_archimedes, 100 * (mean_last / draft_archimedes - 1), swing_first, swing_last,
-              t[minima.back()] - t[minima[minima.size() - 2]]);
+  std::printf(
+      "floating box: draft %.5f m over the last period (Archimedes %.5f m, %+.1f%%), heave swing "
+      "%.4f m -> %.4f m, period %.3f s\n",
+      mean_last, draft_archimedes, 100 * (mean_last / draft_archimedes - 1), swing_first,
+      swing_last, t[minima.back()] - t[minima[minima.size() - 2]]);
   EXPECT_NEAR(mean_last, draft_archimedes, 0.05 * draft_archimedes);
   EXPECT_LT(swing_last, 0.9 * swing_first);
 }

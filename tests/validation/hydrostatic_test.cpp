@@ -26,7 +26,8 @@ TEST(Hydrostatic, PressureMatchesRhoGDepthAndNothingLeaves) {
   const auto t = test::series_column(r.series_names, r.series, "t");
   const double settled = 0.6 * s.time.end;  // average over the last 40% of the run
   for (const auto& p : s.probes) {
-    const double got = test::mean_after(t, test::series_column(r.series_names, r.series, p.name), settled);
+    const double got =
+        test::mean_after(t, test::series_column(r.series_names, r.series, p.name), settled);
     if (p.kind == ProbeKind::Pressure) {
       const double want = rho_g * (depth - p.at[2]);
       std::printf("hydrostatic %s: z = %.3f m  p = %.2f Pa  expected %.2f Pa  error %+.2f%%\n",
@@ -48,11 +49,10 @@ TEST(Hydrostatic, PressureMatchesRhoGDepthAndNothingLeaves) {
 // the still water's depth while the sheet is in the air.
 TEST(Hydrostatic, ElevationGaugeReadsTheWaterNotASheetAboveIt) {
   const Scene s = test::load_scene(
-      "hydrostatic",
-      {"/domain/max/2=0.3", "/time/end=0.08", "/time/output_every=0.005",
-       R"(/fluid/columns=[{"min": [0, 0, 0], "max": [0.1, 0.04, 0.1]},
+      "hydrostatic", {"/domain/max/2=0.3", "/time/end=0.08", "/time/output_every=0.005",
+                      R"(/fluid/columns=[{"min": [0, 0, 0], "max": [0.1, 0.04, 0.1]},
                          {"min": [0.03, 0, 0.2], "max": [0.07, 0.04, 0.21]}])",
-       R"(/probes=[{"name": "under", "kind": "elevation", "at": [0.05, 0.02]},
+                      R"(/probes=[{"name": "under", "kind": "elevation", "at": [0.05, 0.02]},
                    {"name": "wall", "kind": "elevation", "at": [0.0, 0.02]}])"});
   RunOptions opt;
   opt.threads = 2;
@@ -63,8 +63,9 @@ TEST(Hydrostatic, ElevationGaugeReadsTheWaterNotASheetAboveIt) {
     const auto z = test::series_column(r.series_names, r.series, gauge);
     double worst = 0;
     for (std::size_t i = 0; i < z.size(); ++i) worst = std::max(worst, std::abs(z[i] - 0.1));
-    std::printf("gauge %s with a sheet 0.1 m above the water: worst |depth - 0.1| = %.4f m (%.2f dp)\n", gauge,
-                worst, worst / s.resolution.dp);
+    std::printf(
+        "gauge %s with a sheet 0.1 m above the water: worst |depth - 0.1| = %.4f m (%.2f dp)\n",
+        gauge, worst, worst / s.resolution.dp);
     EXPECT_LT(worst, 0.5 * s.resolution.dp) << gauge;  // not 0.21 m: the sheet is not the surface
   }
   EXPECT_LT(t.back(), 0.09);  // the sheet (falling 0.1 m takes 0.14 s) is still in the air

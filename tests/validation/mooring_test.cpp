@@ -121,9 +121,10 @@ TEST(Mooring, ALinePastItsBreakingStrainBreaksAndNotBefore) {
   // Released unstretched, the hanging mass overshoots to twice the static strain: 0.56.
   const RunResult holds =
       run("mooring_hanging_mass", {"/mooring/breaking_strain=0.6", "/time/end=0.5"});
-  // With a floor under it, the shelter of the broken line falls and comes to rest there.
+  // With a floor under it, the shelter of the broken line falls and comes to rest there: it
+  // lands at 2.3 m/s and bounces on the neoprene pad (restitution 0.73) for about 1.3 s.
   const RunResult breaks = run("mooring_hanging_mass", {"/mooring/breaking_strain=0.5",
-                                                        "/domain/walls=[\"z-\"]", "/time/end=1.0"});
+                                                        "/domain/walls=[\"z-\"]", "/time/end=2.0"});
   const auto z = test::series_column(breaks.series_names, breaks.series, "z");
   std::printf(
       "breaking: strain limit 0.6: %g lines broken, limit 0.5: %g broken, the shelter fell from "

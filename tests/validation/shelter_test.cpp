@@ -30,10 +30,13 @@ TEST(FixedShelter, SubmergedBoxFeelsArchimedes) {
   const Scene s = test::load_scene("submerged_box");
   const RunResult r = run("submerged_box");
   const Hull& h = s.shelter->hull;
-  const double weight_of_water = s.fluid.density * s.fluid.gravity * h.length * h.breadth * h.height;
+  const double weight_of_water =
+      s.fluid.density * s.fluid.gravity * h.length * h.breadth * h.height;
   const double fz = mean_after(r, "fz", 0.1), fx = mean_after(r, "fx", 0.1);
-  std::printf("submerged box: Fz = %.4f N, rho g V = %.4f N (%+.2f%%), Fx = %.2e N (%.3f%% of rho g V)\n", fz,
-              weight_of_water, 100 * (fz / weight_of_water - 1), fx, 100 * std::abs(fx) / weight_of_water);
+  std::printf(
+      "submerged box: Fz = %.4f N, rho g V = %.4f N (%+.2f%%), Fx = %.2e N (%.3f%% of rho g V)\n",
+      fz, weight_of_water, 100 * (fz / weight_of_water - 1), fx,
+      100 * std::abs(fx) / weight_of_water);
   EXPECT_NEAR(fz, weight_of_water, 0.03 * weight_of_water);
   EXPECT_LE(std::abs(fx), 0.01 * weight_of_water);
   EXPECT_NEAR(r.metrics.at("capacity_m3"), h.length * h.breadth * h.height, 1e-12);
@@ -49,8 +52,13 @@ ShapeResult shape(const std::string& name, const std::vector<std::string>& overr
   const std::string dir = std::string(SHELTER_BINARY_DIR) + "/validation";
   std::filesystem::create_directories(dir);
   write_file_atomic(dir + "/" + name + ".csv", series_csv(r));
-  ShapeResult s{r.metrics.at("fx_max"), r.metrics.at("fx_mean"), r.metrics.at("fx_max_star"),
-                r.metrics.at("h2"),     r.metrics.at("u2"),      r.wall_s, 0.0};
+  ShapeResult s{r.metrics.at("fx_max"),
+                r.metrics.at("fx_mean"),
+                r.metrics.at("fx_max_star"),
+                r.metrics.at("h2"),
+                r.metrics.at("u2"),
+                r.wall_s,
+                0.0};
   // The normalised force is F / (rho g H2 A_front) with A_front = B min(d, H2).
   const Scene scene = test::load_scene(name, overrides);
   // The toe gauge stands at the column's front face, where Ritter's solution holds the depth
@@ -70,17 +78,20 @@ ShapeResult shape(const std::string& name, const std::vector<std::string>& overr
   const double through_safeguard = r.metrics.at("hull_contact_impulse_x_ns");
   EXPECT_GT(through_safeguard, 0.0);
   EXPECT_LT(through_safeguard, r.metrics.at("fx_impulse_ns"));
-  EXPECT_NEAR(r.metrics.at("hull_contact_impulse_ratio"), through_safeguard / r.metrics.at("fx_impulse_ns"), 1e-12);
+  EXPECT_NEAR(r.metrics.at("hull_contact_impulse_ratio"),
+              through_safeguard / r.metrics.at("fx_impulse_ns"), 1e-12);
   const Hull& hull = scene.shelter->hull;
   const double a_front = hull.breadth * std::min(hull.height, s.h2);
   EXPECT_NEAR(s.fx_max_star, s.fx_max / (1000 * 9.81 * s.h2 * a_front), 1e-9 * s.fx_max_star);
   EXPECT_LE(s.fx_max, r.metrics.at("fx_max_raw"));
-  std::printf("%s: fx_max %.3f N, fx_mean %.3f N, fx_max* %.3f, fx_mean* %.3f, h2 %.4f m (local %.4f), "
-              "u2 %.3f m/s, toe/Ritter %.3f, through the safeguard %.1f%%, "
-              "%zu fluid + %zu wall + %zu body particles, %.1f s wall\n",
-              name.c_str(), s.fx_max, s.fx_mean, s.fx_max_star, r.metrics.at("fx_mean_star"), s.h2,
-              r.metrics.at("h2_local"), s.u2, s.toe_ritter, 100 * r.metrics.at("hull_contact_impulse_ratio"),
-              r.particles.fluid, r.particles.wall, r.particles.body, r.wall_s);
+  std::printf(
+      "%s: fx_max %.3f N, fx_mean %.3f N, fx_max* %.3f, fx_mean* %.3f, h2 %.4f m (local %.4f), "
+      "u2 %.3f m/s, toe/Ritter %.3f, through the safeguard %.1f%%, "
+      "%zu fluid + %zu wall + %zu body particles, %.1f s wall\n",
+      name.c_str(), s.fx_max, s.fx_mean, s.fx_max_star, r.metrics.at("fx_mean_star"), s.h2,
+      r.metrics.at("h2_local"), s.u2, s.toe_ritter,
+      100 * r.metrics.at("hull_contact_impulse_ratio"), r.particles.fluid, r.particles.wall,
+      r.particles.body, r.wall_s);
   return s;
 }
 
@@ -105,13 +116,15 @@ TEST(FixedShelter, QuickPresetsStreamlineBelowRectangularAndRefinement) {
   }
   EXPECT_LT(stream.fx_max, rect.fx_max);
   EXPECT_LT(stream.fx_mean, 0.75 * rect.fx_mean);
-  std::printf("ordering (fx_mean): rect %.3f, trap %.3f, stream %.3f N\n", rect.fx_mean, trap.fx_mean,
-              stream.fx_mean);
+  std::printf("ordering (fx_mean): rect %.3f, trap %.3f, stream %.3f N\n", rect.fx_mean,
+              trap.fx_mean, stream.fx_mean);
 
-  const ShapeResult fine = shape("paper_rect_fixed_quick", {"/resolution/dp=0.02", "/resolution/dp_body=0.008"});
+  const ShapeResult fine =
+      shape("paper_rect_fixed_quick", {"/resolution/dp=0.02", "/resolution/dp_body=0.008"});
   const double change = (fine.fx_max - rect.fx_max) / fine.fx_max;
-  std::printf("rect fx_max: dp 0.025 -> %.3f N (%.1f s), dp 0.02 -> %.3f N (%.1f s), change %+.1f%%\n",
-              rect.fx_max, rect.wall_s, fine.fx_max, fine.wall_s, 100 * change);
+  std::printf(
+      "rect fx_max: dp 0.025 -> %.3f N (%.1f s), dp 0.02 -> %.3f N (%.1f s), change %+.1f%%\n",
+      rect.fx_max, rect.wall_s, fine.fx_max, fine.wall_s, 100 * change);
   EXPECT_GT(fine.fx_mean, 0.0);
   EXPECT_LT(std::abs(change), 0.5);  // same physics at both resolutions: not a factor apart
 }
