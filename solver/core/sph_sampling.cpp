@@ -5,23 +5,28 @@
 
 namespace shelter {
 
-double fluid_fraction(const SimState& st, const Eigen::Vector3d& x) {
+namespace {
+
+/// Kernel-weighted volume sum_b (m_b / rho_b) W(x - x_b) over one particle set and its grid.
+template <class Particles>
+double volume_sum(const SimState& st, const CellGrid& grid, const Particles& p,
+                  const Eigen::Vector3d& x) {
   double sum = 0;
-  const auto& f = st.fluid;
-  st.fluid_grid.for_each_near(x, st.kernel.support(), f.pos,
-                              [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
-                                sum += f.mass / f.rho[j] * st.kernel.value(std::sqrt(r2));
-                              });
+  grid.for_each_near(x, st.kernel.support(), p.pos,
+                     [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
+                       sum += p.mass / p.rho[j] * st.kernel.value(std::sqrt(r2));
+                     });
   return sum;
 }
 
+}  // namespace
+
+double fluid_fraction(const SimState& st, const Eigen::Vector3d& x) {
+  return volume_sum(st, st.fluid_grid, st.fluid, x);
+}
+
 double water_fraction(const SimState& st, const Eigen::Vector3d& x) {
-  double in_wall = 0;
-  const auto& w = st.wall;
-  st.wall_grid.for_each_near(x, st.kernel.support(), w.pos,
-                             [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
-                               in_wall += w.mass / w.rho[j] * st.kernel.value(std::sqrt(r2));
-                             });
+  const double in_wall = volume_sum(st, st.wall_grid, st.wall, x);
   return fluid_fraction(st, x) / std::max(1.0 - in_wall, 0.1);
 }
 

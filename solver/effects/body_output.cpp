@@ -52,7 +52,7 @@ void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& 
   metrics["capacity_m3"] = geometry_.volume();
   if (t.empty()) return;
   // Peaks are read from the force as a dynamometer of kFilterS response would see it: a
-  // centred moving average. The raw WCSPH force carries acoustic spikes one step long.
+  // centred moving average of the interval-mean samples (fx_max_raw: their unfiltered peak).
   const auto fx = moving_average(t, fx_raw, kFilterS);
   const auto sx = moving_average(t, sx_raw, kFilterS), sy = moving_average(t, sy_raw, kFilterS);
   double fx_max_raw = -1e300;
