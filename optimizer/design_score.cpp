@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <string>
+#include <vector>
 
 namespace shelter {
 
@@ -13,39 +16,58 @@ std::optional<double> metric(const std::map<std::string, double>& metrics, const
   return it->second;
 }
 
+// The metrics the solver's summary holds that a study may optimise or constrain (docs/solver.md,
+// "Metrics"). The accelerations come per axis and per low-pass cut-off (rigid_body_6dof).
 constexpr const char* kKnownMetrics[] = {"fx_max",
                                          "fx_mean",
                                          "fx_max_star",
                                          "fx_mean_star",
                                          "fx_max_raw",
+                                         "fx_impulse_ns",
+                                         "hull_contact_impulse_ratio",
                                          "support_max",
                                          "support_mean",
                                          "support_max_star",
                                          "support_mean_star",
-                                         "ax_max_g",
                                          "roll_max_deg",
                                          "pitch_max_deg",
+                                         "yaw_max_deg",
+                                         "roll_mean_deg",
+                                         "pitch_mean_deg",
                                          "capacity_m3",
                                          "h2",
                                          "u2",
+                                         "h2_local",
+                                         "u2_local",
                                          "a_front_m2",
                                          "impact_start_s",
                                          "tension_max",
+                                         "anchor_tension_max",
                                          "lines_broken",
                                          "front_x_max",
                                          "front_x_final"};
 
+constexpr const char* kAccelAxes[] = {"ax", "ay", "az"};
+constexpr const char* kAccelReadings[] = {"_max_g", "_max_g_5hz", "_max_g_20hz", "_max_g_raw"};
+
+std::vector<std::string> known_metrics() {
+  std::vector<std::string> names(std::begin(kKnownMetrics), std::end(kKnownMetrics));
+  for (const char* axis : kAccelAxes)
+    for (const char* reading : kAccelReadings) names.push_back(std::string(axis) + reading);
+  return names;
+}
+
 }  // namespace
 
 bool is_known_metric(const std::string& metric) {
-  for (const char* m : kKnownMetrics)
+  for (const auto& m : known_metrics())
     if (metric == m) return true;
   return false;
 }
 
 std::string known_metric_names() {
   std::string s;
-  for (const char* m : kKnownMetrics) s += (s.empty() ? "" : ", ") + std::string(m);
+  for (const auto& m : known_metrics()) s += (s.empty() ? "" : ", ") + m;
   return s;
 }
 

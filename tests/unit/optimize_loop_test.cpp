@@ -8,9 +8,13 @@
 
 #include <atomic>
 #include <cmath>
+#include <map>
+#include <string>
 
+#include "design_score.h"
 #include "optimize_spec.h"
 #include "optimize_study.h"
+#include "scene/scene_json.h"
 #include "support/cli_store_support.h"
 #include "support/test_support.h"
 
@@ -304,6 +308,44 @@ TEST(OptimizeLoop, TheFirstDesignAskedForIsTheInitialDesignWhoseSceneTheCostCapJ
   EXPECT_EQ(study.initial_scenes[0].scene.dump(), search.resolved.dump());
   // What is stored and re-parsed to run is a fixed point: the same hash again.
   EXPECT_EQ(shelter::parse_scene(search.resolved).hash, search.scene.hash);
+}
+
+}  // namespace
+
+namespace {
+
+// A study may constrain every motion the solver reports (issue 13): the list of metrics a study
+// may name once lacked sway, heave and the mean angles, so the occupant bounds could not be set.
+// A real run of a free shelter on dry ground reports them; each must be accepted by name.
+TEST(OptimizeSpec, EveryMotionMetricAFreeShelterReportsMayBeConstrained) {
+  const auto r = shelter::test::run_preset("shelter_on_ground", {"/time/end=0.05"});
+  int motions = 0;
+  for (const auto& [name, value] : r.metrics) {
+    const bool motion =
+        name.find("_max_g") != std::string::npos || name.find("_deg") != std::string::npos;
+    if (!motion) continue;
+    ++motions;
+    EXPECT_TRUE(shelter::is_known_metric(name)) << name;
+  }
+  EXPECT_GE(motions, 3 * 4 + 5);  // 3 axes x 4 readings; roll, pitch, yaw max; roll, pitch mean
+  EXPECT_FALSE(shelter::is_known_metric("az_max_g_7hz"));
+}
+
+// The shipped moored optimisation asks the seed's occupant bounds (seed section 5.1): sway and
+// heave at most 0.2 g, roll at most 3 degrees, mean pitch at most 4 degrees, and no bound on
+// surge, which the seed's own shelter has dominant.
+TEST(ShippedOptimizeStudies, TheMooredStudyBoundsSwayHeaveRollAndMeanPitchButNotSurge) {
+  const auto doc = shelter::read_json_file(std::string(SHELTER_SCENES_DIR) +
+                                           "/../optimize_streamline.study.json");
+  const auto spec = shelter::parse_optimize_spec(doc);
+  std::map<std::string, double> upper;
+  for (const auto& c : spec.constraints)
+    if (c.upper) upper[c.metric] = c.limit;
+  EXPECT_EQ(upper.count("ax_max_g"), 0u);
+  EXPECT_DOUBLE_EQ(upper["ay_max_g"], 0.2);
+  EXPECT_DOUBLE_EQ(upper["az_max_g"], 0.2);
+  EXPECT_DOUBLE_EQ(upper["roll_max_deg"], 3.0);
+  EXPECT_DOUBLE_EQ(upper["pitch_mean_deg"], 4.0);
 }
 
 }  // namespace
