@@ -93,6 +93,18 @@ void moored_vs_fixed(Builder& b) {
         std::string("fx_max: 4-point elastic about 50% below fixed (") + shape + ")",
         b.term("moored", shape, kFour.holding, kFour.line, "fx_max"),
         b.term("fixed", shape, "fixed", "", "fx_max"), 50, Claim::About));
+    // The seed's experiment read the moored shelter's force on dynamometers in its lines (§4.1)
+    // and the fixed one's on the jig that held it: the load to the ground in both cases.
+    b.add(check_reduction(std::string("support_mean (load to the ground, as the seed's "
+                                      "dynamometers): 4-point elastic about 35% below fixed (") +
+                              shape + ")",
+                          b.term("moored", shape, kFour.holding, kFour.line, "support_mean"),
+                          b.term("fixed", shape, "fixed", "", "support_mean"), 35, Claim::About));
+    b.add(check_reduction(std::string("support_max (load to the ground, as the seed's "
+                                      "dynamometers): 4-point elastic about 50% below fixed (") +
+                              shape + ")",
+                          b.term("moored", shape, kFour.holding, kFour.line, "support_max"),
+                          b.term("fixed", shape, "fixed", "", "support_max"), 50, Claim::About));
   }
 }
 

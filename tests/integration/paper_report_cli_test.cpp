@@ -88,7 +88,9 @@ TEST(PaperReport, KnownStoreGivesEachStatementItsVerdictAndNumbers) {
 
   // 3: the peak 50% lower agrees, the mean only 5% lower disagrees with the seed's 35%.
   EXPECT_EQ(statement_line(out, 3).find("3  disagrees"), 0u) << out;
-  EXPECT_NE(statement_line(out, 3).find("12 checks: 6 agree, 6 disagree, 0 inconclusive"),
+  // Beside the fluid force, the load to the ground (the seed's dynamometers): the fixture's
+  // support_max is 0.6 fx_max, so its reductions are the peak's; it stores no support_mean.
+  EXPECT_NE(statement_line(out, 3).find("24 checks: 12 agree, 6 disagree, 6 inconclusive"),
             std::string::npos)
       << out;
   const std::string mean =
@@ -103,6 +105,14 @@ TEST(PaperReport, KnownStoreGivesEachStatementItsVerdictAndNumbers) {
       check_line(out, {"column 0.133 m", "fx_max: 4-point elastic about 50%", "(streamline)"});
   EXPECT_TRUE(starts_with_verdict(peak, "agrees")) << peak;
   EXPECT_NE(peak.find("reduction 50% (moored 2 N against fixed 4 N)"), std::string::npos) << peak;
+  const std::string ground = check_line(
+      out, {"column 0.133 m", "support_max (load to the ground", "about 50%", "(streamline)"});
+  EXPECT_TRUE(starts_with_verdict(ground, "agrees")) << ground;
+  EXPECT_NE(ground.find("reduction 50% (moored 1.2 N against fixed 2.4 N)"), std::string::npos)
+      << ground;
+  const std::string ground_mean =
+      check_line(out, {"column 0.200 m", "support_mean (load to the ground", "(trapezoid)"});
+  EXPECT_TRUE(starts_with_verdict(ground_mean, "inconclusive")) << ground_mean;
 
   // 4: everything there agrees, but the mean pitch is not a stored metric: inconclusive.
   EXPECT_EQ(statement_line(out, 4).find("4  inconclusive"), 0u) << out;
