@@ -1,5 +1,6 @@
 #include "core/particles.h"
 
+#include <sstream>
 #include <type_traits>
 
 namespace shelter {
@@ -46,6 +47,13 @@ std::size_t WallParticles::bytes() const {
   return pos.capacity() * sizeof(Eigen::Vector3d) +
          (p.capacity() + rho.capacity()) * sizeof(double) +
          (vel.capacity() + motion.capacity() + accel.capacity()) * sizeof(Eigen::Vector3d);
+}
+
+std::string describe_fluid_particle(const FluidParticles& f, std::size_t i) {
+  std::ostringstream m;
+  m << "fluid particle " << i << " of " << f.size() << " at (" << f.pos[i].x() << ", "
+    << f.pos[i].y() << ", " << f.pos[i].z() << ") m";
+  return m.str();
 }
 
 }  // namespace shelter

@@ -2,6 +2,7 @@
 /// Particle storage in structure-of-arrays form with named fields (STYLE 9).
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace shelter {
@@ -42,6 +43,10 @@ struct FluidParticles {
   /// Bytes held per particle by the fields above.
   static std::size_t bytes_per_particle();
 };
+
+/// "fluid particle 12 of 5120 at (x, y, z) m": names a particle in a failure reason (the index
+/// is this step's cell order; the position is what identifies it to a user).
+std::string describe_fluid_particle(const FluidParticles& f, std::size_t i);
 
 /// Fixed boundary particles (walls and obstacles); pressure set from the fluid each step.
 struct WallParticles {

@@ -19,7 +19,7 @@ void NeighbourGrid::init(SimState& st) {
 void NeighbourGrid::run(Stage, SimState& st) {
   const auto& pos = st.fluid.pos;
   std::size_t through_wall = 0;
-  std::string wall_name;
+  std::string wall_name, first;
   const std::size_t removed = remove_fluid_if(st.fluid, keep_, [&](std::size_t i) {
     bool outside = false;
     for (int a = 0; a < 3; ++a) {
@@ -33,8 +33,10 @@ void NeighbourGrid::run(Stage, SimState& st) {
           outside = true;
         } else if (depth > tolerance_) {
           // Past the wall face by more than half a spacing: inside the wall layers.
-          ++through_wall;
-          wall_name = face_name(Face{a, upper});
+          if (through_wall++ == 0) {
+            wall_name = face_name(Face{a, upper});
+            first = describe_fluid_particle(st.fluid, i);
+          }
           return true;
         }
       }
@@ -44,7 +46,8 @@ void NeighbourGrid::run(Stage, SimState& st) {
   st.left_domain += removed - through_wall;
   st.leaked += through_wall;
   if (through_wall)
-    st.fail(std::to_string(through_wall) + " fluid particle(s) crossed the wall " + wall_name);
+    st.fail(std::to_string(through_wall) + " fluid particle(s) crossed the wall " + wall_name +
+            ": the position of " + first + " lies past its face");
   sort_fluid(st);
 }
 
