@@ -6,7 +6,11 @@
 namespace shelter {
 
 TimeIntegrationVerlet::TimeIntegrationVerlet(const Scene& s)
-    : cfl_(s.resolution.cfl), nu_(s.fluid.viscosity), t_end_(s.time.end), periodic_(s.domain.periodic) {
+    : cfl_(s.resolution.cfl),
+      nu_(s.fluid.viscosity),
+      t_end_(s.time.end),
+      fixed_dt_(s.resolution.fixed_dt),
+      periodic_(s.domain.periodic) {
   for (int a = 0; a < 3; ++a) {
     lo_[a] = s.domain.box.min[a];
     len_[a] = s.domain.box.max[a] - s.domain.box.min[a];
@@ -32,8 +36,9 @@ void TimeIntegrationVerlet::advance(SimState& st) {
     maxima(st);
     first_ = false;
   }
-  st.dt = std::min(stable_dt(st.kernel.h(), st.eos.c0(), st.vmax, st.amax, cfl_, nu_),
-                   std::max(t_end_ - st.t, 1e-12));
+  const double dt_wanted =
+      fixed_dt_ ? *fixed_dt_ : stable_dt(st.kernel.h(), st.eos.c0(), st.vmax, st.amax, cfl_, nu_);
+  st.dt = std::min(dt_wanted, std::max(t_end_ - st.t, 1e-12));
   const double dt = st.dt;
   const long n = static_cast<long>(f.size());
   f.acc_prev.swap(f.acc);
@@ -78,8 +83,17 @@ void TimeIntegrationVerlet::maxima(SimState& st) const {
     a2max = std::max(a2max, a2);
   }
   if (!finite) {
-    st.fail("non-finite fluid velocity, acceleration or density");
-    return;
+    // Name the first particle and field that went wrong (a serial pass, on failure only).
+    for (long i = 0; i < n; ++i) {
+      const char* field = !std::isfinite(f.vel[i].squaredNorm())   ? "velocity"
+                          : !std::isfinite(f.acc[i].squaredNorm()) ? "acceleration"
+                          : !std::isfinite(f.rho[i])               ? "density"
+                                                                   : nullptr;
+      if (field)
+        return st.fail(std::string("non-finite fluid ") + field + " at " +
+                       describe_fluid_particle(f, static_cast<std::size_t>(i)));
+    }
+    return st.fail("non-finite fluid velocity, acceleration or density");
   }
   st.vmax = std::sqrt(v2max);
   st.amax = std::sqrt(a2max);

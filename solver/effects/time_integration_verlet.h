@@ -2,7 +2,9 @@
 /// Velocity-Verlet time integration of the fluid with one force evaluation per step
 /// (Verlet 1967; predictor form as in Monaghan 2005, Rep. Prog. Phys. 68, §9.1), and the
 /// variable time step dt = CFL min(h / (c0 + v_max), sqrt(h / a_max)) with the viscous limit
-/// 0.125 h^2 / nu (Morris, Fox & Zhu 1997, Eqs. 23-24).
+/// 0.125 h^2 / nu (Morris, Fox & Zhu 1997, Eqs. 23-24), or the scene's expert `fixed_dt`.
+#include <optional>
+
 #include "effects/effect.h"
 #include "scene/scene.h"
 
@@ -26,6 +28,7 @@ class TimeIntegrationVerlet : public Effect {
   void correct(SimState& st) const;
   void maxima(SimState& st) const;
   double cfl_, nu_, t_end_;
+  std::optional<double> fixed_dt_;  // expert override of the stable step
   bool first_ = true;
   Eigen::Vector3d lo_, len_;
   std::array<bool, 3> periodic_;

@@ -47,9 +47,15 @@ bool is_outflow(const Scene& s, int axis, bool upper) {
 double sound_speed(const Scene& s) {
   if (s.fluid.sound_speed) return *s.fluid.sound_speed;
   double hmax = s.fluid.still_water_depth.value_or(0.0);
-  for (const auto& c : s.fluid.columns) hmax = std::max(hmax, c.max[2] - s.domain.box.min[2]);
+  double vmax = 0;  // a column thrown at a speed sets the expected flow speed as well
+  for (const auto& c : s.fluid.columns) {
+    hmax = std::max(hmax, c.max[2] - s.domain.box.min[2]);
+    vmax = std::max(vmax, std::sqrt(c.velocity[0] * c.velocity[0] + c.velocity[1] * c.velocity[1] +
+                                    c.velocity[2] * c.velocity[2]));
+  }
   const double g = std::max(s.fluid.gravity, 1e-12);
-  return std::max(10.0 * std::sqrt(2.0 * g * hmax), 1e-6);
+  // c0 = 10 times the largest expected speed keeps density variations near 1% (Monaghan 1994).
+  return std::max(10.0 * std::max(std::sqrt(2.0 * g * hmax), vmax), 1e-6);
 }
 
 int boundary_layers(const Scene& s) {
@@ -102,6 +108,11 @@ void build_particles(const Scene& s, SimState& st) {
     const double depth = std::max(0.0, local_top - fluid[i].z());
     st.fluid.pos[i] = fluid[i];
     st.fluid.rho[i] = st.eos.density(rho0 * s.fluid.gravity * depth);
+    for (const auto& c : s.fluid.columns)
+      if (in_box(fluid[i], c)) {
+        st.fluid.vel[i] = Eigen::Vector3d(c.velocity[0], c.velocity[1], c.velocity[2]);
+        break;
+      }
   }
   st.initial_fluid = fluid.size();
 

@@ -31,6 +31,11 @@ struct Domain {
   bool no_slip = false;            ///< walls: false = free slip (the seed's), true = no slip
 };
 
+/// An initial water column: a box of water at rest, or thrown at a uniform velocity.
+struct WaterColumn : Box {
+  Vec3d velocity{0, 0, 0};  ///< initial velocity of its particles (m/s); default at rest
+};
+
 /// The fluid and its numerical scheme.
 struct Fluid {
   double density = 1000.0;                ///< rho0 (kg/m^3)
@@ -39,7 +44,7 @@ struct Fluid {
   double artificial_viscosity = 0.02;     ///< Monaghan alpha; 0 = off
   double density_diffusion = 0.1;         ///< delta-SPH coefficient; 0 = off
   std::optional<double> sound_speed;      ///< c0 (m/s); unset = 10 x sqrt(2 g H_max)
-  std::vector<Box> columns;               ///< initial water columns
+  std::vector<WaterColumn> columns;       ///< initial water columns
   std::optional<double> still_water_depth;  ///< optional layer over the whole floor (m)
   double gravity = 9.81;                  ///< g (m/s^2), acting in -z
 };
@@ -50,6 +55,9 @@ struct Resolution {
   std::optional<double> dp_body;     ///< body surface spacing (m); unset = dp
   double h_over_dp = 1.3;            ///< smoothing length ratio h/dp
   double cfl = 0.2;                  ///< Courant number
+  /// Expert override: a fixed fluid time step (s) in place of the CFL-limited one; unset =
+  /// adaptive. Past the stable step the health checks end the run unstable.
+  std::optional<double> fixed_dt;
   /// Arithmetic of the fluid pair loop: "single" (float sums, the default) or "double".
   std::string precision = "single";
 };

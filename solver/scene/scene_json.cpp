@@ -47,6 +47,14 @@ void read_box(JsonReader& r, const json& j, const std::string& path, Box& box) {
                                                       " <= " + fmt(box.min[a]) + ")");
 }
 
+void read_column(JsonReader& r, const json& j, const std::string& path, WaterColumn& c) {
+  if (!r.object(j, path, {"min", "max", "velocity"})) return;
+  json box = j;
+  box.erase("velocity");
+  read_box(r, box, path, c);
+  if (j.contains("velocity")) r.vec(j["velocity"], path + "/velocity", 3, c.velocity);
+}
+
 bool inside(const Box& inner, const Box& outer) {
   const double tol = 1e-9;
   for (int a = 0; a < 3; ++a)
@@ -142,16 +150,16 @@ void read_fluid(JsonReader& r, const json& j, Scene& s) {
   if (const json* cols = r.array(j, "columns", path)) {
     f.columns.clear();
     for (std::size_t i = 0; i < cols->size(); ++i) {
-      Box b;
-      read_box(r, (*cols)[i], path + "/columns/" + std::to_string(i), b);
-      f.columns.push_back(b);
+      WaterColumn c;
+      read_column(r, (*cols)[i], path + "/columns/" + std::to_string(i), c);
+      f.columns.push_back(c);
     }
   }
 }
 
 void read_resolution(JsonReader& r, const json& j, Scene& s) {
   const std::string path = "/resolution";
-  if (!r.object(j, path, {"dp", "dp_body", "h_over_dp", "cfl", "precision"})) return;
+  if (!r.object(j, path, {"dp", "dp_body", "h_over_dp", "cfl", "precision", "fixed_dt"})) return;
   Resolution& res = s.resolution;
   if (r.number(j, "dp", path, res.dp)) r.positive(res.dp, path + "/dp");
   if (r.nullable_number(j, "dp_body", path, res.dp_body) && res.dp_body)
@@ -159,6 +167,8 @@ void read_resolution(JsonReader& r, const json& j, Scene& s) {
   if (r.number(j, "h_over_dp", path, res.h_over_dp))
     r.in_range(res.h_over_dp, 1.0, 3.0, false, path + "/h_over_dp");
   if (r.number(j, "cfl", path, res.cfl)) r.in_range(res.cfl, 0.0, 0.5, true, path + "/cfl");
+  if (r.nullable_number(j, "fixed_dt", path, res.fixed_dt) && res.fixed_dt)
+    r.positive(*res.fixed_dt, path + "/fixed_dt");
   if (r.string(j, "precision", path, res.precision) && res.precision != "single" && res.precision != "double")
     r.fail(path + "/precision", "must be \"single\" or \"double\" (got \"" + res.precision + "\")");
 }
@@ -500,7 +510,12 @@ json scene_to_json(const Scene& s) {
   for (int a = 0; a < 3; ++a)
     if (s.domain.periodic[a]) periodic.push_back(std::string(1, kAxes[a]));
   json columns = json::array();
-  for (const auto& c : s.fluid.columns) columns.push_back(box_json(c));
+  for (const auto& c : s.fluid.columns) {
+    json cj = box_json(c);
+    // Written only when set, so a scene of columns at rest keeps the hash it always had.
+    if (c.velocity != Vec3d{0, 0, 0}) cj["velocity"] = c.velocity;
+    columns.push_back(cj);
+  }
   json obstacles = json::array();
   for (const auto& o : s.obstacles) obstacles.push_back(box_json(o));
   json probes = json::array();
@@ -545,6 +560,8 @@ json scene_to_json(const Scene& s) {
        {{"end", s.time.end}, {"output_every", s.time.output_every}, {"max_wall_s", s.time.max_wall_s}}},
       {"output", {{"vtk_every", s.output.vtk_every}}},
   };
+  // The expert override is written only when set: scenes without it keep their hashes.
+  if (s.resolution.fixed_dt) out["resolution"]["fixed_dt"] = *s.resolution.fixed_dt;
   if (s.shelter) {
     const Shelter& sh = *s.shelter;
     auto end = [](const HullEnd& e) { return json{{"length", e.length}, {"exponent", e.exponent}}; };
