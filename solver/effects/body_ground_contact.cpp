@@ -10,15 +10,19 @@ BodyGroundContact::BodyGroundContact(const Scene& s)
   const HullGeometry g(s.shelter->hull);
   const Hull& h = s.shelter->hull;
   const Eigen::Vector3d c = g.centroid();
-  // A 7 x 3 grid over the keel, from the bow's toe to the stern's heel.
+  // A 7 x 3 grid over the keel, from the bow's toe to the stern's heel, and the same over the
+  // deck: a hull that capsizes lands on its deck or on the edges of its sides, which a keel-only
+  // contact let fall through the floor (issue 14, hard case 3). Upright, only the keel touches.
   const double x0 = g.bow_x(0), x1 = g.stern_x(0);
-  for (int i = 0; i < 7; ++i)
-    for (int j = 0; j < 3; ++j)
-      points_.push_back(
-          Eigen::Vector3d(x0 + (x1 - x0) * i / 6.0, -0.5 * h.breadth + h.breadth * j / 2.0, 0.0) -
-          c);
+  for (const double z : {0.0, h.height}) {
+    const double a = g.bow_x(z), b = g.stern_x(z);
+    for (int i = 0; i < 7; ++i)
+      for (int j = 0; j < 3; ++j)
+        points_.push_back(
+            Eigen::Vector3d(a + (b - a) * i / 6.0, -0.5 * h.breadth + h.breadth * j / 2.0, z) - c);
+  }
   shear_.assign(points_.size(), Eigen::Vector3d::Zero());
-  const double n = static_cast<double>(points_.size());
+  const double n = static_cast<double>(kKeelPoints);
   const GroundContact& pad = s.shelter->ground_contact;
   const double keel_area = std::abs(x1 - x0) * h.breadth;
   kn_ = pad.modulus * keel_area / pad.thickness / n;
@@ -29,7 +33,7 @@ BodyGroundContact::BodyGroundContact(const Scene& s)
 
 double BodyGroundContact::stiffest_frequency(const RigidBody& body) const {
   // All points in contact; rocking about a keel edge is at most sqrt(3) times stiffer.
-  return std::sqrt(3.0 * kn_ * points_.size() / body.mass);
+  return std::sqrt(3.0 * kn_ * kKeelPoints / body.mass);
 }
 
 void BodyGroundContact::add_load(const RigidBody& body, double dt, Eigen::Vector3d& force,

@@ -1,5 +1,6 @@
 #pragma once
-/// Body-ground contact: spring-dashpots at points of the keel against the floor. The normal
+/// Body-ground contact: spring-dashpots at points of the keel (and of the deck, for a hull that
+/// capsizes) against the floor. The normal
 /// springs are an elastomeric pad between keel and ground (scene /shelter/ground_contact;
 /// default neoprene, E = 5 MPa, 5 mm), a layer of stiffness E A / t over the keel area A
 /// (the compression stiffness E_c A / t of a rubber layer, Gent (ed.) 2001, Engineering with
@@ -32,6 +33,8 @@ class BodyGroundContact : public Effect, public BodyLoad {
 
   /// Poisson ratio in the shear spring and dashpot ratios.
   static constexpr double kPoisson = 0.3;
+  /// Contact points on the keel (a 7 x 3 grid); the deck has as many more.
+  static constexpr int kKeelPoints = 21;
 
  private:
   std::vector<Eigen::Vector3d>
