@@ -1,6 +1,6 @@
 #pragma once
 /// Body-ground contact: spring-dashpots at points of the keel (and of the deck, for a hull that
-/// capsizes) against the floor. The normal
+/// capsizes) against the floor and every other wall face of the domain. The normal
 /// springs are an elastomeric pad between keel and ground (scene /shelter/ground_contact;
 /// default neoprene, E = 5 MPa, 5 mm), a layer of stiffness E A / t over the keel area A
 /// (the compression stiffness E_c A / t of a rubber layer, Gent (ed.) 2001, Engineering with
@@ -20,7 +20,7 @@
 
 namespace shelter {
 
-/// Contact of the keel with the domain floor.
+/// Contact of the hull with the domain floor and walls.
 class BodyGroundContact : public Effect, public BodyLoad {
  public:
   /// Reads the hull, its mass, the floor and the friction coefficient.
@@ -39,8 +39,15 @@ class BodyGroundContact : public Effect, public BodyLoad {
  private:
   std::vector<Eigen::Vector3d>
       points_;  // contact points relative to the centre of gravity, body axes
-  std::vector<Eigen::Vector3d> shear_;  // tangential spring extension per point
-  double floor_, mu_, kn_, cn_, kt_, ct_;
+  /// A wall face: points with sign * (at - x[axis]) > 0 are inside it.
+  struct Plane {
+    int axis;
+    double sign;  // +1 for a min face (its normal into the domain is +axis), -1 for a max face
+    double at;
+  };
+  std::vector<Plane> walls_;            // the floor first, then the other wall faces
+  std::vector<Eigen::Vector3d> shear_;  // tangential spring extension per wall and point
+  double mu_, kn_, cn_, kt_, ct_;
   bool carries_support_;
 };
 
