@@ -1,5 +1,5 @@
 # Tests by label: unit (seconds), validation (physics against reference data), integration
-# (the CLI as a user runs it). `make test` runs every label.
+# (the CLI as a user runs it), stability (hard cases). `make test` runs every label.
 include(GoogleTest)
 
 set(SHELTER_TEST_DEFS SHELTER_REFERENCE_DIR="${SHELTER_REFERENCE_DIR}"
@@ -38,6 +38,13 @@ shelter_test(validation_tests validation
   validation/mooring_lines_test.cpp
   validation/mooring_test.cpp
   validation/precision_test.cpp)
+
+# The hard cases of issue 14: scenes that break naive solvers, each with the outcome it must
+# reach (docs/hard-cases.md).
+shelter_test(stability_tests stability
+  stability/hard_cases_test.cpp)
+target_compile_definitions(stability_tests PRIVATE
+                           SHELTER_HARD_CASES_DIR="${CMAKE_SOURCE_DIR}/studies/hard_cases")
 
 shelter_test(integration_tests integration
   integration/cli_run_test.cpp)
