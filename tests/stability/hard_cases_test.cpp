@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "core/hull_geometry.h"
+#include "core/mooring_layout.h"
 #include "effects/health_check.h"
 #include "run/simulation.h"
 #include "scene/scene_json.h"
@@ -53,6 +54,7 @@ struct Checked {
   RunResult result;
   Watch watch;
   double wall_s = 0;
+  std::string scene;  // its name
 };
 
 /// Mechanical energy the run can account for: fluid kinetic + potential, and the shelter's
@@ -158,7 +160,7 @@ Checked run_checked(const Scene& s, int threads = omp_get_max_threads()) {
     }
   }
   if (!finished) r = sim.finish();
-  Checked c{std::move(r), std::move(w), 0};
+  Checked c{std::move(r), std::move(w), 0, s.name};
   c.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return c;
 }
@@ -182,6 +184,15 @@ void expect_finite_outputs(const RunResult& r) {
 void expect_healthy(const Checked& c, double energy_tolerance) {
   const RunResult& r = c.result;
   const Watch& w = c.watch;
+  char density[64] = "no fluid";
+  if (w.rho_min <= w.rho_max)
+    std::snprintf(density, sizeof density, "[%.4f, %.4f]", w.rho_min, w.rho_max);
+  std::printf(
+      "  health (%s, %ld steps): energy above E0 + W by %.3g of E0 at most, |R^T R - I| %.2g, "
+      "rho/rho0 in %s, %zu particle-steps past a wall, %zu inside the hull, hull %.2g m into a "
+      "wall, %ld mass mismatches\n",
+      c.scene.c_str(), w.steps, w.energy_excess, w.rotation_error, density, w.past_wall,
+      w.inside_hull, w.hull_past_wall, w.mass_mismatch);
   expect_finite_outputs(r);
   EXPECT_EQ(w.mass_mismatch, 0) << "steps where the fluid particles did not add up";
   EXPECT_EQ(r.particles.fluid_final + r.particles.removed_by_outflow + r.particles.left_domain +
@@ -224,7 +235,51 @@ Eigen::Matrix3d from_roll_pitch_yaw_deg(double roll, double pitch, double yaw) {
 // above E0 + W by at most that.
 constexpr double kEnergyTolerance = 0.01;
 
-// 1. Stiff mooring: the solid sub-step follows the stiffest line; tension = k x stretch.
+/// How one mooring line's fairlead tension follows k x its stretch (the chord from its fairlead,
+/// placed by the series' pose of the hull, to its anchor, minus the line's length).
+struct LineFit {
+  double slope = 0;    // least-squares T / (k stretch) over the taut samples
+  int taut = 0;        // samples where both exceed the threshold
+  double largest = 0;  // largest tension over the samples from t_from
+};
+
+std::vector<LineFit> tension_against_stretch(const Scene& s, const RunResult& r, double threshold,
+                                             double t_from) {
+  const auto t = column(r, "t"), x = column(r, "x"), y = column(r, "y"), z = column(r, "z");
+  const auto roll = column(r, "roll"), pitch = column(r, "pitch"), yaw = column(r, "yaw");
+  const Eigen::Vector3d cog_local = HullGeometry(s.shelter->hull).centroid();
+  const double k = s.mooring->stiffness;
+  std::vector<LineFit> fits;
+  const auto lines = mooring_anchorages(s);
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    const auto tension = column(r, "tension_" + std::to_string(l + 1));
+    double num = 0, den = 0;
+    LineFit fit;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < t_from) continue;
+      const Eigen::Vector3d fairlead =
+          Eigen::Vector3d(x[i], y[i], z[i]) +
+          from_roll_pitch_yaw_deg(roll[i], pitch[i], yaw[i]) * (lines[l].fairlead_body - cog_local);
+      const double spring = k * ((fairlead - lines[l].anchor).norm() - s.mooring->line_length);
+      fit.largest = std::max(fit.largest, tension[i]);
+      if (spring > threshold && tension[i] > threshold) {
+        num += tension[i] * spring;
+        den += spring * spring;
+        ++fit.taut;
+      }
+    }
+    fit.slope = den > 0 ? num / den : 0;
+    fits.push_back(fit);
+  }
+  return fits;
+}
+
+double substeps_per_step(const RunResult& r) {
+  return r.metrics.at("solid_substeps") / r.steps;
+}
+
+// 1. Stiff mooring: the solid sub-step follows the stiffest line; tension = k x stretch. In air
+// (exact: a steady pull on four straight lines) at 1, 100 and 1000 times the seed's stiffness.
 TEST(HardCases, StiffMooringAdaptsItsSubStepAndItsTensionFollowsTheStretch) {
   struct Trial {
     double factor;
@@ -238,58 +293,33 @@ TEST(HardCases, StiffMooringAdaptsItsSubStepAndItsTensionFollowsTheStretch) {
                                        {"/mooring/stiffness=" + std::to_string(k),
                                         "/shelter/applied_force/1=" + std::to_string(pull)}))});
   }
-  const Scene s = hard_case("stiff_mooring");
-  const double per_step_base =
-      trials[0].run.result.metrics.at("solid_substeps") / trials[0].run.result.steps;
+  const double per_step_base = substeps_per_step(trials[0].run.result);
   for (const Trial& tr : trials) {
     const RunResult& r = tr.run.result;
     ASSERT_EQ(r.status, RunStatus::Ok) << r.reason;
     expect_healthy(tr.run, kEnergyTolerance);
     const double k = 298.0 * tr.factor, pull = 1.192 * tr.factor;
-    const double per_step = r.metrics.at("solid_substeps") / r.steps;
-    // Each line's tension against k (chord - length), both averaged over the last 0.1 s (both
-    // are linear in the motion, so any window gives the same ratio when T = k x stretch).
+    const Scene s = hard_case("stiff_mooring", {"/mooring/stiffness=" + std::to_string(k)});
+    const double per_step = substeps_per_step(r);
     const double t_from = s.time.end - 0.1;
-    const auto t = column(r, "t");
-    const auto x = column(r, "x"), y = column(r, "y"), z = column(r, "z");
-    const auto roll = column(r, "roll"), pitch = column(r, "pitch"), yaw = column(r, "yaw");
-    const Eigen::Vector3d cog_local(0, 0, 0.5 * s.shelter->hull.height);
-    double largest = 0;
-    std::vector<double> ratio;
-    for (std::size_t l = 0; l < s.mooring->lines.size(); ++l) {
-      const auto& spec = s.mooring->lines[l];
-      const Eigen::Vector3d fair(spec.fairlead[0], spec.fairlead[1], spec.fairlead[2]);
-      const Eigen::Vector3d anchor(spec.anchor[0], spec.anchor[1], spec.anchor[2]);
-      const auto tension = column(r, "tension_" + std::to_string(l + 1));
-      double stretch_sum = 0, tension_sum = 0;
-      int n = 0;
-      for (std::size_t i = 0; i < t.size(); ++i) {
-        if (t[i] < t_from) continue;
-        const Eigen::Vector3d p =
-            Eigen::Vector3d(x[i], y[i], z[i]) +
-            from_roll_pitch_yaw_deg(roll[i], pitch[i], yaw[i]) * (fair - cog_local);
-        stretch_sum += (p - anchor).norm() - s.mooring->line_length;
-        tension_sum += tension[i];
-        ++n;
-      }
-      const double stretch = stretch_sum / n, tension_mean = tension_sum / n;
-      largest = std::max(largest, tension_mean);
-      ratio.push_back(stretch > 0 ? tension_mean / (k * stretch) : -tension_mean);
-    }
+    const auto fits = tension_against_stretch(s, r, 0.05 * pull, t_from);
     const double sway = mean_from(r, "y", t_from) - column(r, "y").front();
     std::printf(
-        "stiff mooring x%.0f: %.1f solid sub-steps per step (x%.2f the seed's; sqrt(k ratio) "
-        "%.2f), sway %.6f m (F/k %.6f), T/(k stretch) lines 1-4: %.4f %.4f %.4f %.4f, %.2f s\n",
+        "stiff mooring in air x%.0f: %.1f solid sub-steps per step (x%.2f the seed's; sqrt(k "
+        "ratio) %.2f), sway %.6f m (F/k %.6f), T/(k stretch) lines 1, 3: %.4f %.4f, largest "
+        "tension of lines 2, 4: %.3g N %.3g N, %.2f s\n",
         tr.factor, per_step, per_step / per_step_base, std::sqrt(tr.factor), sway, pull / k,
-        ratio[0], ratio[1], ratio[2], ratio[3], tr.run.wall_s);
+        fits[0].slope, fits[2].slope, fits[1].largest, fits[3].largest, tr.run.wall_s);
     if (tr.factor > 1) {
       EXPECT_GT(per_step / per_step_base, 0.8 * std::sqrt(tr.factor));   // the sub-step shrank
       EXPECT_LT(per_step / per_step_base, 1.25 * std::sqrt(tr.factor));  // and no further
     }
     // The -y lines (1 and 3) carry the pull, stretched; the +y lines go slack.
-    EXPECT_NEAR(ratio[0], 1.0, 0.03);
-    EXPECT_NEAR(ratio[2], 1.0, 0.03);
-    for (int l : {1, 3}) EXPECT_LT(std::abs(ratio[l]), 0.01 * largest);  // slack: no tension
+    for (int l : {0, 2}) {
+      EXPECT_GT(fits[l].taut, 50);
+      EXPECT_NEAR(fits[l].slope, 1.0, 0.03);
+    }
+    for (int l : {1, 3}) EXPECT_LT(fits[l].largest, 0.01 * fits[0].largest);  // slack: no tension
     // The linear spring system's sway F / k, over the last 0.1 s: several periods of the stiff
     // lines (15 ms at x1000), less than one of the seed's (0.47 s), so not checked there. The
     // stiffening of the lines' geometry (their angle and tension grow with the sway) takes 3-4%.
@@ -297,6 +327,39 @@ TEST(HardCases, StiffMooringAdaptsItsSubStepAndItsTensionFollowsTheStretch) {
       EXPECT_NEAR(sway / (pull / k), 1.0, 0.05);
     }
   }
+}
+
+// 1, in the bore: the moored quick preset on lines 100 and 1000 times the seed's stiffness. The
+// hull chatters on the stiff lines (taut and slack within milliseconds), the hard part.
+TEST(HardCases, StiffMooringInTheBoreStaysStableAndItsTensionFollowsTheStretch) {
+  const Scene s1000 = hard_case("stiff_mooring_bore");
+  const Scene s100 = hard_case("stiff_mooring_bore", {"/mooring/stiffness=29800"});
+  const Checked stiffest = run_checked(s1000), stiff = run_checked(s100);
+  for (const auto& [s, c] : {std::pair{&s100, &stiff}, std::pair{&s1000, &stiffest}}) {
+    const RunResult& r = c->result;
+    ASSERT_EQ(r.status, RunStatus::Ok) << r.reason;
+    expect_healthy(*c, kEnergyTolerance);
+    expect_contained(*c);
+    // Taut samples: both the tension and k x stretch above 5 N (the bore's load is tens of N);
+    // the series' tension is the mean over a fluid step, its stretch that of the step's end.
+    const auto fits = tension_against_stretch(*s, r, 5.0, 0.0);
+    std::printf(
+        "stiff mooring in the bore, k = %.0f N/m: %.1f sub-steps per step, tension_max %.2f N, "
+        "T/(k stretch) lines 1-4: %.4f (%d) %.4f (%d) %.4f (%d) %.4f (%d) over (taut samples), "
+        "%.2f s\n",
+        s->mooring->stiffness, substeps_per_step(r), r.metrics.at("tension_max"), fits[0].slope,
+        fits[0].taut, fits[1].slope, fits[1].taut, fits[2].slope, fits[2].taut, fits[3].slope,
+        fits[3].taut, c->wall_s);
+    EXPECT_EQ(r.metrics.at("lines_broken"), 0);
+    for (int l : {0, 1}) EXPECT_GT(fits[l].taut, 20);  // the bow lines held the hull
+    for (const LineFit& f : fits)
+      if (f.taut >= 20) {
+        EXPECT_NEAR(f.slope, 1.0, 0.05);
+      }
+  }
+  const double ratio = substeps_per_step(stiffest.result) / substeps_per_step(stiff.result);
+  EXPECT_GT(ratio, 0.8 * std::sqrt(10.0));  // the sub-step follows sqrt(k) in the water too
+  EXPECT_LT(ratio, 1.25 * std::sqrt(10.0));
 }
 
 // 2. A bore three times the hull's height overtops it.
