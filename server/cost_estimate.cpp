@@ -14,6 +14,8 @@ CostEstimate estimate_cost(const Scene& scene) {
   const double c0 = sound_speed(scene);
   e.dt = TimeIntegrationVerlet::stable_dt(smoothing_length(scene), c0, 0.1 * c0, 0,
                                           scene.resolution.cfl, scene.fluid.viscosity);
+  // The expert override sets the step itself: a small one must not slip under the cost cap.
+  if (scene.resolution.fixed_dt) e.dt = *scene.resolution.fixed_dt;
   e.steps = e.dt > 0 ? std::ceil(scene.time.end / e.dt) : 0;
   e.cost = e.particles * e.steps;
   return e;
