@@ -2,9 +2,10 @@
 // studies/hard_cases/, each with the outcome it must reach. Every run is stepped here so that the
 // health invariants are checked at every step from the outside, not only by the solver's own
 // health check: no fluid past a wall face or inside the hull, fluid mass accounted for
-// (in = present + removed + left + leaked), an orthonormal attitude (the unit quaternion), the
-// density band, and mechanical energy not above its start plus the work of the applied load.
-// After the run every series value and metric must be finite.
+// (in = present + removed + left + leaked), an orthonormal attitude (the unit quaternion), no
+// hull into a wall, and mechanical energy not above its start plus the work of the applied load;
+// the density extremes are recorded (and bounded where a case knows its bound). After the run
+// every series value and metric must be finite. docs/hard-cases.md has the figures.
 #include <gtest/gtest.h>
 #include <omp.h>
 
