@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -70,9 +71,16 @@ double mechanical_energy(const Scene& s, const SimState& st) {
   return e;
 }
 
-/// Runs a scene step by step, watching the invariants; threads as OMP_NUM_THREADS (default: all
-/// cores).
-Checked run_checked(const Scene& s, int threads = omp_get_max_threads()) {
+/// Threads per run: OMP_NUM_THREADS when it is set, else one. Results do not depend on the
+/// count (bitwise, docs/solver.md), and on a shared machine OpenMP's barriers with more threads
+/// than free cores cost far more than they gain: with load 6.7 on 2 cores the colliding columns
+/// took 10.8 s on one thread and ran past 300 s on two (docs/hard-cases.md).
+int test_threads() {
+  return std::getenv("OMP_NUM_THREADS") ? omp_get_max_threads() : 1;
+}
+
+/// Runs a scene step by step, watching the invariants.
+Checked run_checked(const Scene& s, int threads = test_threads()) {
   RunOptions opt;
   opt.threads = threads;
   const auto t0 = std::chrono::steady_clock::now();
