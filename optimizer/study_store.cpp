@@ -1,5 +1,6 @@
 #include "study_store.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "lease_owner.h"
@@ -74,6 +75,11 @@ std::int64_t StudyStore::open_study(const ResolvedStudy& study, bool& created) {
     return find.integer(0);
   }
   json parameters = json::array();
+  if (!study.spec.variants.empty()) parameters.push_back("variant");
+  for (const auto& v : study.spec.variants)  // label names in the order they first appear
+    for (const auto& [key, value] : v.labels.items())
+      if (std::find(parameters.begin(), parameters.end(), key) == parameters.end())
+        parameters.push_back(key);
   for (const auto& axis : study.spec.grid) parameters.push_back(axis.pointer);
   const double now = unix_now();
   SqliteStmt ins(db_,

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 
 #include "grid_axis.h"
@@ -124,6 +125,67 @@ TEST(StudySpec, RefusesAMillionPointsBeforeExpandingThem) {
   EXPECT_NE(ps.back().message.find("1000000 points"), std::string::npos) << ps.back().message;
 }
 
+// Variants (issue 14): named cases, each with its own base scene and overrides, times the grid.
+json variant_spec() {
+  return {{"kind", "sweep"},
+          {"name", "v"},
+          {"variants",
+           {{{"name", "still tank coarse"},
+             {"base_scene", "hydrostatic"},
+             {"overrides", {{"/resolution/cfl", 0.3}}},
+             {"labels", {{"case", "tank"}, {"value", 0.3}}}},
+            {{"name", "dam break"}, {"base_scene", "dambreak_martin_moyce"}}}},
+          {"grid", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}}};
+}
+
+shelter::ResolvedStudy resolve_preset_study(const json& doc) {
+  return shelter::resolve_study(shelter::parse_study_spec(doc), [](const std::string& name) {
+    return shelter::read_json_file(std::string(SHELTER_SCENES_DIR) + "/" + name + ".json");
+  });
+}
+
+TEST(StudySpec, VariantsRunEachOwnBaseSceneAtEveryGridPoint) {
+  const auto study = resolve_preset_study(variant_spec());
+  ASSERT_EQ(study.points.size(), 4u);  // 2 variants x 2 grid points, variant-major
+  EXPECT_EQ(study.points[0].params["variant"], "still tank coarse");
+  EXPECT_EQ(study.points[0].params["case"], "tank");
+  EXPECT_DOUBLE_EQ(study.points[1].params["/fluid/artificial_viscosity"].get<double>(), 0.02);
+  EXPECT_DOUBLE_EQ(study.points[1].scene["resolution"]["cfl"].get<double>(), 0.3);
+  EXPECT_EQ(study.points[2].params["variant"], "dam break");
+  EXPECT_FALSE(study.points[2].params.contains("case"));
+  EXPECT_EQ(study.points[2].scene["name"], "dambreak_martin_moyce");
+  EXPECT_DOUBLE_EQ(study.points[3].scene["fluid"]["artificial_viscosity"].get<double>(), 0.02);
+  // a second spelling of the same study is a second study; the same one hashes the same
+  EXPECT_EQ(resolve_preset_study(variant_spec()).spec_hash, study.spec_hash);
+  json other = variant_spec();
+  other["variants"][0]["overrides"]["/resolution/cfl"] = 0.25;
+  EXPECT_NE(resolve_preset_study(other).spec_hash, study.spec_hash);
+}
+
+TEST(StudySpec, VariantProblemsNameTheVariantsPath) {
+  json doc = variant_spec();
+  doc["variants"][1]["name"] = "still tank coarse";
+  doc["variants"][0]["labels"]["/x"] = 1;
+  doc["variants"][0]["labels"]["case"] = json::array();
+  auto ps = spec_problems(doc);
+  EXPECT_TRUE(has_problem(ps, "/variants/1/name"));
+  EXPECT_TRUE(has_problem(ps, "/variants/0/labels/~1x"));
+  EXPECT_TRUE(has_problem(ps, "/variants/0/labels/case"));
+  EXPECT_FALSE(has_problem(ps, "/base_scene"));  // every variant names its own
+  json none = variant_spec();
+  none["variants"][1].erase("base_scene");
+  EXPECT_TRUE(has_problem(spec_problems(none), "/base_scene"));
+  json bad = variant_spec();
+  bad["variants"][0]["overrides"]["/resolution/dp"] = -1;
+  try {
+    resolve_preset_study(bad);
+    ADD_FAILURE() << "a negative dp in a variant was accepted";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(has_problem(e.problems(), "/variants/0/overrides/~1resolution~1dp"))
+        << e.problems().front().path << ": " << e.problems().front().message;
+  }
+}
+
 TEST(SeriesBlob, RoundTripsEveryBitAndRefusesAWrongSize) {
   const std::vector<std::vector<double>> rows = {
       {0.0, 1.5, -2.25}, {1e-300, std::numeric_limits<double>::quiet_NaN(), 3.0}};
@@ -181,6 +243,30 @@ TEST(ShippedStudies, ShapeSweepRunsTheThreeShapesFixedAndMoored) {
   }
   EXPECT_EQ(moored, 3);
   EXPECT_EQ(bows.size(), 3u);  // rectangular 0, trapezoid 0.2, streamline 0.25
+}
+
+// The accuracy-cost study: five or more spacings per case, each knob at least twice, and its
+// points at dp 0.02 and 0.015 m are the paper_2017 studies' scenes (a store holding them reuses
+// them).
+TEST(ShippedStudies, AccuracyCostStudySpansEveryKnobAndSharesThePaperScenes) {
+  const auto study = resolve_shipped("accuracy_cost.study.json");
+  std::map<std::string, std::set<std::string>> knob_values;  // "case/knob" -> values
+  for (const auto& p : study.points)
+    knob_values[p.params["case"].get<std::string>() + "/" + p.params["knob"].get<std::string>()]
+        .insert(p.params["value"].dump());
+  EXPECT_GE(knob_values["dambreak/dp"].size(), 5u);
+  EXPECT_GE(knob_values["rect_fixed/dp"].size(), 5u);
+  EXPECT_GE(knob_values["stream_fixed/dp"].size(), 5u);
+  for (const char* knob : {"cfl", "h_over_dp", "density_diffusion"}) {
+    EXPECT_GE(knob_values[std::string("dambreak/") + knob].size(), 2u) << knob;
+    EXPECT_GE(knob_values[std::string("rect_fixed/") + knob].size(), 2u) << knob;
+  }
+  std::set<std::string> paper_hashes;
+  for (const char* f : {"paper_2017_fixed.study.json", "paper_2017_fine.study.json"})
+    for (const auto& p : resolve_shipped(f).points) paper_hashes.insert(p.scene_hash);
+  int shared = 0;
+  for (const auto& p : study.points) shared += paper_hashes.count(p.scene_hash) ? 1 : 0;
+  EXPECT_EQ(shared, 4);  // rectangle and streamline at dp 0.02 and 0.015 m
 }
 
 }  // namespace
