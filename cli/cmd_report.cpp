@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "accuracy_cost_report.h"
 #include "commands.h"
 #include "paper_report.h"
 #include "store_schema.h"
@@ -17,6 +18,8 @@ namespace {
 
 struct ReportArgs {
   std::string db;
+  std::string study = "accuracy_cost";  // accuracy-cost: the study reported on
+  std::string png;                      // accuracy-cost: the chart written
   double dp = 0.02;
   double fine_dp = 0.015;
   bool json = false;
@@ -142,6 +145,43 @@ int report(const ReportArgs& a) {
   }
 }
 
+int report_accuracy_cost(const ReportArgs& a) {
+  if (!std::filesystem::is_regular_file(a.db)) {
+    std::fprintf(stderr, "error: --db: %s: no such store\n", a.db.c_str());
+    return kExitBadInput;
+  }
+  try {
+    if (stored_schema_version(a.db) == 0) {
+      std::fprintf(stderr, "error: --db: %s: not a study store (no schema in it)\n", a.db.c_str());
+      return kExitBadInput;
+    }
+    StudyStore store(a.db);
+    const AccuracyCostReport r =
+        build_accuracy_cost_report(store, find_accuracy_cost_study(store, a.study));
+    if (a.json)
+      std::cout << accuracy_cost_json(r).dump(2) << "\n";
+    else
+      print_accuracy_cost(r, a.db);
+    std::fflush(stdout);
+    if (!a.png.empty()) {
+      const std::string why = write_accuracy_cost_chart(r, a.png);
+      if (!why.empty()) {
+        std::fprintf(stderr, "error: --png %s: %s\n", a.png.c_str(), why.c_str());
+        return kExitError;
+      }
+      std::fprintf(stderr, "wrote %s\n", a.png.c_str());
+    }
+    return kExitOk;
+  } catch (const InputError& e) {
+    for (const auto& p : e.problems())
+      std::fprintf(stderr, "error: %s: %s\n", p.path.c_str(), p.message.c_str());
+    return kExitBadInput;
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
+    return kExitError;
+  }
+}
+
 }  // namespace
 
 Runner add_report_command(CLI::App& app) {
@@ -157,7 +197,17 @@ Runner add_report_command(CLI::App& app) {
   paper->add_flag("--json", args->json, "The report as JSON");
   paper->add_flag("--cases", args->cases,
                   "Instead of the report, the seed-case trials found (CSV: ids, case, metrics)");
-  return [args, cmd]() -> int { return *cmd ? report(*args) : -1; };
+  CLI::App* ac = cmd->add_subcommand(
+      "accuracy-cost",
+      "What accuracy costs in time: error against wall time per knob of an accuracy-cost study");
+  ac->add_option("--db", args->db, "SQLite store (read)")->required();
+  ac->add_option("--study", args->study, "The study's name (the newest of that name)");
+  ac->add_option("--png", args->png, "Also write the log-log chart (error against wall time)");
+  ac->add_flag("--json", args->json, "The report as JSON");
+  return [args, cmd, paper, ac]() -> int {
+    if (!*cmd) return -1;
+    return *ac ? report_accuracy_cost(*args) : report(*args);
+  };
 }
 
 }  // namespace shelter::cli

@@ -60,6 +60,7 @@ endfunction()
 
 shelter_optimizer_test(optimizer_unit_tests unit
   unit/optimizer_study_test.cpp
+  unit/accuracy_cost_test.cpp
   unit/optimize_loop_test.cpp
   unit/paper_study_files_test.cpp
   support/paper_store_fixture.cpp
@@ -86,6 +87,12 @@ shelter_optimizer_test(paper_report_integration_tests integration
   support/paper_store_fixture.cpp
   support/cli_store_support.cpp)
 add_dependencies(paper_report_integration_tests shelter)
+
+# What accuracy costs (issue 14): a small accuracy-cost study swept and reported by the CLI.
+shelter_optimizer_test(accuracy_cost_integration_tests integration
+  integration/accuracy_cost_cli_test.cpp
+  support/cli_store_support.cpp)
+add_dependencies(accuracy_cost_integration_tests shelter)
 
 # The HTTP server (issue 7): the real `shelter serve` on a 127.0.0.1 port, a real client.
 # The real server with a named test double around the optimisation evaluator (issue 12).

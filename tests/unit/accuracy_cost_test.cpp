@@ -1,0 +1,76 @@
+// The pieces of the accuracy-cost report (issue 14) that are pure functions: Richardson
+// extrapolation with the observed order, and the errors of a dam-break run against the
+// Martin & Moyce experiment.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "martin_moyce_reference.h"
+#include "richardson.h"
+
+namespace {
+
+TEST(Richardson, RecoversTheLimitAndOrderFromUnevenSpacings) {
+  // f = 3 + 5 h^2 at h = 0.04, 0.03, 0.02 (ratios 1.33 and 1.5)
+  auto f = [](double h) { return 3 + 5 * h * h; };
+  const auto r = shelter::richardson_extrapolate(0.04, f(0.04), 0.03, f(0.03), 0.02, f(0.02));
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_NEAR(r.order, 2.0, 1e-6);
+  EXPECT_NEAR(r.value, 3.0, 1e-9);
+  // first order, falling towards the limit from below
+  auto g = [](double h) { return 10 - 40 * h; };
+  const auto s = shelter::richardson_extrapolate(0.025, g(0.025), 0.02, g(0.02), 0.015, g(0.015));
+  ASSERT_TRUE(s.ok) << s.reason;
+  EXPECT_NEAR(s.order, 1.0, 1e-6);
+  EXPECT_NEAR(s.value, 10.0, 1e-9);
+}
+
+TEST(Richardson, RefusesOscillationAnImplausibleOrderAndBadSpacings) {
+  auto r = shelter::richardson_extrapolate(0.04, 1.0, 0.03, 2.0, 0.02, 1.5);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("oscillating"), std::string::npos) << r.reason;
+  // changes of 1.0 then 0.001: an order near 17, not a convergence
+  r = shelter::richardson_extrapolate(0.04, 3.0, 0.03, 2.0, 0.02, 1.999);
+  EXPECT_FALSE(r.ok) << r.order;
+  r = shelter::richardson_extrapolate(0.02, 1.0, 0.03, 2.0, 0.04, 2.5);
+  EXPECT_FALSE(r.ok);
+  r = shelter::richardson_extrapolate(0.04, 1.0, 0.03, 1.0, 0.02, 1.0);
+  EXPECT_FALSE(r.ok);
+}
+
+constexpr double kA = 0.05715, kG = 9.81;
+
+/// A run whose front and residual column follow a shape scaled by `front_scale`, `res_scale`.
+void synthetic_run(double front_scale, double res_scale, std::vector<double>& t,
+                   std::vector<double>& x, std::vector<double>& eta) {
+  for (int i = 0; i <= 200; ++i) {
+    const double ti = 0.001 * i;
+    const double T = ti * std::sqrt(2 * kG / kA), tau = ti * std::sqrt(kG / kA);
+    t.push_back(ti);
+    // piecewise-linear fits of the experiment are enough: the test compares scalings
+    x.push_back(front_scale * kA * (1.0 + 0.9 * std::max(0.0, T - 0.6)));
+    eta.push_back(res_scale * 2 * kA * std::max(0.05, 1.0 - 0.28 * tau));
+  }
+}
+
+TEST(MartinMoyceErrors, ScaleWithTheRunsDistanceFromTheExperiment) {
+  std::vector<double> t, x, eta;
+  synthetic_run(1.0, 1.0, t, x, eta);
+  const auto base = shelter::martin_moyce_errors(t, x, eta, kA);
+  ASSERT_TRUE(base.has_value());
+  EXPECT_EQ(base->front_points, 15);  // every front point up to T = 3.33 lies within 0.2 s
+  EXPECT_GE(base->residual_points, 10);
+  std::vector<double> t2, x2, eta2;
+  synthetic_run(1.2, 0.8, t2, x2, eta2);
+  const auto off = shelter::martin_moyce_errors(t2, x2, eta2, kA);
+  ASSERT_TRUE(off.has_value());
+  EXPECT_GT(off->front_rms, base->front_rms + 0.05);
+  EXPECT_GT(off->residual_rms, base->residual_rms + 0.05);
+  // a run that stops before the experiment starts has no error to give
+  std::vector<double> ts(t.begin(), t.begin() + 5), xs(x.begin(), x.begin() + 5),
+      es(eta.begin(), eta.begin() + 5);
+  EXPECT_FALSE(shelter::martin_moyce_errors(ts, xs, es, kA).has_value());
+  EXPECT_FALSE(shelter::martin_moyce_errors(t, x, eta, 0.0).has_value());
+}
+
+}  // namespace
