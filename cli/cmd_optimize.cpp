@@ -1,12 +1,15 @@
 // `shelter optimize STUDY.json --db FILE [--threads N] [--quiet]`
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
 
 #include "commands.h"
+#include "cost_display.h"
 #include "optimize_report.h"
 #include "optimize_runner.h"
 #include "progress_bar.h"
+#include "run/simulation.h"
 #include "scene_files.h"
 #include "store_writer.h"
 
@@ -24,7 +27,45 @@ struct OptimizeArgs {
   std::string db;
   int threads = 0;
   bool quiet = false;
+  bool estimate = false;
 };
+
+/// Predicted cost of a whole optimisation: every combination's evaluations at the search
+/// fidelity (each as costly as its initial design) and the refinement at the refine fidelity.
+void print_optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& model,
+                             int threads) {
+  const OptimizeSpec& spec = study.spec;
+  const int per_run = spec.variables.empty() ? 1 : spec.max_evals;
+  double search = 0, refine = 0, peak_mb = 0;
+  std::string basis;
+  const std::size_t stride = spec.refine_best > 0 ? 2 : 1;  // search[, refine] per combination
+  for (std::size_t i = 0; i < study.initial_scenes.size(); ++i) {
+    const CostPrediction p = model.predict(study.initial_scenes[i].parsed, threads);
+    peak_mb = std::max(peak_mb, p.memory_mb);
+    if (i % stride == 0) {
+      search += per_run * p.seconds;
+      basis = p.basis;
+      std::printf("combination %zu: ~%.0f particles, ~%.0f steps, %s an evaluation x %d\n",
+                  i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str(),
+                  per_run);
+    } else {
+      refine = std::max(refine, p.seconds);
+      std::printf("combination %zu refined: ~%.0f particles, ~%.0f steps, %s a design\n",
+                  i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str());
+    }
+  }
+  refine *= spec.refine_best;
+  double total = search + refine;
+  std::printf(
+      "estimate: %zu run(s) x %d evaluations: %s; refine %d design(s): %s; in all %s on %d "
+      "thread(s), peak ~%.0f MB (rate: %s; nothing stored or run)\n",
+      spec.combinations(), per_run, predicted_text(search).c_str(), spec.refine_best,
+      predicted_text(refine).c_str(), predicted_text(total).c_str(), threads, peak_mb,
+      basis.c_str());
+  if (spec.max_wall_s && *spec.max_wall_s < total)
+    std::printf("          the study's max_wall_s of %s stops it sooner\n",
+                format_duration(*spec.max_wall_s).c_str());
+}
 
 int optimize(const OptimizeArgs& a) {
   ResolvedOptimizeStudy study;
@@ -39,6 +80,14 @@ int optimize(const OptimizeArgs& a) {
   }
   if (a.threads < 0) {
     std::fprintf(stderr, "error: --threads: must be >= 1 (0 = all cores)\n");
+    return kExitBadInput;
+  }
+  if (a.estimate) {
+    print_optimize_estimate(study, cost_model_for(a.db), resolve_threads(a.threads));
+    return kExitOk;
+  }
+  if (a.db.empty()) {
+    std::fprintf(stderr, "error: --db: required (a SQLite store), or --estimate\n");
     return kExitBadInput;
   }
   const OptimizeSpec& spec = study.spec;
@@ -95,7 +144,10 @@ Runner add_optimize_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "optimize", "Optimise a design with NLopt, every evaluation a trial in a SQLite store");
   cmd->add_option("study", args->study, "Study file (*.study.json, kind optimize)")->required();
-  cmd->add_option("--db", args->db, "SQLite store (created when absent)")->required();
+  cmd->add_option("--db", args->db, "SQLite store (created when absent)");
+  cmd->add_flag("--estimate", args->estimate,
+                "Print the predicted wall time and memory (calibrated by the runs in --db when "
+                "given); nothing stored or run");
   cmd->add_option("--threads", args->threads, "OpenMP threads per simulation (0 = all cores)");
   cmd->add_flag("--quiet", args->quiet, "No per-evaluation lines or progress bar");
   return [args, cmd]() -> int { return *cmd ? optimize(*args) : -1; };

@@ -7,6 +7,7 @@
 
 #include "accuracy_cost_report.h"
 #include "commands.h"
+#include "cost_display.h"
 #include "paper_report.h"
 #include "store_schema.h"
 #include "study_export.h"
@@ -204,8 +205,12 @@ Runner add_report_command(CLI::App& app) {
   ac->add_option("--study", args->study, "The study's name (the newest of that name)");
   ac->add_option("--png", args->png, "Also write the log-log chart (error against wall time)");
   ac->add_flag("--json", args->json, "The report as JSON");
-  return [args, cmd, paper, ac]() -> int {
+  CLI::App* cm = cmd->add_subcommand(
+      "cost-model", "The cost model's rates fitted to the stored runs and how far it was off");
+  cm->add_option("--db", args->db, "SQLite store (read)")->required();
+  return [args, cmd, paper, ac, cm]() -> int {
     if (!*cmd) return -1;
+    if (*cm) return report_cost_model(args->db);
     return *ac ? report_accuracy_cost(*args) : report(*args);
   };
 }

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "cost_display.h"
 #include "io/run_output.h"
 #include "progress_bar.h"
 #include "run/simulation.h"
@@ -16,7 +17,9 @@ namespace shelter::cli {
 namespace {
 
 std::atomic<bool> g_interrupted{false};  // set by SIGINT/SIGTERM; the only process-wide state
-extern "C" void on_signal(int) { g_interrupted.store(true); }
+extern "C" void on_signal(int) {
+  g_interrupted.store(true);
+}
 
 struct RunArgs {
   std::string scene;
@@ -26,11 +29,14 @@ struct RunArgs {
   double vtk_every = -1;
   double max_particles = 5.0e6;
   bool quiet = false;
+  bool estimate = false;  // predict the cost and stop
+  std::string db;         // store whose runs calibrate the estimate
 };
 
 void print_problems(const InputError& e) {
   for (const auto& p : e.problems())
-    std::fprintf(stderr, "error: %s: %s\n", p.path.empty() ? "/" : p.path.c_str(), p.message.c_str());
+    std::fprintf(stderr, "error: %s: %s\n", p.path.empty() ? "/" : p.path.c_str(),
+                 p.message.c_str());
 }
 
 void print_summary(const RunResult& r, const Scene& s) {
@@ -44,8 +50,9 @@ void print_summary(const RunResult& r, const Scene& s) {
   std::printf("effects   ");
   for (const auto& e : r.effects_ran)
     std::printf("%s%s ", e.name.c_str(),
-                e.fused_into.empty() ? ("(" + std::to_string(static_cast<int>(100 * e.share + 0.5)) + "%)").c_str()
-                                     : "(fused)");
+                e.fused_into.empty()
+                    ? ("(" + std::to_string(static_cast<int>(100 * e.share + 0.5)) + "%)").c_str()
+                    : "(fused)");
   std::printf("\nskipped   ");
   for (const auto& e : r.effects_skipped) std::printf("%s ", e.name.c_str());
   std::printf("\n");
@@ -69,6 +76,16 @@ int run(const RunArgs& a) {
     std::fprintf(stderr, "error: --threads: must be >= 0 (0 = all cores)\n");
     return kExitBadInput;
   }
+  if (a.estimate) {
+    const int threads = resolve_threads(a.threads);
+    std::printf("scene     %s (%s)\n", scene.name.c_str(), scene.hash.substr(0, 12).c_str());
+    print_prediction(cost_model_for(a.db).predict(scene, threads), threads);
+    return kExitOk;
+  }
+  if (a.out.empty()) {
+    std::fprintf(stderr, "error: --out: required (an output directory), or --estimate\n");
+    return kExitBadInput;
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   RunOptions opt;
@@ -80,8 +97,8 @@ int run(const RunArgs& a) {
   if (!a.quiet)
     opt.on_progress = [&](const Progress& p) {
       char status[128];
-      std::snprintf(status, sizeof(status), "t = %.4f / %.4g s, %ld steps, %.0f steps/s", p.t, p.t_end,
-                    p.steps, p.wall_s > 0 ? p.steps / p.wall_s : 0.0);
+      std::snprintf(status, sizeof(status), "t = %.4f / %.4g s, %ld steps, %.0f steps/s", p.t,
+                    p.t_end, p.steps, p.wall_s > 0 ? p.steps / p.wall_s : 0.0);
       bar.update(p.t / p.t_end, p.wall_s, status);
     };
   RunResult result = run_scene(scene, opt);
@@ -95,10 +112,14 @@ int run(const RunArgs& a) {
   print_summary(result, scene);
   std::printf("wrote     %s/summary.json, %s/series.csv\n", a.out.c_str(), a.out.c_str());
   switch (result.status) {
-    case RunStatus::Ok: return kExitOk;
-    case RunStatus::Unstable: return kExitUnstable;
-    case RunStatus::Timeout: return kExitTimeout;
-    case RunStatus::Cancelled: return kExitCancelled;
+    case RunStatus::Ok:
+      return kExitOk;
+    case RunStatus::Unstable:
+      return kExitUnstable;
+    case RunStatus::Timeout:
+      return kExitTimeout;
+    case RunStatus::Cancelled:
+      return kExitCancelled;
   }
   return kExitError;
 }
@@ -107,14 +128,20 @@ int run(const RunArgs& a) {
 
 Runner add_run_command(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* cmd = app.add_subcommand("run", "Simulate one scene and write summary.json, series.csv");
+  CLI::App* cmd =
+      app.add_subcommand("run", "Simulate one scene and write summary.json, series.csv");
   cmd->add_option("scene", args->scene, "Scene file, or the name of a preset")->required();
-  cmd->add_option("--out", args->out, "Output directory")->required();
+  cmd->add_option("--out", args->out, "Output directory (required unless --estimate)");
   cmd->add_option("--set", args->sets, "Override a scene field: /json/pointer=value (repeatable)");
   cmd->add_option("--threads", args->threads, "OpenMP threads (0 = all cores)");
   cmd->add_option("--vtk-every", args->vtk_every, "VTK snapshot interval in seconds (0 = none)");
-  cmd->add_option("--max-particles", args->max_particles, "Refuse scenes estimated above this many particles");
+  cmd->add_option("--max-particles", args->max_particles,
+                  "Refuse scenes estimated above this many particles");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->add_flag("--estimate", args->estimate,
+                "Print the predicted particles, steps, memory and wall time; do not simulate");
+  cmd->add_option("--db", args->db,
+                  "With --estimate: a store whose runs calibrate the rate (else the built-in one)");
   return [args, cmd]() -> int { return *cmd ? run(*args) : -1; };
 }
 

@@ -49,6 +49,7 @@ std::string bad_setting(const ServerConfig& c) {
   if (c.max_body < 1) return "--max-body: must be >= 1";
   if (!(c.max_cost > 0)) return "--max-cost: must be > 0";
   if (!(c.max_particles > 0)) return "--max-particles: must be > 0";
+  if (!(c.max_seconds >= 0)) return "--max-seconds: must be >= 0 (0 = no cap)";
   if (!(c.grace_s >= 0)) return "--grace-s: must be >= 0";
   if (!(c.lease_s > 0)) return "--lease-s: must be > 0";
   return "";
@@ -112,6 +113,10 @@ Runner add_serve_command(CLI::App& app) {
   cmd->add_option("--max-cost", c.max_cost, "Largest estimated trial cost (particles x steps)")
       ->capture_default_str();
   cmd->add_option("--max-particles", c.max_particles, "Largest estimated trial particle count")
+      ->capture_default_str();
+  cmd->add_option("--max-seconds", c.max_seconds,
+                  "Largest predicted wall time of a trial in seconds (0 = no cap; the rate is "
+                  "fitted to the store's runs)")
       ->capture_default_str();
   cmd->add_option("--grace-s", c.grace_s, "Seconds running trials may finish at stop")
       ->capture_default_str();

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "cost_display.h"
 #include "progress_bar.h"
 #include "scene/scene_json.h"
 #include "scene_files.h"
@@ -37,6 +38,7 @@ struct SweepArgs {
   double lease_s = 30;
   bool quiet = false;
   bool dry_run = false;
+  bool estimate = false;
 };
 
 void print_problems(const InputError& e) {
@@ -76,19 +78,38 @@ int sweep(const SweepArgs& a) {
     print_problems(e);
     return kExitBadInput;
   }
-  if (a.dry_run) {
+  if (a.dry_run && !a.estimate) {
     print_sweep_plan(study);
     return kExitOk;
-  }
-  if (a.db.empty()) {
-    std::fprintf(stderr,
-                 "error: --db: required (a SQLite store; or --dry-run to list the trials)\n");
-    return kExitBadInput;
   }
   if (a.jobs < 0 || a.threads_per_job < 0 || !(a.lease_s > 0)) {
     std::fprintf(stderr,
                  "error: --jobs, --threads-per-job: must be >= 1 (0 = default); "
                  "--lease-s: must be > 0\n");
+    return kExitBadInput;
+  }
+  SweepPlanCost plan_cost;
+  const CostModel model = cost_model_for(a.db);
+  plan_cost.model = &model;
+  plan_cost.jobs = a.jobs > 0 ? a.jobs : kDefaultJobs;
+  plan_cost.threads_per_job = a.threads_per_job > 0 ? a.threads_per_job : kDefaultThreadsPerJob;
+  if (!a.db.empty() && std::filesystem::is_regular_file(a.db)) {
+    try {
+      StudyStore store(a.db);
+      for (const auto& p : study.points)
+        if (store.has_complete(p.scene_hash)) plan_cost.stored.insert(p.scene_hash);
+    } catch (const StoreError& e) {
+      std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
+      return kExitError;
+    }
+  }
+  if (a.estimate) {
+    print_sweep_plan(study, &plan_cost);
+    return kExitOk;
+  }
+  if (a.db.empty()) {
+    std::fprintf(stderr,
+                 "error: --db: required (a SQLite store; or --dry-run to list the trials)\n");
     return kExitBadInput;
   }
   SweepOptions opt;
@@ -114,6 +135,7 @@ int sweep(const SweepArgs& a) {
     std::signal(SIGTERM, on_sweep_signal);
     const bool interactive = ProgressBar::stderr_is_terminal();
     ProgressBar bar(interactive);
+    bar.set_predicted_s(predicted_sweep_seconds(study, plan_cost));  // until a trial is done
     const int already = start.finished();
     opt.on_event = [&](const SweepEvent& e) {
       const bool finished = e.kind == SweepEvent::Kind::TrialFinished;
@@ -157,6 +179,9 @@ Runner add_sweep_command(CLI::App& app) {
                   "OpenMP threads per trial (0 = default)");
   cmd->add_option("--lease-s", args->lease_s, "Lease of a running trial in seconds");
   cmd->add_flag("--quiet", args->quiet, "No per-trial lines or progress bar");
+  cmd->add_flag("--estimate", args->estimate,
+                "The plan with each trial's predicted wall time and memory and the study's wall "
+                "time (calibrated by the runs in --db when given); nothing stored or run");
   cmd->add_flag("--dry-run", args->dry_run,
                 "List the trials (scene hash, dp, estimated particles and steps, repeated "
                 "scenes) without a store or a run");

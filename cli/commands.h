@@ -6,8 +6,14 @@
 namespace shelter::cli {
 
 /// Exit codes shared by every subcommand.
-enum ExitCode { kExitOk = 0, kExitError = 1, kExitBadInput = 2, kExitUnstable = 3, kExitTimeout = 4,
-                kExitCancelled = 130 };
+enum ExitCode {
+  kExitOk = 0,
+  kExitError = 1,
+  kExitBadInput = 2,
+  kExitUnstable = 3,
+  kExitTimeout = 4,
+  kExitCancelled = 130
+};
 
 /// A subcommand's body, run after parsing.
 using Runner = std::function<int()>;

@@ -8,7 +8,9 @@
 
 namespace shelter::cli {
 
-bool ProgressBar::stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
+bool ProgressBar::stderr_is_terminal() {
+  return isatty(STDERR_FILENO) == 1;
+}
 
 std::string format_duration(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
@@ -25,17 +27,19 @@ std::string format_duration(double s) {
 
 void ProgressBar::update(double fraction, double elapsed_s, const std::string& status) {
   fraction = std::clamp(fraction, 0.0, 1.0);
-  const double eta = fraction > 0 ? elapsed_s * (1.0 - fraction) / fraction : -1.0;
+  // The measured rate once something is done; until then the cost model's prediction.
+  double eta = fraction > 0 ? elapsed_s * (1.0 - fraction) / fraction : -1.0;
+  if (fraction <= 0 && predicted_s_ > 0) eta = std::max(0.0, predicted_s_ - elapsed_s);
   const int width = 30, filled = static_cast<int>(fraction * width);
   std::string bar(static_cast<std::size_t>(filled), '#');
   bar.append(static_cast<std::size_t>(width - filled), '.');
   if (interactive_) {
-    std::fprintf(stderr, "\r[%s] %5.1f%%  %s  ETA %s   ", bar.c_str(), 100 * fraction, status.c_str(),
-                 format_duration(eta).c_str());
+    std::fprintf(stderr, "\r[%s] %5.1f%%  %s  ETA %s   ", bar.c_str(), 100 * fraction,
+                 status.c_str(), format_duration(eta).c_str());
     drawn_ = true;
   } else {
-    std::fprintf(stderr, "progress %5.1f%%  %s  elapsed %s  ETA %s\n", 100 * fraction, status.c_str(),
-                 format_duration(elapsed_s).c_str(), format_duration(eta).c_str());
+    std::fprintf(stderr, "progress %5.1f%%  %s  elapsed %s  ETA %s\n", 100 * fraction,
+                 status.c_str(), format_duration(elapsed_s).c_str(), format_duration(eta).c_str());
   }
   std::fflush(stderr);
 }

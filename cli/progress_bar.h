@@ -11,6 +11,8 @@ class ProgressBar {
   explicit ProgressBar(bool interactive) : interactive_(interactive) {}
   /// Shows `fraction` done (0..1), the status text and an ETA from the elapsed wall time.
   void update(double fraction, double elapsed_s, const std::string& status);
+  /// The cost model's predicted total (s): the ETA until the first part is done (0 = none).
+  void set_predicted_s(double seconds) { predicted_s_ = seconds; }
   /// Ends the bar (newline on a terminal).
   void done();
   /// True when stderr is a terminal.
@@ -19,6 +21,7 @@ class ProgressBar {
  private:
   bool interactive_;
   bool drawn_ = false;
+  double predicted_s_ = 0;
 };
 
 /// "1 h 02 min", "3 min 05 s", "12 s".

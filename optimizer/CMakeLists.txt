@@ -31,7 +31,9 @@ add_library(shelter_optimizer
   paper_report_json.cpp
   martin_moyce_reference.cpp
   richardson.cpp
-  accuracy_cost.cpp)
+  accuracy_cost.cpp
+  scene_cost.cpp
+  cost_model.cpp)
 target_include_directories(shelter_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_optimizer PUBLIC shelter_solver NLopt::nlopt_cxx SQLite::SQLite3
                       PRIVATE shelter_warnings)

@@ -154,6 +154,12 @@ std::optional<ClaimedTrial> StudyStore::claim(std::int64_t study_id, const std::
   return t;
 }
 
+bool StudyStore::has_complete(const std::string& scene_hash) {
+  SqliteStmt q(db_, "SELECT 1 FROM trials WHERE scene_hash = ? AND status = 'complete' LIMIT 1");
+  q.bind(1, scene_hash);
+  return q.step();
+}
+
 bool StudyStore::complete_from_cache(const ClaimedTrial& t, const std::string& owner, double now) {
   SqliteTransaction tx(db_);
   SqliteStmt find(db_,

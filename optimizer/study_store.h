@@ -141,6 +141,8 @@ class StudyStore {
   std::optional<TrialDetail> trial(std::int64_t trial_id);
   /// The resolved scene of each trial of a study, by trial row id.
   std::map<std::int64_t, nlohmann::json> trial_scenes(std::int64_t study_id);
+  /// True when a trial of any study holds a complete result of this scene (a cache hit).
+  bool has_complete(const std::string& scene_hash);
   /// The connection, for the optimisation store's statements (optimize_store.h).
   SqliteDb& db() { return db_; }
 

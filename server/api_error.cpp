@@ -19,7 +19,9 @@ void reply_json(httplib::Response& res, int status, const json& body) {
 }
 
 void reply_error(httplib::Response& res, const ApiError& e) {
-  reply_json(res, e.status(), error_json(e.what(), e.details()));
+  json body = error_json(e.what(), e.details());
+  if (e.extra().is_object()) body.update(e.extra());
+  reply_json(res, e.status(), body);
   if (e.status() == 401) res.set_header("WWW-Authenticate", "Bearer");
 }
 

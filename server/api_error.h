@@ -20,10 +20,18 @@ class ApiError : public std::runtime_error {
   int status() const { return status_; }
   /// The problems, each with its JSON path (or query parameter).
   const std::vector<InputProblem>& details() const { return details_; }
+  /// Fields added to the reply beside error and details (e.g. a refused study's estimate).
+  const nlohmann::json& extra() const { return extra_; }
+  /// Adds fields to the reply; returns the error, for `throw ApiError(...).with(...)`.
+  ApiError& with(nlohmann::json extra) {
+    extra_ = std::move(extra);
+    return *this;
+  }
 
  private:
   int status_;
   std::vector<InputProblem> details_;
+  nlohmann::json extra_;
 };
 
 /// The JSON body of an error reply.

@@ -1,7 +1,7 @@
 // GET /api/health and GET /api/presets.
 #include "api_error.h"
 #include "api_handlers.h"
-#include "cost_estimate.h"
+#include "scene_cost.h"
 #include "optimizer_versions.h"
 #include "scene/scene_json.h"
 #include "server_versions.h"

@@ -22,6 +22,7 @@ struct ServerConfig {
   std::size_t max_body = 1 << 20;  ///< largest request body (bytes)
   double max_cost = 2.0e10;        ///< largest estimated trial cost (particles x steps)
   double max_particles = 5.0e6;    ///< largest estimated particle count of a trial
+  double max_seconds = 0;          ///< largest predicted wall time of a trial (s; 0 = no cap)
   double grace_s = 30;             ///< how long running trials may finish at stop
   double lease_s = 30;             ///< lease of a running trial
   int io_timeout_s = 10;           ///< socket read and write timeouts

@@ -41,11 +41,7 @@ void post_study(StudyService& s, const httplib::Request& req, httplib::Response&
              {{"id", r.id},
               {"created", r.created},
               {"status", r.status},
-              {"estimate",
-               {{"particles", r.estimate.particles},
-                {"steps", r.estimate.steps},
-                {"cost", r.estimate.cost},
-                {"scene_hash", r.estimate.scene_hash}}}});
+              {"estimate", estimate_json(r.estimate, r.predicted)}});
 }
 
 void get_study(StudyService& s, const httplib::Request& req, httplib::Response& res) {
@@ -57,7 +53,16 @@ void get_study(StudyService& s, const httplib::Request& req, httplib::Response& 
     const auto trials = store.trials(id, false);
     const BestQuery q =
         best_query(*study, req.get_param_value("best_by"), req.get_param_value("best_direction"));
-    json v = study_view(*study, c, study_status(*study, c), mean_trial_seconds(trials));
+    const double mean_s = mean_trial_seconds(trials);
+    json v = study_view(*study, c, study_status(*study, c), mean_s);
+    v["progress"]["eta_basis"] = mean_s > 0 ? json("measured") : json();
+    if (mean_s <= 0 && c.queued + c.running > 0) {  // no trial's own rate yet: the cost model's
+      const double predicted = s.predicted_remaining_s(store, id);
+      if (predicted > 0) {
+        v["progress"]["eta_s"] = predicted;
+        v["progress"]["eta_basis"] = "predicted";
+      }
+    }
     v["best"] = study_best(*study, trials, q);
     return v;
   });

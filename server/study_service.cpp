@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "api_error.h"
-#include "cost_estimate.h"
 #include "scene/scene_json.h"
+#include "scene_cost.h"
 #include "simulation_evaluator.h"
 
 namespace shelter {
@@ -48,8 +48,31 @@ StudyService::StudyService(const ServerConfig& config)
       store.set_study_status(s.id, "queued", "resumed at the server's start");
       if (queue_->push(s.id, true)) ++resumed_;
     }
+    model_ = CostModel(stored_cost_samples(store));
     return 0;
   });
+}
+
+double StudyService::predicted_remaining_s(StudyStore& store, std::int64_t id) const {
+  constexpr std::size_t kSampled = 50;  // unfinished trials predicted; the rest take their mean
+  const CostModel model = cost_model();
+  const auto scenes = store.trial_scenes(id);
+  double sum = 0;
+  std::size_t predicted = 0, unfinished = 0;
+  for (const auto& t : store.trials(id, false)) {
+    if (t.status != "queued" && t.status != "running") continue;
+    ++unfinished;
+    if (predicted >= kSampled) continue;
+    const auto it = scenes.find(t.id);
+    if (it == scenes.end()) continue;
+    try {
+      sum += model.predict(parse_scene(it->second, SceneLimits{1e300}), config_.threads_per_trial)
+                 .seconds;
+      ++predicted;
+    } catch (const InputError&) {
+    }
+  }
+  return predicted > 0 ? sum / predicted * unfinished : 0;
 }
 
 StudyService::~StudyService() {
@@ -105,29 +128,49 @@ void StudyService::job_done(std::int64_t id, JobEnd end) {
   }
 }
 
-CostEstimate StudyService::check_cost(const StudyPlan& plan) const {
+nlohmann::json estimate_json(const CostEstimate& e, const StudyPrediction& p) {
+  return {{"particles", e.particles},
+          {"steps", e.steps},
+          {"cost", e.cost},
+          {"scene_hash", e.scene_hash},
+          {"predicted_trial_s", p.trial_s},
+          {"predicted_study_s", p.study_s},
+          {"predicted_basis", p.basis}};
+}
+
+CostEstimate StudyService::check_cost(const StudyPlan& plan, const CostModel& model,
+                                      StudyPrediction& predicted) const {
   CostEstimate worst;
   std::vector<InputProblem> problems;
   std::size_t over = 0;
   for (const auto& p : plan.points) {
-    CostEstimate e = estimate_cost(p.parsed);  // the scene resolve_scene made: the one that runs
+    // the scene resolve_scene made: the one that runs
+    const CostPrediction c = model.predict(p.parsed, config_.threads_per_trial);
+    CostEstimate e = c.size;
     e.scene_hash = p.scene_hash;
     if (e.cost > worst.cost) worst = e;
-    if (e.cost <= config_.max_cost && e.particles <= config_.max_particles) continue;
+    predicted.study_s += c.seconds;
+    if (c.seconds >= predicted.trial_s) {
+      predicted.trial_s = c.seconds;
+      predicted.basis = c.basis;
+    }
+    const bool too_long = config_.max_seconds > 0 && c.seconds > config_.max_seconds;
+    if (e.cost <= config_.max_cost && e.particles <= config_.max_particles && !too_long) continue;
     if (++over > kMaxCostProblems) continue;
     problems.push_back({p.params.empty() ? "/base_scene" : "/grid",
                         "trial " + std::to_string(p.number) + " " + p.params.dump() + ": about " +
-                            fmt(e.particles) + " particles x " + fmt(e.steps) +
-                            " steps = " + fmt(e.cost) + " particle-steps"});
+                            fmt(e.particles) + " particles x " + fmt(e.steps) + " steps = " +
+                            fmt(e.cost) + " particle-steps, predicted " + fmt(c.seconds) + " s"});
   }
   if (over > kMaxCostProblems)
     problems.push_back({"", std::to_string(over - kMaxCostProblems) + " more trials over the cap"});
-  if (!problems.empty())
-    throw ApiError(422,
-                   "estimated cost over this server's cap of " + fmt(config_.max_cost) +
-                       " particle-steps (particles x time steps) or " + fmt(config_.max_particles) +
-                       " particles per trial",
-                   problems);
+  if (!problems.empty()) {
+    std::string caps = fmt(config_.max_cost) + " particle-steps (particles x time steps) or " +
+                       fmt(config_.max_particles) + " particles";
+    if (config_.max_seconds > 0) caps += " or " + fmt(config_.max_seconds) + " s predicted";
+    throw ApiError(422, "estimated cost over this server's cap of " + caps + " per trial", problems)
+        .with({{"estimate", estimate_json(worst, predicted)}});
+  }
   return worst;
 }
 
@@ -140,13 +183,22 @@ SubmitResult StudyService::submit(const std::string& body) {
   }
   const StudyKind& kind = study_kind_of(doc);
   const StudyPlan plan = kind.plan(doc, presets_.loader());
-  const CostEstimate estimate = check_cost(plan);
+  // the rate of this machine: fitted to the runs the store holds (the built-in one when none)
+  const CostModel model =
+      writer_.with([](StudyStore& store) { return CostModel(stored_cost_samples(store)); });
+  {
+    std::lock_guard lock(model_mutex_);
+    model_ = model;
+  }
+  StudyPrediction predicted;
+  const CostEstimate estimate = check_cost(plan, model, predicted);
   std::lock_guard lock(submit_mutex_);  // the queue's room cannot change between check and push
   if (queue_->full())
     throw ApiError(429, "the job queue is full (" + std::to_string(queue_->waiting()) +
                             " studies waiting); try again later");
   SubmitResult r;
   r.estimate = estimate;
+  r.predicted = predicted;
   bool needs_run = false;
   writer_.with([&](StudyStore& store) {
     r.id = plan.create(store, r.created);

@@ -7,20 +7,32 @@
 #include <mutex>
 #include <string>
 
-#include "cost_estimate.h"
+#include "cost_model.h"
 #include "job_queue.h"
+#include "scene_cost.h"
 #include "scene_presets.h"
 #include "server_config.h"
 #include "store_writer.h"
 
 namespace shelter {
 
+/// A study's predicted wall time on this server (cost_model.h, fitted to the store's runs).
+struct StudyPrediction {
+  double trial_s = 0;  ///< the costliest trial's predicted wall time (s)
+  double study_s = 0;  ///< all its trials, one after another on one worker (s)
+  std::string basis;   ///< on what the rate rests
+};
+
+/// The estimate as the API shows it: size of the costliest trial and predicted seconds.
+nlohmann::json estimate_json(const CostEstimate& e, const StudyPrediction& p);
+
 /// What a submission did.
 struct SubmitResult {
-  std::int64_t id = 0;    ///< the study's row id
-  bool created = false;   ///< a new study (false: the same spec was stored before)
-  std::string status;     ///< its status after the submission
-  CostEstimate estimate;  ///< the estimate of its costliest trial
+  std::int64_t id = 0;        ///< the study's row id
+  bool created = false;       ///< a new study (false: the same spec was stored before)
+  std::string status;         ///< its status after the submission
+  CostEstimate estimate;      ///< the estimate of its costliest trial
+  StudyPrediction predicted;  ///< its predicted wall time on this server
 };
 
 /// A study's status as the API shows it: the stored status (queued, running, complete,
@@ -57,16 +69,27 @@ class StudyService {
   const ScenePresets& presets() const { return presets_; }
   /// The settings.
   const ServerConfig& config() const { return config_; }
+  /// The cost model as last fitted to the store's runs (at start and at each submission).
+  CostModel cost_model() const {
+    std::lock_guard lock(model_mutex_);
+    return model_;
+  }
+  /// A study's predicted remaining seconds from the model (its unfinished trials, one after
+  /// another): the ETA until one of its trials has run and its own rate is known.
+  double predicted_remaining_s(StudyStore& store, std::int64_t id) const;
 
  private:
   void run_job(std::int64_t id, const JobControl& control);
   void job_done(std::int64_t id, JobEnd end);
-  CostEstimate check_cost(const StudyPlan& plan) const;
+  CostEstimate check_cost(const StudyPlan& plan, const CostModel& model,
+                          StudyPrediction& predicted) const;
 
   ServerConfig config_;
   StoreWriter writer_;
   ScenePresets presets_;
   std::mutex submit_mutex_;
+  mutable std::mutex model_mutex_;
+  CostModel model_;
   int resumed_ = 0;
   std::unique_ptr<JobQueue> queue_;
 };

@@ -152,6 +152,45 @@ TEST_F(AccuracyCostReport, TextTableAndChart) {
   EXPECT_EQ(png.substr(1, 3), "PNG");
 }
 
+// --estimate (issue 14 part 2) before anything runs: fitted to the store's runs when given.
+TEST_F(AccuracyCostReport, EstimatesBeforeRunningFittedToTheStoresRuns) {
+  CliResult r = shelter_in(*dir_, "run dambreak_martin_moyce --estimate --threads 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("built-in rate"), std::string::npos) << r.output;
+  r = shelter_in(*dir_, "run dambreak_martin_moyce --estimate --threads 1 --db DIR/ac.db");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("fitted to 5 stored wcsph/single/none runs on 1 thread"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("memory ~"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(*dir_ / "summary.json"));  // nothing was run
+  // a study whose every trial is stored costs nothing more; a new one is predicted
+  r = shelter_in(*dir_, "sweep DIR/study.json --db DIR/ac.db --estimate");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("8 stored already, 0 to run"), std::string::npos) << r.output;
+  json more = small_study();
+  more["name"] = "more";
+  more["variants"][0]["overrides"]["/resolution/cfl"] = 0.25;
+  std::ofstream(*dir_ / "more.json") << more.dump();
+  r = shelter_in(*dir_, "sweep DIR/more.json --db DIR/ac.db --estimate --jobs 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("7 stored already, 1 to run"), std::string::npos) << r.output;
+  std::ofstream(*dir_ / "opt.json")
+      << shelter::test::tiny_optimize_study(
+             "opt", {{"/shelter/hull/bow/length", {{"min", 0.05}, {"max", 0.25}}}})
+             .dump();
+  r = shelter_in(*dir_, "optimize DIR/opt.json --estimate --threads 1");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("estimate: 1 run(s) x 6 evaluations"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(*dir_ / "opt.db"));
+  r = shelter_in(*dir_, "report cost-model --db DIR/ac.db");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("fitted to 8 stored runs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Check (each run predicted from all the others): 8 runs"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST_F(AccuracyCostReport, StudyWithoutLabelsOrAbsentIsRefusedByName) {
   std::ofstream(*dir_ / "plain.json")
       << json({{"kind", "sweep"},

@@ -86,7 +86,8 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   store.refused(r, 400, "/grid");
   json optimise = ok;  // a sweep's document sent as an optimisation: checked as one
   optimise["kind"] = "optimize";
-  store.refused(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400, "/variables");
+  store.refused(c.Post("/api/studies", auth, optimise.dump(), "application/json"), 400,
+                "/variables");
   json unknown = ok;
   unknown["kind"] = "anneal";
   store.refused(c.Post("/api/studies", auth, unknown.dump(), "application/json"), 400, "/kind");
@@ -240,6 +241,74 @@ TEST(ServerRefusals, StaticPathsNeverReachAFileOutsideWeb) {
     EXPECT_EQ(body.find("TOP-SECRET"), std::string::npos) << target;
   }
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+// The cost model in the API (issue 14): every submission's answer carries the predicted
+// seconds, fitted to the runs the server's store holds; --max-seconds refuses a study whose
+// trial is predicted above it (422 with the estimate) and accepts one below; until a trial of
+// a study has run, its ETA is the model's.
+namespace {
+
+TEST(ServerRefusals, PredictedSecondsComeFromTheStoresRunsAndCapTrials) {
+  const fs::path dir = server_work_dir("seconds");
+  const fs::path db = dir / "s.db";
+  double wall1 = 0;
+  {
+    ServerProcess first(db, {"--workers", "1"}, dir / "serve1.log");
+    ASSERT_GT(first.port(), 0) << first.log();
+    httplib::Client c = first.client();
+    const json one = tiny_study("one", {{"/fluid/artificial_viscosity", {0.01}}}, 0.01);
+    auto r = c.Post("/api/studies", one.dump(), "application/json");
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 201) << r->body;
+    const json e = body_json(r)["estimate"];
+    EXPECT_GT(e["predicted_trial_s"].get<double>(), 0) << r->body;
+    EXPECT_NE(e["predicted_basis"].get<std::string>().find("built-in"), std::string::npos)
+        << "an empty store has no runs to fit: " << r->body;
+    ASSERT_EQ(wait_for_status(c, 1, "complete", 60)["status"], "complete");
+    const json trials = body_json(c.Get("/api/studies/1/trials"));
+    wall1 = trials["trials"][0]["wall_s"].get<double>();
+    ASSERT_GT(wall1, 0) << trials.dump();
+    first.stop(SIGTERM);
+  }
+  // The model now rests on that one run: a trial 40x as long is predicted 40x its wall time.
+  char cap[32];
+  std::snprintf(cap, sizeof(cap), "%.6g", 20 * wall1);
+  ServerProcess server(db, {"--workers", "1", "--max-seconds", cap}, dir / "serve2.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  const std::string before = store_fingerprint(db);
+  const json too_long = tiny_study("long", {{"/fluid/artificial_viscosity", {0.01}}}, 0.4);
+  auto r = c.Post("/api/studies", too_long.dump(), "application/json");
+  expect_error(r, 422, "/grid");
+  const json refused = body_json(r);
+
+  EXPECT_NEAR(refused["estimate"]["predicted_trial_s"].get<double>(), 40 * wall1, 2 * wall1)
+      << r->body;
+  EXPECT_NE(refused["estimate"]["predicted_basis"].get<std::string>().find("fitted to 1 stored"),
+            std::string::npos)
+      << r->body;
+  EXPECT_NE(refused["error"].get<std::string>().find("s predicted"), std::string::npos) << r->body;
+  EXPECT_EQ(store_fingerprint(db), before) << "a refused study wrote to the store";
+
+  const json shorter = tiny_study("shorter", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 0.15);
+  r = c.Post("/api/studies", shorter.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 201) << r->body;
+  const json e = body_json(r)["estimate"];
+  EXPECT_NEAR(e["predicted_trial_s"].get<double>(), 15 * wall1, wall1) << r->body;
+  EXPECT_NEAR(e["predicted_study_s"].get<double>(), 30 * wall1, 2 * wall1) << r->body;
+  const long long id = body_json(r)["id"].get<long long>();
+  const json v = body_json(c.Get("/api/studies/" + std::to_string(id)));
+  if (v["progress"]["finished"] == 0) {  // nothing of it has run yet: the model's ETA
+    EXPECT_EQ(v["progress"]["eta_basis"], "predicted") << v.dump();
+    EXPECT_GT(v["progress"]["eta_s"].get<double>(), 0) << v.dump();
+  }
+  ASSERT_EQ(wait_for_status(c, id, "complete", 120)["status"], "complete");
+  const json done = body_json(c.Get("/api/studies/" + std::to_string(id)));
+  EXPECT_TRUE(done["progress"]["eta_s"].is_null()) << done.dump();
 }
 
 }  // namespace

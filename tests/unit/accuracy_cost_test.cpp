@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "cost_model.h"
 #include "martin_moyce_reference.h"
 #include "richardson.h"
 
@@ -71,6 +72,55 @@ TEST(MartinMoyceErrors, ScaleWithTheRunsDistanceFromTheExperiment) {
       es(eta.begin(), eta.begin() + 5);
   EXPECT_FALSE(shelter::martin_moyce_errors(ts, xs, es, kA).has_value());
   EXPECT_FALSE(shelter::martin_moyce_errors(t, x, eta, 0.0).has_value());
+}
+
+// The cost model (issue 14): a rate per class and thread count, the median of its runs.
+shelter::CostSample sample(const std::string& cls, int threads, double work, double wall) {
+  shelter::CostSample s;
+  s.cost_class = cls;
+  s.threads = threads;
+  s.work = work;
+  s.wall_s = wall;
+  s.bytes_per_particle = 140;
+  return s;
+}
+
+TEST(CostModel, FitsTheMedianRatePerClassAndThreadCount) {
+  const shelter::CostModel m({sample("wcsph/single/fixed", 1, 1e9, 300),
+                              sample("wcsph/single/fixed", 1, 2e9, 500),  // the median: 2.5e-7
+                              sample("wcsph/single/fixed", 1, 1e9, 200),
+                              sample("wcsph/single/moored", 1, 1e9, 700),
+                              sample("wcsph/single/moored", 2, 1e9, 400)});
+  std::string basis;
+  EXPECT_NEAR(m.seconds("wcsph/single/fixed", 1, 4e9, &basis), 4e9 * 2.5e-7, 1e-6);
+  EXPECT_NE(basis.find("fitted to 3 stored wcsph/single/fixed runs on 1 thread"), std::string::npos)
+      << basis;
+  // a thread count with its own run uses it; another is scaled from one thread as N^0.85
+  EXPECT_NEAR(m.seconds("wcsph/single/moored", 2, 1e9, nullptr), 400, 1e-9);
+  EXPECT_NEAR(m.seconds("wcsph/single/fixed", 4, 4e9, nullptr),
+              4e9 * 2.5e-7 / std::pow(4, shelter::kThreadExponent), 1e-6);
+  // a class with no run falls back to the built-in rate, and says so
+  EXPECT_NEAR(m.seconds("isph/single/none", 1, 1e9, &basis), 1e9 * shelter::kDefaultSecondsPerWork,
+              1e-9);
+  EXPECT_NE(basis.find("built-in"), std::string::npos) << basis;
+  EXPECT_EQ(m.samples(), 5u);
+}
+
+TEST(CostModel, LeaveOneOutCheckSaysHowFarItWasOff) {
+  std::vector<shelter::CostSample> same;
+  for (double w : {1e8, 2e8, 4e8, 8e8}) same.push_back(sample("c", 1, w, w * 3e-7));
+  auto c = shelter::check_cost_model(same);
+  EXPECT_EQ(c.predicted, 4);
+  EXPECT_NEAR(c.median_ratio, 1.0, 1e-12);
+  EXPECT_NEAR(c.worst_ratio, 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(c.within_2x, 1.0);
+  same.push_back(sample("c", 1, 1e8, 1e8 * 3e-6));  // one run ten times slower (a loaded machine)
+  c = shelter::check_cost_model(same);
+  EXPECT_NEAR(c.worst_ratio, 0.1, 1e-9);
+  EXPECT_DOUBLE_EQ(c.within_2x, 0.8);
+  // a class seen once cannot be predicted from the others
+  EXPECT_EQ(shelter::check_cost_model({sample("a", 1, 1e8, 1), sample("b", 1, 1e8, 1)}).predicted,
+            0);
 }
 
 }  // namespace

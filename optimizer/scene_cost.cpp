@@ -1,4 +1,4 @@
-#include "cost_estimate.h"
+#include "scene_cost.h"
 
 #include <cmath>
 

@@ -1,5 +1,6 @@
 #pragma once
-/// What a scene would cost to run, estimated before it is queued: particles x time steps.
+/// What a scene would cost to run, estimated before it runs: particles x time steps (the size;
+/// cost_model.h turns it into seconds and memory on this machine).
 #include <string>
 
 #include "scene/scene.h"
