@@ -42,7 +42,14 @@ shelter_test(validation_tests validation
 # The hard cases of issue 14: scenes that break naive solvers, each with the outcome it must
 # reach (docs/hard-cases.md).
 shelter_test(stability_tests stability
-  stability/hard_cases_test.cpp)
+  stability/hard_cases_test.cpp
+  stability/fuzz_test.cpp
+  fuzz/scene_fuzz.cpp)
+
+# The scene fuzzer (issue 14 part 4): `scripts/fuzz --count N --seed S`.
+add_executable(shelter_fuzz fuzz/fuzz_main.cpp fuzz/scene_fuzz.cpp)
+target_link_libraries(shelter_fuzz PRIVATE shelter_solver shelter_warnings)
+target_include_directories(shelter_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 target_compile_definitions(stability_tests PRIVATE
                            SHELTER_HARD_CASES_DIR="${CMAKE_SOURCE_DIR}/studies/hard_cases")
 
