@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "study_export.h"
 #include "study_store.h"
+#include "study_table.h"
 
 namespace shelter::cli {
 
@@ -17,6 +18,7 @@ struct StudiesArgs {
   std::int64_t id = 0;
   std::string format = "csv";
   bool series = false;
+  bool table = false;
 };
 
 std::string date_text(double unix_s) {
@@ -39,7 +41,7 @@ int list(StudyStore& store) {
   return kExitOk;
 }
 
-int show(StudyStore& store, const StudyRecord& s) {
+int show(StudyStore& store, const StudyRecord& s, bool table) {
   const TrialCounts c = store.counts(s.id);
   std::printf("study     %lld %s (%s), created %s\n", static_cast<long long>(s.id), s.name.c_str(),
               s.kind.c_str(), date_text(s.created_at).c_str());
@@ -53,6 +55,10 @@ int show(StudyStore& store, const StudyRecord& s) {
                 s.status_text.c_str());
   const auto trials = store.trials(s.id, false);
   const auto metrics = export_metric_names(s, trials);
+  if (table) {
+    std::printf("\n%s", trial_table(s, trials, metrics).c_str());
+    return kExitOk;
+  }
   for (const auto& t : trials) {
     std::printf("%-4d %-10s", t.number, t.status.c_str());
     if (t.phase != "grid")
@@ -108,7 +114,7 @@ int studies(const StudiesArgs& a, const CLI::App* list_cmd, const CLI::App* show
       return kExitBadInput;
     }
     if (*retry_cmd) return retry(store, *s, a.db);
-    return *show_cmd ? show(store, *s) : exporting(store, *s, a);
+    return *show_cmd ? show(store, *s, a.table) : exporting(store, *s, a);
   } catch (const StoreError& e) {
     std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
     return kExitError;
@@ -132,6 +138,9 @@ Runner add_studies_command(CLI::App& app) {
     sub->add_option("id", args->id, "Study id")->required();
   export_cmd->add_option("--format", args->format, "csv or json")
       ->check(CLI::IsMember({"csv", "json"}));
+  show_cmd->add_flag("--table", args->table,
+                     "The trials as an aligned table (parameters by short name, the study's "
+                     "recorded metrics)");
   export_cmd->add_flag("--series", args->series, "Export the series (CSV: long form) too");
   return [args, cmd, list_cmd, show_cmd, retry_cmd]() -> int {
     return *cmd ? studies(*args, list_cmd, show_cmd, retry_cmd) : -1;

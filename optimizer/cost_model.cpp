@@ -50,6 +50,12 @@ std::string runs_text(int n, const std::string& cls, const std::string& threads)
 
 }  // namespace
 
+double default_seconds_per_work(const std::string& cls) {
+  const bool body = cls.find("/moored") != std::string::npos || cls.find("/free") != std::string::npos;
+  const double rate = body ? kDefaultMooredSecondsPerWork : kDefaultSecondsPerWork;
+  return cls.find("/double/") != std::string::npos ? rate * kDefaultDoubleFactor : rate;
+}
+
 std::string cost_class(const Scene& scene) {
   return scene.fluid.scheme + "/" + scene.resolution.precision + "/" + support_name(scene);
 }
@@ -96,7 +102,7 @@ double CostModel::seconds(const std::string& cls, int threads, double work,
   if (basis)
     *basis = "the built-in rate of the development machine (no stored " + cls +
              " run to fit: pass --db with a store of this machine's runs)";
-  return work * kDefaultSecondsPerWork / thread_speedup(threads);
+  return work * default_seconds_per_work(cls) / thread_speedup(threads);
 }
 
 CostPrediction CostModel::predict(const Scene& scene, int threads) const {

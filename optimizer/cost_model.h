@@ -60,10 +60,19 @@ class CostModel {
   std::size_t samples_ = 0;
 };
 
-/// Seconds per unit of work on one thread when nothing is stored: the median of the
-/// accuracy-cost study's 1-thread shelter runs on the 2-core AMD EPYC (Zen 5) development
-/// machine under load (docs/accuracy-cost.md).
+/// Seconds per unit of work on one thread when nothing is stored, single precision, no shelter
+/// or a fixed one: the median of the accuracy-cost study's 1-thread runs on the 2-core AMD EPYC
+/// (Zen 5) development machine under load (docs/accuracy-cost.md: 2.55e-7 without a shelter,
+/// 2.8e-7 fixed).
 constexpr double kDefaultSecondsPerWork = 2.6e-7;
+/// The same for a moored shelter (its rigid body and line sub-steps; 39 runs: 6.3e-7). A free
+/// shelter, never measured apart, takes the moored rate.
+constexpr double kDefaultMooredSecondsPerWork = 6.3e-7;
+/// Double precision against single on the same runs (2.4x fixed, 1.9x dam break).
+constexpr double kDefaultDoubleFactor = 2.1;
+
+/// The built-in rate of a cost class (seconds per unit of work on one thread).
+double default_seconds_per_work(const std::string& cost_class);
 /// Bytes per particle when nothing is stored (the solver's single-precision figure).
 constexpr double kDefaultBytesPerParticle = 150;
 /// Parallel efficiency assumed from 1 to N threads when no run on N threads is stored:

@@ -102,6 +102,8 @@ TEST(CostModel, FitsTheMedianRatePerClassAndThreadCount) {
   // a class with no run falls back to the built-in rate, and says so
   EXPECT_NEAR(m.seconds("isph/single/none", 1, 1e9, &basis), 1e9 * shelter::kDefaultSecondsPerWork,
               1e-9);
+  EXPECT_NEAR(m.seconds("isph/double/moored", 1, 1e9, nullptr),
+              1e9 * shelter::kDefaultMooredSecondsPerWork * shelter::kDefaultDoubleFactor, 1e-9);
   EXPECT_NE(basis.find("built-in"), std::string::npos) << basis;
   EXPECT_EQ(m.samples(), 5u);
 }
