@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "support/cli_store_support.h"
@@ -189,6 +190,28 @@ TEST_F(AccuracyCostReport, EstimatesBeforeRunningFittedToTheStoresRuns) {
   EXPECT_NE(r.output.find("Check (each run predicted from all the others): 8 runs"),
             std::string::npos)
       << r.output;
+}
+
+// `studies show ID --table` (the demo's table): a header with the parameters' short names and
+// the metrics, a rule, one aligned row per trial.
+TEST_F(AccuracyCostReport, StudiesShowTableHasOneAlignedRowPerTrial) {
+  const CliResult r = shelter_in(*dir_, "studies show 1 --db DIR/ac.db --table");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::istringstream in(r.output);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  std::size_t header = 0;
+  while (header < lines.size() && lines[header].rfind("trial  status", 0) != 0) ++header;
+  ASSERT_LT(header + 9, lines.size()) << r.output;
+  for (const char* col : {"variant", "case", "knob", "value", "front_x_max"})
+    EXPECT_NE(lines[header].find(col), std::string::npos) << col << "\n" << r.output;
+  EXPECT_EQ(lines[header + 1].find_first_not_of('-'), std::string::npos);
+  for (int i = 0; i < 8; ++i) {
+    const std::string& row = lines[header + 2 + i];
+    EXPECT_EQ(row.size(), lines[header].size()) << "row " << i << " not aligned:\n" << r.output;
+    EXPECT_NE(row.find("complete"), std::string::npos) << row;
+  }
+  EXPECT_NE(lines[header + 2].find("dam break H/8"), std::string::npos) << lines[header + 2];
 }
 
 TEST_F(AccuracyCostReport, StudyWithoutLabelsOrAbsentIsRefusedByName) {
