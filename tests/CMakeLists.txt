@@ -120,3 +120,9 @@ target_link_libraries(server_integration_tests PRIVATE PkgConfig::HTTPLIB)
 target_compile_definitions(server_integration_tests PRIVATE
                            SHELTER_THROWING_SERVE="$<TARGET_FILE:shelter_throwing_serve>")
 add_dependencies(server_integration_tests shelter shelter_throwing_serve)
+
+# The README's HTTP command block, run as written against a real server (issue 15).
+add_test(NAME ReadmeHttpCommandsRunAsWritten
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/readme_http_test.sh
+                 ${CMAKE_SOURCE_DIR}/README.md $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR})
+set_tests_properties(ReadmeHttpCommandsRunAsWritten PROPERTIES LABELS integration TIMEOUT 300)
