@@ -32,8 +32,9 @@ struct OptimizeArgs {
 
 /// Predicted cost of a whole optimisation: every combination's evaluations at the search
 /// fidelity (each as costly as its initial design) and the refinement at the refine fidelity.
-void print_optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& model,
-                             int threads) {
+/// Returns the predicted total (s); prints the lines when `print`.
+double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& model, int threads,
+                         bool print) {
   const OptimizeSpec& spec = study.spec;
   const int per_run = spec.variables.empty() ? 1 : spec.max_evals;
   double search = 0, refine = 0, peak_mb = 0;
@@ -45,17 +46,20 @@ void print_optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel
     if (i % stride == 0) {
       search += per_run * p.seconds;
       basis = p.basis;
-      std::printf("combination %zu: ~%.0f particles, ~%.0f steps, %s an evaluation x %d\n",
-                  i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str(),
-                  per_run);
+      if (print)
+        std::printf("combination %zu: ~%.0f particles, ~%.0f steps, %s an evaluation x %d\n",
+                    i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str(),
+                    per_run);
     } else {
       refine = std::max(refine, p.seconds);
-      std::printf("combination %zu refined: ~%.0f particles, ~%.0f steps, %s a design\n",
-                  i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str());
+      if (print)
+        std::printf("combination %zu refined: ~%.0f particles, ~%.0f steps, %s a design\n",
+                    i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str());
     }
   }
   refine *= spec.refine_best;
-  double total = search + refine;
+  const double total = search + refine;
+  if (!print) return spec.max_wall_s ? std::min(total, *spec.max_wall_s) : total;
   std::printf(
       "estimate: %zu run(s) x %d evaluations: %s; refine %d design(s): %s; in all %s on %d "
       "thread(s), peak ~%.0f MB (rate: %s; nothing stored or run)\n",
@@ -65,6 +69,7 @@ void print_optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel
   if (spec.max_wall_s && *spec.max_wall_s < total)
     std::printf("          the study's max_wall_s of %s stops it sooner\n",
                 format_duration(*spec.max_wall_s).c_str());
+  return total;
 }
 
 int optimize(const OptimizeArgs& a) {
@@ -83,7 +88,7 @@ int optimize(const OptimizeArgs& a) {
     return kExitBadInput;
   }
   if (a.estimate) {
-    print_optimize_estimate(study, cost_model_for(a.db), resolve_threads(a.threads));
+    optimize_estimate(study, cost_model_for(a.db), resolve_threads(a.threads), true);
     return kExitOk;
   }
   if (a.db.empty()) {
@@ -98,6 +103,11 @@ int optimize(const OptimizeArgs& a) {
     std::signal(SIGTERM, on_optimize_signal);
     const bool interactive = ProgressBar::stderr_is_terminal();
     ProgressBar bar(interactive);
+    // the model's ETA until the first evaluation has run and its own rate is known
+    bar.set_predicted_s(
+        optimize_estimate(study, cost_model_for(a.db), resolve_threads(a.threads), false));
+    if (!a.quiet)
+      bar.update(0.0, 0.0, "starting: the ETA is the cost model's until an evaluation ends");
     OptimizeRunOptions options;
     options.threads = a.threads;
     options.cancel = &g_stop;
