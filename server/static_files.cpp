@@ -65,7 +65,15 @@ void serve_static(const fs::path& root, const httplib::Request& req, httplib::Re
   std::ostringstream body;
   body << in.rdbuf();
   res.status = 200;
-  res.set_content(body.str(), static_content_type(*file));
+  std::string type = static_content_type(*file);
+  // cpp-httplib compresses text/* and application/javascript at brotli's highest quality when
+  // the browser accepts it: 30 s for the 4.8 MB plotly bundle. A large script goes under the
+  // equivalent JavaScript type application/x-javascript, which it leaves as it is.
+  constexpr std::size_t kCompressedAtMost = 256 * 1024;
+  if (body.tellp() > static_cast<std::streamoff>(kCompressedAtMost) &&
+      type.rfind("text/javascript", 0) == 0)
+    type = "application/x-javascript; charset=utf-8";
+  res.set_content(body.str(), type);
 }
 
 }  // namespace shelter

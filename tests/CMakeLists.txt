@@ -1,5 +1,5 @@
 # Tests by label: unit (seconds), validation (physics against reference data), integration
-# (the CLI as a user runs it), stability (hard cases). `make test` runs every label.
+# (the CLI as a user runs it), stability (hard cases and the fuzzer), browser (the web page in chromium). `make test` runs every label.
 include(GoogleTest)
 
 set(SHELTER_TEST_DEFS SHELTER_REFERENCE_DIR="${SHELTER_REFERENCE_DIR}"
@@ -126,3 +126,15 @@ add_test(NAME ReadmeHttpCommandsRunAsWritten
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/readme_http_test.sh
                  ${CMAKE_SOURCE_DIR}/README.md $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR})
 set_tests_properties(ReadmeHttpCommandsRunAsWritten PROPERTIES LABELS integration TIMEOUT 300)
+
+# The web page in a real browser (issue 15): Debian's chromium driven by playwright-core from
+# web/node_modules (scripts/setup installs both) against the real server.
+find_program(SHELTER_NODE node)
+if(SHELTER_NODE)
+  add_test(NAME BrowserPages
+           COMMAND ${SHELTER_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/browser_test.mjs
+                   $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/browser)
+  set_tests_properties(BrowserPages PROPERTIES LABELS browser TIMEOUT 600)
+else()
+  message(WARNING "node not found: the browser tests are not registered (scripts/setup installs Node.js packages with the machine's npm)")
+endif()

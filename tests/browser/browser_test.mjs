@@ -1,0 +1,188 @@
+// Browser tests of the web page (issue 15, label `browser`): Debian's chromium driven by
+// playwright-core against the real `shelter serve` on a loopback port, with a store this test
+// makes with the real CLI (a finished sweep over 4 against 6 lines, a finished optimisation, a
+// study whose trial ends unstable). Screenshots of each page go to ARTIFACTS_DIR.
+//   node browser_test.mjs SHELTER_BINARY WEB_DIR ARTIFACTS_DIR
+import { execFileSync, spawn } from 'node:child_process';
+import { createRequire } from 'node:module';
+import fs from 'node:fs';
+import net from 'node:net';
+import os from 'node:os';
+import path from 'node:path';
+
+const [shelter, webDir, artifacts] = process.argv.slice(2).map((p) => path.resolve(p));
+const require = createRequire(path.join(webDir, 'package.json'));
+const { chromium } = require('playwright-core');
+
+let failures = 0;
+function check(ok, what) {
+  console.log(`${ok ? 'ok  ' : 'FAIL'} ${what}`);
+  if (!ok) failures++;
+}
+
+const work = fs.mkdtempSync(path.join(os.tmpdir(), 'shelter_browser_'));
+const db = path.join(work, 'web.db');
+fs.mkdirSync(artifacts, { recursive: true });
+
+function study(file, doc) {
+  const f = path.join(work, file);
+  fs.writeFileSync(f, JSON.stringify(doc));
+  return f;
+}
+const damBreak = {
+  '/resolution/dp': 0.005, '/domain/max/1': 0.04, '/fluid/columns/0/max/1': 0.04,
+  '/probes/0/at/1': 0.02, '/probes/1/at/1': 0.02, '/time/end': 0.02,
+};
+const run = (args) => execFileSync(shelter, args, { stdio: ['ignore', 'pipe', 'pipe'] }).toString();
+run(['sweep', study('sweep.json', {
+  kind: 'sweep', name: 'tiny_stiffness', base_scene: 'paper_stream_moored6_quick',
+  overrides: { '/resolution/dp': 0.04, '/resolution/dp_body': 0.015, '/time/end': 0.3 },
+  grid: { '/mooring/layout': ['corners4', 'corners4+sides2'], '/mooring/stiffness': [149, 596] },
+  record: ['support_max', 'fx_max', 'tension_max'],
+}), '--db', db, '--quiet']);
+run(['optimize', study('opt.json', {
+  kind: 'optimize', name: 'tiny_bow', base_scene: 'paper_stream_fixed_quick',
+  overrides: {
+    '/domain/max/0': 1.25, '/domain/max/1': 0.2, '/fluid/columns/0/max/0': 0.5,
+    '/fluid/columns/0/max/1': 0.2, '/shelter/position/0': 0.95, '/shelter/position/1': 0.1,
+    '/time/end': 0.35, '/resolution/dp': 0.03, '/resolution/dp_body': 0.02,
+  },
+  variables: { '/shelter/hull/bow/length': { min: 0.0, max: 0.45 } },
+  objective: 'fx_max', max_evals: 4,
+}), '--db', db, '--threads', '1', '--quiet']);
+run(['sweep', study('unstable.json', {
+  kind: 'sweep', name: 'too_large_a_step', base_scene: 'dambreak_martin_moyce',
+  overrides: { ...damBreak, '/resolution/fixed_dt': 0.002 },
+  grid: { '/fluid/artificial_viscosity': [0.02] },
+}), '--db', db, '--quiet']);
+
+async function freePort() {
+  return new Promise((resolve) => {
+    const s = net.createServer();
+    s.listen(0, '127.0.0.1', () => { const p = s.address().port; s.close(() => resolve(p)); });
+  });
+}
+const port = await freePort();
+fs.writeFileSync(path.join(work, 'token'), 's3cret\n');
+const server = spawn(shelter, ['serve', '--db', db, '--port', String(port), '--token-file',
+  path.join(work, 'token')], { stdio: ['ignore', 'pipe', 'pipe'] });
+let serverLog = '';
+server.stdout.on('data', (d) => { serverLog += d; });
+server.stderr.on('data', (d) => { serverLog += d; });
+const base = `http://127.0.0.1:${port}`;
+const api = async (p) => (await fetch(base + p)).json();
+for (let i = 0; i < 100; i++) {
+  try { await api('/api/health'); break; } catch { await new Promise((r) => setTimeout(r, 100)); }
+}
+
+const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-gpu'] });
+try {
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const consoleErrors = [];
+  // Chromium logs every 4xx reply as "Failed to load resource", also the ones the page handles
+  // (the refused spec below): those are expected; any other error is not.
+  const expected = /Failed to load resource: the server responded with a status of (400|401|404|422)/;
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !expected.test(m.text())) consoleErrors.push(`${page.url()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => consoleErrors.push(`${page.url()}: ${e.message}`));
+  let navigations = 0;
+  page.on('framenavigated', (f) => { if (f === page.mainFrame()) navigations++; });
+  const ready = async () => page.waitForFunction(() => document.body.dataset.ready === '1', null,
+    { timeout: 20000 });
+  const studies = (await api('/api/studies')).studies;
+  const idOf = (name) => studies.find((s) => s.name === name).id;
+
+  // 1. The studies page lists them; the sweep has one trace per point count; a trial's force plot.
+  await page.goto(base + '/');
+  await ready();
+  const rows = await page.locator('#studies tr[data-study-id]').count();
+  check(rows === 3, `the studies page lists the 3 stored studies (${rows} rows)`);
+  await page.screenshot({ path: path.join(artifacts, 'studies.png'), fullPage: true });
+
+  await page.goto(`${base}/#/study/${idOf('tiny_stiffness')}`);
+  await ready();
+  const traces = await page.evaluate(() => (document.getElementById('study-plot').data || [])
+    .map((t) => ({ name: t.name, n: (t.y || []).filter((v) => v !== null).length })));
+  check(traces.length === 2 && traces.every((t) => t.n === 2),
+    `the sweep's plot has one trace per layout with its 2 stiffness points: ${JSON.stringify(traces)}`);
+  const trialRows = await page.locator('#trials tr[data-trial-id]').count();
+  check(trialRows === 4, `the sweep's trials table has its 4 trials (${trialRows})`);
+  await page.screenshot({ path: path.join(artifacts, 'study_sweep.png'), fullPage: true });
+
+  await page.goto(`${base}/#/study/${idOf('tiny_bow')}`);
+  await ready();
+  const optTraces = await page.evaluate(() => (document.getElementById('study-plot').data || [])
+    .reduce((n, t) => n + (t.y || []).length, 0));
+  check(optTraces >= 4, `the optimisation's plot has its evaluations (${optTraces} points)`);
+  await page.screenshot({ path: path.join(artifacts, 'study_optimize.png'), fullPage: true });
+
+  const trial = (await api(`/api/studies/${idOf('tiny_stiffness')}/trials`)).trials[0];
+  await page.goto(`${base}/#/trial/${trial.id}`);
+  await ready();
+  const forcePoints = await page.evaluate(() => {
+    const d = document.getElementById('force-plot').data || [];
+    return d.length ? (d[0].x || []).length : 0;
+  });
+  check(forcePoints > 20, `a trial's force plot has its data points (${forcePoints})`);
+  check(await page.locator('#hull-svg').count() === 1, 'a trial shows the hull outline');
+  await page.screenshot({ path: path.join(artifacts, 'trial.png'), fullPage: true });
+
+  const unstable = (await api(`/api/studies/${idOf('too_large_a_step')}/trials`)).trials[0];
+  check(unstable.status === 'unstable', `the fixture's third study has an unstable trial (${unstable.status})`);
+  await page.goto(`${base}/#/trial/${unstable.id}`);
+  await ready();
+  const text = await page.textContent('body');
+  check(text.includes('unstable') && text.includes(unstable.reason.slice(0, 30)),
+    'an unstable trial shows its status and reason');
+
+  // 2. An invalid spec shows the field error by its path and changes nothing; a valid one
+  // appears and its progress advances without a reload.
+  await page.goto(base + '/');
+  await ready();
+  const before = (await api('/api/studies')).studies.length;
+  const bad = { kind: 'sweep', name: 'bad', base_scene: 'dambreak_martin_moyce', overrides: damBreak,
+    grid: { '/fluid/artificial_viscosity': { from: 0.05, to: 0.01, steps: 3 } } };
+  if (await page.locator('#token').count()) await page.fill('#token', 's3cret');
+  await page.fill('#spec', JSON.stringify(bad, null, 2));
+  await page.click('#submit');
+  await page.waitForSelector('#errors li[data-path]', { timeout: 10000 });
+  const paths = await page.$$eval('#errors li[data-path]', (ls) => ls.map((l) => l.dataset.path));
+  check(paths.includes('/grid/~1fluid~1artificial_viscosity/to'),
+    `the invalid spec's error is shown by its path: ${JSON.stringify(paths)}`);
+  check((await api('/api/studies')).studies.length === before, 'the invalid spec stored nothing');
+
+  const good = { kind: 'sweep', name: 'from_the_page', base_scene: 'dambreak_martin_moyce',
+    overrides: { ...damBreak, '/time/end': 0.2 }, grid: { '/fluid/artificial_viscosity': [0.01, 0.02, 0.03] } };
+  const navBefore = navigations;
+  await page.fill('#spec', JSON.stringify(good, null, 2));
+  await page.click('#submit');
+  await page.waitForSelector('#estimate', { timeout: 10000 });
+  const newId = (await api('/api/studies')).studies.find((s) => s.name === 'from_the_page').id;
+  await page.waitForSelector(`#studies tr[data-study-id="${newId}"]`, { timeout: 15000 });
+  await page.waitForFunction((id) => {
+    const r = document.querySelector(`#studies tr[data-study-id="${id}"]`);
+    return r && /complete/.test(r.textContent);
+  }, newId, { timeout: 120000 });
+  check(navigations === navBefore, `the submitted study appeared and completed in the list without a reload (${navigations - navBefore} navigations)`);
+  await page.screenshot({ path: path.join(artifacts, 'submitted.png'), fullPage: true });
+
+  // 3. A narrow window still shows the studies table.
+  await page.setViewportSize({ width: 420, height: 800 });
+  await page.goto(base + '/');
+  await ready();
+  check(await page.locator('#studies tr[data-study-id]').count() === 4, 'the narrow window lists the studies');
+  await page.screenshot({ path: path.join(artifacts, 'studies_narrow.png'), fullPage: true });
+
+  check(consoleErrors.length === 0, `no console errors${consoleErrors.length ? ': ' + consoleErrors.join(' | ') : ''}`);
+} catch (e) {
+  failures++;
+  console.log(`FAIL ${e.stack}`);
+} finally {
+  await browser.close();
+  server.kill('SIGTERM');
+}
+if (failures) console.log(serverLog.slice(-2000));
+console.log(`${failures} failed; screenshots in ${artifacts}`);
+process.exit(failures ? 1 : 0);
