@@ -333,6 +333,9 @@ std::optional<TrialDetail> StudyStore::trial(std::int64_t trial_id) {
   d.trial = read_trial(q);
   d.study_id = q.integer(10);
   d.summary_json = q.text(11);
+  SqliteStmt sc(db_, "SELECT scene_json FROM trials WHERE id = ?");
+  sc.bind(1, trial_id);
+  if (sc.step()) d.scene = json::parse(sc.text(0), nullptr, false);
   SqliteStmt m(db_, "SELECT name, value FROM metrics WHERE trial_id = ?");
   m.bind(1, trial_id);
   while (m.step()) d.trial.metrics[m.text(0)] = m.real(1);

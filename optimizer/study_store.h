@@ -94,6 +94,7 @@ struct TrialDetail {
   std::int64_t study_id = 0;  ///< the study's row id
   TrialRecord trial;          ///< the trial, with metrics and series
   std::string summary_json;   ///< the run's summary.json ("" when not run)
+  nlohmann::json scene;       ///< the resolved scene it runs (every default filled in)
 };
 
 /// The store, one connection; not thread-safe (the coordinator serialises access).

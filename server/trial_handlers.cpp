@@ -32,6 +32,7 @@ void get_trial(StudyService& s, const httplib::Request& req, httplib::Response& 
   detail.trial.series.clear();
   json v = trial_view(study, detail.trial);
   v["summary"] = detail.summary_json.empty() ? json(nullptr) : json::parse(detail.summary_json);
+  v["scene"] = detail.scene.is_discarded() ? json(nullptr) : detail.scene;
   reply_json(res, 200, v);
 }
 

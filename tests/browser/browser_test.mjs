@@ -127,6 +127,9 @@ try {
   });
   check(forcePoints > 20, `a trial's force plot has its data points (${forcePoints})`);
   check(await page.locator('#hull-svg').count() === 1, 'a trial shows the hull outline');
+  check((await page.textContent('#hull-svg')).includes('resolved scene') ||
+        (await page.textContent('body')).includes("trial's resolved scene"),
+        'the hull is drawn from the resolved scene the trial ran');
   await page.screenshot({ path: path.join(artifacts, 'trial.png'), fullPage: true });
 
   const unstable = (await api(`/api/studies/${idOf('too_large_a_step')}/trials`)).trials[0];

@@ -107,6 +107,11 @@ TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
   ASSERT_TRUE(trial["summary"].is_object()) << trial.dump();
   EXPECT_EQ(trial["summary"]["status"], "ok");
   EXPECT_EQ(trial["summary"]["scene_hash"], exported["trials"][1]["scene_hash"]);
+  // the resolved scene it ran: every default filled in, this trial's grid value in it
+  ASSERT_TRUE(trial["scene"].is_object()) << trial.dump();
+  EXPECT_EQ(trial["scene"]["fluid"]["artificial_viscosity"],
+            trials[1]["params"]["/fluid/artificial_viscosity"]);
+  EXPECT_TRUE(trial["scene"]["resolution"].contains("h_over_dp"));
   // The cost estimate that gates submissions is within a factor of two of what the run
   // took; the solver's particle estimate errs high (1.6x here: a thin periodic slab).
   const json estimate = body_json(posted)["estimate"];
@@ -176,7 +181,8 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
   // Four evaluations of bow length on the tiny streamline scene.
-  json spec = tiny_optimize_study("served", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
+  json spec =
+      tiny_optimize_study("served", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
   spec["max_evals"] = 4;
   const long long id = submit(c, spec);
   ASSERT_GT(id, 0) << server.log();
@@ -191,9 +197,9 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
   EXPECT_LE(rows.size(), 4u);
   for (const auto& t : rows) EXPECT_EQ(t["status"], "complete") << t.dump();
   // The same numbers as the CLI's export of the same file.
-  const json exported = json::parse(run_cli("studies export " + std::to_string(id) + " --format json --db " +
-                                                db.string(),
-                                            dir / "export.json"));
+  const json exported = json::parse(
+      run_cli("studies export " + std::to_string(id) + " --format json --db " + db.string(),
+              dir / "export.json"));
   EXPECT_EQ(exported["trials"].size(), rows.size()) << exported.dump().substr(0, 400);
   fs::remove_all(dir);
 }
@@ -318,8 +324,8 @@ TEST(Server, SigtermLetsTheRunningTrialFinishAndRequeuesTheRest) {
   EXPECT_GE(complete, "1");
   EXPECT_LT(complete, "4");
   EXPECT_EQ(query_scalar(db,
-                       "SELECT count(*) FROM trials WHERE status IN ('running', "
-                       "'cancelled')"),
+                         "SELECT count(*) FROM trials WHERE status IN ('running', "
+                         "'cancelled')"),
             "0");
   EXPECT_EQ(query_scalar(db, "SELECT sum(attempts) FROM trials"), complete);
   ServerProcess again(db, {"--workers", "1"}, dir / "second.log");

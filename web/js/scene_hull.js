@@ -39,6 +39,14 @@ function presetScene(name, notes) {
 // {hull, support, mooring, notes, hasShelter} for a trial of a study (study may be null).
 export function resolveShelter(trial, study) {
   const notes = [];
+  if (trial.scene && typeof trial.scene === 'object') {  // the resolved scene the trial ran
+    const s = trial.scene;
+    const hasShelter = !!s.shelter;
+    const support = hasShelter ? s.shelter.support : null;
+    return { hull: hasShelter ? s.shelter.hull : null, support,
+             mooring: support === 'moored' ? (s.mooring || null) : null,
+             notes: ['hull and mooring from the trial\'s resolved scene'], hasShelter };
+  }
   const spec = (study && study.spec) || {};
   let base = spec.base_scene;
   const params = trial.params || {};
