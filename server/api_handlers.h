@@ -18,6 +18,8 @@ void get_presets(StudyService& s, const httplib::Request& req, httplib::Response
 void get_studies(StudyService& s, const httplib::Request& req, httplib::Response& res);
 /// POST /api/studies: submit a study document; 201 with its id (200 when already stored).
 void post_study(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// POST /api/studies/estimate: the checks and estimate of POST /api/studies, nothing written.
+void post_study_estimate(StudyService& s, const httplib::Request& req, httplib::Response& res);
 /// GET /api/studies/{id}?best_by=M&best_direction=min|max: status, error, progress, spec, best.
 void get_study(StudyService& s, const httplib::Request& req, httplib::Response& res);
 /// POST /api/studies/{id}/cancel.

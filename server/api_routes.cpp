@@ -25,6 +25,7 @@ const std::vector<Route>& routes() {
       {R"(/api/health)", get_health, nullptr},
       {R"(/api/presets)", get_presets, nullptr},
       {R"(/api/studies)", get_studies, post_study},
+      {R"(/api/studies/estimate)", nullptr, post_study_estimate},
       {R"(/api/studies/([^/]+))", get_study, nullptr},
       {R"(/api/studies/([^/]+)/cancel)", nullptr, post_cancel},
       {R"(/api/studies/([^/]+)/retry)", nullptr, post_retry},

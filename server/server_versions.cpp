@@ -4,6 +4,8 @@
 
 namespace shelter {
 
-std::string server_library_version() { return std::string("cpp-httplib ") + CPPHTTPLIB_VERSION; }
+std::string server_library_version() {
+  return std::string("cpp-httplib ") + CPPHTTPLIB_VERSION;
+}
 
 }  // namespace shelter

@@ -44,6 +44,12 @@ void post_study(StudyService& s, const httplib::Request& req, httplib::Response&
               {"estimate", estimate_json(r.estimate, r.predicted)}});
 }
 
+void post_study_estimate(StudyService& s, const httplib::Request& req, httplib::Response& res) {
+  const SubmitResult r = s.estimate(req.body);
+  reply_json(res, 200,
+             {{"status", r.status}, {"estimate", estimate_json(r.estimate, r.predicted)}});
+}
+
 void get_study(StudyService& s, const httplib::Request& req, httplib::Response& res) {
   const std::int64_t id = path_id(req, "study");
   const json v = s.store().with([&](StudyStore& store) -> json {

@@ -174,7 +174,8 @@ CostEstimate StudyService::check_cost(const StudyPlan& plan, const CostModel& mo
   return worst;
 }
 
-SubmitResult StudyService::submit(const std::string& body) {
+StudyPlan StudyService::checked_plan(const std::string& body, CostEstimate& estimate,
+                                     StudyPrediction& predicted) {
   json doc;
   try {
     doc = json::parse(body);
@@ -182,7 +183,7 @@ SubmitResult StudyService::submit(const std::string& body) {
     throw ApiError(400, "the body is not a JSON study document", {{"", e.what()}});
   }
   const StudyKind& kind = study_kind_of(doc);
-  const StudyPlan plan = kind.plan(doc, presets_.loader());
+  StudyPlan plan = kind.plan(doc, presets_.loader());
   // the rate of this machine: fitted to the runs the store holds (the built-in one when none)
   const CostModel model =
       writer_.with([](StudyStore& store) { return CostModel(stored_cost_samples(store)); });
@@ -190,8 +191,22 @@ SubmitResult StudyService::submit(const std::string& body) {
     std::lock_guard lock(model_mutex_);
     model_ = model;
   }
+  estimate = check_cost(plan, model, predicted);
+  return plan;
+}
+
+SubmitResult StudyService::estimate(const std::string& body) {
+  SubmitResult r;
+  checked_plan(body, r.estimate, r.predicted);
+  r.status = "estimate";
+  return r;
+}
+
+SubmitResult StudyService::submit(const std::string& body) {
+  CostEstimate estimate;
   StudyPrediction predicted;
-  const CostEstimate estimate = check_cost(plan, model, predicted);
+  const StudyPlan plan = checked_plan(body, estimate, predicted);
+  const StudyKind& kind = study_kind_of(json::parse(body));
   std::lock_guard lock(submit_mutex_);  // the queue's room cannot change between check and push
   if (queue_->full())
     throw ApiError(429, "the job queue is full (" + std::to_string(queue_->waiting()) +

@@ -50,6 +50,8 @@ class StudyService {
 
   /// Checks a study document and queues it; throws ApiError (400, 422, 429) or InputError.
   SubmitResult submit(const std::string& body);
+  /// Checks a study document as submit does and returns its estimate; writes nothing.
+  SubmitResult estimate(const std::string& body);
   /// Cancels a study; throws ApiError 404 (unknown) or 409 (already finished). Returns its
   /// status: "cancelled", or "cancelling" while its running trials end.
   std::string cancel(std::int64_t id);
@@ -81,6 +83,8 @@ class StudyService {
  private:
   void run_job(std::int64_t id, const JobControl& control);
   void job_done(std::int64_t id, JobEnd end);
+  StudyPlan checked_plan(const std::string& body, CostEstimate& estimate,
+                         StudyPrediction& predicted);
   CostEstimate check_cost(const StudyPlan& plan, const CostModel& model,
                           StudyPrediction& predicted) const;
 

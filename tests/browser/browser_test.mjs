@@ -160,6 +160,12 @@ try {
     overrides: { ...damBreak, '/time/end': 0.2 }, grid: { '/fluid/artificial_viscosity': [0.01, 0.02, 0.03] } };
   const navBefore = navigations;
   await page.fill('#spec', JSON.stringify(good, null, 2));
+  await page.click('#estimate-button');  // the cost before submitting, nothing stored
+  await page.waitForFunction(() => /nothing stored/.test(document.getElementById('estimate').textContent),
+    null, { timeout: 10000 });
+  check((await page.textContent('#estimate')).includes('predicted trial time'),
+    'the estimate is shown before submitting');
+  check((await api('/api/studies')).studies.length === before, 'estimating stored nothing');
   await page.click('#submit');
   await page.waitForSelector('#estimate', { timeout: 10000 });
   const newId = (await api('/api/studies')).studies.find((s) => s.name === 'from_the_page').id;

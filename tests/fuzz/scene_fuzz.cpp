@@ -100,11 +100,12 @@ json random_scene(Rng& r, int index) {
           {x0 + round_to(r.uniform(0.03, 0.15), 0.01), round_to(r.uniform(0.6, 1.0) * wy, 0.01),
            round_to(r.uniform(0.02, 0.5) * hz, 0.01)}}}};
   }
-  if (r.chance(0.75)) {  // a shelter
+  if (index % 4 != 3) {  // a shelter in three scenes of four (by index: a redraw keeps it)
     const double length = round_to(r.uniform(0.12, 0.35) * lx, 0.005);
     const double breadth = round_to(r.uniform(0.04, 0.6) * wy, 0.005);
     const double height = round_to(r.uniform(0.02, 0.12), 0.001);
-    const int support = r.pick(3);
+    // fixed, free and moored in turn by scene index: every short stream covers all three
+    const int support = index % 3;
     const double dp_body = round_to(std::max(dp / 4, r.uniform(0.2, 0.6) * dp), 0.0005);
     scene["resolution"]["dp_body"] = dp_body;
     const double density = r.log_uniform(150, 900);  // kg/m^3 of the hull's box

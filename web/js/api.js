@@ -74,5 +74,6 @@ export const api = {
                                     (names ? `?names=${encodeURIComponent(names.join(','))}` : ''), o),
   seriesCsvUrl: (id) => `/api/trials/${encodeURIComponent(id)}/series.csv`,
   submit: (text, token) => postJSON('/api/studies', text, token),
+  estimate: (text, token) => postJSON('/api/studies/estimate', text, token),
   cancel: (id, token) => postJSON(`/api/studies/${encodeURIComponent(id)}/cancel`, undefined, token),
 };

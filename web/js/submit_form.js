@@ -28,7 +28,8 @@ export function exampleSpec(preset) {
 function estimateView(e, status) {
   const row = (k, v) => h('tr', null, h('th', { scope: 'row' }, k), h('td', null, v));
   return [
-    h('h3', null, status === 201 ? 'Submitted: estimate of the costliest trial' : 'Already stored: estimate'),
+    h('h3', null, status === 'estimate' ? 'Estimate before submitting (nothing stored)'
+      : status === 201 ? 'Submitted: estimate of the costliest trial' : 'Already stored: estimate'),
     h('table', { class: 'kv' },
       row('particles', num(e.particles)),
       row('steps', num(e.steps)),
@@ -49,6 +50,7 @@ export function submitForm({ onCreated, tokenRequired }) {
   const errorNote = h('div', { class: 'error-note' });
   const estimate = h('div', { id: 'estimate', 'aria-live': 'polite' });
   const button = h('button', { id: 'submit', type: 'button', class: 'primary' }, 'Submit study');
+  const estimateButton = h('button', { id: 'estimate-button', type: 'button' }, 'Estimate cost');
   const token = tokenField();
   if (tokenRequired) token.show();
   const presets = new Map();
@@ -73,6 +75,24 @@ export function submitForm({ onCreated, tokenRequired }) {
       errorNote.append(h('p', { class: 'muted' }, `estimate of the costliest trial: ${num(e.particles)} particles × ${num(e.steps)} steps, predicted ${duration(e.predicted_trial_s)} a trial`));
     }
   }
+
+  estimateButton.addEventListener('click', async () => {
+    estimateButton.disabled = true;
+    try {
+      const r = await api.estimate(spec.value, token.value());
+      if (r.status === 200) {
+        clear(errors); clear(errorNote);
+        replace(estimate, ...estimateView(r.body.estimate || {}, 'estimate'));
+      } else {
+        if (r.status === 401) token.show('The server refused the request: type its token here and try again.');
+        showErrors(r.status, r.body);
+      }
+    } catch (e) {
+      showErrors(0, { error: 'request failed', details: [{ path: '', message: e.message || String(e) }] });
+    } finally {
+      estimateButton.disabled = false;
+    }
+  });
 
   button.addEventListener('click', async () => {
     button.disabled = true;
@@ -101,7 +121,7 @@ export function submitForm({ onCreated, tokenRequired }) {
       h('div', { class: 'submit-left' },
         h('label', { for: 'example' }, 'Start from a preset: '), select,
         spec,
-        h('div', { class: 'submit-actions' }, button, token.el)),
+        h('div', { class: 'submit-actions' }, estimateButton, button, token.el)),
       h('div', { class: 'submit-right' },
         h('div', { class: 'errors-box' }, errorNote, errors), estimate)));
 
