@@ -30,7 +30,7 @@ outputs=()
 for cmd in "${lines[@]}"; do
   [ -n "${cmd// /}" ] || continue
   if [[ "$cmd" == *" serve "* ]]; then
-    eval "${cmd%&}" > "$work/serve.log" 2>&1 &
+    eval "exec ${cmd%&}" > "$work/serve.log" 2>&1 &  # exec: $! is the server itself
     server_pid=$!
     for _ in $(seq 100); do
       curl -s "http://127.0.0.1:$port/api/health" > /dev/null 2>&1 && break
