@@ -108,19 +108,12 @@ void print_cases(const PaperTrials& trials) {
 }
 
 int report(const ReportArgs& a) {
-  if (!std::filesystem::is_regular_file(a.db)) {
-    std::fprintf(stderr, "error: --db: %s: no such store\n", a.db.c_str());
-    return kExitBadInput;
-  }
+  if (const int bad = check_store_file(a.db); bad != kExitOk) return bad;
   if (!(a.dp > 0) || !(a.fine_dp > 0)) {
     std::fprintf(stderr, "error: --dp, --fine-dp: must be > 0 (m)\n");
     return kExitBadInput;
   }
   try {
-    if (stored_schema_version(a.db) == 0) {
-      std::fprintf(stderr, "error: --db: %s: not a study store (no schema in it)\n", a.db.c_str());
-      return kExitBadInput;
-    }
     StudyStore store(a.db);
     PaperReportOptions o;
     o.dp = a.dp;
@@ -147,15 +140,8 @@ int report(const ReportArgs& a) {
 }
 
 int report_accuracy_cost(const ReportArgs& a) {
-  if (!std::filesystem::is_regular_file(a.db)) {
-    std::fprintf(stderr, "error: --db: %s: no such store\n", a.db.c_str());
-    return kExitBadInput;
-  }
+  if (const int bad = check_store_file(a.db); bad != kExitOk) return bad;
   try {
-    if (stored_schema_version(a.db) == 0) {
-      std::fprintf(stderr, "error: --db: %s: not a study store (no schema in it)\n", a.db.c_str());
-      return kExitBadInput;
-    }
     StudyStore store(a.db);
     const AccuracyCostReport r =
         build_accuracy_cost_report(store, find_accuracy_cost_study(store, a.study));
@@ -184,6 +170,21 @@ int report_accuracy_cost(const ReportArgs& a) {
 }
 
 }  // namespace
+
+int check_store_file(const std::string& db) {
+  if (!std::filesystem::is_regular_file(db)) {
+    std::fprintf(stderr, "error: --db: %s: no such store\n", db.c_str());
+    return kExitBadInput;
+  }
+  try {
+    if (stored_schema_version(db) != 0) return kExitOk;
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "error: --db %s: %s\n", db.c_str(), e.what());
+    return kExitError;  // a file SQLite cannot read
+  }
+  std::fprintf(stderr, "error: --db: %s: not a study store (no schema in it)\n", db.c_str());
+  return kExitBadInput;
+}
 
 Runner add_report_command(CLI::App& app) {
   auto args = std::make_shared<ReportArgs>();

@@ -18,6 +18,11 @@ enum ExitCode {
 /// A subcommand's body, run after parsing.
 using Runner = std::function<int()>;
 
+/// kExitOk when `db` is an existing study store; else prints why (naming --db) and returns
+/// kExitBadInput (absent, or no store in it) or kExitError (SQLite cannot read it). What every
+/// report that reads a store checks first.
+int check_store_file(const std::string& db);
+
 /// `shelter run SCENE --out DIR ...`
 Runner add_run_command(CLI::App& app);
 /// `shelter presets`

@@ -33,10 +33,7 @@ void print_prediction(const CostPrediction& p, int threads) {
 }
 
 int report_cost_model(const std::string& db) {
-  if (!std::filesystem::is_regular_file(db) || stored_schema_version(db) == 0) {
-    std::fprintf(stderr, "error: --db: %s: no study store there\n", db.c_str());
-    return kExitBadInput;
-  }
+  if (const int bad = check_store_file(db); bad != kExitOk) return bad;
   StudyStore store(db);
   const auto samples = stored_cost_samples(store);
   std::printf(
