@@ -102,8 +102,8 @@ bool OptimizeStore::restart_trial(std::int64_t trial_id, const std::string& owne
                                   double lease_s) {
   SqliteStmt q(store_.db(),
                "UPDATE trials SET status = 'running', owner = ?1, started_at = ?2, "
-               "heartbeat_at = ?2, lease_until = ?2 + ?3, attempts = attempts + 1, reason = NULL "
-               "WHERE id = ?4 AND status IN ('queued', 'cancelled')");
+               "heartbeat_at = ?2, lease_until = ?2 + ?3, attempts = attempts + 1, reason = NULL, "
+               "finished_at = NULL WHERE id = ?4 AND status IN ('queued', 'cancelled')");
   q.bind(1, owner).bind(2, now).bind(3, lease_s).bind(4, trial_id).run();
   return store_.db().changes() == 1;
 }

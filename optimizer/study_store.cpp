@@ -124,7 +124,7 @@ int StudyStore::requeue_stale(std::int64_t study_id, double now) {
     up.reset();
   }
   SqliteStmt cancelled(db_,
-                       "UPDATE trials SET status = 'queued', reason = NULL "
+                       "UPDATE trials SET status = 'queued', reason = NULL, finished_at = NULL "
                        "WHERE study_id = ? AND status = 'cancelled'");
   cancelled.bind(1, study_id).run();
   const int n = static_cast<int>(stale.size()) + db_.changes();
@@ -136,8 +136,9 @@ std::optional<ClaimedTrial> StudyStore::claim(std::int64_t study_id, const std::
                                               double now, double lease_s) {
   SqliteStmt q(db_,
                "UPDATE trials SET status = 'running', owner = ?1, started_at = ?2, "
-               "heartbeat_at = ?2, lease_until = ?2 + ?3, attempts = attempts + 1, reason = NULL "
-               "WHERE id = (SELECT t.id FROM trials t WHERE t.study_id = ?4 AND t.status = "
+               "heartbeat_at = ?2, lease_until = ?2 + ?3, attempts = attempts + 1, reason = NULL, "
+               "finished_at = NULL WHERE id = (SELECT t.id FROM trials t WHERE t.study_id = ?4 AND "
+               "t.status = "
                "'queued' AND NOT EXISTS (SELECT 1 FROM trials r WHERE r.scene_hash = "
                "t.scene_hash AND r.status = 'running') ORDER BY t.number LIMIT 1) "
                "RETURNING id, number, params_json, scene_json, scene_hash");
@@ -233,9 +234,10 @@ bool StudyStore::finish(std::int64_t trial_id, const std::string& owner,
 void StudyStore::release(std::int64_t trial_id, const std::string& owner, const std::string& status,
                          const std::string& reason) {
   SqliteStmt q(db_,
-               "UPDATE trials SET status = ?1, reason = ?2, owner = NULL, lease_until = NULL "
+               "UPDATE trials SET status = ?1, reason = ?2, owner = NULL, lease_until = NULL, "
+               "finished_at = CASE WHEN ?1 = 'cancelled' THEN ?5 ELSE finished_at END "
                "WHERE id = ?3 AND owner = ?4 AND status = 'running'");
-  q.bind(1, status).bind(2, reason).bind(3, trial_id).bind(4, owner).run();
+  q.bind(1, status).bind(2, reason).bind(3, trial_id).bind(4, owner).bind(5, unix_now()).run();
 }
 
 int StudyStore::release_all(std::int64_t study_id, const std::string& owner,
@@ -255,9 +257,9 @@ void StudyStore::set_study_status(std::int64_t study_id, const std::string& stat
 
 int StudyStore::cancel_queued(std::int64_t study_id, const std::string& reason) {
   SqliteStmt q(db_,
-               "UPDATE trials SET status = 'cancelled', reason = ? "
+               "UPDATE trials SET status = 'cancelled', reason = ?, finished_at = ? "
                "WHERE study_id = ? AND status = 'queued'");
-  q.bind(1, reason).bind(2, study_id).run();
+  q.bind(1, reason).bind(2, unix_now()).bind(3, study_id).run();
   return db_.changes();
 }
 
@@ -281,6 +283,16 @@ TrialCounts StudyStore::counts(std::int64_t study_id) {
     if (s == "pruned") c.pruned = n;
   }
   return c;
+}
+
+TrialTimes StudyStore::trial_times(std::int64_t study_id) {
+  TrialTimes t;
+  SqliteStmt q(db_, "SELECT min(started_at), max(finished_at) FROM trials WHERE study_id = ?");
+  q.bind(1, study_id);
+  if (!q.step()) return t;
+  if (!q.is_null(0)) t.first_started_at = q.real(0);
+  if (!q.is_null(1)) t.last_finished_at = q.real(1);
+  return t;
 }
 
 std::vector<StudyRecord> StudyStore::studies() {

@@ -4,6 +4,7 @@
 /// transaction. Sweep and optimisation trials share one lease model: claimed or started with a
 /// lease, renewed by heartbeat, requeued per study when the lease runs out or the owner dies.
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -46,6 +47,12 @@ struct TrialCounts {
   int cache_hits = 0;  ///< trials whose result was copied from an earlier trial of the same scene
   /// Trials in a final state.
   int finished() const { return complete + unstable + failed + pruned; }
+};
+
+/// When a study's trials ran, in unix seconds (NaN when no trial has).
+struct TrialTimes {
+  double first_started_at = std::numeric_limits<double>::quiet_NaN();  ///< earliest trial start
+  double last_finished_at = std::numeric_limits<double>::quiet_NaN();  ///< latest trial end
 };
 
 /// A trial handed to a worker.
@@ -118,7 +125,8 @@ class StudyStore {
   /// which case nothing of the outcome is written but the trial's lease_lost count grows.
   bool finish(std::int64_t trial_id, const std::string& owner, const TrialOutcome& outcome,
               double now);
-  /// Ends the owner's hold on a trial that did not finish: status "cancelled" or "queued".
+  /// Ends the owner's hold on a trial that did not finish: status "cancelled" (its
+  /// finished_at the time of the cancel) or "queued".
   void release(std::int64_t trial_id, const std::string& owner, const std::string& status,
                const std::string& reason);
 
@@ -127,11 +135,15 @@ class StudyStore {
   /// Stores a study's status and its text (a failed study's error message).
   void set_study_status(std::int64_t study_id, const std::string& status, const std::string& text);
 
-  /// Marks the queued trials of a study cancelled with `reason`; returns how many.
+  /// Marks the queued trials of a study cancelled with `reason` (finished_at now); returns how
+  /// many.
   int cancel_queued(std::int64_t study_id, const std::string& reason);
 
   /// Trial counts of a study.
   TrialCounts counts(std::int64_t study_id);
+  /// The first start and the last finish among a study's trials (a cache hit starts and
+  /// finishes when it is claimed, a cancelled trial finishes when it is cancelled).
+  TrialTimes trial_times(std::int64_t study_id);
   /// All studies, oldest first.
   std::vector<StudyRecord> studies();
   /// One study; empty when there is none with this id.

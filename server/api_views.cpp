@@ -46,18 +46,27 @@ double mean_trial_seconds(const std::vector<TrialRecord>& trials) {
   return n > 0 ? sum / n : 0;
 }
 
-json study_summary_view(const StudyRecord& s, const TrialCounts& c, const std::string& status) {
+bool study_has_ended(const std::string& status) {
+  return status == "complete" || status == "cancelled" || status == "out of time" ||
+         status == "failed";
+}
+
+json study_summary_view(const StudyRecord& s, const TrialCounts& c, const TrialTimes& times,
+                        const std::string& status) {
   return {{"id", s.id},
           {"name", s.name},
           {"kind", s.kind},
           {"status", status},
           {"progress", progress_view(c, 0)},
-          {"created_at", s.created_at}};
+          {"created_at", s.created_at},
+          {"started_at", number_or_null(times.first_started_at)},
+          {"finished_at",
+           study_has_ended(status) ? number_or_null(times.last_finished_at) : json(nullptr)}};
 }
 
-json study_view(const StudyRecord& s, const TrialCounts& c, const std::string& status,
-                double mean_trial_s) {
-  json v = study_summary_view(s, c, status);
+json study_view(const StudyRecord& s, const TrialCounts& c, const TrialTimes& times,
+                const std::string& status, double mean_trial_s) {
+  json v = study_summary_view(s, c, times, status);
   v["progress"] = progress_view(c, mean_trial_s);
   v["spec_hash"] = s.spec_hash;
   v["parameters"] = s.parameters;

@@ -16,14 +16,19 @@ nlohmann::json progress_view(const TrialCounts& counts, double mean_trial_s);
 /// Mean wall time of the trials that ran (not cache hits); 0 when none did.
 double mean_trial_seconds(const std::vector<TrialRecord>& trials);
 
-/// One study in a list: id, name, kind, status, progress, created_at.
+/// True for the statuses a study ends in: complete, cancelled, out of time, failed.
+bool study_has_ended(const std::string& status);
+
+/// One study in a list: id, name, kind, status, progress and its times in unix seconds:
+/// created_at, started_at (its first trial's start; null before any) and finished_at (its last
+/// trial's end once the study has ended; null before).
 nlohmann::json study_summary_view(const StudyRecord& study, const TrialCounts& counts,
-                                  const std::string& status);
+                                  const TrialTimes& times, const std::string& status);
 
 /// One study in full: the summary plus status_text, error (a failed study's message),
 /// parameters, record, spec and best (null here; study_best.h fills it).
 nlohmann::json study_view(const StudyRecord& study, const TrialCounts& counts,
-                          const std::string& status, double mean_trial_s);
+                          const TrialTimes& times, const std::string& status, double mean_trial_s);
 
 /// One trial as exported (trial number, status, params, metrics...) plus its id and study.
 nlohmann::json trial_view(const StudyRecord& study, const TrialRecord& trial);

@@ -27,7 +27,8 @@ void get_studies(StudyService& s, const httplib::Request&, httplib::Response& re
   s.store().with([&](StudyStore& store) {
     for (const auto& study : store.studies()) {
       const TrialCounts c = store.counts(study.id);
-      out.push_back(study_summary_view(study, c, study_status(study, c)));
+      out.push_back(
+          study_summary_view(study, c, store.trial_times(study.id), study_status(study, c)));
     }
     return 0;
   });
@@ -60,7 +61,7 @@ void get_study(StudyService& s, const httplib::Request& req, httplib::Response& 
     const BestQuery q =
         best_query(*study, req.get_param_value("best_by"), req.get_param_value("best_direction"));
     const double mean_s = mean_trial_seconds(trials);
-    json v = study_view(*study, c, study_status(*study, c), mean_s);
+    json v = study_view(*study, c, store.trial_times(id), study_status(*study, c), mean_s);
     v["progress"]["eta_basis"] = mean_s > 0 ? json("measured") : json();
     if (mean_s <= 0 && c.queued + c.running > 0) {  // no trial's own rate yet: the cost model's
       const double predicted = s.predicted_remaining_s(store, id);

@@ -99,6 +99,21 @@ try {
   await ready();
   const rows = await page.locator('#studies tr[data-study-id]').count();
   check(rows === 3, `the studies page lists the 3 stored studies (${rows} rows)`);
+  // Finished studies show when they started and how long they took (the API's started_at and
+  // finished_at), not a dash.
+  for (const s of studies) {
+    const cell = async (key) => (await page.locator(
+      `#studies tr[data-study-id="${s.id}"] td[data-key="${key}"]`).innerText()).trim();
+    const started = await cell('started'), took = await cell('duration');
+    const seconds = s.finished_at - s.started_at;
+    check(s.status === 'complete' && seconds >= 0 && s.started_at >= s.created_at - 1,
+      `study ${s.name} is complete with created ${s.created_at} ≤ started ${s.started_at} ≤ finished ${s.finished_at}`);
+    check(/^\d{4}-\d\d-\d\d \d\d:\d\d$/.test(started), `study ${s.name}'s started cell is a date: "${started}"`);
+    const m = took.match(/^(?:(\d+) min )?(\d+(?:\.\d)?) s$/);
+    const shown = m ? 60 * Number(m[1] || 0) + Number(m[2]) : NaN;
+    check(took !== '—' && Math.abs(shown - seconds) <= 0.51,
+      `study ${s.name}'s duration cell shows its ${seconds.toFixed(2)} s: "${took}"`);
+  }
   await page.screenshot({ path: path.join(artifacts, 'studies.png'), fullPage: true });
 
   await page.goto(`${base}/#/study/${idOf('tiny_stiffness')}`);

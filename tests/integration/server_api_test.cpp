@@ -1,6 +1,7 @@
 // `shelter serve` as a client sees it, on a 127.0.0.1 port with a real SQLite file: a sweep
-// submitted, followed and read back (the numbers of `shelter studies export`), 200
-// concurrent reads while a study runs, a SIGKILL mid-study and a restart, a graceful stop.
+// submitted, followed and read back (the numbers of `shelter studies export`), when studies
+// started and finished, 200 concurrent reads while a study runs, a SIGKILL mid-study and a
+// restart, a graceful stop.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -201,6 +202,114 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
       run_cli("studies export " + std::to_string(id) + " --format json --db " + db.string(),
               dir / "export.json"));
   EXPECT_EQ(exported["trials"].size(), rows.size()) << exported.dump().substr(0, 400);
+  fs::remove_all(dir);
+}
+
+double unix_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+// One worker, three studies submitted together: the first runs (its finish time null until it
+// has ended), the second waits behind it, the third is cancelled before it starts.
+TEST(Server, AStudyCarriesWhenItStartedAndFinishesOnlyOnceItHasEnded) {
+  const fs::path dir = server_work_dir("times");
+  const fs::path db = dir / "s.db";
+  ServerProcess server(db, {"--workers", "1"}, dir / "serve.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  const double t0 = unix_seconds();
+  const long long first =
+      submit(c, tiny_study("first", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03));
+  const long long second =
+      submit(c, tiny_study("second", {{"/fluid/artificial_viscosity", {0.01}}}, 0.02));
+  const long long third =
+      submit(c, tiny_study("third", {{"/fluid/artificial_viscosity", {0.04}}}, 0.02));
+  ASSERT_GT(first, 0);
+  ASSERT_GT(second, 0);
+  ASSERT_GT(third, 0);
+  const auto view = [&](long long id) {
+    return body_json(c.Get("/api/studies/" + std::to_string(id)));
+  };
+
+  // Waiting behind the first: created, not started, not finished.
+  const json waiting = view(third);
+  ASSERT_EQ(waiting["status"], "queued") << waiting.dump();
+  EXPECT_GE(waiting["created_at"].get<double>(), t0 - 1);
+  EXPECT_LE(waiting["created_at"].get<double>(), unix_seconds());
+  EXPECT_TRUE(waiting["started_at"].is_null()) << waiting.dump();
+  EXPECT_TRUE(waiting["finished_at"].is_null()) << waiting.dump();
+  // Cancelled before any trial ran: it finished then, and never started.
+  const double cancel_at = unix_seconds();
+  const auto cancelled =
+      c.Post("/api/studies/" + std::to_string(third) + "/cancel", "", "text/plain");
+  ASSERT_TRUE(cancelled);
+  ASSERT_EQ(cancelled->status, 200) << cancelled->body;
+  const json ended = view(third);
+  EXPECT_EQ(ended["status"], "cancelled");
+  EXPECT_TRUE(ended["started_at"].is_null()) << ended.dump();
+  ASSERT_TRUE(ended["finished_at"].is_number()) << ended.dump();
+  EXPECT_GE(ended["finished_at"].get<double>(), cancel_at);
+  EXPECT_LE(ended["finished_at"].get<double>(), unix_seconds());
+
+  // While the first runs, no read has a finish; once its first trial is claimed, every read has
+  // that same start (the study is `running` a moment before it claims one).
+  int running_reads = 0;
+  json done, start;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < deadline) {
+    done = view(first);
+    if (done["status"] == "complete") break;
+    EXPECT_TRUE(done["finished_at"].is_null()) << done.dump();
+    if (!start.is_null()) {
+      EXPECT_EQ(done["started_at"], start) << done.dump();
+    }
+    if (done["started_at"].is_number()) {
+      start = done["started_at"];
+      if (done["status"] == "running") ++running_reads;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  const double t_end = unix_seconds();
+  ASSERT_EQ(done["status"], "complete") << done.dump() << server.log();
+  EXPECT_GT(running_reads, 0) << "the study ended before a read saw it running";
+  if (!start.is_null()) {
+    EXPECT_EQ(done["started_at"], start);
+  }
+  ASSERT_TRUE(done["started_at"].is_number()) << done.dump();
+  ASSERT_TRUE(done["finished_at"].is_number()) << done.dump();
+  const double created = done["created_at"].get<double>(),
+               started = done["started_at"].get<double>(),
+               finished = done["finished_at"].get<double>();
+  EXPECT_LE(t0 - 1, created);
+  EXPECT_LE(created, started);
+  EXPECT_LE(started, finished);
+  EXPECT_LE(finished, t_end);
+  // One worker runs the trials one after another between the first start and the last end: the
+  // duration is at least their summed run times, little more, and at most the time the test
+  // waited.
+  const json trials = body_json(c.Get("/api/studies/" + std::to_string(first) + "/trials"));
+  ASSERT_EQ(trials["trials"].size(), 3u) << trials.dump();
+  double run_s = 0;
+  for (const auto& t : trials["trials"]) run_s += t["wall_s"].get<double>();
+  EXPECT_GT(run_s, 0.1);
+  EXPECT_GE(finished - started, run_s - 0.01);
+  EXPECT_LE(finished - started, run_s + 2.0);  // claiming and storing 3 trials: well under 2 s
+  EXPECT_LE(finished - started, t_end - t0);
+  std::printf("[ times ] 3 trials ran %.2f s in all; the study took %.2f s from its first start\n",
+              run_s, finished - started);
+  // The list carries the same times.
+  const json listed = body_json(c.Get("/api/studies"));
+  ASSERT_EQ(listed["studies"].size(), 3u);
+  EXPECT_EQ(listed["studies"][0]["started_at"], done["started_at"]);
+  EXPECT_EQ(listed["studies"][0]["finished_at"], done["finished_at"]);
+  EXPECT_EQ(listed["studies"][2]["finished_at"], ended["finished_at"]);
+
+  // The second waited for the one worker: it started after the first had finished.
+  const json after = wait_for_status(c, second, "complete", 60);
+  ASSERT_EQ(after["status"], "complete") << after.dump() << server.log();
+  EXPECT_GE(after["started_at"].get<double>(), finished);
+  EXPECT_GE(after["finished_at"].get<double>(), after["started_at"].get<double>());
+  EXPECT_EQ(WEXITSTATUS(server.stop(SIGTERM)), 0) << server.log();
   fs::remove_all(dir);
 }
 

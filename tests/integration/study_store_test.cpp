@@ -1,9 +1,12 @@
 // The study store on a real SQLite file: schema version, atomic claims across connections,
-// leases that expire back to the queue, and no result written by a trial's former owner.
+// leases that expire back to the queue, no result written by a trial's former owner, and when a
+// study's trials started and finished.
 #include "study_store.h"
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "scene/scene_json.h"
@@ -70,6 +73,48 @@ TEST(StudyStore, ClaimsAreExclusiveAcrossConnectionsAndExpiredLeasesGoBackToTheQ
   EXPECT_EQ(trials[static_cast<std::size_t>(tb->number)].metrics.at("front_x_max"), 0.25);
   EXPECT_EQ(trials[static_cast<std::size_t>(tb->number)].series, late.series);
   EXPECT_EQ(trials[static_cast<std::size_t>(tb->number)].attempts, 2);
+}
+
+double unix_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+TEST(StudyStore, TrialTimesAreTheFirstStartAndTheLastEndCancelsIncluded) {
+  const fs::path db = fresh_db("store_times");
+  StudyStore store(db.string());
+  bool created = false;
+  const auto id = store.open_study(two_point_study(), created);
+  EXPECT_TRUE(std::isnan(store.trial_times(id).first_started_at));
+  EXPECT_TRUE(std::isnan(store.trial_times(id).last_finished_at));
+  const double t0 = unix_seconds() - 100;  // the runs' times, before the cancels below
+  const auto first = store.claim(id, "me:1", t0, 30.0);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(store.trial_times(id).first_started_at, t0);
+  EXPECT_TRUE(std::isnan(store.trial_times(id).last_finished_at));  // running, not finished
+  shelter::TrialOutcome done;
+  done.status = "complete";
+  ASSERT_TRUE(store.finish(first->id, "me:1", done, t0 + 5));
+  const auto second = store.claim(id, "me:1", t0 + 6, 30.0);
+  ASSERT_TRUE(second);
+  EXPECT_EQ(store.trial_times(id).first_started_at, t0);
+  EXPECT_EQ(store.trial_times(id).last_finished_at, t0 + 5);
+  // A trial cancelled while it runs ends then (the store's clock); requeued, it has not ended.
+  const double cancel = unix_seconds();
+  store.release(second->id, "me:1", "cancelled", "test");
+  EXPECT_GE(store.trial_times(id).last_finished_at, cancel);
+  EXPECT_LE(store.trial_times(id).last_finished_at, unix_seconds());
+  EXPECT_EQ(store.requeue_stale(id, unix_seconds()), 1);
+  EXPECT_EQ(store.trial_times(id).last_finished_at, t0 + 5);
+  // Released to the queue (a server stop): not an end.
+  const auto again = store.claim(id, "me:1", t0 + 7, 30.0);
+  ASSERT_TRUE(again);
+  store.release(again->id, "me:1", "queued", "stopped");
+  EXPECT_EQ(store.trial_times(id).last_finished_at, t0 + 5);
+  // The queued trial cancelled: its end is the cancel.
+  const double cancel_queued = unix_seconds();
+  EXPECT_EQ(store.cancel_queued(id, "cancelled by request"), 1);
+  EXPECT_GE(store.trial_times(id).last_finished_at, cancel_queued);
+  EXPECT_EQ(store.trial_times(id).first_started_at, t0);
 }
 
 }  // namespace

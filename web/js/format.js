@@ -22,7 +22,7 @@ export function duration(s) {
   return `${Math.floor(hh / 24)} d ${hh % 24} h`;
 }
 
-// created_at (unix seconds) as local "YYYY-MM-DD HH:MM".
+// A time in unix seconds (created_at, started_at, finished_at) as local "YYYY-MM-DD HH:MM".
 export function dateTime(unix) {
   if (!unix) return '—';
   const d = new Date(unix * 1000);

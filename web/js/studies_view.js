@@ -41,20 +41,27 @@ export function studiesView(root) {
           return h('a', { href: `#/trial/${b.trialId}`, title: `${b.by}${b.feasible === false ? ' (infeasible)' : ''}` },
                    `${num(b.value)} `, h('span', { class: 'muted small' }, b.by));
         } },
-      { key: 'created_at', label: 'started', value: (s) => s.created_at, render: (s) => dateTime(s.created_at) },
+      { key: 'started', label: 'started', value: (s) => s.started_at,
+        render: (s) => (s.started_at ? h('span', { title: `submitted ${dateTime(s.created_at)}` }, dateTime(s.started_at))
+          : h('span', { class: 'muted', title: `no trial has started yet (submitted ${dateTime(s.created_at)})` }, '—')) },
       { key: 'duration', label: 'duration', numeric: true, value: (s) => durationOf(s),
         render: (s) => {
           const d = durationOf(s);
           const eta = s.progress.eta_s;
-          return d === null ? h('span', { class: 'muted', title: 'the API gives no finish time for a study' }, '—')
-            : [duration(d), eta ? h('span', { class: 'muted small' }, ` (ETA ${duration(eta)})`) : null];
+          if (d === null) return h('span', { class: 'muted', title: 'no trial has run' }, '—');
+          if (s.finished_at) return h('span', { title: `first trial started to last trial finished (${dateTime(s.finished_at)})` }, duration(d));
+          return [h('span', { title: 'running since the first trial started' }, duration(d)),
+                  eta ? h('span', { class: 'muted small' }, ` (ETA ${duration(eta)})`) : null];
         } },
     ],
   });
 
+  // From the first trial's start to the last one's end (finished_at, once the study has ended),
+  // or to now while it runs; null before any trial started, or when it ended with none run.
   function durationOf(s) {
-    // Elapsed time is only known while a study is unfinished (no finish time in the API).
-    if (!FINAL_STUDY.has(s.status) && s.created_at) return Math.max(0, Date.now() / 1000 - s.created_at);
+    if (!s.started_at) return null;
+    if (s.finished_at) return Math.max(0, s.finished_at - s.started_at);
+    if (!FINAL_STUDY.has(s.status)) return Math.max(0, Date.now() / 1000 - s.started_at);
     return null;
   }
 

@@ -50,5 +50,8 @@ export function studyHeader(study, { onCancel, downloads }) {
         ['cancelled', p.cancelled], ['running', p.running], ['queued', p.queued], ['cache hits', p.cache_hits],
         ['base scene', typeof spec.base_scene === 'string' ? spec.base_scene : (spec.base_scene ? 'inline scene' : '—')],
         ['created', dateTime(study.created_at)],
+        ['started', dateTime(study.started_at)],
+        ['finished', dateTime(study.finished_at)],
+        ['duration', study.started_at && study.finished_at ? duration(study.finished_at - study.started_at) : '—'],
       ], 'kv counts')));
 }

@@ -61,7 +61,7 @@ export function createTable({ id, columns, pageSize = 50, rowAttrs = () => ({}),
       const tr = h('tr', rowAttrs(row));
       for (const c of state.columns) {
         const v = c.render ? c.render(row) : row[c.key];
-        tr.appendChild(h('td', { class: c.numeric ? 'num' : null }, v));
+        tr.appendChild(h('td', { class: c.numeric ? 'num' : null, dataset: { key: c.key } }, v));
       }
       frag.appendChild(tr);
     }
