@@ -127,6 +127,13 @@ add_test(NAME ReadmeHttpCommandsRunAsWritten
                  ${CMAKE_SOURCE_DIR}/README.md $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR})
 set_tests_properties(ReadmeHttpCommandsRunAsWritten PROPERTIES LABELS integration TIMEOUT 300)
 
+# `make demo`'s script run for real (issue 15): a 2-trial study through DEMO_STUDY into a
+# temporary store, the table, then again serving on a free loopback port with the trials reused.
+add_test(NAME DemoRunsThenServes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh
+                 $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR})
+set_tests_properties(DemoRunsThenServes PROPERTIES LABELS integration TIMEOUT 300)
+
 # The web page in a real browser (issue 15): Debian's chromium driven by playwright-core from
 # web/node_modules (scripts/setup installs both) against the real server.
 find_program(SHELTER_NODE node)
