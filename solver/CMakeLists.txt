@@ -16,8 +16,14 @@ add_library(shelter_solver
   core/line_system.cpp
   core/series_signal.cpp
   core/mooring_layout.cpp
+  core/sparse_rows.cpp
+  core/free_surface.cpp
   effects/registry.cpp
   effects/time_integration_verlet.cpp
+  effects/time_integration_isph.cpp
+  effects/fluid_maxima.cpp
+  effects/pressure_isph.cpp
+  effects/particle_shifting.cpp
   effects/outflow.cpp
   effects/neighbour_grid.cpp
   effects/pressure_wcsph.cpp
@@ -52,3 +58,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(core/pair_loop_avx512.cpp PROPERTIES
     COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-mbmi2")
 endif()
+
+# GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 packet code that the sparse
+# solver instantiates (avx512fintrin.h, '__Y'); the project's own code there is checked by the
+# other warnings and by the sanitizer build.
+set_source_files_properties(core/sparse_rows.cpp effects/pressure_isph.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wno-maybe-uninitialized")

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -84,6 +85,8 @@ struct SimState {
       pair_loop;  ///< build of the fluid pair loop that ran ("double", "single-avx512", ...)
 
   std::optional<Instability> unstable;  ///< set by a health check; ends the run
+  /// Scheme-specific figures for the summary's numerics (e.g. the Poisson solve's iterations)
+  std::map<std::string, double> numerics;
 
   std::vector<std::string> series_names;  ///< column names of the series
   std::vector<SeriesRow> series;          ///< sampled rows

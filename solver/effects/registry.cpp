@@ -17,8 +17,11 @@
 #include "effects/laminar_viscosity.h"
 #include "effects/neighbour_grid.h"
 #include "effects/outflow.h"
+#include "effects/particle_shifting.h"
+#include "effects/pressure_isph.h"
 #include "effects/pressure_wcsph.h"
 #include "effects/probes.h"
+#include "effects/time_integration_isph.h"
 #include "effects/time_integration_verlet.h"
 #include "effects/vtk_output.h"
 #include "effects/wall_contact.h"
@@ -42,6 +45,11 @@ Need wcsph_needed(const RunContext& c) {
                                          : no("fluid scheme is not wcsph");
 }
 
+Need isph_needed(const RunContext& c) {
+  if (!has_fluid(c.scene)) return no("scene has no fluid");
+  return c.scene.fluid.scheme == "isph" ? yes("fluid scheme is isph") : no("fluid scheme is not isph");
+}
+
 Need walls_needed(const RunContext& c) {
   if (!has_fluid(c.scene)) return no("scene has no fluid");
   return c.scene.domain.walls.empty() && c.scene.obstacles.empty() && !c.scene.shelter
@@ -58,9 +66,13 @@ Need shelter_in_fluid(const RunContext& c) {
 
 const std::vector<EffectEntry>& effect_registry() {
   static const std::vector<EffectEntry> table = {
-      {"time_integration_verlet", fluid_needed,
+      {"time_integration_verlet", wcsph_needed,
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<TimeIntegrationVerlet>(c.scene);
+       }},
+      {"time_integration_isph", isph_needed,
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<TimeIntegrationIsph>(c.scene);
        }},
       {"outflow",
        [](const RunContext& c) {
@@ -98,11 +110,21 @@ const std::vector<EffectEntry>& effect_registry() {
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<PressureWcsph>(c.scene.resolution.precision);
        }},
-      {"wall_boundary_adami", walls_needed,
+      {"pressure_isph", isph_needed,
+       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<PressureIsph>(c.scene); }},
+      {"wall_boundary_adami",
+       [](const RunContext& c) {
+         if (isph_needed(c).needed) return no("the isph Poisson solve sets the boundary pressure");
+         return walls_needed(c);
+       },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<WallBoundaryAdami>(c.scene.domain.no_slip, c.scene.resolution.precision == "single");
        }},
-      {"body_boundary_adami", shelter_in_fluid,
+      {"body_boundary_adami",
+       [](const RunContext& c) {
+         if (isph_needed(c).needed) return no("the isph Poisson solve sets the boundary pressure");
+         return shelter_in_fluid(c);
+       },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<BodyBoundaryAdami>(c.scene.resolution.precision == "single");
        }},
@@ -118,6 +140,7 @@ const std::vector<EffectEntry>& effect_registry() {
       {"artificial_viscosity",
        [](const RunContext& c) {
          if (!has_fluid(c.scene)) return no("scene has no fluid");
+         if (isph_needed(c).needed) return no("artificial viscosity is a wcsph term (it scales with the sound speed)");
          return c.scene.fluid.artificial_viscosity > 0 ? yes("artificial_viscosity > 0")
                                                        : no("artificial_viscosity is 0");
        },
@@ -143,6 +166,14 @@ const std::vector<EffectEntry>& effect_registry() {
          return no("no floor (z- is not a wall)");
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<KeelUplift>(c.scene); }},
+      {"particle_shifting",
+       [](const RunContext& c) {
+         if (!has_fluid(c.scene)) return no("scene has no fluid");
+         if (!c.scene.fluid.shifting)
+           return no(c.scene.fluid.scheme == "isph" ? "fluid.shifting is false" : "fluid.shifting is off (the wcsph default)");
+         return c.scene.fluid.scheme == "isph" ? yes("fluid.shifting is on (the isph default)") : yes("fluid.shifting is true");
+       },
+       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<ParticleShifting>(c.scene); }},
       {"front_tracking", fluid_needed,
        [](const RunContext&) -> std::unique_ptr<Effect> { return std::make_unique<FrontTracking>(); }},
       {"probes",

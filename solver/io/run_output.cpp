@@ -69,6 +69,7 @@ json summary_json(const RunResult& r, const Scene& scene) {
         {"pair_loop", r.pair_loop}}},
       {"metrics", metrics},
   };
+  for (const auto& [key, value] : r.numerics) out["numerics"][key] = value;
   if (r.instability)
     out["instability"] = {{"step", r.instability->step}, {"time", r.instability->time},
                           {"reason", r.instability->reason}};

@@ -61,6 +61,7 @@ struct RunResult {
   double smoothing_length = 0;                ///< h (m)
   double dt_min = 0, dt_max = 0;              ///< range of time steps taken (s)
   double bytes_per_particle = 0;              ///< particle and grid storage / particle count
+  std::map<std::string, double> numerics;     ///< scheme-specific figures (SimState::numerics)
   std::map<std::string, double> metrics;      ///< named metrics (DESIGN §3.6)
   std::vector<std::string> series_names;      ///< series columns, "t" first
   std::vector<SeriesRow> series;              ///< sampled rows

@@ -98,6 +98,7 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   r.scene_hash = scene_.hash;
   r.threads = st.threads;
   r.pair_loop = st.pair_loop;
+  r.numerics = st.numerics;
   r.dt_min = dt_max_ > 0 ? dt_min_ : 0;
   r.dt_max = dt_max_;
   r.particles.fluid = st.initial_fluid;

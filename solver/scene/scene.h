@@ -40,7 +40,10 @@ struct WaterColumn : Box {
 struct Fluid {
   double density = 1000.0;                ///< rho0 (kg/m^3)
   double viscosity = 1.0e-6;              ///< kinematic viscosity nu (m^2/s); 0 = inviscid
-  std::string scheme = "wcsph";           ///< pressure scheme: "wcsph"
+  std::string scheme = "wcsph";           ///< pressure scheme: "wcsph" or "isph"
+  /// Particle shifting (Lind et al. 2012) after each step; unset in a file = on for isph, off
+  /// for wcsph (the reader resolves it)
+  bool shifting = false;
   double artificial_viscosity = 0.02;     ///< Monaghan alpha; 0 = off
   double density_diffusion = 0.1;         ///< delta-SPH coefficient; 0 = off
   std::optional<double> sound_speed;      ///< c0 (m/s); unset = 10 x sqrt(2 g H_max)
@@ -60,6 +63,9 @@ struct Resolution {
   std::optional<double> fixed_dt;
   /// Arithmetic of the fluid pair loop: "single" (float sums, the default) or "double".
   std::string precision = "single";
+  /// Whether the file named the precision (the isph scheme defaults it to "double"); not part
+  /// of the resolved scene.
+  bool precision_given = false;
 };
 
 /// What a probe samples.

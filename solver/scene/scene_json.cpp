@@ -124,18 +124,21 @@ void read_domain(JsonReader& r, const json& j, Scene& s) {
 void read_fluid(JsonReader& r, const json& j, Scene& s) {
   const std::string path = "/fluid";
   if (!r.object(j, path,
-                {"density", "viscosity", "scheme", "artificial_viscosity", "density_diffusion",
+                {"density", "viscosity", "scheme", "shifting", "artificial_viscosity", "density_diffusion",
                  "sound_speed", "columns", "still_water_depth", "gravity"}))
     return;
   Fluid& f = s.fluid;
   if (r.number(j, "density", path, f.density)) r.positive(f.density, path + "/density");
   if (r.number(j, "viscosity", path, f.viscosity) && f.viscosity < 0)
     r.fail(path + "/viscosity", "must be >= 0");
-  if (r.string(j, "scheme", path, f.scheme) && f.scheme != "wcsph") {
-    if (f.scheme == "isph")
-      r.fail(path + "/scheme", "\"isph\" is not available yet; use \"wcsph\"");
+  if (r.string(j, "scheme", path, f.scheme) && f.scheme != "wcsph" && f.scheme != "isph")
+    r.fail(path + "/scheme", "must be \"wcsph\" or \"isph\" (got \"" + f.scheme + "\")");
+  f.shifting = f.scheme == "isph";  // the scheme's default, unless the file says
+  if (j.contains("shifting")) {
+    if (j["shifting"].is_boolean())
+      f.shifting = j["shifting"].get<bool>();
     else
-      r.fail(path + "/scheme", "must be \"wcsph\" (got \"" + f.scheme + "\")");
+      r.fail(path + "/shifting", "must be true or false");
   }
   if (r.number(j, "artificial_viscosity", path, f.artificial_viscosity))
     r.in_range(f.artificial_viscosity, 0.0, 1.0, false, path + "/artificial_viscosity");
@@ -159,6 +162,7 @@ void read_fluid(JsonReader& r, const json& j, Scene& s) {
 
 void read_resolution(JsonReader& r, const json& j, Scene& s) {
   const std::string path = "/resolution";
+  if (j.is_object() && j.contains("precision")) s.resolution.precision_given = true;
   if (!r.object(j, path, {"dp", "dp_body", "h_over_dp", "cfl", "precision", "fixed_dt"})) return;
   Resolution& res = s.resolution;
   if (r.number(j, "dp", path, res.dp)) r.positive(res.dp, path + "/dp");
@@ -472,6 +476,13 @@ Scene parse_scene(const json& doc, const SceneLimits& limits) {
   if (doc.contains("domain")) read_domain(r, doc["domain"], s);
   if (doc.contains("resolution")) read_resolution(r, doc["resolution"], s);
   if (doc.contains("fluid")) read_fluid(r, doc["fluid"], s);
+  if (s.fluid.scheme == "isph") {
+    // The Poisson solve runs in double; single precision is the wcsph pair loop's option.
+    if (s.resolution.precision_given && s.resolution.precision == "single")
+      r.fail("/resolution/precision",
+             "the isph scheme runs in double (its Poisson solve needs it); set \"double\" or leave it out");
+    s.resolution.precision = "double";
+  }
   if (const json* obs = r.array(doc, "obstacles", "")) {
     for (std::size_t i = 0; i < obs->size(); ++i) {
       Box b;
@@ -562,6 +573,8 @@ json scene_to_json(const Scene& s) {
   };
   // The expert override is written only when set: scenes without it keep their hashes.
   if (s.resolution.fixed_dt) out["resolution"]["fixed_dt"] = *s.resolution.fixed_dt;
+  // Shifting is written when it is on or the scheme is isph: wcsph scenes keep their hashes.
+  if (s.fluid.shifting || s.fluid.scheme != "wcsph") out["fluid"]["shifting"] = s.fluid.shifting;
   if (s.shelter) {
     const Shelter& sh = *s.shelter;
     auto end = [](const HullEnd& e) { return json{{"length", e.length}, {"exponent", e.exponent}}; };

@@ -1,0 +1,24 @@
+#pragma once
+/// Free-surface detection by the divergence of position (Lee, Moulinec, Xu, Violeau, Laurence &
+/// Stansby 2008, J. Comput. Phys. 227, 8417, §2.4): div r_a = -sum_b V_b r_ab . grad_a W_ab over
+/// the fluid, the walls and the hull, which is 3 inside a full kernel support in 3D and falls
+/// towards 1.5 at a free surface; a particle with div r_a < 2.4 (their 3D threshold) is a
+/// free-surface particle.
+#include <vector>
+
+#include "core/sim_state.h"
+
+namespace shelter {
+
+/// Below this divergence of position a fluid particle lies at the free surface (Lee et al. 2008).
+constexpr double kFreeSurfaceDivergence = 2.4;
+
+/// div r of every fluid particle (this step's order), over fluid, walls and hull; with `gradient`,
+/// also sum_b V_b grad_a W_ab, which points into the fluid at a free surface.
+void position_divergence(const SimState& st, std::vector<double>& div_r,
+                         std::vector<Eigen::Vector3d>* gradient = nullptr);
+
+/// Flags (1) the fluid particles whose div r is below kFreeSurfaceDivergence.
+void flag_free_surface(const std::vector<double>& div_r, std::vector<unsigned char>& free_surface);
+
+}  // namespace shelter

@@ -1,0 +1,85 @@
+#pragma once
+/// A sparse linear system assembled row by row on several threads straight into compressed
+/// row storage (each thread fills a contiguous block of rows; the blocks are joined in order),
+/// and its solution with Eigen's BiCGSTAB (van der Vorst 1992, SIAM J. Sci. Stat. Comput. 13,
+/// 631) and a diagonal preconditioner, warm-started from a guess.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <vector>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace shelter {
+
+/// Row-major sparse matrix, the storage the solver multiplies with on several threads.
+using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+/// One row being filled: column indices and values, the diagonal among them.
+struct RowEntries {
+  std::vector<int> cols;       ///< column of each entry
+  std::vector<double> values;  ///< value of each entry
+  /// Appends one entry.
+  void add(int col, double value) {
+    cols.push_back(col);
+    values.push_back(value);
+  }
+};
+
+/// Fills rows 0..n-1 by calling row(k, entries, rhs_k) on `threads` threads (entries arrive
+/// cleared) into A (n x n) and b.
+template <class RowFn>
+void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b);
+
+/// Outcome of one solve.
+struct LinearSolve {
+  int iterations = 0;      ///< BiCGSTAB iterations
+  double residual = 0;     ///< |A x - b| / |b| at the end
+  bool converged = false;  ///< residual within the tolerance
+};
+
+/// Solves A x = b to the relative tolerance in at most max_iterations, starting from x.
+LinearSolve solve_bicgstab(const SparseRowMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                           double tolerance, int max_iterations);
+
+template <class RowFn>
+void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b) {
+  b.resize(n);
+  const int T = threads > 0 ? threads : 1;
+  std::vector<std::vector<int>> cols(T);
+  std::vector<std::vector<double>> vals(T);
+  std::vector<int> length(static_cast<std::size_t>(n) + 1, 0);
+#pragma omp parallel num_threads(T)
+  {
+#ifdef _OPENMP
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+    const int t = 0, nt = 1;
+#endif
+    const long lo = static_cast<long>(n) * t / nt, hi = static_cast<long>(n) * (t + 1) / nt;
+    RowEntries e;
+    for (long k = lo; k < hi; ++k) {
+      e.cols.clear();
+      e.values.clear();
+      double rhs = 0;
+      row(static_cast<int>(k), e, rhs);
+      b[k] = rhs;
+      length[k + 1] = static_cast<int>(e.cols.size());
+      cols[t].insert(cols[t].end(), e.cols.begin(), e.cols.end());
+      vals[t].insert(vals[t].end(), e.values.begin(), e.values.end());
+    }
+  }
+  for (int k = 0; k < n; ++k) length[k + 1] += length[k];
+  A.resize(n, n);
+  A.resizeNonZeros(length[n]);
+  std::copy(length.begin(), length.end(), A.outerIndexPtr());
+  int* inner = A.innerIndexPtr();
+  double* value = A.valuePtr();
+  for (int t = 0; t < T; ++t) {
+    inner = std::copy(cols[t].begin(), cols[t].end(), inner);
+    value = std::copy(vals[t].begin(), vals[t].end(), value);
+  }
+}
+
+}  // namespace shelter

@@ -1,0 +1,59 @@
+#include "effects/time_integration_isph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "effects/fluid_maxima.h"
+
+namespace shelter {
+
+TimeIntegrationIsph::TimeIntegrationIsph(const Scene& s)
+    : cfl_(s.resolution.cfl),
+      nu_(s.fluid.viscosity),
+      t_end_(s.time.end),
+      fixed_dt_(s.resolution.fixed_dt),
+      periodic_(s.domain.periodic) {
+  for (int a = 0; a < 3; ++a) {
+    lo_[a] = s.domain.box.min[a];
+    len_[a] = s.domain.box.max[a] - s.domain.box.min[a];
+  }
+}
+
+double TimeIntegrationIsph::stable_dt(double h, double vmax, double amax, double cfl, double nu) {
+  double dt = vmax > 0 ? cfl * h / vmax : std::numeric_limits<double>::infinity();
+  if (amax > 0) dt = std::min(dt, cfl * std::sqrt(h / amax));
+  if (nu > 0) dt = std::min(dt, 0.125 * h * h / nu);
+  return std::isfinite(dt) ? dt : cfl * h;  // nothing moves and nothing accelerates: any step
+}
+
+void TimeIntegrationIsph::run(Stage stage, SimState& st) {
+  FluidParticles& f = st.fluid;
+  const long n = static_cast<long>(f.size());
+  if (stage == kStageCorrect) {
+    const double dt = st.dt;
+#pragma omp parallel for schedule(static) num_threads(st.threads)
+    for (long i = 0; i < n; ++i) f.vel[i] += dt * f.acc[i];
+    update_fluid_maxima(st);
+    return;
+  }
+  if (first_) {
+    update_fluid_maxima(st);
+    first_ = false;
+  }
+  const double dt_wanted = fixed_dt_ ? *fixed_dt_ : stable_dt(st.kernel.h(), st.vmax, st.amax, cfl_, nu_);
+  st.dt = std::min(dt_wanted, std::max(t_end_ - st.t, 1e-12));
+  const double dt = st.dt;
+#pragma omp parallel for schedule(static) num_threads(st.threads)
+  for (long i = 0; i < n; ++i) {
+    f.pos[i] += dt * f.vel[i];
+    for (int a = 0; a < 3; ++a)
+      if (periodic_[a]) {
+        double& x = f.pos[i][a];
+        if (x < lo_[a]) x += len_[a];
+        else if (x >= lo_[a] + len_[a]) x -= len_[a];
+      }
+  }
+}
+
+}  // namespace shelter
