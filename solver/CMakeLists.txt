@@ -17,6 +17,7 @@ add_library(shelter_solver
   core/series_signal.cpp
   core/mooring_layout.cpp
   effects/registry.cpp
+  effects/effect.cpp
   effects/time_integration_verlet.cpp
   effects/outflow.cpp
   effects/neighbour_grid.cpp
@@ -39,6 +40,7 @@ add_library(shelter_solver
   io/vtk_writer.cpp
   io/run_output.cpp
   run/scene_builder.cpp
+  run/effect_order.cpp
   run/pipeline.cpp
   run/simulation.cpp
 )

@@ -12,9 +12,9 @@ class ArtificialViscosity : public Effect {
   /// alpha: dimensionless coefficient (0.01-0.05 typical).
   explicit ArtificialViscosity(double alpha) : alpha_(alpha) {}
   std::string name() const override { return "artificial_viscosity"; }
-  unsigned stages() const override { return 0; }
+  std::vector<StageAccess> access() const override { return {}; }
   void add_pair_terms(PairTerms& t) const override { t.alpha = alpha_; }
-  std::string fused_into() const override { return "pressure_wcsph"; }
+  std::vector<std::string> hosts() const override { return {"pressure_wcsph"}; }
 
  private:
   double alpha_;

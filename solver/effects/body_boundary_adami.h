@@ -14,7 +14,7 @@ class BodyBoundaryAdami : public Effect {
   /// single: float sums.
   explicit BodyBoundaryAdami(bool single) : single_(single), build_(best_float_build()) {}
   std::string name() const override { return "body_boundary_adami"; }
-  unsigned stages() const override { return kStagePreForce; }
+  std::vector<StageAccess> access() const override;
   void add_pair_terms(PairTerms& t) const override { t.body = true; }
   void run(Stage stage, SimState& st) override;
 

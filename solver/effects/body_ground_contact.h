@@ -26,7 +26,9 @@ class BodyGroundContact : public Effect, public BodyLoad {
   /// Reads the hull, its mass, the floor and the friction coefficient.
   explicit BodyGroundContact(const Scene& scene);
   std::string name() const override { return "body_ground_contact"; }
-  unsigned stages() const override { return 0; }
+  std::vector<StageAccess> access() const override { return {}; }
+  /// Evaluated in the 6-DOF integrator's solid sub-steps (a BodyLoad).
+  std::vector<std::string> hosts() const override { return {"rigid_body_6dof"}; }
   void add_load(const RigidBody& body, double dt, Eigen::Vector3d& force, Eigen::Vector3d& torque,
                 Eigen::Vector3d& ground) override;
   double stiffest_frequency(const RigidBody& body) const override;

@@ -4,15 +4,27 @@
 #include <cmath>
 
 #include "core/series_signal.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> BodyOutput::access() const {
+  using namespace field;
+  // Every step (it integrates the loads over the output interval). Without fluid there is no
+  // fluid load to read (st.body_force stays zero).
+  StageAccess post{kStagePostStep, {kDt, kClock}, {}, {kSeriesRow}};
+  if (fluid_) post.reads.push_back(kBodyForce);
+  if (!fixed_) post.reads.push_back(kBodySupport);
+  return {{kStageInit, {}, {}, {kSeriesNames}}, post};
+}
 
 BodyOutput::BodyOutput(const Scene& s)
     : geometry_(s.shelter->hull),
       heading_rad_(s.shelter->heading_deg * M_PI / 180.0),
       rho_g_(s.fluid.density * s.fluid.gravity),
       dry_depth_(2.0 * s.resolution.dp),
-      fixed_(s.shelter->support == Support::Fixed) {}
+      fixed_(s.shelter->support == Support::Fixed),
+      fluid_(has_fluid(s)) {}
 
 void BodyOutput::init(SimState& st) {
   for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz", "support_x", "support_y"})

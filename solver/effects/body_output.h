@@ -17,7 +17,7 @@ class BodyOutput : public Effect {
   /// Reads the hull, its heading and the fluid density.
   explicit BodyOutput(const Scene& scene);
   std::string name() const override { return "body_output"; }
-  unsigned stages() const override { return kStagePostStep; }  // every step: it integrates
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
   void add_metrics(const SimState& st, std::map<std::string, double>& metrics) const override;
@@ -36,7 +36,7 @@ class BodyOutput : public Effect {
   Eigen::Vector3d support_impulse_ = Eigen::Vector3d::Zero();
   double elapsed_ = 0;
   double heading_rad_, rho_g_, dry_depth_;
-  bool fixed_;
+  bool fixed_, fluid_;
 };
 
 }  // namespace shelter

@@ -13,8 +13,8 @@ class BondBreaking : public Effect {
   /// Keeps the strain past which a bond is released.
   explicit BondBreaking(double strain) : strain_(strain) {}
   std::string name() const override { return "bond_breaking"; }
-  unsigned stages() const override { return 0; }
-  std::string fused_into() const override { return "mooring_edem"; }
+  std::vector<StageAccess> access() const override { return {}; }
+  std::vector<std::string> hosts() const override { return {"mooring_edem"}; }
   void connect(const std::vector<Effect*>& all) override {
     for (Effect* e : all)
       if (auto* m = dynamic_cast<MooringEdem*>(e)) m->lines().set_breaking_strain(strain_);

@@ -13,9 +13,9 @@ class DensityDiffusion : public Effect {
   /// delta: diffusion coefficient (0.1 recommended).
   explicit DensityDiffusion(double delta) : delta_(delta) {}
   std::string name() const override { return "density_diffusion"; }
-  unsigned stages() const override { return 0; }
+  std::vector<StageAccess> access() const override { return {}; }
   void add_pair_terms(PairTerms& t) const override { t.delta = delta_; }
-  std::string fused_into() const override { return "pressure_wcsph"; }
+  std::vector<std::string> hosts() const override { return {"pressure_wcsph"}; }
 
  private:
   double delta_;

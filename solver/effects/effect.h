@@ -15,10 +15,25 @@ enum Stage : unsigned {
   kStageForce = 1u << 2,     ///< fluid forces and density rates
   kStageCorrect = 1u << 3,   ///< second half-kick, dt for the next step
   kStagePostStep = 1u << 4,  ///< gauges, output, health checks
+  kStageInit = 1u << 5,      ///< Effect::init, once before the first step (not a step stage)
 };
 
-/// Number of stages.
+/// Number of stages of a step (kStageInit not counted).
 constexpr int kStageCount = 5;
+
+/// Number of phases an effect can declare access for: the step's stages and init.
+constexpr int kPhaseCount = kStageCount + 1;
+
+/// "Advance", "PreForce", "Force", "Correct", "PostStep" or "init".
+const char* stage_name(Stage stage);
+
+/// What an effect does to SimState in one stage: field names of effects/state_fields.h.
+struct StageAccess {
+  Stage stage;                      ///< the stage (or kStageInit)
+  std::vector<std::string> reads;   ///< fields it reads (after their writer and adders)
+  std::vector<std::string> writes;  ///< fields it sets or overwrites
+  std::vector<std::string> adds;    ///< fields it changes in place, after their writer
+};
 
 /// Terms that are evaluated inside the fluid pair loop rather than in a pass of their own.
 struct PairTerms {
@@ -35,8 +50,11 @@ class Effect {
   virtual ~Effect() = default;
   /// Registry name, e.g. "pressure_wcsph".
   virtual std::string name() const = 0;
-  /// Bit mask of the stages this effect runs in.
-  virtual unsigned stages() const = 0;
+  /// What it reads, writes and adds to, per stage it runs in (and in init); empty for an
+  /// effect evaluated inside another's loop (its host declares the loop's access).
+  virtual std::vector<StageAccess> access() const = 0;
+  /// Bit mask of the step stages this effect runs in: those access() names.
+  unsigned stages() const;
   /// Called once before the first step, after all effects exist.
   virtual void init(SimState&) {}
   /// Work of one stage.
@@ -47,8 +65,9 @@ class Effect {
   virtual void add_metrics(const SimState&, std::map<std::string, double>&) const {}
   /// For effects evaluated inside the fluid pair loop: adds their coefficients.
   virtual void add_pair_terms(PairTerms&) const {}
-  /// Name of the effect whose loop evaluates this one ("" when it runs on its own).
-  virtual std::string fused_into() const { return ""; }
+  /// The effects whose loop can evaluate this one (empty when it runs on its own); it is built
+  /// only when one of them is.
+  virtual std::vector<std::string> hosts() const { return {}; }
   /// Receives the pair terms collected from all effects (only the pair-loop owner uses them).
   virtual void bind_pair_terms(const PairTerms&) {}
   /// Called once with every effect of the pipeline, to find the ones it works with.

@@ -3,7 +3,18 @@
 #include <algorithm>
 #include <cmath>
 
+#include "effects/state_fields.h"
+
 namespace shelter {
+
+std::vector<StageAccess> FluidBodyForce::access() const {
+  using namespace field;
+  return {{kStageForce,
+           {kBodyPos, kBodyP, kBodyRho, kBodyState, kBodyContact, kFluidPos, kFluidP, kFluidRho,
+            kFluidGrid, kDt},
+           {kBodyForce},
+           {}}};
+}
 
 void FluidBodyForce::run(Stage, SimState& st) {
   const WallParticles& b = st.body;

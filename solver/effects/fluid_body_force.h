@@ -15,7 +15,7 @@ namespace shelter {
 class FluidBodyForce : public Effect {
  public:
   std::string name() const override { return "fluid_body_force"; }
-  unsigned stages() const override { return kStageForce; }
+  std::vector<StageAccess> access() const override;
   void run(Stage stage, SimState& st) override;
 
  private:

@@ -9,7 +9,7 @@ namespace shelter {
 class FrontTracking : public Effect {
  public:
   std::string name() const override { return "front_tracking"; }
-  unsigned stages() const override { return kStagePostStep; }
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override { st.series_names.push_back("front_x"); }
   void run(Stage stage, SimState& st) override;
   /// Neighbours a particle needs to count as part of the water body.

@@ -3,7 +3,16 @@
 #include <cmath>
 #include <sstream>
 
+#include "effects/state_fields.h"
+
 namespace shelter {
+
+std::vector<StageAccess> HealthCheck::access() const {
+  using namespace field;
+  // init: the energy of the fluid that exists once the hull's volume is cleared.
+  return {{kStageInit, {kFluidPos, kFluidVel, kFluidOrder}, {}, {}},
+          {kStagePostStep, {kFluidPos, kFluidVel, kFluidRho}, {}, {kUnstable}}};
+}
 
 double HealthCheck::energy(const SimState& st, double z0) {
   const auto& f = st.fluid;

@@ -13,7 +13,7 @@ class HealthCheck : public Effect {
   /// Reads the datum for potential energy from the scene.
   explicit HealthCheck(const Scene& scene) : z0_(scene.domain.box.min[2]) {}
   std::string name() const override { return "health_check"; }
-  unsigned stages() const override { return kStagePostStep; }
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override { st.initial_energy = energy(st, z0_); }
   void run(Stage stage, SimState& st) override;
 

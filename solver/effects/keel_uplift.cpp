@@ -3,8 +3,18 @@
 #include <algorithm>
 
 #include "core/sph_sampling.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> KeelUplift::access() const {
+  using namespace field;
+  // Samples the SPH pressure of fluid and walls beside the keel; adds to the step's load.
+  return {{kStageForce,
+           {kBodyState, kFluidPos, kFluidP, kFluidRho, kFluidGrid, kWallPos, kWallP, kWallRho},
+           {},
+           {kBodyForce}}};
+}
 
 KeelUplift::KeelUplift(const Scene& s)
     : geometry_(s.shelter->hull),

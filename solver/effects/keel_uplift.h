@@ -27,7 +27,7 @@ class KeelUplift : public Effect {
   /// Reads the hull, the floor, dp and h.
   explicit KeelUplift(const Scene& scene);
   std::string name() const override { return "keel_uplift"; }
-  unsigned stages() const override { return kStageForce; }
+  std::vector<StageAccess> access() const override;
   void run(Stage stage, SimState& st) override;
 
   /// Strips along the keel over which the pressure is integrated.

@@ -3,8 +3,16 @@
 #include <algorithm>
 
 #include "core/mooring_layout.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> MooringEdem::access() const {
+  using namespace field;
+  // The lines step inside rigid_body_6dof's sub-steps (a BodyLoad); PostStep samples them.
+  return {{kStageInit, {}, {}, {kSeriesNames, kCounts}},
+          {kStagePostStep, {kClock}, {}, {kSeriesRow, kUnstable}}};
+}
 
 namespace {
 

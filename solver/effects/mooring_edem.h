@@ -23,7 +23,7 @@ class MooringEdem : public Effect, public BodyLoad {
   /// Lays out the lines at the shelter's initial pose.
   explicit MooringEdem(const Scene& scene);
   std::string name() const override { return "mooring_edem"; }
-  unsigned stages() const override { return kStagePostStep; }
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
   void add_metrics(const SimState& st, std::map<std::string, double>& metrics) const override;

@@ -3,8 +3,15 @@
 #include <algorithm>
 
 #include "core/sph_sampling.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> MooringHydrodynamics::access() const {
+  using namespace field;
+  // Samples the fluid at the line elements (for the lines' next sub-steps).
+  return {{kStagePostStep, {kFluidPos, kFluidVel, kFluidRho, kFluidGrid}, {}, {}}};
+}
 
 void MooringHydrodynamics::connect(const std::vector<Effect*>& all) {
   for (Effect* e : all)

@@ -18,7 +18,7 @@ class MooringHydrodynamics : public Effect {
   explicit MooringHydrodynamics(const Scene& scene)
       : density_(scene.fluid.density), drag_(scene.mooring->drag_coefficient) {}
   std::string name() const override { return "mooring_hydrodynamics"; }
-  unsigned stages() const override { return kStagePostStep; }
+  std::vector<StageAccess> access() const override;
   void connect(const std::vector<Effect*>& all) override;
   void run(Stage stage, SimState& st) override;
 

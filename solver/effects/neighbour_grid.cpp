@@ -1,8 +1,18 @@
 #include "effects/neighbour_grid.h"
 
 #include "effects/outflow.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> NeighbourGrid::access() const {
+  using namespace field;
+  // Removes fluid outside the domain, then sorts what is left by cell and bins it; walls are
+  // sorted and binned once, in init.
+  return {
+      {kStageInit, {kFluidPos, kFluidOrder}, {kFluidGrid}, {kFluidOrder, kWallPos}},
+      {kStagePreForce, {kFluidPos, kFluidOrder}, {kFluidGrid}, {kFluidOrder, kCounts, kUnstable}}};
+}
 
 NeighbourGrid::NeighbourGrid(const Scene& s)
     : box_(s.domain.box), walls_(s.domain.walls), periodic_(s.domain.periodic),

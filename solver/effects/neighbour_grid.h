@@ -15,7 +15,7 @@ class NeighbourGrid : public Effect {
   /// Reads the domain box, its walls and periodic axes.
   explicit NeighbourGrid(const Scene& scene);
   std::string name() const override { return "neighbour_grid"; }
-  unsigned stages() const override { return kStagePreForce; }
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
 

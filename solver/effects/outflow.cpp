@@ -1,6 +1,13 @@
 #include "effects/outflow.h"
 
+#include "effects/state_fields.h"
+
 namespace shelter {
+
+std::vector<StageAccess> Outflow::access() const {
+  using namespace field;
+  return {{kStagePreForce, {kFluidPos}, {}, {kFluidOrder, kCounts}}};
+}
 
 Outflow::Outflow(const Scene& s) : faces_(s.domain.outflow), box_(s.domain.box) {}
 

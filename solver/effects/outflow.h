@@ -12,7 +12,7 @@ class Outflow : public Effect {
   /// Reads the outflow faces of the scene.
   explicit Outflow(const Scene& scene);
   std::string name() const override { return "outflow"; }
-  unsigned stages() const override { return kStagePreForce; }
+  std::vector<StageAccess> access() const override;
   void run(Stage stage, SimState& st) override;
 
  private:

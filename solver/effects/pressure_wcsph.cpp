@@ -3,7 +3,29 @@
 #include <algorithm>
 #include <cmath>
 
+#include "effects/state_fields.h"
+
 namespace shelter {
+
+std::vector<StageAccess> PressureWcsph::access() const {
+  using namespace field;
+  // PreForce: p from rho, and 1/rho (double) or the float copy (single) in the sorted order.
+  StageAccess pre{kStagePreForce, {kFluidRho, kFluidGrid}, {kFluidP}, {}};
+  StageAccess force{kStageForce, {kFluidGrid, kWallPos}, {kFluidAcc, kFluidDrho}, {}};
+  if (single_) {
+    pre.reads.insert(pre.reads.end(), {kFluidPos, kFluidVel});
+    pre.writes.push_back(kFluidF32);
+    force.reads.insert(force.reads.end(), {kFluidF32, kWallF32});
+    if (terms_.body) force.reads.insert(force.reads.end(), {kBodyPos, kBodyF32});
+  } else {
+    force.reads.insert(force.reads.end(),
+                       {kFluidPos, kFluidVel, kFluidRho, kFluidP, kWallP, kWallRho});
+    if (terms_.no_slip && (terms_.alpha > 0 || terms_.nu > 0)) force.reads.push_back(kWallVel);
+    if (terms_.body)
+      force.reads.insert(force.reads.end(), {kBodyPos, kBodyMotion, kBodyP, kBodyRho});
+  }
+  return {pre, force};
+}
 
 namespace {
 

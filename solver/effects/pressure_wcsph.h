@@ -24,7 +24,7 @@ class PressureWcsph : public Effect {
   /// precision: "single" or "double" (validated by the scene reader).
   explicit PressureWcsph(const std::string& precision);
   std::string name() const override { return "pressure_wcsph"; }
-  unsigned stages() const override { return kStagePreForce | kStageForce; }
+  std::vector<StageAccess> access() const override;
   void bind_pair_terms(const PairTerms& terms) override;
   void run(Stage stage, SimState& st) override;
 

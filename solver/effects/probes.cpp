@@ -1,8 +1,19 @@
 #include "effects/probes.h"
 
 #include "core/sph_sampling.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> Probes::access() const {
+  using namespace field;
+  return {
+      {kStageInit, {}, {}, {kSeriesNames}},
+      {kStagePostStep,
+       {kFluidPos, kFluidVel, kFluidRho, kFluidP, kFluidGrid, kWallPos, kWallP, kWallRho, kClock},
+       {},
+       {kSeriesRow}}};
+}
 
 Probes::Probes(const Scene& s)
     : probes_(s.probes),

@@ -13,7 +13,7 @@ class Probes : public Effect {
   /// Copies the probes and the vertical range of the domain.
   explicit Probes(const Scene& scene);
   std::string name() const override { return "probes"; }
-  unsigned stages() const override { return kStagePostStep; }
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
 

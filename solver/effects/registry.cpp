@@ -187,7 +187,8 @@ const std::vector<EffectEntry>& effect_registry() {
          return yes("output.vtk_every > 0");
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
-         return std::make_unique<VtkOutput>(c.scene.output.vtk_every, c.options.output_dir);
+         return std::make_unique<VtkOutput>(c.scene.output.vtk_every, c.options.output_dir,
+                                            shelter_in_fluid(c).needed);
        }},
   };
   return table;

@@ -23,7 +23,8 @@ struct EffectEntry {
   std::unique_ptr<Effect> (*make)(const RunContext&);   ///< builds the effect
 };
 
-/// Every effect, in the order they run within a stage.
+/// Every effect; within a stage they run in this order where their declared access
+/// (Effect::access) does not force another (run/effect_order.h).
 const std::vector<EffectEntry>& effect_registry();
 
 }  // namespace shelter

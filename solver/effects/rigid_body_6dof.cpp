@@ -7,8 +7,25 @@
 #include "core/hull_geometry.h"
 #include "core/series_signal.h"
 #include "effects/shelter_hull.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> RigidBody6dof::access() const {
+  using namespace field;
+  StageAccess init{kStageInit, {kBodyPos}, {}, {kBodyMotion, kBodyState, kSeriesNames}};
+  // Advance: the body over the step under the last force pass's load (none without fluid,
+  // where it also sets dt); its ground contact and mooring are evaluated inside.
+  StageAccess advance{kStageAdvance, {kBodyState, kClock}, {kBodyState, kBodySupport}, {kUnstable}};
+  if (fluid_)
+    advance.reads.insert(advance.reads.end(), {kBodyForce, kDt});
+  else
+    advance.writes.push_back(kDt);
+  return {init,
+          advance,
+          {kStagePreForce, {kBodyState}, {kBodyPos, kBodyMotion}, {}},
+          {kStagePostStep, {kBodyState, kClock}, {}, {kSeriesRow}}};
+}
 
 RigidBody6dof::RigidBody6dof(const Scene& s)
     : gravity_(0, 0, -s.fluid.gravity),

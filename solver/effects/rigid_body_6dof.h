@@ -26,7 +26,7 @@ class RigidBody6dof : public Effect {
   /// Mass properties from the hull (uniform solid of the given mass).
   explicit RigidBody6dof(const Scene& scene);
   std::string name() const override { return "rigid_body_6dof"; }
-  unsigned stages() const override { return kStageAdvance | kStagePreForce | kStagePostStep; }
+  std::vector<StageAccess> access() const override;
   void connect(const std::vector<Effect*>& all) override;
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;

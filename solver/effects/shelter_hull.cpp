@@ -3,8 +3,18 @@
 #include <cmath>
 
 #include "effects/outflow.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> ShelterHull::access() const {
+  using namespace field;
+  // Places the body particles and removes the fluid inside the hull.
+  return {{kStageInit,
+           {kFluidPos},
+           {kBodyPos, kBodyMotion, kBodyP, kBodyRho, kBodyState},
+           {kFluidOrder, kCounts}}};
+}
 
 ShelterHull::ShelterHull(const Scene& s)
     : geometry_(s.shelter->hull), pose_(initial_hull_pose(s)), spacing_(body_spacing(s)),

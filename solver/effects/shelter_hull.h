@@ -14,7 +14,7 @@ class ShelterHull : public Effect {
   /// Reads hull, pose and spacing.
   explicit ShelterHull(const Scene& scene);
   std::string name() const override { return "shelter_hull"; }
-  unsigned stages() const override { return 0; }
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
 
  private:

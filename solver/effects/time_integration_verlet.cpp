@@ -3,7 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "effects/state_fields.h"
+
 namespace shelter {
+
+std::vector<StageAccess> TimeIntegrationVerlet::access() const {
+  using namespace field;
+  // Advance: kick-drift from the last force pass (acc, drho become the previous ones), dt.
+  // Correct: the half-kick with this pass's acc and drho.
+  return {{kStageAdvance,
+           {kFluidPos, kFluidVel, kFluidRho, kFluidAcc, kFluidDrho, kClock},
+           {kFluidPos, kFluidVel, kFluidRho, kFluidAcc, kFluidDrho, kDt},
+           {kUnstable}},
+          {kStageCorrect, {kFluidAcc, kFluidDrho, kDt}, {}, {kFluidVel, kFluidRho, kUnstable}}};
+}
 
 TimeIntegrationVerlet::TimeIntegrationVerlet(const Scene& s)
     : cfl_(s.resolution.cfl),

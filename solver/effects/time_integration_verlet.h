@@ -16,7 +16,7 @@ class TimeIntegrationVerlet : public Effect {
   /// Reads CFL and viscosity from the scene.
   explicit TimeIntegrationVerlet(const Scene& scene);
   std::string name() const override { return "time_integration_verlet"; }
-  unsigned stages() const override { return kStageAdvance | kStageCorrect; }
+  std::vector<StageAccess> access() const override;
   void init(SimState&) override { first_ = true; }
   void run(Stage stage, SimState& st) override;
 

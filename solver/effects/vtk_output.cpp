@@ -4,9 +4,19 @@
 #include <filesystem>
 
 #include "effects/mooring_edem.h"
+#include "effects/state_fields.h"
 #include "io/vtk_writer.h"
 
 namespace shelter {
+
+std::vector<StageAccess> VtkOutput::access() const {
+  using namespace field;
+  std::vector<std::string> reads = {kFluidPos, kFluidVel, kFluidRho, kFluidP, kClock};
+  if (has_body_) reads.insert(reads.end(), {kBodyPos, kBodyP});
+  std::vector<std::string> first = reads;
+  first.insert(first.end(), {kWallPos, kWallP});
+  return {{kStageInit, first, {}, {}}, {kStagePostStep, reads, {}, {}}};
+}
 
 namespace {
 

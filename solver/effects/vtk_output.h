@@ -14,10 +14,12 @@ class LineSystem;
 /// DIR/{fluid,body,mooring}.pvd.
 class VtkOutput : public Effect {
  public:
-  /// every: snapshot interval (s); dir: the run's output directory.
-  VtkOutput(double every, std::string dir) : every_(every), dir_(std::move(dir)) {}
+  /// every: snapshot interval (s); dir: the run's output directory; body: the scene places
+  /// body particles (a shelter in fluid).
+  VtkOutput(double every, std::string dir, bool body)
+      : every_(every), dir_(std::move(dir)), has_body_(body) {}
   std::string name() const override { return "vtk_output"; }
-  unsigned stages() const override { return kStagePostStep; }
+  std::vector<StageAccess> access() const override;
   void connect(const std::vector<Effect*>& all) override;
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
@@ -27,6 +29,7 @@ class VtkOutput : public Effect {
   void snapshot(SimState& st);
   double every_, next_ = 0;
   std::string dir_;
+  bool has_body_;
   const LineSystem* lines_ = nullptr;
   std::vector<std::pair<double, std::string>> fluid_, body_, mooring_;
 };

@@ -2,7 +2,26 @@
 
 #include <algorithm>
 
+#include "effects/state_fields.h"
+
 namespace shelter {
+
+std::vector<StageAccess> WallBoundaryAdami::access() const {
+  using namespace field;
+  StageAccess init{kStageInit, {kWallPos}, {}, {}};
+  if (no_slip_) init.writes.push_back(kWallVel);
+  if (single_) init.writes.push_back(kWallF32);
+  StageAccess pre{kStagePreForce, {kWallPos, kFluidGrid}, {kWallP, kWallRho}, {}};
+  if (single_) {
+    pre.reads.push_back(kFluidF32);
+    pre.writes.push_back(kWallF32);
+  } else {
+    pre.reads.insert(pre.reads.end(), {kFluidPos, kFluidP, kFluidRho});
+    if (no_slip_) pre.reads.push_back(kFluidVel);
+  }
+  if (no_slip_) pre.writes.push_back(kWallVel);
+  return {init, pre};
+}
 
 void WallBoundaryAdami::init(SimState& st) {
   if (no_slip_) st.wall.vel.assign(st.wall.size(), Eigen::Vector3d::Zero());  // free slip needs none

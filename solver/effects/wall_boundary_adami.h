@@ -25,7 +25,7 @@ class WallBoundaryAdami : public Effect {
       : no_slip_(no_slip), single_(single), build_(best_float_build()) {}
   void add_pair_terms(PairTerms& t) const override { t.no_slip = no_slip_; }
   std::string name() const override { return "wall_boundary_adami"; }
-  unsigned stages() const override { return kStagePreForce; }
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
   void run(Stage stage, SimState& st) override;
 

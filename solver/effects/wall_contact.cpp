@@ -1,8 +1,19 @@
 #include "effects/wall_contact.h"
 
 #include "core/box_sdf.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> WallContact::access() const {
+  using namespace field;
+  StageAccess a{kStagePreForce, {}, {}, {kFluidPos, kFluidVel, kCounts}};
+  if (hull_) {
+    a.reads = {kBodyState};
+    a.writes = {kBodyContact};
+  }
+  return {a};
+}
 
 WallContact::WallContact(const Scene& s)
     : box_(s.domain.box),

@@ -26,7 +26,7 @@ class WallContact : public Effect {
   /// Reads wall faces and obstacles.
   explicit WallContact(const Scene& scene);
   std::string name() const override { return "wall_contact"; }
-  unsigned stages() const override { return kStagePreForce; }
+  std::vector<StageAccess> access() const override;
   void run(Stage stage, SimState& st) override;
 
  private:

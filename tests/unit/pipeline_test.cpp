@@ -33,6 +33,13 @@ TEST(Pipeline, DamBreakAssemblesExactlyTheFluidEffects) {
   EXPECT_EQ(skip_reason(r, "outflow"), "no face is an outflow");
   EXPECT_EQ(skip_reason(r, "vtk_output"), "output.vtk_every is 0");
   EXPECT_EQ(r.effects_ran.size() + r.effects_skipped.size(), effect_registry().size());
+  // The pair terms report the loop that evaluates them.
+  for (const auto& e : r.effects_ran)
+    EXPECT_EQ(e.fused_into, e.name == "density_diffusion" || e.name == "artificial_viscosity" ||
+                                    e.name == "laminar_viscosity"
+                                ? "pressure_wcsph"
+                                : "")
+        << e.name;
 }
 
 TEST(Pipeline, SceneOptionsAddAndRemoveEffects) {
