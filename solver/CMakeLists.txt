@@ -19,6 +19,7 @@ add_library(shelter_solver
   core/sparse_rows.cpp
   core/free_surface.cpp
   effects/registry.cpp
+  effects/effect.cpp
   effects/time_integration_verlet.cpp
   effects/time_integration_isph.cpp
   effects/fluid_maxima.cpp
@@ -45,6 +46,7 @@ add_library(shelter_solver
   io/vtk_writer.cpp
   io/run_output.cpp
   run/scene_builder.cpp
+  run/effect_order.cpp
   run/pipeline.cpp
   run/simulation.cpp
 )
