@@ -5,8 +5,15 @@
 
 #include "core/free_surface.h"
 #include "effects/pressure_isph.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
+
+std::vector<StageAccess> ParticleShifting::access() const {
+  using namespace field;
+  // After the kick (it reads the new velocity); the grid is this step's, the shift < 0.1 h.
+  return {{kStageCorrect, {kFluidPos, kFluidVel, kFluidGrid, kWallPos, kDt}, {kFluidPos}, {}}};
+}
 
 void ParticleShifting::connect(const std::vector<Effect*>& all) {
   for (Effect* e : all)

@@ -25,7 +25,7 @@ class ParticleShifting : public Effect {
   /// Reads dp from the scene.
   explicit ParticleShifting(const Scene& scene) : dp_(scene.resolution.dp) {}
   std::string name() const override { return "particle_shifting"; }
-  unsigned stages() const override { return kStageCorrect; }
+  std::vector<StageAccess> access() const override;
   void connect(const std::vector<Effect*>& all) override;
   void run(Stage stage, SimState& st) override;
   void finish(SimState& st) override { st.numerics["shifting_max_over_dp"] = max_shift_ / dp_; }

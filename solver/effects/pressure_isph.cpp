@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/free_surface.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
 
@@ -22,18 +23,32 @@ struct BoundarySet {
 
 }  // namespace
 
+std::vector<StageAccess> PressureIsph::access() const {
+  using namespace field;
+  // Force: the last pressure warm-starts the solve, the last acceleration gives the surface
+  // particles' pressure; the hull's particles and motion enter when there is one.
+  StageAccess force{kStageForce,
+                    {kFluidPos, kFluidVel, kFluidAcc, kFluidP, kFluidGrid, kWallPos, kWallP, kDt},
+                    {kFluidP, kFluidAcc, kWallP},
+                    {kUnstable}};
+  if (body_) {
+    force.reads.insert(force.reads.end(), {kBodyPos, kBodyMotion, kBodyP});
+    force.writes.push_back(kBodyP);
+  }
+  return {{kStageInit, {kFluidOrder}, {kFluidRho, kFluidP}, {kSeriesNames}},
+          force,
+          {kStagePostStep, {kClock}, {}, {kSeriesRow}}};
+}
+
 PressureIsph::PressureIsph(const Scene& s)
-    : cfl_(s.resolution.cfl), dp_(s.resolution.dp), no_slip_(s.domain.no_slip) {}
+    : cfl_(s.resolution.cfl), dp_(s.resolution.dp), no_slip_(s.domain.no_slip), body_(s.shelter.has_value()) {}
 
 void PressureIsph::init(SimState& st) {
   const double rho0 = st.eos.rho0();
   // Incompressible: every particle carries rho0 (the builder set the hydrostatic WCSPH density).
   std::fill(st.fluid.rho.begin(), st.fluid.rho.end(), rho0);
   std::fill(st.fluid.p.begin(), st.fluid.p.end(), 0.0);
-  st.wall.rho.assign(st.wall.size(), rho0);
-  st.wall.p.assign(st.wall.size(), 0.0);
-  st.body.rho.assign(st.body.size(), rho0);
-  st.body.p.assign(st.body.size(), 0.0);
+  // The walls (scene builder) and the hull (shelter_hull) already carry rho0 and p = 0.
   st.pair_loop = "isph-double";
   st.series_names.push_back("ppe_iterations");
   st.series_names.push_back("ppe_residual");
@@ -52,8 +67,6 @@ void PressureIsph::force(SimState& st) {
   // The forces at t = 0 come before the integrator has chosen a step: the rest pressure does
   // not depend on dt (v* - v = g dt in the source and 1/dt in front of it), so any step serves.
   const double dt = st.dt > 0 ? st.dt : cfl_ * std::sqrt(st.kernel.h() / std::max(st.g.norm(), 1e-9));
-  std::fill(f.rho.begin(), f.rho.end(), st.eos.rho0());  // rows appended by no one, kept rho0
-  std::fill(f.drho.begin(), f.drho.end(), 0.0);
   position_divergence(st, div_r_, &surface_normal_);
   flag_free_surface(div_r_, free_surface_);
   surface_pressure(st);

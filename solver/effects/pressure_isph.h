@@ -40,7 +40,7 @@ class PressureIsph : public Effect {
   /// Reads CFL, viscosity flags and the wall condition from the scene.
   explicit PressureIsph(const Scene& scene);
   std::string name() const override { return "pressure_isph"; }
-  unsigned stages() const override { return kStageForce | kStagePostStep; }
+  std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
   void bind_pair_terms(const PairTerms& terms) override { terms_ = terms; }
   void run(Stage stage, SimState& st) override;
@@ -64,7 +64,7 @@ class PressureIsph : public Effect {
   void pressure_acceleration(SimState& st);
 
   double cfl_, dp_;
-  bool no_slip_;
+  bool no_slip_, body_;
   PairTerms terms_;
   std::vector<double> div_r_;
   std::vector<unsigned char> free_surface_;

@@ -132,10 +132,35 @@ TEST(Scene, ReportsEveryProblemAtOnce) {
   EXPECT_TRUE(has_problem(ps, "/probes/0/kind", "must be one of"));
 }
 
-TEST(Scene, RejectsIsphUntilItExists) {
+TEST(Scene, IsphRunsInDoubleAndShiftsByDefault) {
   json d = minimal_scene();
   d["fluid"]["scheme"] = "isph";
-  EXPECT_TRUE(has_problem(problems_of(d), "/fluid/scheme", "not available"));
+  const Scene s = parse_scene(d);
+  EXPECT_EQ(s.fluid.scheme, "isph");
+  EXPECT_EQ(s.resolution.precision, "double");  // the default "single" is wcsph's
+  EXPECT_TRUE(s.fluid.shifting);
+  EXPECT_EQ(scene_to_json(s)["fluid"]["shifting"], true);
+  d["fluid"]["shifting"] = false;
+  EXPECT_FALSE(parse_scene(d).fluid.shifting);
+  // A wcsph scene does not shift unless asked, and its resolved form (and hash) has no key.
+  json w = minimal_scene();
+  EXPECT_FALSE(parse_scene(w).fluid.shifting);
+  EXPECT_FALSE(scene_to_json(parse_scene(w))["fluid"].contains("shifting"));
+  w["fluid"]["shifting"] = true;
+  EXPECT_TRUE(parse_scene(w).fluid.shifting);
+}
+
+TEST(Scene, RefusesIsphInSinglePrecisionAndUnknownSchemes) {
+  json d = minimal_scene();
+  d["fluid"]["scheme"] = "isph";
+  d["resolution"]["precision"] = "single";
+  EXPECT_TRUE(has_problem(problems_of(d), "/resolution/precision", "isph scheme runs in double"));
+  json u = minimal_scene();
+  u["fluid"]["scheme"] = "mps";
+  EXPECT_TRUE(has_problem(problems_of(u), "/fluid/scheme", "must be \"wcsph\" or \"isph\""));
+  json b = minimal_scene();
+  b["fluid"]["shifting"] = "yes";
+  EXPECT_TRUE(has_problem(problems_of(b), "/fluid/shifting", "must be true or false"));
 }
 
 TEST(Scene, OverridesChangeFieldsAndTheHash) {
