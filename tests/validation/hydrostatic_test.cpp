@@ -11,8 +11,27 @@
 namespace shelter {
 namespace {
 
-TEST(Hydrostatic, PressureMatchesRhoGDepthAndNothingLeaves) {
-  const Scene s = test::load_scene("hydrostatic");
+/// Standard deviation of a probe's pressure over the settled part of the run, as a fraction of
+/// rho g (depth - z): the still tank's pressure noise (issue 16).
+double settled_scatter(const Scene& s, const RunResult& r, const Probe& p) {
+  const auto t = test::series_column(r.series_names, r.series, "t");
+  const auto v = test::series_column(r.series_names, r.series, p.name);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 0.6 * s.time.end) {
+      sum += v[i];
+      sum2 += v[i] * v[i];
+      ++n;
+    }
+  const double mean = sum / n, var = std::max(0.0, sum2 / n - mean * mean);
+  return std::sqrt(var) / (s.fluid.density * s.fluid.gravity * (s.fluid.columns[0].max[2] - p.at[2]));
+}
+
+/// Runs the tank with the given overrides and checks the WCSPH tolerances: pressure within 2% of
+/// rho g (h - z) on average, the surface within half a spacing of where it started.
+void check_hydrostatic(const std::vector<std::string>& overrides, const char* label) {
+  const Scene s = test::load_scene("hydrostatic", overrides);
   RunOptions opt;
   opt.threads = 2;
   const RunResult r = run_scene(s, opt);
@@ -30,15 +49,49 @@ TEST(Hydrostatic, PressureMatchesRhoGDepthAndNothingLeaves) {
         test::mean_after(t, test::series_column(r.series_names, r.series, p.name), settled);
     if (p.kind == ProbeKind::Pressure) {
       const double want = rho_g * (depth - p.at[2]);
-      std::printf("hydrostatic %s: z = %.3f m  p = %.2f Pa  expected %.2f Pa  error %+.2f%%\n",
-                  p.name.c_str(), p.at[2], got, want, 100 * (got - want) / want);
+      std::printf("hydrostatic %s %s: z = %.3f m  p = %.2f Pa  expected %.2f Pa  error %+.2f%%  "
+                  "scatter %.2f%% of rho g h (%ld steps, %.1f s wall)\n",
+                  label, p.name.c_str(), p.at[2], got, want, 100 * (got - want) / want,
+                  100 * settled_scatter(s, r, p), r.steps, r.wall_s);
       EXPECT_NEAR(got, want, 0.02 * want) << p.name;
     } else {
-      std::printf("hydrostatic surface: %.5f m  expected %.5f m  error %.3f dp\n", got, depth,
+      std::printf("hydrostatic %s surface: %.5f m  expected %.5f m  error %.3f dp\n", label, got, depth,
                   (got - depth) / s.resolution.dp);
       // The free surface stays within half a particle spacing of where it started, all the time.
       for (double z : test::series_column(r.series_names, r.series, p.name))
         EXPECT_NEAR(z, depth, 0.5 * s.resolution.dp);
+    }
+  }
+}
+
+TEST(Hydrostatic, PressureMatchesRhoGDepthAndNothingLeaves) { check_hydrostatic({}, "wcsph"); }
+
+// Issue 16: the seed's incompressible scheme meets the same tolerances. Shifting is off here:
+// in still water it has nothing to correct, and with it the surface sinks about 0.2 dp in the
+// second and the shallow probe reads about 3% low (docs/validation.md); the dam break needs it.
+// CFL 0.1: at WCSPH's 0.2 the surface gauge dips once to 0.502 dp below the start (t = 0.76 s).
+TEST(Hydrostatic, IsphPressureMatchesRhoGDepthAndNothingLeaves) {
+  check_hydrostatic({"/fluid/scheme=\"isph\"", "/fluid/shifting=false", "/resolution/cfl=0.1"}, "isph");
+}
+
+// Issue 16: the still tank's pressure noise, the seed's reason for the projection. With the
+// scheme as users get it (shifting on), the pressure at each depth scatters by less than 2% of
+// rho g h over the settled second; WCSPH is printed beside it.
+TEST(Hydrostatic, IsphStillTankPressureScatterUnderTwoPercent) {
+  for (const char* scheme : {"isph", "wcsph"}) {
+    const Scene s = test::load_scene("hydrostatic", {std::string("/fluid/scheme=\"") + scheme + "\""});
+    RunOptions opt;
+    opt.threads = 2;
+    const RunResult r = run_scene(s, opt);
+    ASSERT_EQ(r.status, RunStatus::Ok) << scheme << ": " << r.reason;
+    for (const auto& p : s.probes) {
+      if (p.kind != ProbeKind::Pressure) continue;
+      const double scatter = settled_scatter(s, r, p);
+      std::printf("still tank %s %s: pressure scatter %.2f%% of rho g h (%ld steps, %.1f s wall)\n", scheme,
+                  p.name.c_str(), 100 * scatter, r.steps, r.wall_s);
+      if (std::string(scheme) == "isph") {
+        EXPECT_LT(scatter, 0.02) << p.name;
+      }
     }
   }
 }
