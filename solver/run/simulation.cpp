@@ -113,7 +113,7 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   r.fluid_particle_mass = st.fluid.mass;
   r.steps = st.step;
   r.sim_time = st.t;
-  r.sound_speed = st.eos.c0();
+  r.sound_speed = scene_.fluid.scheme == "isph" ? 0.0 : st.eos.c0();  // isph has none
   r.smoothing_length = st.kernel.h();
   const double n = static_cast<double>(st.initial_fluid + st.wall.size());
   // Particle fields, the sort buffers (order, cell, scratch vector), the two cell tables and the

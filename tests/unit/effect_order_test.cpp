@@ -113,6 +113,32 @@ TEST(EffectOrder, FixedShelterAndDamBreakStagesAreOrdered) {
   expect_ordered(dam);
 }
 
+// Issue 16: the second scheme builds its own pipeline from the same declarations: the Poisson
+// solve before the hull force that reads its pressure, the kick before the shift that reads the
+// new velocity, and none of WCSPH's equation-of-state, density-diffusion or Adami passes.
+TEST(EffectOrder, IsphPipelineIsOrderedAndHasNoWcsphPasses) {
+  const Built fixed(test::load_scene("paper_rect_fixed_quick", {"/fluid/scheme=\"isph\""}));
+  expect_ordered(fixed);
+  const std::vector<std::string> force = {"pressure_isph", "fluid_body_force"};
+  EXPECT_EQ(fixed.pipeline.order(kStageForce), force);
+  const std::vector<std::string> correct = {"time_integration_isph", "particle_shifting"};
+  EXPECT_EQ(fixed.pipeline.order(kStageCorrect), correct);
+  const std::vector<std::string> pre = {"wall_contact", "outflow", "neighbour_grid"};
+  EXPECT_EQ(fixed.pipeline.order(kStagePreForce), pre);
+  RunResult planned = plan_scene(fixed.scene, fixed.options);
+  std::map<std::string, std::string> skipped;
+  for (const auto& e : planned.effects_skipped) skipped[e.name] = e.reason;
+  for (const char* wcsph : {"pressure_wcsph", "time_integration_verlet", "wall_boundary_adami",
+                            "body_boundary_adami", "density_diffusion", "artificial_viscosity"})
+    EXPECT_TRUE(skipped.count(wcsph)) << wcsph << " built under isph";
+  bool laminar_in_isph = false;
+  for (const auto& e : planned.effects_ran)
+    laminar_in_isph = laminar_in_isph || (e.name == "laminar_viscosity" && e.fused_into == "pressure_isph");
+  EXPECT_TRUE(laminar_in_isph);
+  const Built dam(test::load_scene("dambreak_martin_moyce", {"/fluid/scheme=\"isph\""}));
+  expect_ordered(dam);
+}
+
 TEST(EffectOrder, EveryPresetPlansAndDeclaresOnlyKnownFields) {
   const std::set<std::string> known(kAll.begin(), kAll.end());
   for (const auto& file : std::filesystem::directory_iterator(SHELTER_SCENES_DIR)) {

@@ -158,6 +158,11 @@ TEST(Scene, RefusesIsphInSinglePrecisionAndUnknownSchemes) {
   json u = minimal_scene();
   u["fluid"]["scheme"] = "mps";
   EXPECT_TRUE(has_problem(problems_of(u), "/fluid/scheme", "must be \"wcsph\" or \"isph\""));
+  json m = minimal_scene();
+  m["fluid"]["scheme"] = "isph";
+  m["shelter"] = {{"hull", {{"length", 0.1}, {"breadth", 0.1}, {"height", 0.05}}}, {"position", {0.3, 0.05}},
+                  {"support", "free"}, {"mass", 0.2}};
+  EXPECT_TRUE(has_problem(problems_of(m), "/shelter/support", "fixed shelter only"));
   json b = minimal_scene();
   b["fluid"]["shifting"] = "yes";
   EXPECT_TRUE(has_problem(problems_of(b), "/fluid/shifting", "must be true or false"));

@@ -76,9 +76,9 @@ TEST(Hydrostatic, IsphPressureMatchesRhoGDepthAndNothingLeaves) {
 
 // Issue 16: the still tank's pressure noise, the seed's reason for the projection. With the
 // scheme as users get it (shifting on), the pressure at each depth scatters by less than 2% of
-// rho g h over the settled second; WCSPH is printed beside it.
+// rho g h over the settled second (WCSPH's is printed by the hydrostatic test above).
 TEST(Hydrostatic, IsphStillTankPressureScatterUnderTwoPercent) {
-  for (const char* scheme : {"isph", "wcsph"}) {
+  for (const char* scheme : {"isph"}) {  // WCSPH's scatter is printed by its hydrostatic test
     const Scene s = test::load_scene("hydrostatic", {std::string("/fluid/scheme=\"") + scheme + "\""});
     RunOptions opt;
     opt.threads = 2;

@@ -129,5 +129,52 @@ TEST(FixedShelter, QuickPresetsStreamlineBelowRectangularAndRefinement) {
   EXPECT_LT(std::abs(change), 0.5);  // same physics at both resolutions: not a factor apart
 }
 
+/// Scatter of Fx about its own 20 ms running mean after the impact, over the mean force: the
+/// high-frequency content of the force history (the seed's Fig. 18 discusses it).
+double force_scatter(const RunResult& r) {
+  const auto t = test::series_column(r.series_names, r.series, "t");
+  const auto fx = test::series_column(r.series_names, r.series, "fx");
+  const double t0 = r.metrics.at("impact_start_s");
+  double sum2 = 0, sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < t0) continue;
+    double m = 0;
+    int k = 0;
+    for (std::size_t j = 0; j < t.size(); ++j)
+      if (std::abs(t[j] - t[i]) <= 0.01) {
+        m += fx[j];
+        ++k;
+      }
+    sum2 += std::pow(fx[i] - m / k, 2);
+    sum += fx[i];
+    ++n;
+  }
+  return n > 0 && sum > 0 ? std::sqrt(sum2 / n) / (sum / n) : 0.0;
+}
+
+// Issue 16: the fixed rectangle under both schemes at the quick resolution. The bore that
+// reaches the hull must be the same (it is the water column's, not the scheme's); the
+// incompressible force is the smoother one, its raw peak nearer its 10 ms filtered peak. The
+// forces themselves are printed: ISPH's peak and mean lie well below WCSPH's at this spacing
+// and near WCSPH's finest (docs/validation.md §9), so no band around WCSPH's is asserted.
+TEST(FixedShelter, IsphSameBoreSmootherForceThanWcsph) {
+  const RunResult w = test::run_preset("paper_rect_fixed_quick");
+  const RunResult i = test::run_preset("paper_rect_fixed_quick", {"/fluid/scheme=\"isph\""});
+  const double hf_w = force_scatter(w), hf_i = force_scatter(i);
+  for (const auto* r : {&w, &i})
+    std::printf("rect quick %s: fx_max %.2f N (raw %.2f N), fx_mean %.2f N, h2 %.4f m, u2 %.3f m/s, "
+                "high-frequency scatter %.2f of the mean, %ld steps, %.1f s wall\n",
+                r == &w ? "wcsph" : "isph", r->metrics.at("fx_max"), r->metrics.at("fx_max_raw"),
+                r->metrics.at("fx_mean"), r->metrics.at("h2"), r->metrics.at("u2"), r == &w ? hf_w : hf_i,
+                r->steps, r->wall_s);
+  EXPECT_NEAR(i.metrics.at("h2"), w.metrics.at("h2"), 0.03 * w.metrics.at("h2"));
+  EXPECT_NEAR(i.metrics.at("u2"), w.metrics.at("u2"), 0.05 * w.metrics.at("u2"));
+  EXPECT_GT(i.metrics.at("fx_mean"), 0.0);
+  EXPECT_GE(i.metrics.at("fx_max"), i.metrics.at("fx_mean"));
+  EXPECT_LT(i.metrics.at("fx_max_raw") / i.metrics.at("fx_max"), w.metrics.at("fx_max_raw") / w.metrics.at("fx_max"));
+  EXPECT_LT(hf_i, hf_w);
+}
+
 }  // namespace
 }  // namespace shelter
