@@ -53,7 +53,8 @@ std::string runs_text(int n, const std::string& cls, const std::string& threads)
 double default_seconds_per_work(const std::string& cls) {
   const bool body = cls.find("/moored") != std::string::npos || cls.find("/free") != std::string::npos;
   const double rate = body ? kDefaultMooredSecondsPerWork : kDefaultSecondsPerWork;
-  return cls.find("/double/") != std::string::npos ? rate * kDefaultDoubleFactor : rate;
+  const double precision = cls.find("/double/") != std::string::npos ? rate * kDefaultDoubleFactor : rate;
+  return cls.rfind("isph/", 0) == 0 ? precision * kDefaultIsphFactor : precision;
 }
 
 std::string cost_class(const Scene& scene) {

@@ -70,6 +70,12 @@ constexpr double kDefaultSecondsPerWork = 2.6e-7;
 constexpr double kDefaultMooredSecondsPerWork = 6.3e-7;
 /// Double precision against single on the same runs (2.4x fixed, 1.9x dam break).
 constexpr double kDefaultDoubleFactor = 2.1;
+/// Built-in cost of an isph particle-step over a wcsph double one on the development machine
+/// (issue 16: 9.8 s for the fixed rectangle quick preset's 283 steps against the 2 s the wcsph
+/// double rate gives; 36 s against 3 s for the dam break at dp 2.5 mm, whose Poisson solve takes
+/// more iterations; 5 splits them): rough, as the iterations grow with resolution; stored runs
+/// replace it.
+constexpr double kDefaultIsphFactor = 5.0;
 
 /// The built-in rate of a cost class (seconds per unit of work on one thread).
 double default_seconds_per_work(const std::string& cost_class);
