@@ -29,7 +29,6 @@ void ParticleShifting::run(Stage, SimState& st) {
   const std::vector<unsigned char>* surface = nullptr;
   if (isph_ && isph_->free_surface().size() == f.size()) {
     surface = &isph_->free_surface();
-    div_r_ = isph_->position_divergence();
   } else {
     position_divergence(st, div_r_);
     flag_free_surface(div_r_, free_surface_);
@@ -39,11 +38,6 @@ void ParticleShifting::run(Stage, SimState& st) {
   const double vf = f.mass / rho0, vw = st.wall.mass / rho0, vb = st.body.mass / rho0;
   const double w_dp = k.value(dp_), cap = 0.1 * h;
   const bool body = !st.body.pos.empty();
-  // Lind et al. (2012) §2.3 shift only tangentially in a band under the surface as well: there
-  // the support is cut by the surface (div r below its interior value of 3), and a normal
-  // shift would push particles into the surface layer.
-  if (div_r_.size() != f.size()) shelter::position_divergence(st, div_r_);
-  auto near_surface = [&](long i) { return div_r_[i] < kNearSurfaceDivergence; };
   shift_.resize(f.size());
   double largest = 0;
 #pragma omp parallel for schedule(static) num_threads(st.threads) reduction(max : largest)
@@ -62,7 +56,7 @@ void ParticleShifting::run(Stage, SimState& st) {
     if (!st.wall.pos.empty()) st.wall_grid.for_each_near(xi, radius, st.wall.pos, add(vw));
     if (body) st.body_grid.for_each_near(xi, radius, st.body.pos, add(vb));
     Eigen::Vector3d dr = -(kA * h * f.vel[i].norm() * st.dt) * grad;
-    if (((*surface)[i] || near_surface(i)) && grad.squaredNorm() > 0) {
+    if ((*surface)[i] && grad.squaredNorm() > 0) {
       const Eigen::Vector3d nrm = grad.normalized();
       dr -= dr.dot(nrm) * nrm;
     }

@@ -36,8 +36,6 @@ class ParticleShifting : public Effect {
   static constexpr double kR = 0.2;
   /// Exponent n of the anti-clustering term.
   static constexpr int kN = 4;
-  /// Below this div r (a support cut by the surface) only the tangential shift is applied.
-  static constexpr double kNearSurfaceDivergence = 2.9;
 
  private:
   double dp_;

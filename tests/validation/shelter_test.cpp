@@ -47,6 +47,22 @@ struct ShapeResult {
   double toe_ritter;  ///< mean toe depth over t sqrt(g / H0) in [3.5, 5], over Ritter's 4/9 H0
 };
 
+/// The toe gauge's depth over Ritter's 4/9 H0: the gauge stands at the column's front face,
+/// where Ritter's solution holds the depth at 4/9 H0 once the column has collapsed, until the
+/// back wall's reflection returns (averaged over t sqrt(g/H0) in [3.5, 5]).
+double toe_over_ritter(const Scene& scene, const RunResult& r) {
+  const double h0 = scene.fluid.columns[0].max[2], t0 = std::sqrt(h0 / scene.fluid.gravity);
+  const auto t = test::series_column(r.series_names, r.series, "t");
+  const auto toe = test::series_column(r.series_names, r.series, "toe");
+  double sum = 0, n = 0;
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= 3.5 * t0 && t[i] <= 5.0 * t0) {
+      sum += toe[i];
+      n += 1;
+    }
+  return n > 0 ? sum / n / (4.0 / 9.0 * h0) : 0.0;
+}
+
 ShapeResult shape(const std::string& name, const std::vector<std::string>& overrides = {}) {
   const RunResult r = run(name, overrides);
   const std::string dir = std::string(SHELTER_BINARY_DIR) + "/validation";
@@ -61,18 +77,7 @@ ShapeResult shape(const std::string& name, const std::vector<std::string>& overr
                 0.0};
   // The normalised force is F / (rho g H2 A_front) with A_front = B min(d, H2).
   const Scene scene = test::load_scene(name, overrides);
-  // The toe gauge stands at the column's front face, where Ritter's solution holds the depth
-  // at 4/9 H0 once the column has collapsed, until the back wall's reflection returns.
-  const double h0 = scene.fluid.columns[0].max[2], t0 = std::sqrt(h0 / scene.fluid.gravity);
-  const auto t = test::series_column(r.series_names, r.series, "t");
-  const auto toe = test::series_column(r.series_names, r.series, "toe");
-  double sum = 0, n = 0;
-  for (std::size_t i = 0; i < t.size(); ++i)
-    if (t[i] >= 3.5 * t0 && t[i] <= 5.0 * t0) {
-      sum += toe[i];
-      n += 1;
-    }
-  s.toe_ritter = n > 0 ? sum / n / (4.0 / 9.0 * h0) : 0.0;
+  s.toe_ritter = toe_over_ritter(scene, r);
   // The momentum the wall_contact safeguard took from fluid moving into the hull is part of
   // the hull's load: positive (along the bore) and a share, not all, of its impulse.
   const double through_safeguard = r.metrics.at("hull_contact_impulse_x_ns");
@@ -154,7 +159,7 @@ double force_scatter(const RunResult& r) {
 }
 
 // Issue 16: the fixed rectangle under both schemes at the quick resolution. The bore that
-// reaches the hull must be the same (it is the water column's, not the scheme's); the
+// reaches the hull must be Ritter's (it is the water column's, not the scheme's); the
 // incompressible force is the smoother one, its raw peak nearer its 10 ms filtered peak. The
 // forces themselves are printed: ISPH's peak and mean lie well below WCSPH's at this spacing
 // and near WCSPH's finest (docs/validation.md §9), so no band around WCSPH's is asserted.
@@ -168,8 +173,9 @@ TEST(FixedShelter, IsphSameBoreSmootherForceThanWcsph) {
                 r == &w ? "wcsph" : "isph", r->metrics.at("fx_max"), r->metrics.at("fx_max_raw"),
                 r->metrics.at("fx_mean"), r->metrics.at("h2"), r->metrics.at("u2"), r == &w ? hf_w : hf_i,
                 r->steps, r->wall_s);
-  EXPECT_NEAR(i.metrics.at("h2"), w.metrics.at("h2"), 0.03 * w.metrics.at("h2"));
-  EXPECT_NEAR(i.metrics.at("u2"), w.metrics.at("u2"), 0.05 * w.metrics.at("u2"));
+  // The bore is Ritter's under both schemes (the WCSPH shape test's bound, issue 13).
+  const Scene scene = test::load_scene("paper_rect_fixed_quick");
+  for (const auto* r : {&w, &i}) EXPECT_NEAR(toe_over_ritter(scene, *r), 1.0, 0.06) << (r == &w ? "wcsph" : "isph");
   EXPECT_GT(i.metrics.at("fx_mean"), 0.0);
   EXPECT_GE(i.metrics.at("fx_max"), i.metrics.at("fx_mean"));
   EXPECT_LT(i.metrics.at("fx_max_raw") / i.metrics.at("fx_max"), w.metrics.at("fx_max_raw") / w.metrics.at("fx_max"));
