@@ -24,6 +24,7 @@ shelter_test(unit_tests unit
   unit/pipeline_test.cpp
   unit/effect_order_test.cpp
   unit/effect_order_made_up_test.cpp
+  unit/isph_test.cpp
   unit/sha256_test.cpp
   unit/hull_geometry_test.cpp
   unit/rigid_body_test.cpp
