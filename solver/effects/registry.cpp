@@ -219,7 +219,7 @@ const std::vector<EffectEntry>& effect_registry() {
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<VtkOutput>(c.scene.output.vtk_every, c.options.output_dir,
-                                            shelter_in_fluid(c).needed);
+                                            shelter_in_fluid(c).needed, has_fluid(c.scene));
        }},
   };
   return table;

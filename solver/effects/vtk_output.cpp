@@ -11,7 +11,9 @@ namespace shelter {
 
 std::vector<StageAccess> VtkOutput::access() const {
   using namespace field;
-  std::vector<std::string> reads = {kFluidPos, kFluidVel, kFluidRho, kFluidP, kClock};
+  // Without fluid the snapshots hold empty fluid sets and the lines: nothing sets fluid.p.
+  std::vector<std::string> reads = {kFluidPos, kFluidVel, kClock};
+  if (has_fluid_) reads.insert(reads.end(), {kFluidRho, kFluidP});
   if (has_body_) reads.insert(reads.end(), {kBodyPos, kBodyP});
   std::vector<std::string> first = reads;
   first.insert(first.end(), {kWallPos, kWallP});

@@ -15,9 +15,9 @@ class LineSystem;
 class VtkOutput : public Effect {
  public:
   /// every: snapshot interval (s); dir: the run's output directory; body: the scene places
-  /// body particles (a shelter in fluid).
-  VtkOutput(double every, std::string dir, bool body)
-      : every_(every), dir_(std::move(dir)), has_body_(body) {}
+  /// body particles (a shelter in fluid); fluid: the scene has fluid (else only the lines).
+  VtkOutput(double every, std::string dir, bool body, bool fluid)
+      : every_(every), dir_(std::move(dir)), has_body_(body), has_fluid_(fluid) {}
   std::string name() const override { return "vtk_output"; }
   std::vector<StageAccess> access() const override;
   void connect(const std::vector<Effect*>& all) override;
@@ -29,7 +29,7 @@ class VtkOutput : public Effect {
   void snapshot(SimState& st);
   double every_, next_ = 0;
   std::string dir_;
-  bool has_body_;
+  bool has_body_, has_fluid_;
   const LineSystem* lines_ = nullptr;
   std::vector<std::pair<double, std::string>> fluid_, body_, mooring_;
 };

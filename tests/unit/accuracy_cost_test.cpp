@@ -99,11 +99,16 @@ TEST(CostModel, FitsTheMedianRatePerClassAndThreadCount) {
   EXPECT_NEAR(m.seconds("wcsph/single/moored", 2, 1e9, nullptr), 400, 1e-9);
   EXPECT_NEAR(m.seconds("wcsph/single/fixed", 4, 4e9, nullptr),
               4e9 * 2.5e-7 / std::pow(4, shelter::kThreadExponent), 1e-6);
-  // a class with no run falls back to the built-in rate, and says so
-  EXPECT_NEAR(m.seconds("isph/single/none", 1, 1e9, &basis), 1e9 * shelter::kDefaultSecondsPerWork,
-              1e-9);
+  // a class with no run falls back to the built-in rate (isph's a measured factor above wcsph's),
+  // and says so
+  EXPECT_NEAR(m.seconds("wcsph/double/none", 1, 1e9, &basis),
+              1e9 * shelter::kDefaultSecondsPerWork * shelter::kDefaultDoubleFactor, 1e-9);
+  EXPECT_NE(basis.find("built-in"), std::string::npos) << basis;
+  EXPECT_NEAR(m.seconds("isph/single/none", 1, 1e9, &basis),
+              1e9 * shelter::kDefaultSecondsPerWork * shelter::kDefaultIsphFactor, 1e-9);
   EXPECT_NEAR(m.seconds("isph/double/moored", 1, 1e9, nullptr),
-              1e9 * shelter::kDefaultMooredSecondsPerWork * shelter::kDefaultDoubleFactor, 1e-9);
+              1e9 * shelter::kDefaultMooredSecondsPerWork * shelter::kDefaultDoubleFactor * shelter::kDefaultIsphFactor,
+              1e-9);
   EXPECT_NE(basis.find("built-in"), std::string::npos) << basis;
   EXPECT_EQ(m.samples(), 5u);
 }
