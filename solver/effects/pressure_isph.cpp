@@ -67,7 +67,7 @@ void PressureIsph::force(SimState& st) {
   // The forces at t = 0 come before the integrator has chosen a step: the rest pressure does
   // not depend on dt (v* - v = g dt in the source and 1/dt in front of it), so any step serves.
   const double dt = st.dt > 0 ? st.dt : cfl_ * std::sqrt(st.kernel.h() / std::max(st.g.norm(), 1e-9));
-  shelter::position_divergence(st, div_r_, &surface_normal_);
+  position_divergence(st, div_r_, &surface_normal_);
   flag_free_surface(div_r_, free_surface_);
   surface_pressure(st);
   predict(st, dt, st.dt <= 0);

@@ -48,8 +48,6 @@ class PressureIsph : public Effect {
 
   /// Free-surface flags of this step's Force stage (fluid order of that stage).
   const std::vector<unsigned char>& free_surface() const { return free_surface_; }
-  /// div r of each fluid particle in this step's Force stage (core/free_surface.h).
-  const std::vector<double>& position_divergence() const { return div_r_; }
 
   /// Relative residual the Poisson solve must reach.
   static constexpr double kTolerance = 1e-6;

@@ -21,12 +21,7 @@ TimeIntegrationIsph::TimeIntegrationIsph(const Scene& s)
       nu_(s.fluid.viscosity),
       t_end_(s.time.end),
       fixed_dt_(s.resolution.fixed_dt),
-      periodic_(s.domain.periodic) {
-  for (int a = 0; a < 3; ++a) {
-    lo_[a] = s.domain.box.min[a];
-    len_[a] = s.domain.box.max[a] - s.domain.box.min[a];
-  }
-}
+      wrap_(s) {}
 
 double TimeIntegrationIsph::stable_dt(double h, double vmax, double amax, double g, double cfl, double nu) {
   double dt = vmax > 0 ? cfl * h / vmax : std::numeric_limits<double>::infinity();
@@ -63,12 +58,7 @@ void TimeIntegrationIsph::run(Stage stage, SimState& st) {
 #pragma omp parallel for schedule(static) num_threads(st.threads)
   for (long i = 0; i < n; ++i) {
     f.pos[i] += dt * f.vel[i];
-    for (int a = 0; a < 3; ++a)
-      if (periodic_[a]) {
-        double& x = f.pos[i][a];
-        if (x < lo_[a]) x += len_[a];
-        else if (x >= lo_[a] + len_[a]) x -= len_[a];
-      }
+    wrap_.apply(f.pos[i]);
   }
 }
 

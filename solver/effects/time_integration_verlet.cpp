@@ -25,12 +25,7 @@ TimeIntegrationVerlet::TimeIntegrationVerlet(const Scene& s)
       nu_(s.fluid.viscosity),
       t_end_(s.time.end),
       fixed_dt_(s.resolution.fixed_dt),
-      periodic_(s.domain.periodic) {
-  for (int a = 0; a < 3; ++a) {
-    lo_[a] = s.domain.box.min[a];
-    len_[a] = s.domain.box.max[a] - s.domain.box.min[a];
-  }
-}
+      wrap_(s) {}
 
 double TimeIntegrationVerlet::stable_dt(double h, double c0, double vmax, double amax, double cfl,
                                         double nu) {
@@ -63,12 +58,7 @@ void TimeIntegrationVerlet::advance(SimState& st) {
     f.pos[i] += dt * (f.vel[i] + 0.5 * dt * f.acc_prev[i]);
     f.vel[i] += dt * f.acc_prev[i];  // predicted v(n+1), corrected after the force pass
     f.rho[i] += dt * f.drho_prev[i];
-    for (int a = 0; a < 3; ++a)
-      if (periodic_[a]) {
-        double& x = f.pos[i][a];
-        if (x < lo_[a]) x += len_[a];
-        else if (x >= lo_[a] + len_[a]) x -= len_[a];
-      }
+    wrap_.apply(f.pos[i]);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "effects/effect.h"
+#include "effects/periodic_wrap.h"
 #include "scene/scene.h"
 
 namespace shelter {
@@ -30,8 +31,7 @@ class TimeIntegrationVerlet : public Effect {
   double cfl_, nu_, t_end_;
   std::optional<double> fixed_dt_;  // expert override of the stable step
   bool first_ = true;
-  Eigen::Vector3d lo_, len_;
-  std::array<bool, 3> periodic_;
+  PeriodicWrap wrap_;
 };
 
 }  // namespace shelter
