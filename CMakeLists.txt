@@ -40,6 +40,11 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# MPI is optional (issue 17): with it `mpirun -n N shelter sweep ...` spreads trials over ranks.
+option(SHELTER_WITH_MPI "Build the MPI cluster path when MPI is found" ON)
+if(SHELTER_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
 
 # Where the reference data (tests/data) and scenes live, for tests.
 set(SHELTER_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/tests/data" CACHE PATH "Reference data (copied into tests/data with their sources)")

@@ -4,13 +4,12 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "api_server.h"
 #include "commands.h"
 #include "scene_files.h"
 #include "study_service.h"
+#include "token_file.h"
 
 namespace shelter::cli {
 
@@ -26,19 +25,6 @@ std::string web_dir_default() {
   return SHELTER_DEFAULT_WEB_DIR;
 }
 
-/// The token: the file's text without surrounding white space; "" with a message on error.
-std::string read_token(const std::string& file) {
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string t = ss.str();
-  const auto b = t.find_first_not_of(" \t\r\n"), e = t.find_last_not_of(" \t\r\n");
-  t = b == std::string::npos ? "" : t.substr(b, e - b + 1);
-  if (!in || t.empty())
-    std::fprintf(stderr, "error: --token-file %s: cannot read a token from it\n", file.c_str());
-  return t;
-}
-
 /// The first bad setting, named by its flag ("" when all are fine).
 std::string bad_setting(const ServerConfig& c) {
   if (c.port < 0 || c.port > 65535) return "--port: must be 0..65535";
@@ -52,6 +38,7 @@ std::string bad_setting(const ServerConfig& c) {
   if (!(c.max_seconds >= 0)) return "--max-seconds: must be >= 0 (0 = no cap)";
   if (!(c.grace_s >= 0)) return "--grace-s: must be >= 0";
   if (!(c.lease_s > 0)) return "--lease-s: must be > 0";
+  if (c.remote_slots < 0) return "--remote-slots: must be >= 0";
   return "";
 }
 
@@ -62,6 +49,11 @@ int serve(ServeArgs& a) {
     return kExitBadInput;
   }
   if (!a.token_file.empty() && (c.token = read_token(a.token_file)).empty()) return kExitBadInput;
+  if (c.remote_slots > 0 && c.token.empty()) {
+    std::fprintf(stderr,
+                 "error: --remote-slots: needs --token-file (workers must hold the token)\n");
+    return kExitBadInput;
+  }
   // SIGINT and SIGTERM are blocked in every thread (the workers inherit the mask) and taken
   // by sigwait below: the stop request needs no handler and no process-wide flag.
   sigset_t stop_signals;
@@ -75,16 +67,24 @@ int serve(ServeArgs& a) {
     const int port = api.start();
     std::printf(
         "shelter serve: listening on http://%s:%d (db %s, %d worker(s), %d studies "
-        "resumed)\n",
-        c.host.c_str(), port, c.db.c_str(), service.queue().workers(), service.resumed());
+        "resumed%s)\n",
+        c.host.c_str(), port, c.db.c_str(), service.queue().workers(), service.resumed(),
+        c.remote_slots > 0 ? ", sweep trials go to `shelter worker`s" : "");
     std::fflush(stdout);
     int sig = 0;
     sigwait(&stop_signals, &sig);
     std::printf("shelter serve: %s: stopping (running trials may finish for %.0f s)\n",
                 sig == SIGINT ? "SIGINT" : "SIGTERM", c.grace_s);
     std::fflush(stdout);
-    api.stop();
-    service.stop(c.grace_s);
+    if (HttpWorkers* workers = service.http_workers()) {
+      // Workers' results still arrive during the grace period; nothing new is handed out.
+      workers->stop();
+      service.stop(c.grace_s);
+      api.stop();
+    } else {
+      api.stop();
+      service.stop(c.grace_s);
+    }
     std::printf("shelter serve: stopped; unfinished studies stay queued for the next start\n");
     return kExitOk;
   } catch (const std::exception& e) {
@@ -123,6 +123,10 @@ Runner add_serve_command(CLI::App& app) {
   cmd->add_option("--lease-s", c.lease_s, "Lease of a running trial in seconds")
       ->capture_default_str();
   cmd->add_option("--http-threads", c.http_threads, "HTTP request threads")->capture_default_str();
+  cmd->add_option("--remote-slots", c.remote_slots,
+                  "Hand each sweep's trials to `shelter worker` processes, this many at once "
+                  "(0 = run them on this process's threads; needs --token-file)")
+      ->capture_default_str();
   cmd->add_option("--threads-per-trial", c.threads_per_trial, "OpenMP threads of each trial")
       ->capture_default_str();
   cmd->add_option("--web-dir", c.web_dir, "Static pages served at /")->capture_default_str();

@@ -70,7 +70,7 @@ void print_trial(const SweepEvent& e, const std::vector<std::string>& record) {
   std::fflush(stdout);
 }
 
-int sweep(const SweepArgs& a) {
+int sweep(const SweepArgs& a, MpiCluster& cluster) {
   ResolvedStudy study;
   try {
     study = resolve_study(parse_study_spec(read_json_file(a.study)), study_scene_loader(a.study));
@@ -118,6 +118,12 @@ int sweep(const SweepArgs& a) {
   opt.lease_s = a.lease_s;
   opt.heartbeat_s = a.lease_s / 4;
   opt.cancel = &g_interrupted;
+  const char* where = "job(s)";
+  if (RemoteRunners* ranks = cluster.runners(opt.threads_per_job)) {  // under mpirun
+    opt.remote = ranks;
+    opt.jobs = cluster.worker_ranks();
+    where = "rank(s)";
+  }
   long long failed_id = 0;
   try {
     StoreWriter writer(a.db);  // this process's one writing connection
@@ -127,9 +133,9 @@ int sweep(const SweepArgs& a) {
     failed_id = static_cast<long long>(id);
     const TrialCounts start = writer.with([&](StudyStore& s) { return s.counts(id); });
     const int to_run = start.total - start.finished();
-    std::printf("study %lld %s: %d trials, %d to run (%s), %d job(s) x %d thread(s)\n",
+    std::printf("study %lld %s: %d trials, %d to run (%s), %d %s x %d thread(s)\n",
                 static_cast<long long>(id), study.spec.name.c_str(), start.total, to_run,
-                created ? "new" : "resumed", opt.jobs, opt.threads_per_job);
+                created ? "new" : "resumed", opt.jobs, where, opt.threads_per_job);
     std::fflush(stdout);
     std::signal(SIGINT, on_sweep_signal);
     std::signal(SIGTERM, on_sweep_signal);
@@ -138,6 +144,12 @@ int sweep(const SweepArgs& a) {
     bar.set_predicted_s(predicted_sweep_seconds(study, plan_cost));  // until a trial is done
     const int already = start.finished();
     opt.on_event = [&](const SweepEvent& e) {
+      if (e.kind == SweepEvent::Kind::TrialRequeued) {
+        std::printf("trial %-4d lost (%s): back in the queue\n", e.trial->number,
+                    e.message.c_str());
+        std::fflush(stdout);
+        return;
+      }
       const bool finished = e.kind == SweepEvent::Kind::TrialFinished;
       if (finished && interactive) std::fprintf(stderr, "\r\033[K");
       if (finished && !a.quiet) print_trial(e, study.spec.record);
@@ -153,11 +165,20 @@ int sweep(const SweepArgs& a) {
     bar.done();
     std::printf(
         "study %lld %s: %d trials: %d complete, %d unstable, %d failed, %d queued; computed %d, "
-        "cache hits %d, re-queued %d, in %.2f s%s\n",
+        "cache hits %d, re-queued %d, lost with a runner %d, in %.2f s%s\n",
         static_cast<long long>(id), study.spec.name.c_str(), r.counts.total, r.counts.complete,
         r.counts.unstable, r.counts.failed, r.counts.queued + r.counts.cancelled, r.computed,
-        r.cache_hits, r.requeued, r.wall_s, r.cancelled ? " (interrupted; re-run to resume)" : "");
-    return r.cancelled ? kExitCancelled : kExitOk;
+        r.cache_hits, r.requeued, r.runner_lost, r.wall_s,
+        r.cancelled ? " (interrupted; re-run to resume)" : "");
+    if (r.cancelled) return kExitCancelled;
+    if (opt.remote && r.counts.queued > 0) {  // every rank was lost before the end
+      std::printf(
+          "study %lld %s: no rank is left to run the %d queued trial(s); run the same "
+          "command again to resume\n",
+          static_cast<long long>(id), study.spec.name.c_str(), r.counts.queued);
+      return kExitError;
+    }
+    return kExitOk;
   } catch (const StoreError& e) {
     if (failed_id > 0)  // stored as the study's error: `studies show` and the API say the same
       std::printf("study %lld %s: failed: %s\n", failed_id, study.spec.name.c_str(), e.what());
@@ -168,7 +189,7 @@ int sweep(const SweepArgs& a) {
 
 }  // namespace
 
-Runner add_sweep_command(CLI::App& app) {
+Runner add_sweep_command(CLI::App& app, MpiCluster& cluster) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* cmd =
       app.add_subcommand("sweep", "Run every grid point of a study into a SQLite store");
@@ -185,7 +206,7 @@ Runner add_sweep_command(CLI::App& app) {
   cmd->add_flag("--dry-run", args->dry_run,
                 "List the trials (scene hash, dp, estimated particles and steps, repeated "
                 "scenes) without a store or a run");
-  return [args, cmd]() -> int { return *cmd ? sweep(*args) : -1; };
+  return [args, cmd, &cluster]() -> int { return *cmd ? sweep(*args, cluster) : -1; };
 }
 
 }  // namespace shelter::cli

@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "mpi_cluster.h"
+
 namespace shelter::cli {
 
 /// Exit codes shared by every subcommand.
@@ -27,8 +29,9 @@ int check_store_file(const std::string& db);
 Runner add_run_command(CLI::App& app);
 /// `shelter presets`
 Runner add_presets_command(CLI::App& app);
-/// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]` or `--dry-run`
-Runner add_sweep_command(CLI::App& app);
+/// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]` or `--dry-run`; under
+/// mpirun its trials run on the cluster's other ranks.
+Runner add_sweep_command(CLI::App& app, MpiCluster& cluster);
 /// `shelter optimize STUDY.json --db FILE [--threads N]`
 Runner add_optimize_command(CLI::App& app);
 /// `shelter studies list|show ID|export ID --db FILE`
@@ -37,5 +40,7 @@ Runner add_studies_command(CLI::App& app);
 Runner add_report_command(CLI::App& app);
 /// `shelter serve --db FILE [--host H] [--port P] [--workers N] [--token-file F] ...`
 Runner add_serve_command(CLI::App& app);
+/// `shelter worker --server URL --token-file F [--threads N] [--idle-exit S]`
+Runner add_worker_command(CLI::App& app);
 
 }  // namespace shelter::cli

@@ -8,15 +8,17 @@
 
 int main(int argc, char** argv) {
   using namespace shelter::cli;
+  MpiCluster cluster(argc, argv);  // ranks 1..N-1 of an MPI job run trials sent by rank 0
+  if (cluster.is_rank_worker()) return cluster.rank_worker_main();
   CLI::App app{"Shelter: tsunami-shelter simulation, sweeps and design optimisation"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("shelter ") + SHELTER_VERSION + " (" +
                                         shelter::optimizer_library_versions() + ", " +
                                         shelter::server_library_version() + ")");
-  std::vector<Runner> runners = {add_run_command(app),     add_presets_command(app),
-                                 add_sweep_command(app),   add_optimize_command(app),
-                                 add_studies_command(app), add_report_command(app),
-                                 add_serve_command(app)};
+  std::vector<Runner> runners = {
+      add_run_command(app),      add_presets_command(app), add_sweep_command(app, cluster),
+      add_optimize_command(app), add_studies_command(app), add_report_command(app),
+      add_serve_command(app),    add_worker_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -13,6 +13,7 @@ add_library(shelter_optimizer
   series_blob.cpp
   study_store.cpp
   sweep_runner.cpp
+  trial_wire.cpp
   study_export.cpp
   optimize_spec.cpp
   nlopt_names.cpp

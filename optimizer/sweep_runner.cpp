@@ -3,6 +3,7 @@
 #include <chrono>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "io/run_output.h"
@@ -38,7 +39,8 @@ struct Coordinator {
   const SweepOptions& options;
   std::string owner = this_lease_owner();
   std::mutex mutex;
-  int computed = 0, cache_hits = 0, lease_lost = 0;
+  int computed = 0, cache_hits = 0, lease_lost = 0, runner_lost = 0;
+  std::atomic<bool> exhausted{false};  // a claim found nothing queued: remote waits give up
   std::atomic<int> active{0};
   std::string error;  // first store error of a worker
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
@@ -61,8 +63,66 @@ struct Coordinator {
   }
 };
 
+/// A reserved remote runner, freed unless it was handed a trial (also when a store error
+/// unwinds the worker).
+class Reservation {
+ public:
+  explicit Reservation(RemoteRunners* pool) : pool_(pool) {}
+  ~Reservation() { free(); }
+  Reservation(const Reservation&) = delete;
+  Reservation& operator=(const Reservation&) = delete;
+  bool held() const { return runner_ >= 0; }
+  bool take(const std::function<bool()>& give_up) {
+    runner_ = pool_->reserve(give_up);
+    return held();
+  }
+  int hand_over() { return std::exchange(runner_, -1); }
+  void free() {
+    if (held()) pool_->unreserve(hand_over());
+  }
+
+ private:
+  RemoteRunners* pool_;
+  int runner_ = -1;
+};
+
+/// Runs a claimed trial here or on the reserved runner; `lost` (with `why`) when the runner was.
+TrialOutcome run_claimed(Coordinator& c, const ClaimedTrial& trial, Reservation& reserved,
+                         bool& cancelled, bool& lost, std::string& why) {
+  cancelled = lost = false;
+  if (!c.options.remote)
+    return trial_outcome(trial.scene, c.options.threads_per_job, c.options.cancel, cancelled);
+  TrialOutcome outcome;
+  const int runner = reserved.hand_over();
+  switch (c.options.remote->run(runner, trial, c.options.cancel, outcome, why)) {
+    case RemoteEnd::Done:
+      break;
+    case RemoteEnd::Cancelled:
+      cancelled = true;
+      break;
+    case RemoteEnd::Lost:
+      lost = true;
+      break;
+  }
+  return outcome;
+}
+
 void work(Coordinator& c) {
+  Reservation reserved(c.options.remote);
+  // A wait for a runner ends when the sweep stops or nothing is left to claim (looked up at
+  // most twice a second; a trial lost later returns to its own worker, which claims it again).
+  auto looked = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  bool none_queued = false;
+  const auto give_up = [&] {
+    if (c.cancelled() || c.draining() || c.exhausted.load()) return true;
+    if (std::chrono::steady_clock::now() - looked > std::chrono::milliseconds(500)) {
+      looked = std::chrono::steady_clock::now();
+      none_queued = c.counts().queued == 0;
+    }
+    return none_queued;
+  };
   for (;;) {
+    if (c.options.remote && !reserved.held() && !reserved.take(give_up)) return;
     std::optional<ClaimedTrial> trial;
     {
       std::lock_guard lock(c.mutex);
@@ -75,16 +135,31 @@ void work(Coordinator& c) {
         c.emit(event(SweepEvent::Kind::TrialFinished, trial, std::nullopt));
         continue;
       }
-      if (!trial && c.counts().queued == 0) return;
+      if (!trial && c.counts().queued == 0) {
+        c.exhausted = true;
+        return;
+      }
     }
     if (!trial) {  // queued trials wait for a running trial of the same scene
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       continue;
     }
-    bool cancelled = false;
-    TrialOutcome outcome =
-        trial_outcome(trial->scene, c.options.threads_per_job, c.options.cancel, cancelled);
+    bool cancelled = false, lost = false;
+    std::string why;
+    TrialOutcome outcome = run_claimed(c, *trial, reserved, cancelled, lost, why);
     std::lock_guard lock(c.mutex);
+    if (lost) {  // back to the queue: this or another worker claims it again
+      c.writer.with([&](StudyStore& s) {
+        s.release(trial->id, c.owner, "queued", "runner lost: " + why);
+        return 0;
+      });
+      ++c.runner_lost;
+      c.exhausted = false;
+      SweepEvent e = event(SweepEvent::Kind::TrialRequeued, trial, std::nullopt);
+      e.message = why;
+      c.emit(std::move(e));
+      continue;
+    }
     if (cancelled) {
       c.writer.with([&](StudyStore& s) {
         s.release(trial->id, c.owner, "cancelled", "sweep interrupted");
@@ -208,6 +283,7 @@ SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOpt
   report.computed = c.computed;
   report.cache_hits += c.cache_hits;
   report.lease_lost = c.lease_lost;
+  report.runner_lost = c.runner_lost;
   report.cancelled = c.cancelled();
   report.wall_s = c.elapsed();
   writer.with([&](StudyStore& store) {

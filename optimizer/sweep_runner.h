@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 
+#include "remote_runners.h"
 #include "run/run_result.h"
 #include "scene/scene.h"
 #include "store_writer.h"
@@ -14,10 +15,11 @@ namespace shelter {
 
 /// Something that happened during a sweep, reported to the caller (serialised).
 struct SweepEvent {
-  enum class Kind { TrialFinished, Tick };
+  enum class Kind { TrialFinished, TrialRequeued, Tick };
   Kind kind = Kind::Tick;               ///< what happened
   std::optional<ClaimedTrial> trial;    ///< the trial (TrialFinished)
   std::optional<TrialOutcome> outcome;  ///< its outcome (TrialFinished, not cached)
+  std::string message;                  ///< TrialRequeued: which runner lost it and why
   TrialCounts counts;                   ///< the study's counts after the event
   int computed = 0;                     ///< trials run by this sweep so far
   int cache_hits = 0;                   ///< trials completed from stored results so far
@@ -34,6 +36,9 @@ struct SweepOptions {
   const std::atomic<bool>* cancel = nullptr;        ///< set to stop: running trials end cancelled
   const std::atomic<bool>* drain = nullptr;         ///< set to stop claiming: running trials finish
   std::function<void(const SweepEvent&)> on_event;  ///< optional progress callback
+  /// Optional: run trials on these remote runners instead of this process's threads (`jobs`
+  /// is then how many may be out at once); this process still claims and writes every trial.
+  RemoteRunners* remote = nullptr;
 };
 
 /// What a sweep did.
@@ -43,6 +48,7 @@ struct SweepReport {
   int computed = 0;        ///< trials run
   int cache_hits = 0;      ///< trials completed from stored results (including already final)
   int lease_lost = 0;      ///< results not stored because their lease had run out
+  int runner_lost = 0;     ///< trials sent back to the queue because their remote runner was lost
   bool cancelled = false;  ///< stopped by the cancel flag
   double wall_s = 0;       ///< wall time of the sweep
 };

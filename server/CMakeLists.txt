@@ -13,6 +13,8 @@ add_library(shelter_server
   meta_handlers.cpp
   study_handlers.cpp
   trial_handlers.cpp
+  worker_handlers.cpp
+  http_workers.cpp
   static_files.cpp
   api_routes.cpp
   api_server.cpp)

@@ -36,4 +36,12 @@ void get_trial_series(StudyService& s, const httplib::Request& req, httplib::Res
 /// GET /api/trials/{id}/series.csv: the whole series as CSV (as `studies export --series`).
 void get_trial_series_csv(StudyService& s, const httplib::Request& req, httplib::Response& res);
 
+/// POST /api/workers/claim {"worker", "wait_s"}: a trial to run (200) or none yet (204).
+void post_worker_claim(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// POST /api/workers/trials/{id}/heartbeat {"lease"}: renews the lease; 409 when not held.
+void post_worker_heartbeat(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// POST /api/workers/trials/{id}/result {"lease", "outcome"}: the run's outcome; 409 when not
+/// held, 400 naming the field when the outcome is malformed.
+void post_worker_result(StudyService& s, const httplib::Request& req, httplib::Response& res);
+
 }  // namespace shelter

@@ -18,6 +18,7 @@ struct Route {
   const char* pattern;
   Handler get;
   Handler post;
+  bool worker = false;  ///< a worker endpoint: needs the token, may carry a large body
 };
 
 const std::vector<Route>& routes() {
@@ -33,6 +34,9 @@ const std::vector<Route>& routes() {
       {R"(/api/trials/([^/]+))", get_trial, nullptr},
       {R"(/api/trials/([^/]+)/series)", get_trial_series, nullptr},
       {R"(/api/trials/([^/]+)/series\.csv)", get_trial_series_csv, nullptr},
+      {R"(/api/workers/claim)", nullptr, post_worker_claim, true},
+      {R"(/api/workers/trials/([^/]+)/heartbeat)", nullptr, post_worker_heartbeat, true},
+      {R"(/api/workers/trials/([^/]+)/result)", nullptr, post_worker_result, true},
   };
   return table;
 }
@@ -91,13 +95,17 @@ void add_routes(httplib::Server& server, StudyService& service, const std::files
                    guarded([&] { h(service, req, res); }, res);
                  });
     if (r.post)
-      server.Post(r.pattern, [&service, h = r.post](const httplib::Request& req,
-                                                    httplib::Response& res) {
+      server.Post(r.pattern, [&service, h = r.post, worker = r.worker](const httplib::Request& req,
+                                                                       httplib::Response& res) {
         guarded(
             [&] {
-              const std::string& token = service.config().token;
-              if (!token.empty() && !has_token(req, token))
+              const ServerConfig& c = service.config();
+              if ((worker || !c.token.empty()) && (c.token.empty() || !has_token(req, c.token)))
                 throw ApiError(401, "this request needs the header Authorization: Bearer TOKEN");
+              // The library's limit admits a worker's result; every other body keeps max_body.
+              if (!worker && req.body.size() > c.max_body)
+                throw ApiError(
+                    413, "request body over the limit of " + std::to_string(c.max_body) + " bytes");
               h(service, req, res);
             },
             res);

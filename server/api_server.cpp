@@ -48,7 +48,10 @@ ApiServer::ApiServer(StudyService& service) : service_(service) {
   server_.set_read_timeout(c.io_timeout_s, 0);
   server_.set_write_timeout(c.io_timeout_s, 0);
   server_.set_keep_alive_timeout(2);
-  server_.set_payload_max_length(c.max_body);
+  // A worker's posted result carries the whole series: the larger limit is the library's, and
+  // api_routes holds every other body to max_body.
+  server_.set_payload_max_length(c.remote_slots > 0 ? std::max(c.max_body, c.max_result_body)
+                                                    : c.max_body);
   const std::size_t max_body = c.max_body;
   // Replies the library makes itself (413, unmatched paths) get the same JSON shape.
   server_.set_error_handler(httplib::Server::HandlerWithResponse(

@@ -12,8 +12,14 @@ using nlohmann::json;
 
 void get_health(StudyService& s, const httplib::Request&, httplib::Response& res) {
   const JobQueue& q = s.queue();
+  json remote = nullptr;
+  if (HttpWorkers* w = s.http_workers()) {
+    const auto [polling, running] = w->load();
+    remote = {{"slots", s.config().remote_slots}, {"polling", polling}, {"running", running}};
+  }
   reply_json(res, 200,
              {{"status", "ok"},
+              {"remote_workers", remote},
               {"version", SHELTER_SERVER_VERSION},
               {"libraries", optimizer_library_versions() + ", " + server_library_version()},
               {"queue_length", q.waiting()},

@@ -26,8 +26,11 @@ struct ServerConfig {
   double grace_s = 30;             ///< how long running trials may finish at stop
   double lease_s = 30;             ///< lease of a running trial
   int io_timeout_s = 10;           ///< socket read and write timeouts
-  std::string scenes_dir;          ///< where preset scenes are
-  std::string web_dir;             ///< the static pages served at /
+  int remote_slots = 0;  ///< trials of each sweep out with `shelter worker`s at once (0 = none:
+                         ///< trials run on this process's threads)
+  std::size_t max_result_body = std::size_t{256} << 20;  ///< largest worker result (bytes)
+  std::string scenes_dir;                                ///< where preset scenes are
+  std::string web_dir;                                   ///< the static pages served at /
   /// Optional: wraps each optimisation's simulation evaluator (a test double's seam; the
   /// `shelter serve` program leaves it empty).
   std::function<std::unique_ptr<DesignEvaluator>(DesignEvaluator&)> wrap_evaluator;

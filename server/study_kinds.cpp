@@ -1,5 +1,6 @@
 #include "study_kinds.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <thread>
@@ -38,6 +39,10 @@ void run_sweep_job(StoreWriter& writer, std::int64_t id, const JobControl& contr
   options.heartbeat_s = control.lease_s / 4;
   options.cancel = control.cancel;
   options.drain = control.drain;
+  if (control.remote) {
+    options.remote = control.remote;
+    options.jobs = std::max(1, control.remote_slots);
+  }
   run_sweep(writer, id, options);
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "design_evaluator.h"
+#include "remote_runners.h"
 #include "store_writer.h"
 #include "study_points.h"
 
@@ -28,6 +29,8 @@ struct JobControl {
   const std::atomic<bool>* drain = nullptr;   ///< set: claim nothing more, let running finish
   int threads_per_trial = 1;                  ///< OpenMP threads of each trial
   double lease_s = 30;                        ///< lease of a running trial
+  RemoteRunners* remote = nullptr;            ///< sweeps' trials run there when set (HTTP workers)
+  int remote_slots = 0;                       ///< trials of a sweep out with remote runners at once
   /// Optional: wraps an optimisation's evaluator (ServerConfig::wrap_evaluator).
   std::function<std::unique_ptr<DesignEvaluator>(DesignEvaluator&)> wrap_evaluator;
 };

@@ -37,6 +37,7 @@ std::string study_status(const StudyRecord& s, const TrialCounts& c) {
 
 StudyService::StudyService(const ServerConfig& config)
     : config_(config), writer_(config.db), presets_(config.scenes_dir) {
+  if (config_.remote_slots > 0) http_workers_ = std::make_unique<HttpWorkers>(config_.lease_s);
   queue_ = std::make_unique<JobQueue>(
       config_.workers, config_.max_queue, config_.threads_per_trial, config_.lease_s,
       [this](std::int64_t id, const JobControl& c) { run_job(id, c); },
@@ -86,6 +87,8 @@ void StudyService::run_job(std::int64_t id, const JobControl& control) {
     if (!kind) return;
     JobControl c = control;
     c.wrap_evaluator = config_.wrap_evaluator;
+    c.remote = http_workers_.get();
+    c.remote_slots = config_.remote_slots;
     kind->run(writer_, id, c, presets_.loader());
   } catch (const StudyHeldError& e) {  // another process runs it; its status is that one's
     std::fprintf(stderr, "study %lld: %s\n", static_cast<long long>(id), e.what());

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "cost_model.h"
+#include "http_workers.h"
 #include "job_queue.h"
 #include "scene_cost.h"
 #include "scene_presets.h"
@@ -67,6 +68,8 @@ class StudyService {
   StoreWriter& store() { return writer_; }
   /// The job queue.
   const JobQueue& queue() const { return *queue_; }
+  /// The pool of `shelter worker` processes; nullptr when trials run on this process's threads.
+  HttpWorkers* http_workers() { return http_workers_.get(); }
   /// The preset scenes.
   const ScenePresets& presets() const { return presets_; }
   /// The settings.
@@ -95,6 +98,7 @@ class StudyService {
   mutable std::mutex model_mutex_;
   CostModel model_;
   int resumed_ = 0;
+  std::unique_ptr<HttpWorkers> http_workers_;  // before the queue: its jobs use it
   std::unique_ptr<JobQueue> queue_;
 };
 

@@ -70,6 +70,7 @@ endfunction()
 
 shelter_optimizer_test(optimizer_unit_tests unit
   unit/optimizer_study_test.cpp
+  unit/trial_wire_test.cpp
   unit/accuracy_cost_test.cpp
   unit/optimize_loop_test.cpp
   unit/paper_study_files_test.cpp
@@ -80,6 +81,7 @@ shelter_optimizer_test(sweep_integration_tests integration
   integration/study_store_test.cpp
   integration/store_writer_test.cpp
   integration/lease_model_test.cpp
+  integration/sweep_remote_test.cpp
   integration/sweep_cli_test.cpp
   support/store_fixtures.cpp
   support/cli_store_support.cpp)
@@ -118,6 +120,7 @@ shelter_optimizer_test(server_integration_tests integration
   integration/server_refusals_test.cpp
   integration/server_truth_test.cpp
   integration/server_leases_test.cpp
+  integration/server_workers_test.cpp
   support/cli_store_support.cpp)
 target_link_libraries(server_integration_tests PRIVATE PkgConfig::HTTPLIB)
 target_compile_definitions(server_integration_tests PRIVATE
@@ -136,6 +139,16 @@ add_test(NAME DemoRunsThenServes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh
                  $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR})
 set_tests_properties(DemoRunsThenServes PROPERTIES LABELS integration TIMEOUT 300)
+
+# `mpirun -n 3 shelter sweep` for real (issue 17): every trial once, and a killed rank's trial
+# re-queued. Registered when the build has MPI and mpirun is on the machine.
+find_program(SHELTER_MPIRUN mpirun)
+if(MPI_CXX_FOUND AND SHELTER_MPIRUN)
+  add_test(NAME MpiSweepRanksShareTheTrials
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi_sweep_test.sh
+                   $<TARGET_FILE:shelter> ${SHELTER_MPIRUN})
+  set_tests_properties(MpiSweepRanksShareTheTrials PROPERTIES LABELS integration TIMEOUT 300)
+endif()
 
 # The web page in a real browser (issue 15): Debian's chromium driven by playwright-core from
 # web/node_modules (scripts/setup installs both) against the real server.

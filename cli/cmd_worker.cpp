@@ -1,0 +1,203 @@
+// `shelter worker --server URL --token-file F [--threads N] [--idle-exit S] [--max-trials K]`:
+// runs trials that a `shelter serve --remote-slots N` hands out (issue 17 §2). It claims one
+// by a long poll, heartbeats its lease while it runs it, and posts the outcome; the server
+// alone writes the store. Any scheduler scales a study with it: a Slurm array, a Kubernetes
+// Job, ssh.
+// The solver's headers (Eigen) come before httplib's: <resolv.h> defines a macro `_res` that
+// Eigen uses as a parameter name.
+#include "sweep_runner.h"
+// then httplib and the system headers
+#include <httplib.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+#include "commands.h"
+#include "lease_owner.h"
+#include "token_file.h"
+#include "trial_wire.h"
+
+namespace shelter::cli {
+
+namespace {
+
+std::atomic<bool> g_worker_stop{false};  // set by SIGINT/SIGTERM; the only process-wide state
+extern "C" void on_worker_signal(int) {
+  g_worker_stop.store(true);
+}
+
+constexpr double kPollS = 10;  // the server caps its long poll at 20 s, below the read timeout
+
+struct WorkerArgs {
+  std::string server;
+  std::string token_file;
+  std::string name;
+  int threads = 0;
+  double idle_exit_s = 0;
+  int max_trials = 0;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+/// One connection to the server with the token on every request.
+class ServerLink {
+ public:
+  ServerLink(const std::string& url, const std::string& token) : client_(url) {
+    client_.set_bearer_token_auth(token);
+    client_.set_connection_timeout(5, 0);
+    client_.set_read_timeout(30, 0);
+    client_.set_write_timeout(60, 0);
+  }
+  bool valid() const { return client_.is_valid(); }
+  /// POSTs a JSON body; the status (0 when the server could not be reached) and the reply.
+  int post(const std::string& path, const nlohmann::json& body, nlohmann::json& reply) {
+    std::lock_guard lock(mutex_);
+    const auto res = client_.Post(path, body.dump(), "application/json");
+    if (!res) return 0;
+    reply = nlohmann::json::parse(res->body, nullptr, false);
+    return res->status;
+  }
+
+ private:
+  std::mutex mutex_;
+  httplib::Client client_;
+};
+
+std::string error_of(const nlohmann::json& reply) {
+  return reply.is_object() && reply.contains("error") && reply["error"].is_string()
+             ? reply["error"].get<std::string>()
+             : std::string("(no message)");
+}
+
+/// Runs one handed-out trial to its end, heartbeating; false when the server took it back.
+bool run_handed_out(ServerLink& link, const nlohmann::json& claim, int threads) {
+  const ClaimedTrial trial = trial_from_wire(claim);
+  const std::string lease = claim.at("lease").get<std::string>();
+  const double heartbeat_s = claim.value("heartbeat_s", 5.0);
+  const std::string base = "/api/workers/trials/" + std::to_string(trial.id);
+  std::printf("trial %lld (number %d): running on %d thread(s)\n", static_cast<long long>(trial.id),
+              trial.number, threads);
+  std::fflush(stdout);
+  std::atomic<bool> cancel{false}, done{false};
+  bool cancelled = false;
+  TrialOutcome outcome;
+  std::thread run([&] {
+    outcome = trial_outcome(trial.scene, threads, &cancel, cancelled);
+    done = true;
+  });
+  bool taken_back = false;
+  auto last = Clock::now();
+  while (!done.load()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (g_worker_stop.load()) cancel = true;
+    if (seconds_since(last) < heartbeat_s) continue;
+    last = Clock::now();
+    nlohmann::json reply;
+    if (link.post(base + "/heartbeat", {{"lease", lease}}, reply) == 409) {
+      std::printf("trial %lld: taken back by the server (%s); stopping it\n",
+                  static_cast<long long>(trial.id), error_of(reply).c_str());
+      taken_back = cancel = true;
+    }
+  }
+  run.join();
+  if (taken_back || cancelled) return false;
+  nlohmann::json reply;
+  const int status =
+      link.post(base + "/result", {{"lease", lease}, {"outcome", outcome_to_wire(outcome)}}, reply);
+  if (status != 200) {
+    std::printf("trial %lld: result not stored (HTTP %d: %s)\n", static_cast<long long>(trial.id),
+                status, error_of(reply).c_str());
+    return false;
+  }
+  std::printf("trial %lld (number %d): %s in %.2f s\n", static_cast<long long>(trial.id),
+              trial.number, outcome.status.c_str(), outcome.wall_s);
+  return true;
+}
+
+int work(const WorkerArgs& a) {
+  if (a.threads < 0 || a.idle_exit_s < 0 || a.max_trials < 0) {
+    std::fprintf(stderr,
+                 "error: --threads, --idle-exit, --max-trials: must be >= 0 (0 = default)\n");
+    return kExitBadInput;
+  }
+  const std::string token = read_token(a.token_file);
+  if (token.empty()) return kExitBadInput;
+  ServerLink link(a.server, token);
+  if (!link.valid()) {
+    std::fprintf(stderr, "error: --server %s: not a URL like http://127.0.0.1:8080\n",
+                 a.server.c_str());
+    return kExitBadInput;
+  }
+  std::signal(SIGINT, on_worker_signal);
+  std::signal(SIGTERM, on_worker_signal);
+  const std::string name = a.name.empty() ? this_lease_owner() : a.name;
+  std::printf("shelter worker %s: taking trials from %s\n", name.c_str(), a.server.c_str());
+  std::fflush(stdout);
+  int ran = 0;
+  bool unreachable = false;
+  auto idle_since = Clock::now();
+  while (!g_worker_stop.load()) {
+    if (a.idle_exit_s > 0 && seconds_since(idle_since) > a.idle_exit_s) {
+      std::printf("shelter worker %s: idle for %.0f s; %d trial(s) run; exiting\n", name.c_str(),
+                  a.idle_exit_s, ran);
+      return kExitOk;
+    }
+    nlohmann::json reply;
+    const double wait = a.idle_exit_s > 0 ? std::min(kPollS, a.idle_exit_s) : kPollS;
+    const int status = link.post("/api/workers/claim", {{"worker", name}, {"wait_s", wait}}, reply);
+    if (status == 0) {
+      if (!unreachable)
+        std::fprintf(stderr, "shelter worker: %s unreachable; retrying\n", a.server.c_str());
+      unreachable = true;
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+      continue;
+    }
+    unreachable = false;
+    if (status == 204) continue;
+    if (status != 200) {
+      std::fprintf(stderr, "error: --server %s: HTTP %d: %s\n", a.server.c_str(), status,
+                   error_of(reply).c_str());
+      return status == 401 ? kExitBadInput : kExitError;
+    }
+    const int threads = a.threads > 0 ? a.threads : reply.value("threads", 1);
+    try {
+      if (run_handed_out(link, reply, threads)) ++ran;
+    } catch (const std::exception& e) {  // a malformed hand-out: the lease runs out on it
+      std::fprintf(stderr, "shelter worker: cannot run the trial handed out: %s\n", e.what());
+    }
+    std::fflush(stdout);
+    idle_since = Clock::now();
+    if (a.max_trials > 0 && ran >= a.max_trials) return kExitOk;
+  }
+  std::printf("shelter worker %s: stopped by a signal; %d trial(s) run\n", name.c_str(), ran);
+  return kExitCancelled;
+}
+
+}  // namespace
+
+Runner add_worker_command(CLI::App& app) {
+  auto a = std::make_shared<WorkerArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "worker", "Run trials handed out by a `shelter serve --remote-slots N` over HTTP");
+  cmd->add_option("--server", a->server, "The server's URL, e.g. http://127.0.0.1:8080")
+      ->required();
+  cmd->add_option("--token-file", a->token_file, "File holding the server's bearer token")
+      ->required();
+  cmd->add_option("--threads", a->threads,
+                  "OpenMP threads of each trial (0 = what the server says)");
+  cmd->add_option("--idle-exit", a->idle_exit_s,
+                  "Exit after this many seconds without a trial (0 = never)");
+  cmd->add_option("--max-trials", a->max_trials, "Exit after this many trials (0 = no limit)");
+  cmd->add_option("--name", a->name, "Name shown by the server (default host:pid)");
+  return [a, cmd]() -> int { return *cmd ? work(*a) : -1; };
+}
+
+}  // namespace shelter::cli

@@ -1,0 +1,348 @@
+#include "mpi_cluster.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#ifdef SHELTER_HAVE_MPI
+#include <mpi.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <list>
+#include <mutex>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "lease_keeper.h"
+#include "sweep_runner.h"
+#include "trial_wire.h"
+#endif
+
+namespace shelter::cli {
+
+namespace {
+
+/// True when an MPI launcher (mpirun, mpiexec, srun) started this process.
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+}  // namespace
+
+#ifdef SHELTER_HAVE_MPI
+
+namespace {
+
+enum Tag : int { kTagTrial = 1, kTagCancel = 2, kTagStop = 3, kTagHeartbeat = 10, kTagResult = 11 };
+
+constexpr double kHeartbeatS = 1;     // a rank's heartbeat period
+constexpr double kRankSilenceS = 10;  // a rank silent this long is lost, with its trial
+constexpr auto kCommsTick = std::chrono::milliseconds(5);
+
+double now_s() {
+  return lease_clock_now();
+}
+
+/// Receives one message already probed (bytes) from `status`.
+std::string receive_bytes(const MPI_Status& status) {
+  int count = 0;
+  MPI_Get_count(&status, MPI_CHAR, &count);
+  std::string bytes(static_cast<std::size_t>(count), '\0');
+  MPI_Recv(bytes.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
+           MPI_STATUS_IGNORE);
+  return bytes;
+}
+
+/// Rank 0's view of the other ranks. One thread (comms) makes every MPI call after
+/// initialisation; sweep threads reserve ranks and wait for their outcomes under the mutex.
+class MpiRanks : public RemoteRunners {
+ public:
+  MpiRanks(int size, const std::atomic<int>& threads) : threads_(threads), ranks_(size) {
+    for (auto& r : ranks_) r.last_seen = now_s();
+    ranks_[0].alive = false;  // the coordinator runs no trial
+    comms_ = std::thread([this] { comms(); });
+  }
+  ~MpiRanks() override {
+    {
+      std::lock_guard lock(mutex_);
+      stop_ = true;
+    }
+    comms_.join();
+  }
+
+  int reserve(const std::function<bool()>& give_up) override {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+      bool any_alive = false;
+      for (std::size_t r = 1; r < ranks_.size(); ++r) {
+        Rank& k = ranks_[r];
+        any_alive = any_alive || k.alive;
+        if (k.alive && !k.reserved && !k.busy) {
+          k.reserved = true;
+          return static_cast<int>(r);
+        }
+      }
+      if (!any_alive || give_up()) return -1;
+      wake_.wait_for(lock, std::chrono::milliseconds(100));
+    }
+  }
+
+  void unreserve(int runner) override {
+    std::lock_guard lock(mutex_);
+    ranks_[static_cast<std::size_t>(runner)].reserved = false;
+    wake_.notify_all();
+  }
+
+  RemoteEnd run(int runner, const ClaimedTrial& trial, const std::atomic<bool>* cancel,
+                TrialOutcome& outcome, std::string& why) override {
+    std::unique_lock lock(mutex_);
+    Rank& k = ranks_[static_cast<std::size_t>(runner)];
+    k.reserved = false;
+    k.busy = true;
+    k.trial = trial.id;
+    k.outcome.reset();
+    nlohmann::json wire = trial_to_wire(trial);
+    wire["threads"] = threads_.load();
+    outbox_.push_back({runner, kTagTrial, wire.dump()});
+    for (;;) {
+      if (k.outcome) {
+        outcome = std::move(*k.outcome);
+        k.outcome.reset();
+        k.busy = false;
+        wake_.notify_all();
+        return RemoteEnd::Done;
+      }
+      if (!k.alive) {
+        why = "rank " + std::to_string(runner) + " silent for " +
+              std::to_string(static_cast<int>(kRankSilenceS)) + " s (died or hung)";
+        return RemoteEnd::Lost;
+      }
+      if (cancel && cancel->load()) {
+        outbox_.push_back({runner, kTagCancel, ""});
+        k.alive = false;  // it winds its run down; this coordinator is stopping anyway
+        return RemoteEnd::Cancelled;
+      }
+      wake_.wait_for(lock, std::chrono::milliseconds(100));
+    }
+  }
+
+ private:
+  struct Rank {
+    bool alive = true, reserved = false, busy = false;
+    double last_seen = 0;
+    std::int64_t trial = -1;
+    std::optional<TrialOutcome> outcome;
+  };
+  struct Message {
+    int rank;
+    int tag;
+    std::string bytes;
+  };
+  struct Sending {
+    Message message;
+    MPI_Request request = MPI_REQUEST_NULL;
+  };
+
+  void start_sends(std::list<Sending>& sending) {
+    std::deque<Message> out;
+    {
+      std::lock_guard lock(mutex_);
+      out.swap(outbox_);
+    }
+    for (auto& m : out) {
+      sending.push_back({std::move(m), MPI_REQUEST_NULL});
+      Sending& s = sending.back();
+      MPI_Isend(s.message.bytes.data(), static_cast<int>(s.message.bytes.size()), MPI_CHAR,
+                s.message.rank, s.message.tag, MPI_COMM_WORLD, &s.request);
+    }
+  }
+
+  void test_sends(std::list<Sending>& sending) {
+    for (auto it = sending.begin(); it != sending.end();) {
+      int done = 0;
+      MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+      it = done ? sending.erase(it) : std::next(it);
+    }
+  }
+
+  void receive_all() {
+    for (;;) {
+      int flag = 0;
+      MPI_Status status;
+      MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+      if (!flag) return;
+      const std::string bytes = receive_bytes(status);
+      const auto r = static_cast<std::size_t>(status.MPI_SOURCE);
+      std::optional<TrialOutcome> outcome;
+      std::int64_t trial = -1;
+      if (status.MPI_TAG == kTagResult) {
+        const nlohmann::json doc = nlohmann::json::parse(bytes, nullptr, false);
+        trial = doc.is_object() ? doc.value("trial", std::int64_t{-1}) : -1;
+        try {
+          outcome = outcome_from_wire(doc.at("outcome"));
+        } catch (const std::exception& e) {
+          outcome = TrialOutcome{};
+          outcome->status = "failed";
+          outcome->reason = "rank " + std::to_string(r) + " sent a malformed result: " + e.what();
+        }
+      }
+      std::lock_guard lock(mutex_);
+      if (r >= ranks_.size()) continue;
+      ranks_[r].last_seen = now_s();
+      if (outcome && ranks_[r].busy && ranks_[r].trial == trial) {  // a stale one is dropped
+        ranks_[r].outcome = std::move(outcome);
+        wake_.notify_all();
+      }
+    }
+  }
+
+  void find_silent() {
+    std::lock_guard lock(mutex_);
+    const double t = now_s();
+    for (std::size_t r = 1; r < ranks_.size(); ++r)
+      if (ranks_[r].alive && t - ranks_[r].last_seen > kRankSilenceS) {
+        ranks_[r].alive = false;
+        std::fprintf(stderr, "shelter: rank %zu silent for %.0f s: taken out of the job\n", r,
+                     kRankSilenceS);
+        wake_.notify_all();
+      }
+  }
+
+  /// The only thread that calls MPI: sends, receives, and at the end tells live ranks to stop.
+  void comms() {
+    std::list<Sending> sending;
+    for (;;) {
+      start_sends(sending);
+      test_sends(sending);
+      receive_all();
+      find_silent();
+      {
+        std::lock_guard lock(mutex_);
+        if (stop_) break;
+      }
+      std::this_thread::sleep_for(kCommsTick);
+    }
+    {
+      std::lock_guard lock(mutex_);
+      for (std::size_t r = 1; r < ranks_.size(); ++r)
+        if (ranks_[r].alive || ranks_[r].busy)
+          outbox_.push_back({static_cast<int>(r), kTagStop, ""});
+    }
+    start_sends(sending);
+    const double until = now_s() + 5;
+    while (!sending.empty() && now_s() < until) {  // a dead rank's send is left behind
+      test_sends(sending);
+      receive_all();
+      std::this_thread::sleep_for(kCommsTick);
+    }
+  }
+
+  const std::atomic<int>& threads_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::vector<Rank> ranks_;
+  std::deque<Message> outbox_;
+  bool stop_ = false;
+  std::thread comms_;
+};
+
+}  // namespace
+
+MpiCluster::MpiCluster(int& argc, char**& argv) {
+  if (!launched_by_mpi()) return;
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+  started_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  if (provided < MPI_THREAD_SERIALIZED && rank_ == 0)
+    std::fprintf(stderr, "shelter: warning: this MPI gives thread level %d below SERIALIZED\n",
+                 provided);
+  if (rank_ == 0 && size_ > 1) runners_ = std::make_unique<MpiRanks>(size_, threads_);
+}
+
+MpiCluster::~MpiCluster() {
+  runners_.reset();  // rank 0: stops the live ranks
+  if (started_) MPI_Finalize();
+}
+
+int MpiCluster::rank_worker_main() {
+  std::thread run;
+  std::atomic<bool> cancel{false}, done{false};
+  bool cancelled = false, running = false;
+  std::int64_t trial_id = -1;
+  TrialOutcome outcome;
+  double last_beat = 0;
+  for (bool stop = false; !stop;) {
+    if (now_s() - last_beat >= kHeartbeatS) {
+      int me = rank_;
+      MPI_Send(&me, 1, MPI_INT, 0, kTagHeartbeat, MPI_COMM_WORLD);
+      last_beat = now_s();
+    }
+    int flag = 0;
+    MPI_Status status;
+    MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
+    if (flag) {
+      const std::string bytes = receive_bytes(status);
+      if (status.MPI_TAG == kTagTrial && !running) {
+        const nlohmann::json doc = nlohmann::json::parse(bytes, nullptr, false);
+        try {
+          const ClaimedTrial t = trial_from_wire(doc);
+          const int threads = doc.value("threads", 1);
+          trial_id = t.id;
+          cancel = false;
+          done = false;
+          running = true;
+          run = std::thread([&, t, threads] {
+            outcome = trial_outcome(t.scene, threads, &cancel, cancelled);
+            done = true;
+          });
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "shelter rank %d: a malformed trial: %s\n", rank_, e.what());
+        }
+      } else if (status.MPI_TAG == kTagCancel) {
+        cancel = true;
+      } else if (status.MPI_TAG == kTagStop) {
+        cancel = true;
+        stop = true;
+      }
+    }
+    if (running && (done.load() || stop)) {
+      run.join();
+      running = false;
+      if (!cancelled && !stop) {
+        const std::string bytes =
+            nlohmann::json{{"trial", trial_id}, {"outcome", outcome_to_wire(outcome)}}.dump();
+        MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_CHAR, 0, kTagResult,
+                 MPI_COMM_WORLD);
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return 0;
+}
+
+#else  // no MPI in this build
+
+MpiCluster::MpiCluster(int&, char**&) {
+  if (launched_by_mpi())
+    std::fprintf(stderr,
+                 "shelter: warning: started by an MPI launcher, but this build has no MPI "
+                 "(install libopenmpi-dev and rebuild): every rank runs the whole command\n");
+}
+
+MpiCluster::~MpiCluster() = default;
+
+int MpiCluster::rank_worker_main() {
+  return 1;
+}
+
+#endif
+
+}  // namespace shelter::cli

@@ -1,0 +1,45 @@
+#pragma once
+/// `mpirun -n N shelter sweep ...` (issue 17 §1): rank 0 runs the command as usual and alone
+/// owns the store; ranks 1..N-1 run the trials it sends them and send back their outcomes.
+/// Built only when CMake finds MPI (SHELTER_HAVE_MPI); without it, or when the program was not
+/// started by an MPI launcher, there is no cluster and every command runs as it always did.
+#include <atomic>
+#include <memory>
+
+#include "remote_runners.h"
+
+namespace shelter::cli {
+
+/// This process's place in an MPI job; MPI is initialised by the constructor when the process
+/// was started by a launcher (mpirun, srun) and finalised by the destructor.
+class MpiCluster {
+ public:
+  /// Starts MPI when a launcher started this process (and the build has MPI).
+  MpiCluster(int& argc, char**& argv);
+  /// Rank 0: stops every live rank, then finalises MPI.
+  ~MpiCluster();
+  MpiCluster(const MpiCluster&) = delete;
+  MpiCluster& operator=(const MpiCluster&) = delete;
+
+  /// True on ranks 1..N-1 of a job of N >= 2: they run rank_worker_main() and nothing else.
+  bool is_rank_worker() const { return rank_ > 0; }
+  /// Runs trials sent by rank 0 until it says stop; the process's exit code.
+  int rank_worker_main();
+  /// Rank 0 of a job of N >= 2: the other ranks as remote runners, each trial on
+  /// `threads_per_trial` OpenMP threads (nullptr when there is no cluster).
+  RemoteRunners* runners(int threads_per_trial) {
+    threads_ = threads_per_trial;
+    return runners_.get();
+  }
+  /// Ranks that run trials (N - 1; 0 when there is no cluster).
+  int worker_ranks() const { return size_ > 1 ? size_ - 1 : 0; }
+
+ private:
+  bool started_ = false;
+  int rank_ = 0;
+  int size_ = 1;
+  std::atomic<int> threads_{1};
+  std::unique_ptr<RemoteRunners> runners_;
+};
+
+}  // namespace shelter::cli

@@ -1,0 +1,139 @@
+#include "http_workers.h"
+
+#include <chrono>
+#include <random>
+
+#include "lease_keeper.h"
+#include "trial_wire.h"
+
+namespace shelter {
+
+namespace {
+
+constexpr auto kPollTick = std::chrono::milliseconds(200);
+
+std::string new_lease_key() {
+  std::random_device rd;
+  static const char* hex = "0123456789abcdef";
+  std::string key;
+  for (int i = 0; i < 8; ++i) {
+    const unsigned v = rd();
+    for (int b = 0; b < 8; ++b) key += hex[(v >> (4 * b)) & 15u];
+  }
+  return key;
+}
+
+bool same_key(const std::string& a, const std::string& b) {
+  if (a.size() != b.size()) return false;
+  unsigned char diff = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) diff |= static_cast<unsigned char>(a[i] ^ b[i]);
+  return diff == 0;
+}
+
+}  // namespace
+
+std::optional<WorkerAssignment> HttpWorkers::claim(const std::string& worker, double wait_s) {
+  std::unique_lock lock(mutex_);
+  const int id = next_poll_++;
+  auto poll = std::make_shared<Poll>();
+  poll->worker = worker;
+  polls_[id] = poll;
+  wake_.notify_all();
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
+  // A reserved poll waits on past its deadline: its sweep is claiming a trial for it now.
+  while (!poll->given && !stopping_ &&
+         (poll->reserved || std::chrono::steady_clock::now() < deadline))
+    wake_.wait_for(lock, kPollTick);
+  polls_.erase(id);
+  wake_.notify_all();
+  return poll->given;
+}
+
+WorkerReply HttpWorkers::heartbeat(std::int64_t trial_id, const std::string& lease) {
+  std::lock_guard lock(mutex_);
+  const auto it = out_.find(trial_id);
+  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome)
+    return WorkerReply::NotHeld;
+  it->second->last_seen = lease_clock_now();
+  return WorkerReply::Accepted;
+}
+
+WorkerReply HttpWorkers::finish(std::int64_t trial_id, const std::string& lease,
+                                TrialOutcome outcome) {
+  std::lock_guard lock(mutex_);
+  const auto it = out_.find(trial_id);
+  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome)
+    return WorkerReply::NotHeld;
+  it->second->outcome = std::move(outcome);
+  wake_.notify_all();
+  return WorkerReply::Accepted;
+}
+
+std::pair<int, int> HttpWorkers::load() const {
+  std::lock_guard lock(mutex_);
+  return {static_cast<int>(polls_.size()), static_cast<int>(out_.size())};
+}
+
+void HttpWorkers::stop() {
+  std::lock_guard lock(mutex_);
+  stopping_ = true;
+  wake_.notify_all();
+}
+
+int HttpWorkers::reserve(const std::function<bool()>& give_up) {
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    if (stopping_ || give_up()) return -1;
+    for (auto& [id, poll] : polls_)
+      if (!poll->reserved && !poll->given) {
+        poll->reserved = true;
+        return id;
+      }
+    wake_.wait_for(lock, kPollTick);
+  }
+}
+
+void HttpWorkers::unreserve(int runner) {
+  std::lock_guard lock(mutex_);
+  if (const auto it = polls_.find(runner); it != polls_.end()) it->second->reserved = false;
+  wake_.notify_all();
+}
+
+RemoteEnd HttpWorkers::run(int runner, const ClaimedTrial& trial, const std::atomic<bool>* cancel,
+                           TrialOutcome& outcome, std::string& why) {
+  std::unique_lock lock(mutex_);
+  const auto poll = polls_.find(runner);
+  if (poll == polls_.end()) {  // only a stop ends a reserved poll
+    why = "the server is stopping";
+    return RemoteEnd::Lost;
+  }
+  auto out = std::make_shared<Out>();
+  out->worker = poll->second->worker;
+  out->lease = new_lease_key();
+  out->last_seen = lease_clock_now();
+  out_[trial.id] = out;
+  poll->second->given = WorkerAssignment{trial_to_wire(trial), out->lease, lease_s_};
+  wake_.notify_all();
+  RemoteEnd end = RemoteEnd::Done;
+  for (;;) {
+    if (out->outcome) {
+      outcome = std::move(*out->outcome);
+      break;
+    }
+    if (cancel && cancel->load()) {
+      end = RemoteEnd::Cancelled;
+      break;
+    }
+    const double silent = lease_clock_now() - out->last_seen;
+    if (silent > lease_s_) {
+      why = "worker " + out->worker + " silent for " + std::to_string(silent) + " s";
+      end = RemoteEnd::Lost;
+      break;
+    }
+    wake_.wait_for(lock, kPollTick);
+  }
+  out_.erase(trial.id);  // its heartbeats and a late result now get 409
+  return end;
+}
+
+}  // namespace shelter

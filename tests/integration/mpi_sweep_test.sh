@@ -1,0 +1,75 @@
+#!/usr/bin/env bash
+# `mpirun -n 3 shelter sweep` (issue 17 §1), for real on this machine: rank 0 coordinates and
+# alone writes the store, ranks 1 and 2 run the trials. First a sweep that ends with every
+# trial run exactly once; then a second one where rank 1 is SIGKILLed mid-trial: its trial is
+# sent back to the queue once the rank is silent for 10 s, runs on rank 2, and the sweep ends
+# complete. OpenMPI aborts a job when one of its processes dies unless recovery is enabled
+# (--enable-recovery); docs/cluster.md says so.
+# Usage: mpi_sweep_test.sh SHELTER MPIRUN
+set -euo pipefail
+shelter=$1
+mpirun=$2
+work=$(mktemp -d /tmp/shelter_mpi.XXXXXX)
+trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; for f in "$work"/*.log; do echo "--- $f"; cat "$f"; done; exit 1; }
+
+# The tiny dam break of the sweep tests (about 1.5 s a trial on one thread).
+study() {  # NAME VALUES...
+  local name=$1; shift
+  python3 - "$name" "$@" > "$work/$name.study.json" <<'PY'
+import json, sys
+name, values = sys.argv[1], [float(v) for v in sys.argv[2:]]
+print(json.dumps({"kind": "sweep", "name": name, "base_scene": "dambreak_martin_moyce",
+  "overrides": {"/resolution/dp": 0.005, "/domain/max/1": 0.04, "/fluid/columns/0/max/1": 0.04,
+                "/probes/0/at/1": 0.02, "/probes/1/at/1": 0.02, "/time/end": 0.04},
+  "grid": {"/fluid/artificial_viscosity": values}, "record": ["front_x_max"]}))
+PY
+}
+sql() {  # DB QUERY
+  python3 -c 'import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])' "$@"
+}
+mpi=("$mpirun" -n 3 --oversubscribe --allow-run-as-root --enable-recovery)
+
+# 1. A sweep on two ranks: every trial once.
+study plain 0.01 0.02 0.03 0.04
+"${mpi[@]}" "$shelter" sweep "$work/plain.study.json" --db "$work/plain.db" > "$work/plain.log" 2>&1 \
+  || fail "mpirun exited $?"
+grep -q "4 trials, 4 to run (new), 2 rank(s) x 1 thread(s)" "$work/plain.log" || fail "no plan line for 2 ranks"
+[ "$(sql "$work/plain.db" "SELECT count(*) FROM trials WHERE status = 'complete' AND attempts = 1")" = 4 ] \
+  || fail "not every trial complete exactly once"
+[ "$(sql "$work/plain.db" "SELECT count(*) FROM metrics WHERE name = 'front_x_max' AND value > 0")" = 4 ] \
+  || fail "a trial has no front_x_max"
+grep -q "computed 4, cache hits 0" "$work/plain.log" || fail "not 4 computed"
+
+# 2. Rank 1 killed while it runs a trial.
+study killed 0.011 0.021 0.031 0.041 0.051 0.061
+"${mpi[@]}" "$shelter" sweep "$work/killed.study.json" --db "$work/killed.db" > "$work/killed.log" 2>&1 &
+launcher=$!
+rank1=""
+for _ in $(seq 1 600); do  # up to 60 s for rank 1 to start
+  for pid in $(pgrep -f "shelter sweep $work/killed.study.json" || true); do
+    if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1"; then
+      rank1=$pid
+    fi
+  done
+  [ -n "$rank1" ] && break
+  sleep 0.1
+done
+[ -n "$rank1" ] || fail "rank 1 never started"
+# Once both ranks hold a trial (two running in the store), kill rank 1.
+for _ in $(seq 1 600); do
+  [ -f "$work/killed.db" ] && [ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE status = 'running'" 2>/dev/null || echo 0)" = 2 ] && break
+  sleep 0.1
+done
+[ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE status = 'running'")" = 2 ] || fail "the ranks never both ran a trial"
+kill -9 "$rank1"
+wait "$launcher" || true  # mpirun reports the killed rank in its exit code
+grep -q "lost (rank 1 silent for 10 s" "$work/killed.log" || fail "the lost trial was not reported"
+[ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE status = 'complete'")" = 6 ] \
+  || fail "not every trial complete after the kill"
+[ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE attempts = 2")" = 1 ] \
+  || fail "not exactly the killed rank's trial run twice"
+[ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE lease_lost > 0")" = 0 ] \
+  || fail "a result came back to a lost lease"
+grep -q "6 trials: 6 complete" "$work/killed.log" || fail "the sweep did not end complete"
+echo "PASS: 4 trials on 2 ranks once each; rank 1 killed, its trial re-run, 6 of 6 complete"
