@@ -149,7 +149,7 @@ int optimize(const OptimizeArgs& a) {
 
 }  // namespace
 
-Runner add_optimize_command(CLI::App& app) {
+Runner add_optimize_command(CLI::App& app, MpiCluster& cluster) {
   auto args = std::make_shared<OptimizeArgs>();
   CLI::App* cmd = app.add_subcommand(
       "optimize", "Optimise a design with NLopt, every evaluation a trial in a SQLite store");
@@ -160,7 +160,18 @@ Runner add_optimize_command(CLI::App& app) {
                 "given); nothing stored or run");
   cmd->add_option("--threads", args->threads, "OpenMP threads per simulation (0 = all cores)");
   cmd->add_flag("--quiet", args->quiet, "No per-evaluation lines or progress bar");
-  return [args, cmd]() -> int { return *cmd ? optimize(*args) : -1; };
+  return [args, cmd, &cluster]() -> int {
+    if (!*cmd) return -1;
+    if (cluster.worker_ranks() > 0) {  // refused before anything is read or stored
+      std::fprintf(stderr,
+                   "error: optimize: does not run under mpirun yet (its evaluations would run "
+                   "one at a time on rank 0 while %d rank(s) idle); run `shelter optimize` "
+                   "without mpirun, or spread a grid with `mpirun shelter sweep`\n",
+                   cluster.worker_ranks());
+      return kExitBadInput;
+    }
+    return optimize(*args);
+  };
 }
 
 }  // namespace shelter::cli

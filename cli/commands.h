@@ -33,7 +33,7 @@ Runner add_presets_command(CLI::App& app);
 /// mpirun its trials run on the cluster's other ranks.
 Runner add_sweep_command(CLI::App& app, MpiCluster& cluster);
 /// `shelter optimize STUDY.json --db FILE [--threads N]`
-Runner add_optimize_command(CLI::App& app);
+Runner add_optimize_command(CLI::App& app, MpiCluster& cluster);
 /// `shelter studies list|show ID|export ID --db FILE`
 Runner add_studies_command(CLI::App& app);
 /// `shelter report paper --db FILE [--dp M] [--fine-dp M] [--json | --cases]`

@@ -15,10 +15,14 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("shelter ") + SHELTER_VERSION + " (" +
                                         shelter::optimizer_library_versions() + ", " +
                                         shelter::server_library_version() + ")");
-  std::vector<Runner> runners = {
-      add_run_command(app),      add_presets_command(app), add_sweep_command(app, cluster),
-      add_optimize_command(app), add_studies_command(app), add_report_command(app),
-      add_serve_command(app),    add_worker_command(app)};
+  std::vector<Runner> runners = {add_run_command(app),
+                                 add_presets_command(app),
+                                 add_sweep_command(app, cluster),
+                                 add_optimize_command(app, cluster),
+                                 add_studies_command(app),
+                                 add_report_command(app),
+                                 add_serve_command(app),
+                                 add_worker_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -104,15 +104,18 @@ class MpiRanks : public RemoteRunners {
     Rank& k = ranks_[static_cast<std::size_t>(runner)];
     k.reserved = false;
     k.busy = true;
-    k.trial = trial.id;
-    k.outcome.reset();
+    k.result.reset();
     nlohmann::json wire = trial_to_wire(trial);
     wire["threads"] = threads_.load();
     outbox_.push_back({runner, kTagTrial, wire.dump()});
     for (;;) {
-      if (k.outcome) {
-        outcome = std::move(*k.outcome);
-        k.outcome.reset();
+      if (k.result) {
+        const std::string bytes = std::move(*k.result);
+        k.result.reset();
+        lock.unlock();  // parsing a long series takes a while: not under the ranks' mutex
+        const bool ours = read_result(runner, trial.id, bytes, outcome);
+        lock.lock();
+        if (!ours) continue;  // a stale result of a trial this rank was told to drop
         k.busy = false;
         wake_.notify_all();
         return RemoteEnd::Done;
@@ -135,8 +138,7 @@ class MpiRanks : public RemoteRunners {
   struct Rank {
     bool alive = true, reserved = false, busy = false;
     double last_seen = 0;
-    std::int64_t trial = -1;
-    std::optional<TrialOutcome> outcome;
+    std::optional<std::string> result;  // the rank's last result message, not yet read
   };
   struct Message {
     int rank;
@@ -147,6 +149,22 @@ class MpiRanks : public RemoteRunners {
     Message message;
     MPI_Request request = MPI_REQUEST_NULL;
   };
+
+  /// Reads a rank's result message; false when it is for another trial than `trial_id`. A
+  /// malformed one is the trial's outcome as `failed`, with why.
+  static bool read_result(int runner, std::int64_t trial_id, const std::string& bytes,
+                          TrialOutcome& outcome) {
+    const nlohmann::json doc = nlohmann::json::parse(bytes, nullptr, false);
+    if (doc.is_object() && doc.value("trial", std::int64_t{-1}) != trial_id) return false;
+    try {
+      outcome = outcome_from_wire(doc.at("outcome"));
+    } catch (const std::exception& e) {
+      outcome = TrialOutcome{};
+      outcome.status = "failed";
+      outcome.reason = "rank " + std::to_string(runner) + " sent a malformed result: " + e.what();
+    }
+    return true;
+  }
 
   void start_sends(std::list<Sending>& sending) {
     std::deque<Message> out;
@@ -176,26 +194,13 @@ class MpiRanks : public RemoteRunners {
       MPI_Status status;
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
       if (!flag) return;
-      const std::string bytes = receive_bytes(status);
+      std::string bytes = receive_bytes(status);
       const auto r = static_cast<std::size_t>(status.MPI_SOURCE);
-      std::optional<TrialOutcome> outcome;
-      std::int64_t trial = -1;
-      if (status.MPI_TAG == kTagResult) {
-        const nlohmann::json doc = nlohmann::json::parse(bytes, nullptr, false);
-        trial = doc.is_object() ? doc.value("trial", std::int64_t{-1}) : -1;
-        try {
-          outcome = outcome_from_wire(doc.at("outcome"));
-        } catch (const std::exception& e) {
-          outcome = TrialOutcome{};
-          outcome->status = "failed";
-          outcome->reason = "rank " + std::to_string(r) + " sent a malformed result: " + e.what();
-        }
-      }
       std::lock_guard lock(mutex_);
       if (r >= ranks_.size()) continue;
       ranks_[r].last_seen = now_s();
-      if (outcome && ranks_[r].busy && ranks_[r].trial == trial) {  // a stale one is dropped
-        ranks_[r].outcome = std::move(outcome);
+      if (status.MPI_TAG == kTagResult && ranks_[r].busy) {  // read on the waiting sweep thread
+        ranks_[r].result = std::move(bytes);
         wake_.notify_all();
       }
     }
