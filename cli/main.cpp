@@ -27,11 +27,11 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    return cluster.finish(code == 0 ? 0 : kExitBadInput);
   }
   for (auto& r : runners) {
     const int code = r();
-    if (code >= 0) return code;
+    if (code >= 0) return cluster.finish(code);
   }
-  return kExitError;
+  return cluster.finish(kExitError);
 }

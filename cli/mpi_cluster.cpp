@@ -43,6 +43,8 @@ enum Tag : int { kTagTrial = 1, kTagCancel = 2, kTagStop = 3, kTagHeartbeat = 10
 constexpr double kHeartbeatS = 1;     // a rank's heartbeat period
 constexpr double kRankSilenceS = 10;  // a rank silent this long is lost, with its trial
 constexpr auto kCommsTick = std::chrono::milliseconds(5);
+const char* const kStopAndExit = "exit";  // a stop's payload: leave without MPI_Finalize
+constexpr int kExitOnError = 1;           // rank 0 unwound by an exception
 
 double now_s() {
   return lease_clock_now();
@@ -98,6 +100,9 @@ class MpiRanks : public RemoteRunners {
     wake_.notify_all();
   }
 
+  /// True once a rank has been declared silent.
+  bool lost_any() const { return lost_any_.load(); }
+
   RemoteEnd run(int runner, const ClaimedTrial& trial, const std::atomic<bool>* cancel,
                 TrialOutcome& outcome, std::string& why) override {
     std::unique_lock lock(mutex_);
@@ -137,6 +142,7 @@ class MpiRanks : public RemoteRunners {
  private:
   struct Rank {
     bool alive = true, reserved = false, busy = false;
+    bool silent = false;  // declared dead: nothing is ever sent to it again
     double last_seen = 0;
     std::optional<std::string> result;  // the rank's last result message, not yet read
   };
@@ -148,6 +154,12 @@ class MpiRanks : public RemoteRunners {
   struct Sending {
     Message message;
     MPI_Request request = MPI_REQUEST_NULL;
+  };
+  struct Receiving {
+    int rank;
+    int tag;
+    std::string bytes;
+    MPI_Request request;
   };
 
   /// Reads a rank's result message; false when it is for another trial than `trial_id`. A
@@ -171,6 +183,9 @@ class MpiRanks : public RemoteRunners {
     {
       std::lock_guard lock(mutex_);
       out.swap(outbox_);
+      // A send to a dead rank never completes, and a pending one can hold up MPI_Finalize.
+      std::erase_if(
+          out, [&](const Message& m) { return ranks_[static_cast<std::size_t>(m.rank)].silent; });
     }
     for (auto& m : out) {
       sending.push_back({std::move(m), MPI_REQUEST_NULL});
@@ -188,21 +203,45 @@ class MpiRanks : public RemoteRunners {
     }
   }
 
-  void receive_all() {
+  /// Posts a non-blocking receive for each message that has arrived, and hands on those that
+  /// are complete. A receive never blocks: a rank killed halfway through sending a long result
+  /// leaves its receive pending, and it is dropped when the rank is declared silent.
+  void receive_all(std::list<Receiving>& receiving) {
     for (;;) {
       int flag = 0;
       MPI_Status status;
       MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-      if (!flag) return;
-      std::string bytes = receive_bytes(status);
-      const auto r = static_cast<std::size_t>(status.MPI_SOURCE);
+      if (!flag) break;
+      int count = 0;
+      MPI_Get_count(&status, MPI_CHAR, &count);
+      receiving.push_back({status.MPI_SOURCE, status.MPI_TAG,
+                           std::string(static_cast<std::size_t>(count), '\0'), MPI_REQUEST_NULL});
+      Receiving& m = receiving.back();
+      MPI_Irecv(m.bytes.data(), count, MPI_CHAR, m.rank, m.tag, MPI_COMM_WORLD, &m.request);
+    }
+    for (auto it = receiving.begin(); it != receiving.end();) {
+      int done = 0;
+      MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+      const auto r = static_cast<std::size_t>(it->rank);
       std::lock_guard lock(mutex_);
-      if (r >= ranks_.size()) continue;
-      ranks_[r].last_seen = now_s();
-      if (status.MPI_TAG == kTagResult && ranks_[r].busy) {  // read on the waiting sweep thread
-        ranks_[r].result = std::move(bytes);
-        wake_.notify_all();
+      if (!done) {
+        if (r < ranks_.size() && ranks_[r].silent) {  // its sender is gone: give it up
+          MPI_Cancel(&it->request);
+          MPI_Request_free(&it->request);
+          it = receiving.erase(it);
+        } else {
+          ++it;
+        }
+        continue;
       }
+      if (r < ranks_.size()) {
+        ranks_[r].last_seen = now_s();
+        if (it->tag == kTagResult && ranks_[r].busy) {  // read on the waiting sweep thread
+          ranks_[r].result = std::move(it->bytes);
+          wake_.notify_all();
+        }
+      }
+      it = receiving.erase(it);
     }
   }
 
@@ -212,6 +251,8 @@ class MpiRanks : public RemoteRunners {
     for (std::size_t r = 1; r < ranks_.size(); ++r)
       if (ranks_[r].alive && t - ranks_[r].last_seen > kRankSilenceS) {
         ranks_[r].alive = false;
+        ranks_[r].silent = true;
+        lost_any_ = true;
         std::fprintf(stderr, "shelter: rank %zu silent for %.0f s: taken out of the job\n", r,
                      kRankSilenceS);
         wake_.notify_all();
@@ -221,10 +262,11 @@ class MpiRanks : public RemoteRunners {
   /// The only thread that calls MPI: sends, receives, and at the end tells live ranks to stop.
   void comms() {
     std::list<Sending> sending;
+    std::list<Receiving> receiving;
     for (;;) {
       start_sends(sending);
       test_sends(sending);
-      receive_all();
+      receive_all(receiving);
       find_silent();
       {
         std::lock_guard lock(mutex_);
@@ -234,20 +276,27 @@ class MpiRanks : public RemoteRunners {
     }
     {
       std::lock_guard lock(mutex_);
+      // After a rank died, Open MPI's MPI_Finalize can wait for it (seen about one time in
+      // four): then every process leaves without it (kStopAndExit), its work already stored.
       for (std::size_t r = 1; r < ranks_.size(); ++r)
-        if (ranks_[r].alive || ranks_[r].busy)
-          outbox_.push_back({static_cast<int>(r), kTagStop, ""});
+        if (!ranks_[r].silent)
+          outbox_.push_back({static_cast<int>(r), kTagStop, lost_any_ ? kStopAndExit : ""});
     }
     start_sends(sending);
     const double until = now_s() + 5;
     while (!sending.empty() && now_s() < until) {  // a dead rank's send is left behind
       test_sends(sending);
-      receive_all();
+      receive_all(receiving);
       std::this_thread::sleep_for(kCommsTick);
+    }
+    for (auto& m : receiving) {  // none may be left pending at MPI_Finalize
+      MPI_Cancel(&m.request);
+      MPI_Request_free(&m.request);
     }
   }
 
   const std::atomic<int>& threads_;
+  std::atomic<bool> lost_any_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
   std::vector<Rank> ranks_;
@@ -273,8 +322,20 @@ MpiCluster::MpiCluster(int& argc, char**& argv) {
 }
 
 MpiCluster::~MpiCluster() {
+  finish(kExitOnError);
+}
+
+int MpiCluster::finish(int code) {
+  if (!started_) return code;
+  started_ = false;
+  const bool lost = runners_ && static_cast<MpiRanks&>(*runners_).lost_any();
   runners_.reset();  // rank 0: stops the live ranks
-  if (started_) MPI_Finalize();
+  if (lost) {        // leave without MPI_Finalize (see kStopAndExit)
+    std::fflush(nullptr);
+    std::_Exit(code);
+  }
+  MPI_Finalize();
+  return code;
 }
 
 int MpiCluster::rank_worker_main() {
@@ -284,6 +345,7 @@ int MpiCluster::rank_worker_main() {
   std::int64_t trial_id = -1;
   TrialOutcome outcome;
   double last_beat = 0;
+  bool exit_at_once = false;
   for (bool stop = false; !stop;) {
     if (now_s() - last_beat >= kHeartbeatS) {
       int me = rank_;
@@ -316,6 +378,7 @@ int MpiCluster::rank_worker_main() {
       } else if (status.MPI_TAG == kTagStop) {
         cancel = true;
         stop = true;
+        exit_at_once = bytes == kStopAndExit;
       }
     }
     if (running && (done.load() || stop)) {
@@ -330,6 +393,10 @@ int MpiCluster::rank_worker_main() {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+  if (exit_at_once) {
+    std::fflush(nullptr);
+    std::_Exit(0);
+  }
   return 0;
 }
 
@@ -343,6 +410,10 @@ MpiCluster::MpiCluster(int&, char**&) {
 }
 
 MpiCluster::~MpiCluster() = default;
+
+int MpiCluster::finish(int code) {
+  return code;
+}
 
 int MpiCluster::rank_worker_main() {
   return 1;

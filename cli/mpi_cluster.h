@@ -16,7 +16,7 @@ class MpiCluster {
  public:
   /// Starts MPI when a launcher started this process (and the build has MPI).
   MpiCluster(int& argc, char**& argv);
-  /// Rank 0: stops every live rank, then finalises MPI.
+  /// finish(1) unless finish() was called.
   ~MpiCluster();
   MpiCluster(const MpiCluster&) = delete;
   MpiCluster& operator=(const MpiCluster&) = delete;
@@ -25,6 +25,10 @@ class MpiCluster {
   bool is_rank_worker() const { return rank_ > 0; }
   /// Runs trials sent by rank 0 until it says stop; the process's exit code.
   int rank_worker_main();
+  /// Rank 0 at the end of its command: stops the live ranks and finalises MPI; returns `code`.
+  /// After a rank died it exits with `code` at once instead: Open MPI's MPI_Finalize can wait
+  /// for the dead rank.
+  int finish(int code);
   /// Rank 0 of a job of N >= 2: the other ranks as remote runners, each trial on
   /// `threads_per_trial` OpenMP threads (nullptr when there is no cluster).
   RemoteRunners* runners(int threads_per_trial) {

@@ -77,6 +77,11 @@ shelter_optimizer_test(optimizer_unit_tests unit
   support/paper_store_fixture.cpp
   support/cli_store_support.cpp)
 
+# The server's worker pool without HTTP (issue 17), also under the sanitizers.
+shelter_optimizer_test(server_unit_tests unit
+  unit/http_workers_test.cpp)
+target_link_libraries(server_unit_tests PRIVATE shelter_server)
+
 shelter_optimizer_test(sweep_integration_tests integration
   integration/study_store_test.cpp
   integration/store_writer_test.cpp

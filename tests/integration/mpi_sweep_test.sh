@@ -13,27 +13,29 @@ work=$(mktemp -d /tmp/shelter_mpi.XXXXXX)
 trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; for f in "$work"/*.log; do echo "--- $f"; cat "$f"; done; exit 1; }
 
-# The tiny dam break of the sweep tests (about 1.5 s a trial on one thread).
-study() {  # NAME VALUES...
+# The tiny dam break of the sweep tests (about 1.5 s a trial on one thread at end = 0.04 s).
+study() {  # NAME END VALUES...
   local name=$1; shift
   python3 - "$name" "$@" > "$work/$name.study.json" <<'PY'
 import json, sys
-name, values = sys.argv[1], [float(v) for v in sys.argv[2:]]
+name, end, values = sys.argv[1], float(sys.argv[2]), [float(v) for v in sys.argv[3:]]
 print(json.dumps({"kind": "sweep", "name": name, "base_scene": "dambreak_martin_moyce",
   "overrides": {"/resolution/dp": 0.005, "/domain/max/1": 0.04, "/fluid/columns/0/max/1": 0.04,
-                "/probes/0/at/1": 0.02, "/probes/1/at/1": 0.02, "/time/end": 0.04},
+                "/probes/0/at/1": 0.02, "/probes/1/at/1": 0.02, "/time/end": end},
   "grid": {"/fluid/artificial_viscosity": values}, "record": ["front_x_max"]}))
 PY
 }
 sql() {  # DB QUERY
   python3 -c 'import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])' "$@"
 }
-mpi=("$mpirun" -n 3 --oversubscribe --allow-run-as-root --enable-recovery)
+# Each job gets 120 s: a job that does not end (a rank stuck in MPI_Finalize) fails the test
+# with its logs instead of hanging it.
+mpi=(timeout 120 "$mpirun" -n 3 --oversubscribe --allow-run-as-root --enable-recovery)
 
 # 1. A sweep on two ranks: every trial once.
-study plain 0.01 0.02 0.03 0.04
+study plain 0.04 0.01 0.02 0.03 0.04
 "${mpi[@]}" "$shelter" sweep "$work/plain.study.json" --db "$work/plain.db" > "$work/plain.log" 2>&1 \
-  || fail "mpirun exited $?"
+  || fail "mpirun exited $? (124: it did not end within 120 s)"
 grep -q "4 trials, 4 to run (new), 2 rank(s) x 1 thread(s)" "$work/plain.log" || fail "no plan line for 2 ranks"
 [ "$(sql "$work/plain.db" "SELECT count(*) FROM trials WHERE status = 'complete' AND attempts = 1")" = 4 ] \
   || fail "not every trial complete exactly once"
@@ -42,7 +44,7 @@ grep -q "4 trials, 4 to run (new), 2 rank(s) x 1 thread(s)" "$work/plain.log" ||
 grep -q "computed 4, cache hits 0" "$work/plain.log" || fail "not 4 computed"
 
 # 2. Rank 1 killed while it runs a trial.
-study killed 0.011 0.021 0.031 0.041 0.051 0.061
+study killed 0.08 0.011 0.021 0.031 0.041 0.051 0.061  # about 3 s a trial
 "${mpi[@]}" "$shelter" sweep "$work/killed.study.json" --db "$work/killed.db" > "$work/killed.log" 2>&1 &
 launcher=$!
 rank1=""
@@ -56,14 +58,18 @@ for _ in $(seq 1 600); do  # up to 60 s for rank 1 to start
   sleep 0.1
 done
 [ -n "$rank1" ] || fail "rank 1 never started"
-# Once both ranks hold a trial (two running in the store), kill rank 1.
-for _ in $(seq 1 600); do
-  [ -f "$work/killed.db" ] && [ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE status = 'running'" 2>/dev/null || echo 0)" = 2 ] && break
-  sleep 0.1
-done
-[ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE status = 'running'")" = 2 ] || fail "the ranks never both ran a trial"
+# Once both ranks hold their first trial (two running, none finished: rank 1 is computing, not
+# sending), kill rank 1.
+held="SELECT count(*) FROM trials WHERE status = 'running'"
+held="$held AND (SELECT count(*) FROM trials WHERE status = 'complete') = 0"
+first_two() { [ -f "$work/killed.db" ] && [ "$(sql "$work/killed.db" "SELECT ($held) = 2" 2>/dev/null || echo 0)" = 1 ]; }
+seen=0
+for _ in $(seq 1 600); do if first_two; then seen=1; break; fi; sleep 0.05; done
+[ "$seen" = 1 ] || fail "the ranks never both held their first trial"
 kill -9 "$rank1"
-wait "$launcher" || true  # mpirun reports the killed rank in its exit code
+code=0
+wait "$launcher" || code=$?  # mpirun may report the killed rank in its exit code
+[ "$code" != 124 ] || fail "the job did not end within 120 s after the kill"
 grep -q "lost (rank 1 silent for 10 s" "$work/killed.log" || fail "the lost trial was not reported"
 [ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE status = 'complete'")" = 6 ] \
   || fail "not every trial complete after the kill"
