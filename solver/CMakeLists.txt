@@ -24,6 +24,7 @@ add_library(shelter_solver
   effects/time_integration_isph.cpp
   effects/fluid_maxima.cpp
   effects/pressure_isph.cpp
+  effects/isph_body_rows.cpp
   effects/particle_shifting.cpp
   effects/outflow.cpp
   effects/neighbour_grid.cpp

@@ -55,7 +55,7 @@ Eigen::Vector3d sample_velocity(const SimState& st, const Eigen::Vector3d& x) {
   return sum_w > 1e-3 ? Eigen::Vector3d(sum_v / sum_w) : Eigen::Vector3d::Zero();
 }
 
-double sample_pressure(const SimState& st, const Eigen::Vector3d& x) {
+double sample_pressure(const SimState& st, const Eigen::Vector3d& x, bool walls) {
   double sum_w = 0, sum_p = 0, fluid_w = 0;
   const auto& f = st.fluid;
   const auto& w = st.wall;
@@ -66,12 +66,13 @@ double sample_pressure(const SimState& st, const Eigen::Vector3d& x) {
         fluid_w += wk;
         sum_p += wk * f.p[j];
       });
-  st.wall_grid.for_each_near(x, st.kernel.support(), w.pos,
-                             [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
-                               const double wk = w.mass / w.rho[j] * st.kernel.value(std::sqrt(r2));
-                               sum_w += wk;
-                               sum_p += wk * w.p[j];
-                             });
+  if (walls)
+    st.wall_grid.for_each_near(
+        x, st.kernel.support(), w.pos, [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
+          const double wk = w.mass / w.rho[j] * st.kernel.value(std::sqrt(r2));
+          sum_w += wk;
+          sum_p += wk * w.p[j];
+        });
   return fluid_w > 1e-3 ? sum_p / sum_w : 0.0;
 }
 

@@ -27,9 +27,9 @@ double water_column_depth(const SimState& st, double x, double y, double z_lo, d
 /// Shepard-normalised SPH velocity at a point (zero where there is no fluid).
 Eigen::Vector3d sample_velocity(const SimState& st, const Eigen::Vector3d& x);
 
-/// Shepard-normalised SPH pressure at a point over fluid and wall particles, as a pressure
-/// sensor of radius 2h reads it (0 where there is no fluid).
-double sample_pressure(const SimState& st, const Eigen::Vector3d& x);
+/// Shepard-normalised SPH pressure at a point over fluid and (unless `walls` is false) wall
+/// particles, as a pressure sensor of radius 2h reads it (0 where there is no fluid).
+double sample_pressure(const SimState& st, const Eigen::Vector3d& x, bool walls = true);
 
 /// Leading edge in +x of the fluid: the largest x of a fluid particle with at least
 /// `min_neighbours` fluid neighbours within 2h (isolated spray is ignored).

@@ -9,11 +9,12 @@ namespace shelter {
 
 std::vector<StageAccess> KeelUplift::access() const {
   using namespace field;
-  // Samples the SPH pressure of fluid and walls beside the keel; adds to the step's load.
-  return {{kStageForce,
-           {kBodyState, kFluidPos, kFluidP, kFluidRho, kFluidGrid, kWallPos, kWallP, kWallRho},
-           {},
-           {kBodyForce}}};
+  // Samples the SPH pressure of fluid (and walls, under wcsph) beside the keel; adds to the
+  // step's load.
+  StageAccess force{
+      kStageForce, {kBodyState, kFluidPos, kFluidP, kFluidRho, kFluidGrid}, {}, {kBodyForce}};
+  if (walls_) force.reads.insert(force.reads.end(), {kWallPos, kWallP, kWallRho});
+  return {force};
 }
 
 KeelUplift::KeelUplift(const Scene& s)
@@ -24,7 +25,8 @@ KeelUplift::KeelUplift(const Scene& s)
       h_(smoothing_length(s)),
       rho_g_(s.fluid.density * s.fluid.gravity),
       x_bow_(geometry_.bow_x(0)),
-      x_stern_(geometry_.stern_x(0)) {}
+      x_stern_(geometry_.stern_x(0)),
+      walls_(s.fluid.scheme != "isph") {}
 
 void KeelUplift::run(Stage, SimState& st) {
   const Eigen::Matrix3d& r = st.body_rotation;
@@ -45,7 +47,7 @@ void KeelUplift::run(Stage, SimState& st) {
     Eigen::Vector3d p = origin + r * Eigen::Vector3d(x, y, 0);
     const double z_keel = p.z();
     p.z() = z_sample;
-    return std::max(0.0, sample_pressure(st, p) + rho_g_ * (z_sample - z_keel));
+    return std::max(0.0, sample_pressure(st, p, walls_) + rho_g_ * (z_sample - z_keel));
   };
   auto across = [&](double x) {
     return (pressure_at(x, -hb) + pressure_at(x, 0.0) + pressure_at(x, hb)) / 3.0;

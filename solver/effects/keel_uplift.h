@@ -15,6 +15,11 @@
 /// does. Once the keel rises the SPH fluid fills the gap; the uplift fades out linearly as the gap
 /// opens from 0 to one fluid spacing dp, where particles fit under it. Built for a free or
 /// moored shelter in fluid on a floor; it adds to the fluid force and moment of the step.
+/// Under the isph scheme the samples are of the fluid particles alone: there a wall particle's
+/// pressure is the unknown of its Neumann row, which carries the impulse rho0 (v*_f - v_w) . r / dt
+/// of water running along the floor at a bore's tip (3-9 kPa at the bow's foot of the moored quick
+/// rectangle, against 0-1.7 kPa of WCSPH's Adami pressure there), an impulse that does not seep
+/// under a keel; taken into the uplift it threw the hull 0.19 m up at the bore's arrival.
 #include "core/hull_geometry.h"
 #include "effects/effect.h"
 #include "scene/scene.h"
@@ -37,6 +42,7 @@ class KeelUplift : public Effect {
   HullGeometry geometry_;
   Eigen::Vector3d cog_local_;
   double floor_, dp_, h_, rho_g_, x_bow_, x_stern_;
+  bool walls_;  // sample the walls' pressure too (wcsph)
 };
 
 }  // namespace shelter

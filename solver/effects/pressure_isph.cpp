@@ -35,13 +35,25 @@ std::vector<StageAccess> PressureIsph::access() const {
     force.reads.insert(force.reads.end(), {kBodyPos, kBodyMotion, kBodyP});
     force.writes.push_back(kBodyP);
   }
+  // A moving hull's velocity is an unknown: its Newton-Euler rows take the centre of gravity
+  // and the safeguard's momentum of this step (the held load comes through connect()).
+  if (moving_) force.reads.insert(force.reads.end(), {kBodyState, kBodyContact});
   return {{kStageInit, {kFluidOrder}, {kFluidRho, kFluidP}, {kSeriesNames}},
           force,
           {kStagePostStep, {kClock}, {}, {kSeriesRow}}};
 }
 
 PressureIsph::PressureIsph(const Scene& s)
-    : cfl_(s.resolution.cfl), dp_(s.resolution.dp), no_slip_(s.domain.no_slip), body_(s.shelter.has_value()) {}
+    : cfl_(s.resolution.cfl),
+      dp_(s.resolution.dp),
+      no_slip_(s.domain.no_slip),
+      body_(s.shelter.has_value()),
+      moving_(s.shelter.has_value() && s.shelter->support != Support::Fixed) {}
+
+void PressureIsph::connect(const std::vector<Effect*>& all) {
+  for (Effect* e : all)
+    if (auto* b = dynamic_cast<CoupledBody*>(e)) coupled_ = b;
+}
 
 void PressureIsph::init(SimState& st) {
   const double rho0 = st.eos.rho0();
@@ -71,11 +83,17 @@ void PressureIsph::force(SimState& st) {
   flag_free_surface(div_r_, free_surface_);
   surface_pressure(st);
   predict(st, dt, st.dt <= 0);
-  const int n = number_unknowns(st);
+  particle_rows_ = number_unknowns(st);
+  // The body's unknowns from the first step on (the t = 0 pass holds the hull at rest).
+  coupled_now_ = moving_ && coupled_ && st.dt > 0 && coupled_->coupling().active &&
+                 body_rows_.prepare(st, coupled_->coupling(), row_fluid_, row_body_, p_surface_, dt,
+                                    particle_rows_);
+  const int n = particle_rows_ + (coupled_now_ ? IsphBodyRows::kUnknowns : 0);
   assemble(st, dt);
-  // Warm start from the pressure each unknown had after the last solve.
+  // Warm start from the pressure each unknown had after the last solve (the body's from 0).
   x_.resize(n);
-  for (int k = 0; k < n; ++k) {
+  for (int k = particle_rows_; k < n; ++k) x_[k] = 0;
+  for (int k = 0; k < particle_rows_; ++k) {
     const auto [kind, i] = rows_[k];
     x_[k] = kind == kFluidRow ? f.p[i] : kind == kWallRow ? st.wall.p[i] : st.body.p[i];
   }
@@ -189,7 +207,9 @@ void PressureIsph::assemble(SimState& st, double dt) {
   const BoundarySet sets[2] = {{&st.wall, &st.wall_grid, &row_wall_, st.wall.mass / rho0},
                                {&st.body, &st.body_grid, &row_body_, body ? st.body.mass / rho0 : 0.0}};
   const int nsets = body ? 2 : (st.wall.pos.empty() ? 0 : 1);
+  const int particles = particle_rows_;
   auto row = [&](int k_row, RowEntries& e, double& rhs) {
+    if (k_row >= particles) return body_rows_.row(k_row - particles, e, rhs);
     const auto [kind, i] = rows_[k_row];
     if (kind == kFluidRow) {
       // -lap p_a / rho0 ... as sum_b c_ab (p_a - p_b) = -rho0 div v*_a / dt, c_ab > 0.
@@ -229,10 +249,12 @@ void PressureIsph::assemble(SimState& st, double dt) {
     const Eigen::Vector3d xw = w.pos[i];
     const Eigen::Vector3d vw = w.motion.empty() ? Eigen::Vector3d::Zero() : w.motion[i];
     double sum_w = 0, source = 0, known = 0;
+    Eigen::Vector3d s = Eigen::Vector3d::Zero();  // sum_f W_wf r_wf
     e.add(k_row, 0.0);
     st.fluid_grid.for_each_near(xw, radius, f.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
       const double wk = k.value(std::sqrt(r2));
       sum_w += wk;
+      s += wk * r;
       source += wk * (vstar_[j] - vw).dot(r);  // r = x_w - x_f
       if (row_fluid_[j] >= 0)
         e.add(row_fluid_[j], -wk);
@@ -241,8 +263,11 @@ void PressureIsph::assemble(SimState& st, double dt) {
     });
     e.values[0] = sum_w > 0 ? sum_w : 1.0;
     rhs = rho0 * source / dt + known;
+    // A moving hull: v_w = v_w,pred + dV + dOmega x arm, the correction on the left.
+    if (kind == kBodyRow && coupled_now_)
+      body_rows_.add_hull_columns(xw - st.body_cog, s, rho0 / dt, e);
   };
-  assemble_rows(static_cast<int>(rows_.size()), st.threads, row, A_, b_);
+  assemble_rows(particles + (coupled_now_ ? IsphBodyRows::kUnknowns : 0), st.threads, row, A_, b_);
 }
 
 void PressureIsph::scatter(SimState& st) {

@@ -24,12 +24,16 @@
 /// preconditioner, warm-started from the last pressure; iterations and residual are sampled in
 /// the series (ppe_iterations, ppe_residual) and summarised in the numerics. The density stays
 /// rho0; there is no equation of state, no sound speed and no density diffusion. A solve that
-/// does not converge ends the run unstable with the residual it reached.
+/// does not converge ends the run unstable with the residual it reached. A free or moored hull's
+/// new velocity joins the unknowns (six more, effects/isph_body_rows.h): the coupling is
+/// monolithic, as the added mass of a light hull in an incompressible fluid requires.
 #include <Eigen/Core>
 #include <vector>
 
 #include "core/sparse_rows.h"
+#include "effects/coupled_body.h"
 #include "effects/effect.h"
+#include "effects/isph_body_rows.h"
 #include "scene/scene.h"
 
 namespace shelter {
@@ -43,6 +47,7 @@ class PressureIsph : public Effect {
   std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
   void bind_pair_terms(const PairTerms& terms) override { terms_ = terms; }
+  void connect(const std::vector<Effect*>& all) override;
   void run(Stage stage, SimState& st) override;
   void finish(SimState& st) override;
 
@@ -64,7 +69,11 @@ class PressureIsph : public Effect {
   void pressure_acceleration(SimState& st);
 
   double cfl_, dp_;
-  bool no_slip_, body_;
+  bool no_slip_, body_, moving_;
+  const CoupledBody* coupled_ = nullptr;  // the moving hull (rigid_body_6dof), if any
+  bool coupled_now_ = false;              // this step's system carries the body's unknowns
+  int particle_rows_ = 0;                 // unknowns before the body's
+  IsphBodyRows body_rows_;
   PairTerms terms_;
   std::vector<double> div_r_;
   std::vector<unsigned char> free_surface_;

@@ -21,10 +21,14 @@ std::vector<StageAccess> RigidBody6dof::access() const {
     advance.reads.insert(advance.reads.end(), {kBodyForce, kDt});
   else
     advance.writes.push_back(kDt);
-  return {init,
-          advance,
-          {kStagePreForce, {kBodyState}, {kBodyPos, kBodyMotion}, {}},
-          {kStagePostStep, {kBodyState, kClock}, {}, {kSeriesRow}}};
+  std::vector<StageAccess> a = {init,
+                                advance,
+                                {kStagePreForce, {kBodyState}, {kBodyPos, kBodyMotion}, {}},
+                                {kStagePostStep, {kBodyState, kClock}, {}, {kSeriesRow}}};
+  // isph: the velocity correction from the load summed over the solved pressure.
+  if (implicit_)
+    a.push_back({kStageCorrect, {kBodyForce, kBodyState, kDt}, {kBodyState}, {kUnstable}});
+  return a;
 }
 
 RigidBody6dof::RigidBody6dof(const Scene& s)
@@ -33,7 +37,8 @@ RigidBody6dof::RigidBody6dof(const Scene& s)
                      s.shelter->applied_force[2]),
       domain_(s.domain.box),
       t_end_(s.time.end),
-      fluid_(has_fluid(s)) {
+      fluid_(has_fluid(s)),
+      implicit_(fluid_ && s.fluid.scheme == "isph") {
   const HullGeometry g(s.shelter->hull);
   body_.mass = s.shelter->mass;
   body_.inertia_body = g.inertia(s.shelter->mass);
@@ -62,6 +67,7 @@ void RigidBody6dof::init(SimState& st) {
 void RigidBody6dof::run(Stage stage, SimState& st) {
   if (stage == kStageAdvance) advance(st);
   if (stage == kStagePreForce) move_particles(st);
+  if (stage == kStageCorrect) correct(st);
   if (stage == kStagePostStep && st.sample_now) {
     const Eigen::Vector3d rpy = body_.roll_pitch_yaw_deg();
     // The mean acceleration since the last sample, as an accelerometer integrates it: a
@@ -111,6 +117,28 @@ void RigidBody6dof::advance(SimState& st) {
                      static_cast<char>('x' + a) + (body_.x[a] < domain_.min[a] ? "-" : "+"));
   const Eigen::Vector3d rpy = body_.roll_pitch_yaw_deg();
   for (int a = 0; a < 3; ++a) angle_max_[a] = std::max(angle_max_[a], std::abs(rpy[a]));
+  if (implicit_) {
+    coupling_.active = true;
+    coupling_.mass = body_.mass;
+    coupling_.inertia_world = r * body_.inertia_body * r.transpose();
+    coupling_.force_held = st.body_force;
+    coupling_.moment_held = st.body_moment;
+  }
+}
+
+void RigidBody6dof::correct(SimState& st) {
+  if (st.unstable || !coupling_.active) return;
+  const Eigen::Vector3d df = st.body_force - coupling_.force_held;
+  const Eigen::Vector3d dm = st.body_moment - coupling_.moment_held;
+  body_.v += (st.dt / body_.mass) * df;
+  body_.angular_momentum += st.dt * dm;
+  body_.acceleration += df / body_.mass;
+  body_.angular_acceleration += coupling_.inertia_world.ldlt().solve(dm);
+  for (int a = 0; a < 3; ++a) a_max_[a] = std::max(a_max_[a], std::abs(body_.acceleration[a]));
+  st.body_velocity = body_.v;
+  st.body_omega = body_.omega();
+  if (!std::isfinite(body_.v.squaredNorm() + body_.angular_momentum.squaredNorm()))
+    st.fail("non-finite shelter velocity after the coupled pressure solve");
 }
 
 void RigidBody6dof::move_particles(SimState& st) {

@@ -501,13 +501,9 @@ Scene parse_scene(const json& doc, const SceneLimits& limits) {
   if (doc.contains("shelter")) read_shelter(r, doc["shelter"], s);
   if (doc.contains("mooring")) read_mooring(r, doc["mooring"], s);
   if (problems.empty()) check_shelter(r, s);
-  // Issue 16: the Poisson solve and a free or moored hull are coupled explicitly, step by step;
-  // with the incompressible scheme a light hull's added mass makes that unstable (the floating
-  // box ends unstable at step 12, the moored quick preset pitches to 33 degrees against WCSPH's
-  // 7), so the scheme takes fixed hulls only until the coupling iterates.
-  if (problems.empty() && s.fluid.scheme == "isph" && s.shelter && s.shelter->support != Support::Fixed)
-    r.fail("/shelter/support", "the isph scheme takes a fixed shelter only (a free or moored hull is coupled "
-                               "explicitly and goes unstable); use \"wcsph\" for a moving hull");
+  // Issue 16: a free or moored hull under isph is coupled monolithically (its velocity is an
+  // unknown of the Poisson solve, solver/effects/isph_body_rows.h); the explicit coupling it
+  // replaced went unstable with a light hull (added mass), so no support kind is refused.
   if (problems.empty()) check_mooring(r, s);
   // A fixed or free shelter keeps a valid mooring section unused (so one study can compare
   // support kinds); it is not part of the resolved scene, whose hash is the unmoored one.

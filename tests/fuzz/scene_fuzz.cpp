@@ -24,6 +24,8 @@ namespace {
 
 constexpr double kMaxParticles = 30000;  // the generator's size cap: seconds a scene, not hours
 constexpr double kBudgetS = 120;         // each scene's time.max_wall_s
+constexpr double kIsphShare = 0.25;      // share of the scenes drawn with fluid.scheme isph
+constexpr bool kIsphMovingHulls = false;  // isph also for free and moored hulls
 
 struct Rng {
   std::mt19937_64 gen;
@@ -134,6 +136,13 @@ json random_scene(Rng& r, int index) {
                           {"slack", round_to(r.uniform(-0.05, 0.2), 0.01)}};
       if (r.chance(0.2)) scene["mooring"]["breaking_strain"] = round_to(r.uniform(0.05, 0.5), 0.01);
     }
+  }
+  // The incompressible scheme in about one scene of four (drawn last, so the rest of the
+  // scene is the one the stream drew before isph existed); it runs in double precision.
+  const bool moving = scene.contains("shelter") && scene["shelter"]["support"] != "fixed";
+  if ((!moving || kIsphMovingHulls) && r.chance(kIsphShare)) {
+    scene["fluid"]["scheme"] = "isph";
+    scene["resolution"]["precision"] = "double";
   }
   return scene;
 }
@@ -299,6 +308,12 @@ json shrink(const json& scene, const FuzzOutcome& failure, int threads, double l
          s["shelter"]["support"] = "fixed";
          return true;
        }},
+      {"wcsph scheme",
+       [](json& s) {
+         if (s["fluid"].value("scheme", "wcsph") == "wcsph") return false;
+         s["fluid"]["scheme"] = "wcsph";
+         return true;
+       }},
       {"drop the shelter",
        [](json& s) {
          if (!s.contains("shelter")) return false;
@@ -336,7 +351,8 @@ json shrink(const json& scene, const FuzzOutcome& failure, int threads, double l
        }},
       {"single precision",
        [](json& s) {
-         if (s["resolution"]["precision"] == "single") return false;
+         if (s["resolution"]["precision"] == "single" || s["fluid"].value("scheme", "") == "isph")
+           return false;
          s["resolution"]["precision"] = "single";
          return true;
        }},

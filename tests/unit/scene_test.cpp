@@ -158,14 +158,28 @@ TEST(Scene, RefusesIsphInSinglePrecisionAndUnknownSchemes) {
   json u = minimal_scene();
   u["fluid"]["scheme"] = "mps";
   EXPECT_TRUE(has_problem(problems_of(u), "/fluid/scheme", "must be \"wcsph\" or \"isph\""));
-  json m = minimal_scene();
-  m["fluid"]["scheme"] = "isph";
-  m["shelter"] = {{"hull", {{"length", 0.1}, {"breadth", 0.1}, {"height", 0.05}}}, {"position", {0.3, 0.05}},
-                  {"support", "free"}, {"mass", 0.2}};
-  EXPECT_TRUE(has_problem(problems_of(m), "/shelter/support", "fixed shelter only"));
   json b = minimal_scene();
   b["fluid"]["shifting"] = "yes";
   EXPECT_TRUE(has_problem(problems_of(b), "/fluid/shifting", "must be true or false"));
+}
+
+// Issue 16: with the hull's velocity an unknown of the Poisson solve, isph takes every support.
+TEST(Scene, IsphTakesFreeAndMooredShelters) {
+  for (const char* support : {"free", "moored"}) {
+    json m = minimal_scene();
+    m["fluid"]["scheme"] = "isph";
+    m["domain"]["max"] = {0.8, 0.4, 0.2};
+    m["shelter"] = {{"hull", {{"length", 0.1}, {"breadth", 0.1}, {"height", 0.05}}},
+                    {"position", {0.4, 0.2}},
+                    {"support", support},
+                    {"mass", 0.2}};
+    if (std::string(support) == "moored")
+      m["mooring"] = {{"line_length", 0.1}, {"elements_per_line", 10}};
+    const auto problems = problems_of(m);
+    ASSERT_TRUE(problems.empty()) << support << ": " << dump(problems);
+    EXPECT_EQ(parse_scene(m).shelter->support,
+              std::string(support) == "free" ? Support::Free : Support::Moored);
+  }
 }
 
 TEST(Scene, OverridesChangeFieldsAndTheHash) {

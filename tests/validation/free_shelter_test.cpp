@@ -81,16 +81,39 @@ TEST(FreeShelter, LandingDecelerationDoesNotDependOnTheContactStiffness) {
   EXPECT_GT(stiff.at("az_max_g_raw"), 1.2 * base.at("az_max_g_raw"));  // the raw peak is the law's
 }
 
-TEST(FreeShelter, FloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
-  const Scene s = test::load_scene("floating_box");
-  const RunResult r = run("floating_box");
+/// The floating box's settling: the draft (gauge level minus keel) over its first and last heave
+/// periods, and the draft the keel's position gives against the level that volume conservation
+/// leaves (the level gauge reads the free surface a fraction of a spacing low, differently per
+/// scheme; the keel's position does not depend on it).
+struct Settling {
+  double draft_archimedes = 0, mean_first = 0, swing_first = 0, mean_last = 0, swing_last = 0;
+  double keel_draft_last = 0, period = 0;
+  long steps = 0;
+  double wall_s = 0;
+};
+
+Settling settle_floating_box(const std::vector<std::string>& overrides, const char* label) {
+  const Scene s = test::load_scene("floating_box", overrides);
+  const RunResult r = run("floating_box", overrides);
   const Hull& h = s.shelter->hull;
-  const double draft_archimedes = s.shelter->mass / (s.fluid.density * h.length * h.breadth);
+  Settling out;
+  out.draft_archimedes = s.shelter->mass / (s.fluid.density * h.length * h.breadth);
+  out.steps = r.steps;
+  out.wall_s = r.wall_s;
   const auto t = test::series_column(r.series_names, r.series, "t");
   const auto level = test::series_column(r.series_names, r.series, "level");
   const auto z = test::series_column(r.series_names, r.series, "z");
-  std::vector<double> draft;  // water level (far from the box) minus keel
-  for (std::size_t i = 0; i < t.size(); ++i) draft.push_back(level[i] - (z[i] - 0.5 * h.height));
+  std::vector<double> draft, keel;  // water level (far from the box) minus keel
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    keel.push_back(z[i] - 0.5 * h.height);
+    draft.push_back(level[i] - keel.back());
+  }
+  // Volume conservation: water W = L0 A - a (L0 - k0) with the box's plan a, so a keel at k
+  // leaves the level (W - a k) / (A - a).
+  const double area =
+      (s.domain.box.max[0] - s.domain.box.min[0]) * (s.domain.box.max[1] - s.domain.box.min[1]);
+  const double plan = h.length * h.breadth, l0 = *s.fluid.still_water_depth;
+  const double water = l0 * area - plan * (l0 - keel.front());
   // Minima of the heave, then the mean over the last full period and the swing of each period.
   std::vector<std::size_t> minima;
   for (std::size_t i = 5; i + 5 < draft.size(); ++i) {
@@ -98,7 +121,8 @@ TEST(FreeShelter, FloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
     for (std::size_t k = i - 5; k <= i + 5; ++k) is_min = is_min && draft[i] <= draft[k];
     if (is_min && (minima.empty() || t[i] - t[minima.back()] > 0.1)) minima.push_back(i);
   }
-  ASSERT_GE(minima.size(), 3u) << "no heave oscillation seen";
+  EXPECT_GE(minima.size(), 3u) << "no heave oscillation seen";
+  if (minima.size() < 3) return out;
   auto period_stats = [&](std::size_t a, std::size_t b, double& mean, double& swing) {
     double sum = 0, lo = 1e300, hi = -1e300;
     for (std::size_t i = a; i < b; ++i) {
@@ -109,16 +133,39 @@ TEST(FreeShelter, FloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
     mean = sum / static_cast<double>(b - a);
     swing = hi - lo;
   };
-  double mean_first, swing_first, mean_last, swing_last;
-  period_stats(minima[0], minima[1], mean_first, swing_first);
-  period_stats(minima[minima.size() - 2], minima.back(), mean_last, swing_last);
+  period_stats(minima[0], minima[1], out.mean_first, out.swing_first);
+  period_stats(minima[minima.size() - 2], minima.back(), out.mean_last, out.swing_last);
+  double keel_sum = 0;
+  for (std::size_t i = minima[minima.size() - 2]; i < minima.back(); ++i)
+    keel_sum += (water - plan * keel[i]) / (area - plan) - keel[i];
+  out.keel_draft_last = keel_sum / static_cast<double>(minima.back() - minima[minima.size() - 2]);
+  out.period = t[minima.back()] - t[minima[minima.size() - 2]];
   std::printf(
-      "floating box: draft %.5f m over the last period (Archimedes %.5f m, %+.1f%%), heave swing "
-      "%.4f m -> %.4f m, period %.3f s\n",
-      mean_last, draft_archimedes, 100 * (mean_last / draft_archimedes - 1), swing_first,
-      swing_last, t[minima.back()] - t[minima[minima.size() - 2]]);
-  EXPECT_NEAR(mean_last, draft_archimedes, 0.05 * draft_archimedes);
-  EXPECT_LT(swing_last, 0.9 * swing_first);
+      "floating box %s: draft %.5f m over the last period (Archimedes %.5f m, %+.1f%%), from the "
+      "keel's position %.5f m (%+.1f%%), heave swing %.4f m -> %.4f m, period %.3f s, %ld steps, "
+      "%.1f s wall\n",
+      label, out.mean_last, out.draft_archimedes, 100 * (out.mean_last / out.draft_archimedes - 1),
+      out.keel_draft_last, 100 * (out.keel_draft_last / out.draft_archimedes - 1), out.swing_first,
+      out.swing_last, out.period, out.steps, out.wall_s);
+  return out;
+}
+
+TEST(FreeShelter, FloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
+  const Settling b = settle_floating_box({}, "wcsph");
+  EXPECT_NEAR(b.mean_last, b.draft_archimedes, 0.05 * b.draft_archimedes);
+  EXPECT_LT(b.swing_last, 0.9 * b.swing_first);
+}
+
+// Issue 16: under isph the box's velocity is an unknown of the Poisson solve (monolithic
+// coupling); the explicit coupling it replaced ended unstable at step 12. The box settles at
+// the Archimedes draft within WCSPH's 5%, measured from the keel's position against the level
+// that volume conservation leaves: the isph level gauge reads the surface 0.3 mm (0.04 dp)
+// lower than WCSPH's here, which puts the gauge's draft at -6% (docs/validation.md §9).
+TEST(FreeShelter, IsphFloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
+  const Settling b = settle_floating_box({"/fluid/scheme=\"isph\""}, "isph");
+  EXPECT_NEAR(b.keel_draft_last, b.draft_archimedes, 0.05 * b.draft_archimedes);
+  EXPECT_LT(b.swing_last, 0.9 * b.swing_first);
+  EXPECT_NEAR(b.period, 0.44, 0.05);  // WCSPH's heave period here, 0.444 s
 }
 
 }  // namespace

@@ -159,11 +159,42 @@ TEST(Mooring, TheMooredShelterLiftsOffDriftsAndCarriesLessToTheGroundThanTheFixe
       "m, u2 %.2f m/s\n",
       fixed.metrics.at("support_max"), fixed.metrics.at("support_mean"), fixed.metrics.at("fx_max"),
       fixed.metrics.at("h2"), fixed.metrics.at("u2"));
+  std::printf("moored rectangular (quick): pitch_max %.2f deg, surge %.4f m\n",
+              moored.metrics.at("pitch_max_deg"), drift);
   EXPECT_GT(lift, 0.005);                            // the water floated it off the ground
   EXPECT_GT(drift, 0.005);                           // and pushed it downstream
   EXPECT_GT(moored.metrics.at("tension_max"), 0.1);  // where the lines held it
   EXPECT_EQ(moored.metrics.at("lines_broken"), 0);
   EXPECT_LT(moored.metrics.at("support_max"), fixed.metrics.at("support_max"));
+}
+
+// Issue 16: the moored quick rectangle under isph, its velocity an unknown of the Poisson solve.
+// With the explicit coupling it pitched to 33 degrees; so did the monolithic one until the keel
+// uplift stopped sampling the floor's Neumann pressure (keel_uplift.h). Against WCSPH at the same
+// resolution (figures of Mooring.TheMooredShelterLiftsOff... at this commit: pitch_max 5.87 deg,
+// surge 0.052 m, tension_max 12.2 N, lift 0.031 m; measured isph 7.07 deg, 0.040 m, 9.59 N),
+// pitch, surge and tension stay within 40% of WCSPH's. The WCSPH run is not repeated here (its
+// 70 s would double this test's time).
+TEST(Mooring, IsphMooredQuickRectangleMovesAsWcsphWithinFortyPercent) {
+  constexpr double kWcsphPitch = 5.87, kWcsphSurge = 0.052, kWcsphTension = 12.2;
+  const RunResult r = run("paper_rect_moored4_quick", {"/fluid/scheme=\"isph\""});
+  const auto x = test::series_column(r.series_names, r.series, "x");
+  const auto z = test::series_column(r.series_names, r.series, "z");
+  double lift = 0, surge = 0;
+  for (double v : z) lift = std::max(lift, v - z.front());
+  for (double v : x) surge = std::max(surge, v - x.front());
+  const double pitch = r.metrics.at("pitch_max_deg"), tension = r.metrics.at("tension_max");
+  std::printf(
+      "moored rectangular (quick) isph: pitch_max %.2f deg (wcsph %.2f), surge %.4f m (%.3f), "
+      "tension_max %.3f N (%.1f), lift %.4f m, fx_max %.2f N, %ld steps, %.1f s wall\n",
+      pitch, kWcsphPitch, surge, kWcsphSurge, tension, kWcsphTension, lift, r.metrics.at("fx_max"),
+      r.steps, r.wall_s);
+  EXPECT_NEAR(pitch, kWcsphPitch, 0.4 * kWcsphPitch);
+  EXPECT_NEAR(surge, kWcsphSurge, 0.4 * kWcsphSurge);
+  EXPECT_NEAR(tension, kWcsphTension, 0.4 * kWcsphTension);
+  EXPECT_GT(lift, 0.005);  // floated off the ground, as under WCSPH
+  EXPECT_LT(lift, 0.06);   // and not thrown out of the water (0.19 m before)
+  EXPECT_EQ(r.metrics.at("lines_broken"), 0);
 }
 
 }  // namespace
