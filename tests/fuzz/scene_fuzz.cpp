@@ -25,7 +25,7 @@ namespace {
 constexpr double kMaxParticles = 30000;  // the generator's size cap: seconds a scene, not hours
 constexpr double kBudgetS = 120;         // each scene's time.max_wall_s
 constexpr double kIsphShare = 0.25;      // share of the scenes drawn with fluid.scheme isph
-constexpr bool kIsphMovingHulls = false;  // isph also for free and moored hulls
+constexpr bool kIsphMovingHulls = true;  // isph also for free and moored hulls
 
 struct Rng {
   std::mt19937_64 gen;
@@ -140,7 +140,7 @@ json random_scene(Rng& r, int index) {
   // The incompressible scheme in about one scene of four (drawn last, so the rest of the
   // scene is the one the stream drew before isph existed); it runs in double precision.
   const bool moving = scene.contains("shelter") && scene["shelter"]["support"] != "fixed";
-  if ((!moving || kIsphMovingHulls) && r.chance(kIsphShare)) {
+  if ((kIsphMovingHulls || !moving) && r.chance(kIsphShare)) {
     scene["fluid"]["scheme"] = "isph";
     scene["resolution"]["precision"] = "double";
   }

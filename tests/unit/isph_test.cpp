@@ -92,5 +92,34 @@ TEST(Isph, SmallTankHasHydrostaticPressureAndOneSurfaceLayer) {
   EXPECT_EQ(r.pair_loop, "isph-double");
 }
 
+// A floating box under isph (the floating_box scene, its first 0.12 s): its velocity is an unknown
+// of the Poisson solve, and the body then ends each step at V + dt (F + M g) / M with F the load
+// summed from the solved pressure (no ground contact while it floats), to round-off; the explicit
+// coupling it replaced ended this scene unstable at step 12.
+TEST(Isph, FloatingBoxVelocityFollowsTheLoadOfTheSolvedPressure) {
+  const Scene s = test::load_scene("floating_box", {"/fluid/scheme=\"isph\"", "/time/end=0.12"});
+  RunOptions opt;
+  opt.threads = 2;
+  Simulation sim(s, opt);
+  const double mass = s.shelter->mass, weight = mass * s.fluid.gravity;
+  double worst = 0, vz_max = 0;
+  int steps = 0;
+  while (!sim.done()) {
+    const Eigen::Vector3d v0 = sim.state().body_velocity;
+    sim.step();
+    const SimState& st = sim.state();
+    ASSERT_FALSE(st.unstable) << st.unstable->reason;
+    if (st.body_origin.z() - s.domain.box.min[2] < s.resolution.dp) continue;  // the pad's reach
+    const Eigen::Vector3d newton =
+        mass * (st.body_velocity - v0) / st.dt - st.body_force - mass * st.g;
+    worst = std::max(worst, newton.norm());
+    vz_max = std::max(vz_max, std::abs(st.body_velocity.z()));
+    ++steps;
+  }
+  EXPECT_GT(steps, 12);
+  EXPECT_LT(worst, 1e-9 * weight);
+  EXPECT_GT(vz_max, 1e-3);  // it moved: released 1 cm too deep, it rises
+}
+
 }  // namespace
 }  // namespace shelter

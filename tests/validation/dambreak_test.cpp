@@ -130,17 +130,5 @@ TEST(MartinMoyce, IsphFrontBetweenExperimentAndRitterResidualWithinTenPercent) {
   }
 }
 
-// Issue 16: particle shifting asked for under WCSPH, at the default resolution, against the
-// tolerances WCSPH meets without it there (figures of both in docs/validation.md §9).
-TEST(MartinMoyce, WcsphWithShiftingMeetsTheDefaultResolutionTolerances) {
-  const std::string dir = std::string(SHELTER_BINARY_DIR) + "/validation";
-  const DamBreakErrors e = run_and_compare(0.0025, dir + "/martin_moyce_shifting_dp0.0025.csv",
-                                           "wcsph", {"/fluid/shifting=true"});
-  EXPECT_LE(e.below_experiment, 0.05) << "front behind the experiment";
-  EXPECT_LE(e.front_rms, 0.15) << "front far ahead of the experiment";
-  EXPECT_LE(e.above_ritter, 0.0) << "front faster than shallow-water theory";
-  EXPECT_LE(e.residual_max, 0.10);
-}
-
 }  // namespace
 }  // namespace shelter

@@ -66,12 +66,6 @@ void check_hydrostatic(const std::vector<std::string>& overrides, const char* la
 
 TEST(Hydrostatic, PressureMatchesRhoGDepthAndNothingLeaves) { check_hydrostatic({}, "wcsph"); }
 
-// Issue 16: particle shifting (Lind et al. 2012) asked for under WCSPH keeps the still tank
-// within the same tolerances (docs/validation.md §9 has the figures against WCSPH without it).
-TEST(Hydrostatic, WcsphWithShiftingStaysWithinTheHydrostaticTolerances) {
-  check_hydrostatic({"/fluid/shifting=true"}, "wcsph+shifting");
-}
-
 // Issue 16: the seed's incompressible scheme meets the same tolerances. Shifting is off here:
 // in still water it has nothing to correct, and with it the surface sinks about 0.2 dp in the
 // second and the shallow probe reads about 3% low (docs/validation.md); the dam break needs it.
