@@ -108,6 +108,13 @@ bool run_handed_out(ServerLink& link, const nlohmann::json& claim, int threads) 
     }
   }
   run.join();
+  if (cancelled && !taken_back) {  // stopped by a signal: hand the trial back at once
+    nlohmann::json reply;
+    const int status = link.post(base + "/release", {{"lease", lease}}, reply);
+    std::printf("trial %lld: stopped; %s\n", static_cast<long long>(trial.id),
+                status == 200 ? "handed back to the server's queue"
+                              : "the server takes it back when its lease runs out");
+  }
   if (taken_back || cancelled) return false;
   nlohmann::json reply;
   const int status =

@@ -40,6 +40,9 @@ void get_trial_series_csv(StudyService& s, const httplib::Request& req, httplib:
 void post_worker_claim(StudyService& s, const httplib::Request& req, httplib::Response& res);
 /// POST /api/workers/trials/{id}/heartbeat {"lease"}: renews the lease; 409 when not held.
 void post_worker_heartbeat(StudyService& s, const httplib::Request& req, httplib::Response& res);
+/// POST /api/workers/trials/{id}/release {"lease"}: a stopping worker hands the trial back
+/// (requeued at once); 409 when not held.
+void post_worker_release(StudyService& s, const httplib::Request& req, httplib::Response& res);
 /// POST /api/workers/trials/{id}/result {"lease", "outcome"}: the run's outcome; 409 when not
 /// held, 400 naming the field when the outcome is malformed.
 void post_worker_result(StudyService& s, const httplib::Request& req, httplib::Response& res);

@@ -37,6 +37,7 @@ const std::vector<Route>& routes() {
       {R"(/api/workers/claim)", nullptr, post_worker_claim, true},
       {R"(/api/workers/trials/([^/]+)/heartbeat)", nullptr, post_worker_heartbeat, true},
       {R"(/api/workers/trials/([^/]+)/result)", nullptr, post_worker_result, true},
+      {R"(/api/workers/trials/([^/]+)/release)", nullptr, post_worker_release, true},
   };
   return table;
 }

@@ -52,7 +52,8 @@ std::optional<WorkerAssignment> HttpWorkers::claim(const std::string& worker, do
 WorkerReply HttpWorkers::heartbeat(std::int64_t trial_id, const std::string& lease) {
   std::lock_guard lock(mutex_);
   const auto it = out_.find(trial_id);
-  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome)
+  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome ||
+      it->second->released)
     return WorkerReply::NotHeld;
   it->second->last_seen = lease_clock_now();
   return WorkerReply::Accepted;
@@ -62,9 +63,21 @@ WorkerReply HttpWorkers::finish(std::int64_t trial_id, const std::string& lease,
                                 TrialOutcome outcome) {
   std::lock_guard lock(mutex_);
   const auto it = out_.find(trial_id);
-  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome)
+  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome ||
+      it->second->released)
     return WorkerReply::NotHeld;
   it->second->outcome = std::move(outcome);
+  wake_.notify_all();
+  return WorkerReply::Accepted;
+}
+
+WorkerReply HttpWorkers::release(std::int64_t trial_id, const std::string& lease) {
+  std::lock_guard lock(mutex_);
+  const auto it = out_.find(trial_id);
+  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome ||
+      it->second->released)
+    return WorkerReply::NotHeld;
+  it->second->released = true;
   wake_.notify_all();
   return WorkerReply::Accepted;
 }
@@ -122,6 +135,11 @@ RemoteEnd HttpWorkers::run(int runner, const ClaimedTrial& trial, const std::ato
     }
     if (cancel && cancel->load()) {
       end = RemoteEnd::Cancelled;
+      break;
+    }
+    if (out->released) {
+      why = "worker " + out->worker + " handed it back (stopping)";
+      end = RemoteEnd::Lost;
       break;
     }
     const double silent = lease_clock_now() - out->last_seen;

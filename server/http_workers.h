@@ -42,6 +42,8 @@ class HttpWorkers : public RemoteRunners {
   WorkerReply heartbeat(std::int64_t trial_id, const std::string& lease);
   /// Hands a trial's outcome to the sweep that waits for it.
   WorkerReply finish(std::int64_t trial_id, const std::string& lease, TrialOutcome outcome);
+  /// A stopping worker hands its trial back: it returns to the study's queue at once.
+  WorkerReply release(std::int64_t trial_id, const std::string& lease);
   /// Workers polling now, and trials out with workers.
   std::pair<int, int> load() const;
   /// Wakes every poll and every waiting sweep: polls return empty, reservations end.
@@ -62,6 +64,7 @@ class HttpWorkers : public RemoteRunners {
     std::string worker;
     std::string lease;
     double last_seen = 0;
+    bool released = false;
     std::optional<TrialOutcome> outcome;
   };
 

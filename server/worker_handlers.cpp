@@ -76,6 +76,13 @@ void post_worker_heartbeat(StudyService& s, const httplib::Request& req, httplib
   reply_json(res, 200, {{"trial", id}, {"held", true}});
 }
 
+void post_worker_release(StudyService& s, const httplib::Request& req, httplib::Response& res) {
+  HttpWorkers& workers = pool(s);
+  const std::int64_t id = path_id(req, "trial");
+  if (workers.release(id, lease_of(body_object(req))) != WorkerReply::Accepted) not_held(id);
+  reply_json(res, 200, {{"trial", id}, {"released", true}});
+}
+
 void post_worker_result(StudyService& s, const httplib::Request& req, httplib::Response& res) {
   HttpWorkers& workers = pool(s);
   const std::int64_t id = path_id(req, "trial");

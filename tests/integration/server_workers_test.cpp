@@ -216,6 +216,38 @@ TEST(ServerWorkers, AWrongTokenOrAForeignTrialIsRefusedAndChangesNothing) {
   EXPECT_EQ(post(c, trial, lease, outcome), 409);  // a second post is not held any more
 }
 
+TEST(ServerWorkers, ASignalledWorkerHandsItsTrialBackAtOnce) {
+  const fs::path dir = server_work_dir("workers_signal");
+  const fs::path db = dir / "s.db";
+  const fs::path token = token_file(dir);
+  // A 60 s lease: the trial can only come back this soon because the worker hands it back.
+  ServerProcess server(db,
+                       {"--remote-slots", "1", "--token-file", token.string(), "--lease-s", "60"},
+                       dir / "server.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  c.set_bearer_token_auth("s3cret-workers");
+  const long long id =
+      submit(c, tiny_study("signal", {{"/fluid/artificial_viscosity", {0.02}}}, 0.04));
+  ASSERT_GT(id, 0) << server.log();
+  WorkerProcess first(server.port(), token, dir / "first.log");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         first.log().find(": running on") == std::string::npos)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  const auto stopped = std::chrono::steady_clock::now();
+  const int status = first.stop(SIGTERM);
+  ASSERT_TRUE(WIFEXITED(status)) << first.log();
+  EXPECT_EQ(WEXITSTATUS(status), 130) << first.log();
+  EXPECT_NE(first.log().find("handed back to the server's queue"), std::string::npos)
+      << first.log();
+  WorkerProcess second(server.port(), token, dir / "second.log");
+  EXPECT_EQ(wait_for_status(c, id, "complete", 30)["status"], "complete") << server.log();
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count(),
+            30.0);
+  EXPECT_EQ(count(db, "attempts = 2 AND status = 'complete'"), "1");
+}
+
 TEST(ServerWorkers, AServerWithoutRemoteSlotsOrTokenTakesNoWorkers) {
   const fs::path dir = server_work_dir("workers_none");
   const fs::path token = token_file(dir);

@@ -73,6 +73,25 @@ TEST(HttpWorkers, ASilentWorkersTrialIsTakenBackAfterItsLease) {
   EXPECT_EQ(pool.finish(3, given->lease, late), WorkerReply::NotHeld);
 }
 
+TEST(HttpWorkers, AHandedBackTrialReturnsAtOnceAndIsHeldNoMore) {
+  HttpWorkers pool(30.0);
+  TrialOutcome outcome;
+  std::string why;
+  auto sweep = sweep_side(pool, 5, outcome, why);
+  const auto given = pool.claim("stopping", 5.0);
+  ASSERT_TRUE(given);
+  EXPECT_EQ(pool.release(5, "wrong"), WorkerReply::NotHeld);
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(pool.release(5, given->lease), WorkerReply::Accepted);
+  ASSERT_EQ(sweep.get(), RemoteEnd::Lost);  // back to the queue, not after the 30 s lease
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+  EXPECT_NE(why.find("handed it back"), std::string::npos) << why;
+  TrialOutcome late;
+  late.status = "complete";
+  EXPECT_EQ(pool.finish(5, given->lease, late), WorkerReply::NotHeld);
+  EXPECT_EQ(pool.release(5, given->lease), WorkerReply::NotHeld);
+}
+
 TEST(HttpWorkers, ACancelEndsTheWaitAndAnUnreservedPollReturnsEmpty) {
   HttpWorkers pool(30.0);
   std::atomic<bool> cancel{false};
