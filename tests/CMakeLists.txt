@@ -77,10 +77,12 @@ shelter_optimizer_test(optimizer_unit_tests unit
   support/paper_store_fixture.cpp
   support/cli_store_support.cpp)
 
-# The server's worker pool without HTTP (issue 17), also under the sanitizers.
+# The server's worker pool without HTTP (issue 17), also under the sanitizers. Its one source
+# file is compiled in, so the sanitizer build does not build the whole server library.
 shelter_optimizer_test(server_unit_tests unit
-  unit/http_workers_test.cpp)
-target_link_libraries(server_unit_tests PRIVATE shelter_server)
+  unit/http_workers_test.cpp
+  ${CMAKE_SOURCE_DIR}/server/http_workers.cpp)
+target_include_directories(server_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/server)
 
 shelter_optimizer_test(sweep_integration_tests integration
   integration/study_store_test.cpp
