@@ -28,6 +28,9 @@ PY
 sql() {  # DB QUERY
   python3 -c 'import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])' "$@"
 }
+# Containers often forbid the cross-memory attach that Open MPI's shared-memory transport uses
+# for large messages; copy-in/copy-out works everywhere.
+export OMPI_MCA_btl_vader_single_copy_mechanism=none
 # Each job gets 120 s: a job that does not end (a rank stuck in MPI_Finalize) fails the test
 # with its logs instead of hanging it.
 mpi=(timeout 120 "$mpirun" -n 3 --oversubscribe --allow-run-as-root --enable-recovery)
