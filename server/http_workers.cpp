@@ -49,35 +49,37 @@ std::optional<WorkerAssignment> HttpWorkers::claim(const std::string& worker, do
   return poll->given;
 }
 
-WorkerReply HttpWorkers::heartbeat(std::int64_t trial_id, const std::string& lease) {
-  std::lock_guard lock(mutex_);
+HttpWorkers::Out* HttpWorkers::held(std::int64_t trial_id, const std::string& lease) {
   const auto it = out_.find(trial_id);
   if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome ||
       it->second->released)
-    return WorkerReply::NotHeld;
-  it->second->last_seen = lease_clock_now();
+    return nullptr;
+  return it->second.get();
+}
+
+WorkerReply HttpWorkers::heartbeat(std::int64_t trial_id, const std::string& lease) {
+  std::lock_guard lock(mutex_);
+  Out* out = held(trial_id, lease);
+  if (!out) return WorkerReply::NotHeld;
+  out->last_seen = lease_clock_now();
   return WorkerReply::Accepted;
 }
 
 WorkerReply HttpWorkers::finish(std::int64_t trial_id, const std::string& lease,
                                 TrialOutcome outcome) {
   std::lock_guard lock(mutex_);
-  const auto it = out_.find(trial_id);
-  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome ||
-      it->second->released)
-    return WorkerReply::NotHeld;
-  it->second->outcome = std::move(outcome);
+  Out* out = held(trial_id, lease);
+  if (!out) return WorkerReply::NotHeld;
+  out->outcome = std::move(outcome);
   wake_.notify_all();
   return WorkerReply::Accepted;
 }
 
 WorkerReply HttpWorkers::release(std::int64_t trial_id, const std::string& lease) {
   std::lock_guard lock(mutex_);
-  const auto it = out_.find(trial_id);
-  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome ||
-      it->second->released)
-    return WorkerReply::NotHeld;
-  it->second->released = true;
+  Out* out = held(trial_id, lease);
+  if (!out) return WorkerReply::NotHeld;
+  out->released = true;
   wake_.notify_all();
   return WorkerReply::Accepted;
 }

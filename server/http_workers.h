@@ -68,6 +68,10 @@ class HttpWorkers : public RemoteRunners {
     std::optional<TrialOutcome> outcome;
   };
 
+  /// The trial out under this key and still waiting for its worker; nullptr otherwise (the
+  /// caller holds the mutex).
+  Out* held(std::int64_t trial_id, const std::string& lease);
+
   const double lease_s_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;

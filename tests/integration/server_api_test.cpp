@@ -45,12 +45,6 @@ std::vector<std::string> cells_of(const std::string& line) {
   return out;
 }
 
-long long submit(httplib::Client& c, const json& spec) {
-  const auto r = c.Post("/api/studies", spec.dump(), "application/json");
-  if (!r || r->status != 201) return 0;
-  return body_json(r).value("id", 0LL);
-}
-
 TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
   const fs::path dir = server_work_dir("api");
   const fs::path db = dir / "s.db";
@@ -185,7 +179,7 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
   json spec =
       tiny_optimize_study("served", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
   spec["max_evals"] = 4;
-  const long long id = submit(c, spec);
+  const long long id = submit_study(c, spec);
   ASSERT_GT(id, 0) << server.log();
   const json study = wait_for_status(c, id, "complete", 240);
   ASSERT_EQ(study["status"], "complete") << study.dump(2) << server.log();
@@ -218,12 +212,12 @@ TEST(Server, AStudyCarriesWhenItStartedAndFinishesOnlyOnceItHasEnded) {
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
   const double t0 = unix_seconds();
-  const long long first =
-      submit(c, tiny_study("first", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03));
+  const long long first = submit_study(
+      c, tiny_study("first", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03));
   const long long second =
-      submit(c, tiny_study("second", {{"/fluid/artificial_viscosity", {0.01}}}, 0.02));
+      submit_study(c, tiny_study("second", {{"/fluid/artificial_viscosity", {0.01}}}, 0.02));
   const long long third =
-      submit(c, tiny_study("third", {{"/fluid/artificial_viscosity", {0.04}}}, 0.02));
+      submit_study(c, tiny_study("third", {{"/fluid/artificial_viscosity", {0.04}}}, 0.02));
   ASSERT_GT(first, 0);
   ASSERT_GT(second, 0);
   ASSERT_GT(third, 0);
@@ -319,7 +313,7 @@ TEST(Server, TwoHundredConcurrentReadsWhileAStudyRunsAllSucceed) {
   ServerProcess server(db, {"--workers", "1", "--http-threads", "8"}, dir / "serve.log");
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
-  const long long id = submit(
+  const long long id = submit_study(
       c, tiny_study("load", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.05));
   ASSERT_GT(id, 0);
   ASSERT_EQ(wait_for_status(c, id, "running", 30)["status"], "running");
@@ -370,7 +364,7 @@ TEST(Server, KilledMidStudyThenRestartedFinishesEveryTrialExactlyOnce) {
     ServerProcess server(db, {"--workers", "1"}, dir / "first.log");
     ASSERT_GT(server.port(), 0) << server.log();
     httplib::Client c = server.client();
-    id = submit(c, spec);
+    id = submit_study(c, spec);
     ASSERT_GT(id, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'complete'") < "2" &&
@@ -416,7 +410,7 @@ TEST(Server, SigtermLetsTheRunningTrialFinishAndRequeuesTheRest) {
     ServerProcess server(db, {"--workers", "1", "--grace-s", "60"}, dir / "first.log");
     ASSERT_GT(server.port(), 0) << server.log();
     httplib::Client c = server.client();
-    id = submit(c, spec);
+    id = submit_study(c, spec);
     ASSERT_GT(id, 0);
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (query_scalar(db, "SELECT count(*) FROM trials WHERE status = 'running'") != "1" &&

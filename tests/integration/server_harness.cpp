@@ -110,6 +110,16 @@ json tiny_study(const std::string& name, json grid, double end) {
           {"record", {"front_x_max"}}};
 }
 
+long long submit_study(httplib::Client& c, const json& spec) {
+  const auto r = c.Post("/api/studies", spec.dump(), "application/json");
+  if (!r || r->status != 201) return 0;
+  return body_json(r).value("id", 0LL);
+}
+
+std::string count_trials(const fs::path& db, const std::string& where) {
+  return query_scalar(db, "SELECT count(*) FROM trials WHERE " + where);
+}
+
 json body_json(const httplib::Result& r) {
   if (!r) return nullptr;
   return json::parse(r->body, nullptr, false);

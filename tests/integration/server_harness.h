@@ -48,6 +48,12 @@ class ServerProcess {
 /// end = 0.01 s on one thread) over the given grid.
 nlohmann::json tiny_study(const std::string& name, nlohmann::json grid, double end = 0.01);
 
+/// POSTs a study document; its id when the server answers 201, else 0.
+long long submit_study(httplib::Client& c, const nlohmann::json& spec);
+
+/// How many trials of the store match the SQL condition `where`, as text.
+std::string count_trials(const std::filesystem::path& db, const std::string& where);
+
 /// The body of a reply as JSON (null when it is not JSON).
 nlohmann::json body_json(const httplib::Result& r);
 

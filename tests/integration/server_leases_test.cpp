@@ -21,16 +21,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using namespace shelter::test;
 
-long long submit(httplib::Client& c, const json& spec) {
-  const auto r = c.Post("/api/studies", spec.dump(), "application/json");
-  if (!r || r->status != 201) return 0;
-  return body_json(r).value("id", 0LL);
-}
-
-std::string count(const fs::path& db, const std::string& where) {
-  return query_scalar(db, "SELECT count(*) FROM trials WHERE " + where);
-}
-
 TEST(ServerLeases, ASweepAndAnOptimisationOnTwoWorkersEndEveryTrialExactlyOnce) {
   const fs::path dir = server_work_dir("leases");
   const fs::path db = dir / "s.db";
@@ -47,17 +37,18 @@ TEST(ServerLeases, ASweepAndAnOptimisationOnTwoWorkersEndEveryTrialExactlyOnce) 
     ServerProcess server(db, flags, dir / "first.log");
     ASSERT_GT(server.port(), 0) << server.log();
     httplib::Client c = server.client();
-    sweep_id = submit(c, sweep);
-    opt_id = submit(c, optimisation);
+    sweep_id = submit_study(c, sweep);
+    opt_id = submit_study(c, optimisation);
     ASSERT_GT(sweep_id, 0) << server.log();
     ASSERT_GT(opt_id, 0) << server.log();
     // Run past a few lease periods with both studies holding a running trial, then kill.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
     const std::string both_running =
         "SELECT count(DISTINCT study_id) FROM trials WHERE status = 'running'";
-    while (std::chrono::steady_clock::now() < deadline &&
-           !(count(db, "status = 'complete' AND study_id = " + std::to_string(opt_id)) >= "2" &&
-             query_scalar(db, both_running) == "2"))
+    while (
+        std::chrono::steady_clock::now() < deadline &&
+        !(count_trials(db, "status = 'complete' AND study_id = " + std::to_string(opt_id)) >= "2" &&
+          query_scalar(db, both_running) == "2"))
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     ASSERT_EQ(query_scalar(db, both_running), "2") << server.log();
     // One writer: with both workers running a trial and requests being answered, the server
@@ -67,7 +58,7 @@ TEST(ServerLeases, ASweepAndAnOptimisationOnTwoWorkersEndEveryTrialExactlyOnce) 
     ASSERT_TRUE(WIFSIGNALED(server.stop(SIGKILL)));
     for (const auto& row : query_rows(db, "SELECT id FROM trials WHERE status = 'running'"))
       killed.insert(row[0]);
-    EXPECT_EQ(count(db, "lease_lost > 0"), "0") << server.log();
+    EXPECT_EQ(count_trials(db, "lease_lost > 0"), "0") << server.log();
     EXPECT_EQ(server.log().find("database is locked"), std::string::npos) << server.log();
   }
   ASSERT_GE(killed.size(), 1u);  // at least one trial is left to requeue
@@ -87,18 +78,19 @@ TEST(ServerLeases, ASweepAndAnOptimisationOnTwoWorkersEndEveryTrialExactlyOnce) 
     // Exactly once: one row per number, every row final, one result each.
     EXPECT_EQ(query_scalar(db, "SELECT count(*) - count(DISTINCT number) FROM trials WHERE " + of),
               "0");
-    EXPECT_EQ(count(db, of + " AND status NOT IN ('complete', 'unstable', 'failed', 'pruned')"),
-              "0");
+    EXPECT_EQ(
+        count_trials(db, of + " AND status NOT IN ('complete', 'unstable', 'failed', 'pruned')"),
+        "0");
     EXPECT_EQ(query_scalar(db,
                            "SELECT count(*) FROM series s JOIN trials t ON t.id = "
                            "s.trial_id WHERE t." +
                                of),
-              count(db, of + " AND status = 'complete'"));
+              count_trials(db, of + " AND status = 'complete'"));
   }
-  EXPECT_EQ(count(db, "study_id = " + std::to_string(sweep_id)), "5");
+  EXPECT_EQ(count_trials(db, "study_id = " + std::to_string(sweep_id)), "5");
   // No result came back to a lost lease: nothing live was requeued. Only the two trials the
   // kill interrupted were claimed twice (the optimisation's one again as the same design).
-  EXPECT_EQ(count(db, "lease_lost > 0"), "0");
+  EXPECT_EQ(count_trials(db, "lease_lost > 0"), "0");
   for (const auto& row : query_rows(db, "SELECT id, attempts, study_id FROM trials"))
     EXPECT_EQ(row[1], killed.count(row[0]) ? "2" : "1")
         << "trial " << row[0] << " of study " << row[2];

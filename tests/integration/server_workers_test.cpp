@@ -86,16 +86,6 @@ fs::path token_file(const fs::path& dir) {
   return f;
 }
 
-long long submit(httplib::Client& c, const json& spec) {
-  const auto r = c.Post("/api/studies", spec.dump(), "application/json");
-  if (!r || r->status != 201) return 0;
-  return body_json(r).value("id", 0LL);
-}
-
-std::string count(const fs::path& db, const std::string& where) {
-  return query_scalar(db, "SELECT count(*) FROM trials WHERE " + where);
-}
-
 TEST(ServerWorkers, ThreeWorkersFinishAStudyAndAKilledOneLosesNothing) {
   const fs::path dir = server_work_dir("workers");
   const fs::path db = dir / "s.db";
@@ -110,11 +100,11 @@ TEST(ServerWorkers, ThreeWorkersFinishAStudyAndAKilledOneLosesNothing) {
   // Six trials of about 1.5 s on one thread.
   const json study = tiny_study(
       "workers", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04, 0.05, 0.06}}}, 0.04);
-  const long long id = submit(c, study);
+  const long long id = submit_study(c, study);
   ASSERT_GT(id, 0) << server.log();
   // With no worker yet, nothing is claimed: the store says no trial is running.
   std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  EXPECT_EQ(count(db, "status = 'running'"), "0");
+  EXPECT_EQ(count_trials(db, "status = 'running'"), "0");
   WorkerProcess a(server.port(), token, dir / "a.log");
   WorkerProcess b(server.port(), token, dir / "b.log");
   WorkerProcess k(server.port(), token, dir / "k.log");
@@ -129,10 +119,10 @@ TEST(ServerWorkers, ThreeWorkersFinishAStudyAndAKilledOneLosesNothing) {
   EXPECT_EQ(wait_for_status(c, id, "complete", 120)["status"], "complete") << server.log();
   // Every trial ends once and complete; only the killed worker's trial was handed out twice,
   // and no result came back to a lost lease.
-  EXPECT_EQ(count(db, "status = 'complete'"), "6");
-  EXPECT_EQ(count(db, "attempts = 2"), "1") << server.log();
-  EXPECT_EQ(count(db, "attempts = 1"), "5");
-  EXPECT_EQ(count(db, "lease_lost > 0"), "0");
+  EXPECT_EQ(count_trials(db, "status = 'complete'"), "6");
+  EXPECT_EQ(count_trials(db, "attempts = 2"), "1") << server.log();
+  EXPECT_EQ(count_trials(db, "attempts = 1"), "5");
+  EXPECT_EQ(count_trials(db, "lease_lost > 0"), "0");
   EXPECT_EQ(
       query_scalar(db, "SELECT count(*) FROM metrics WHERE name = 'front_x_max' AND value > 0"),
       "6");
@@ -161,7 +151,8 @@ TEST(ServerWorkers, AWrongTokenOrAForeignTrialIsRefusedAndChangesNothing) {
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
   c.set_bearer_token_auth("s3cret-workers");
-  const long long id = submit(c, tiny_study("refused", {{"/fluid/artificial_viscosity", {0.02}}}));
+  const long long id =
+      submit_study(c, tiny_study("refused", {{"/fluid/artificial_viscosity", {0.02}}}));
   ASSERT_GT(id, 0) << server.log();
   const json claim_body = {{"worker", "test"}, {"wait_s", 10}};
   // A wrong token: 401, nothing handed out.
@@ -170,7 +161,7 @@ TEST(ServerWorkers, AWrongTokenOrAForeignTrialIsRefusedAndChangesNothing) {
   const auto refused = wrong.Post("/api/workers/claim", claim_body.dump(), "application/json");
   ASSERT_TRUE(refused);
   EXPECT_EQ(refused->status, 401);
-  EXPECT_EQ(count(db, "status = 'running'"), "0");
+  EXPECT_EQ(count_trials(db, "status = 'running'"), "0");
   // The right token: this test is the worker and holds the one trial.
   const auto claimed = c.Post("/api/workers/claim", claim_body.dump(), "application/json");
   ASSERT_TRUE(claimed);
@@ -179,7 +170,7 @@ TEST(ServerWorkers, AWrongTokenOrAForeignTrialIsRefusedAndChangesNothing) {
   const long long trial = given.at("trial").get<long long>();
   const std::string lease = given.at("lease").get<std::string>();
   EXPECT_EQ(given.at("scene").at("fluid").at("artificial_viscosity"), 0.02);
-  EXPECT_EQ(count(db, "status = 'running'"), "1");
+  EXPECT_EQ(count_trials(db, "status = 'running'"), "1");
   const std::string before = store_fingerprint(db);
   const json outcome = {{"status", "complete"},  {"reason", ""},
                         {"wall_s", 0.5},         {"metrics", {{"fx_max", 12.5}}},
@@ -228,7 +219,7 @@ TEST(ServerWorkers, ASignalledWorkerHandsItsTrialBackAtOnce) {
   httplib::Client c = server.client();
   c.set_bearer_token_auth("s3cret-workers");
   const long long id =
-      submit(c, tiny_study("signal", {{"/fluid/artificial_viscosity", {0.02}}}, 0.04));
+      submit_study(c, tiny_study("signal", {{"/fluid/artificial_viscosity", {0.02}}}, 0.04));
   ASSERT_GT(id, 0) << server.log();
   WorkerProcess first(server.port(), token, dir / "first.log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
@@ -245,7 +236,7 @@ TEST(ServerWorkers, ASignalledWorkerHandsItsTrialBackAtOnce) {
   EXPECT_EQ(wait_for_status(c, id, "complete", 30)["status"], "complete") << server.log();
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count(),
             30.0);
-  EXPECT_EQ(count(db, "attempts = 2 AND status = 'complete'"), "1");
+  EXPECT_EQ(count_trials(db, "attempts = 2 AND status = 'complete'"), "1");
 }
 
 TEST(ServerWorkers, AServerWithoutRemoteSlotsOrTokenTakesNoWorkers) {
