@@ -1,4 +1,4 @@
-// `shelter optimize STUDY.json --db FILE [--threads N] [--quiet]`
+// `shelter optimize STUDY.json --db FILE [--jobs N] [--threads N] [--quiet]`, also under mpirun
 #include <algorithm>
 #include <atomic>
 #include <csignal>
@@ -26,6 +26,7 @@ struct OptimizeArgs {
   std::string study;
   std::string db;
   int threads = 0;
+  int jobs = 1;
   bool quiet = false;
   bool estimate = false;
 };
@@ -72,7 +73,7 @@ double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& mo
   return total;
 }
 
-int optimize(const OptimizeArgs& a) {
+int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
   ResolvedOptimizeStudy study;
   try {
     const auto loader = study_scene_loader(a.study);
@@ -87,8 +88,15 @@ int optimize(const OptimizeArgs& a) {
     std::fprintf(stderr, "error: --threads: must be >= 1 (0 = all cores)\n");
     return kExitBadInput;
   }
+  if (a.jobs < 1) {
+    std::fprintf(stderr, "error: --jobs: must be >= 1\n");
+    return kExitBadInput;
+  }
+  // Side by side, the cores are shared out unless --threads says otherwise.
+  const int threads =
+      a.threads > 0 ? a.threads : std::max(1, resolve_threads(0) / std::max(1, a.jobs));
   if (a.estimate) {
-    optimize_estimate(study, cost_model_for(a.db), resolve_threads(a.threads), true);
+    optimize_estimate(study, cost_model_for(a.db), threads, true);
     return kExitOk;
   }
   if (a.db.empty()) {
@@ -105,18 +113,27 @@ int optimize(const OptimizeArgs& a) {
     ProgressBar bar(interactive);
     // the model's ETA until the first evaluation has run and its own rate is known
     bar.set_predicted_s(
-        optimize_estimate(study, cost_model_for(a.db), resolve_threads(a.threads), false));
+        optimize_estimate(study, cost_model_for(a.db), threads, false));
     if (!a.quiet)
       bar.update(0.0, 0.0, "starting: the ETA is the cost model's until an evaluation ends");
     OptimizeRunOptions options;
-    options.threads = a.threads;
+    options.threads = threads;
+    options.jobs = a.jobs;
     options.cancel = &g_stop;
+    std::string where = std::to_string(a.jobs) + " at once";
+    if (RemoteRunners* ranks = cluster.runners(threads)) {  // under mpirun
+      options.remote = ranks;
+      options.jobs = cluster.worker_ranks();
+      where = "on " + std::to_string(options.jobs) + " rank(s)";
+    }
     options.on_open = [&](std::int64_t id, bool created) {
       study_id = static_cast<long long>(id);
-      std::printf("study %lld %s (%s): %s, %zu run(s) of at most %d evaluations, refine %d\n",
-                  static_cast<long long>(id), spec.name.c_str(), created ? "new" : "resumed",
-                  spec.algorithm.c_str(), spec.combinations(),
-                  spec.variables.empty() ? 1 : spec.max_evals, spec.refine_best);
+      std::printf(
+          "study %lld %s (%s): %s, %zu run(s) of at most %d evaluations, refine %d; "
+          "evaluations %s, %d thread(s) each\n",
+          static_cast<long long>(id), spec.name.c_str(), created ? "new" : "resumed",
+          spec.algorithm.c_str(), spec.combinations(), spec.variables.empty() ? 1 : spec.max_evals,
+          spec.refine_best, where.c_str(), threads);
       std::fflush(stdout);
     };
     options.on_evaluation = [&](const Evaluation& e, const OptimizeProgress& p) {
@@ -135,6 +152,9 @@ int optimize(const OptimizeArgs& a) {
     const OptimizeRun run = run_optimize_study(writer, study, options);
     bar.done();
     print_report(run.report, spec, static_cast<long long>(run.study_id), run.replayed);
+    if (run.runner_lost > 0)
+      std::printf("%d evaluation(s) lost with their rank and run again on another\n",
+                  run.runner_lost);
     return run.report.status == "cancelled" ? kExitCancelled : kExitOk;
   } catch (const std::exception& e) {
     if (study_id == 0) {
@@ -158,19 +178,15 @@ Runner add_optimize_command(CLI::App& app, MpiCluster& cluster) {
   cmd->add_flag("--estimate", args->estimate,
                 "Print the predicted wall time and memory (calibrated by the runs in --db when "
                 "given); nothing stored or run");
-  cmd->add_option("--threads", args->threads, "OpenMP threads per simulation (0 = all cores)");
+  cmd->add_option("--jobs", args->jobs,
+                  "Evaluations run at once: the combinations' NLopt runs and the refined designs "
+                  "side by side (the answer does not depend on it; under mpirun, the ranks)");
+  cmd->add_option("--threads", args->threads,
+                  "OpenMP threads per simulation (0 = the cores shared out over --jobs)");
   cmd->add_flag("--quiet", args->quiet, "No per-evaluation lines or progress bar");
   return [args, cmd, &cluster]() -> int {
     if (!*cmd) return -1;
-    if (cluster.worker_ranks() > 0) {  // refused before anything is read or stored
-      std::fprintf(stderr,
-                   "error: optimize: does not run under mpirun yet (its evaluations would run "
-                   "one at a time on rank 0 while %d rank(s) idle); run `shelter optimize` "
-                   "without mpirun, or spread a grid with `mpirun shelter sweep`\n",
-                   cluster.worker_ranks());
-      return kExitBadInput;
-    }
-    return optimize(*args);
+    return optimize(*args, cluster);
   };
 }
 

@@ -91,7 +91,7 @@ bool run_handed_out(ServerLink& link, const nlohmann::json& claim, int threads) 
   bool cancelled = false;
   TrialOutcome outcome;
   std::thread run([&] {
-    outcome = trial_outcome(trial.scene, threads, &cancel, cancelled);
+    outcome = trial_outcome(trial, threads, &cancel, cancelled);
     done = true;
   });
   bool taken_back = false;

@@ -367,7 +367,7 @@ int MpiCluster::rank_worker_main() {
           done = false;
           running = true;
           run = std::thread([&, t, threads] {
-            outcome = trial_outcome(t.scene, threads, &cancel, cancelled);
+            outcome = trial_outcome(t, threads, &cancel, cancelled);
             done = true;
           });
         } catch (const std::exception& e) {

@@ -19,6 +19,7 @@ add_library(shelter_optimizer
   nlopt_names.cpp
   design_score.cpp
   optimize_loop.cpp
+  evaluation_rounds.cpp
   running_max.cpp
   guarded_run.cpp
   optimize_store.cpp

@@ -12,6 +12,7 @@ namespace shelter {
 
 /// One design to evaluate.
 struct EvaluationRequest {
+  int trial = 0;                      ///< trial number in the study, given by the loop's rounds
   nlohmann::json params;              ///< {pointer: value}, continuous and discrete
   std::string phase = "search";       ///< "search" or "refine" (its fidelity)
   int run = 0;                        ///< discrete combination (NLopt run) it belongs to

@@ -6,16 +6,11 @@
 #include <optional>
 #include <string>
 
+#include "prune_rule.h"
 #include "run/run_result.h"
 #include "scene/scene.h"
 
 namespace shelter {
-
-/// Stop the run once the certain part of `metric`'s maximum exceeds `above`.
-struct PruneRule {
-  std::string metric;  ///< a prunable metric (running_max.h)
-  double above = 0;    ///< the threshold
-};
 
 /// How a watched run ended.
 struct GuardedRun {

@@ -6,8 +6,10 @@
 #include <exception>
 #include <nlopt.hpp>
 #include <set>
+#include <thread>
 
 #include "design_score.h"
+#include "evaluation_rounds.h"
 #include "nlopt_names.h"
 #include "scene/scene_error.h"
 
@@ -64,9 +66,11 @@ std::string describe(const json& params) {
 }
 
 /// Why the loop stops early.
-enum class Stop { None, Cancelled, OutOfTime };
+enum class Stop { None, Cancelled, OutOfTime, Failed };
 
-/// The state of one study's optimisation.
+/// The state of one study's optimisation. Its runs (one per combination) go side by side in
+/// EvaluationRounds; everything below that reads or changes the shared state runs in the
+/// rounds' open and close steps, under their lock, in run order.
 class Loop {
  public:
   Loop(const OptimizeSpec& spec, DesignEvaluator& ev, const OptimizeOptions& options)
@@ -75,75 +79,176 @@ class Loop {
     progress_.planned = static_cast<int>(spec.combinations()) * per_run + spec.refine_best;
   }
 
-  /// Evaluates a design (search or refine) and scores it; sets stop_ when it must end.
-  const Evaluation& evaluate(const json& params, const std::string& phase, int run) {
-    EvaluationRequest req;
-    req.params = params;
-    req.phase = phase;
-    req.run = run;
-    try {
-      req.design_metrics = ev_.design_metrics(params);
-      req.skip_reason = violated_design_constraint(spec_.constraints, req.design_metrics);
-    } catch (const InputError&) {
-      // Not a valid scene: the evaluator stores it as failed and says why.
+  /// Runs every combination side by side, then the refinement.
+  void run_all(const std::vector<double>& initial) {
+    const int combos = static_cast<int>(spec_.combinations());
+    report_.runs.resize(combos);
+    EvaluationRounds rounds(combos, parallel(), ev_, hooks());
+    std::vector<std::thread> threads;
+    std::vector<std::exception_ptr> errors(combos);
+    for (int run = 0; run < combos; ++run)
+      threads.emplace_back([this, run, &rounds, &initial, &errors] {
+        try {
+          nlopt_run(rounds, run, initial);
+        } catch (...) {  // not the evaluator's (the rounds carry that): ours, or NLopt's
+          errors[run] = std::current_exception();
+        }
+        rounds.leave();
+      });
+    for (auto& t : threads) t.join();
+    for (const auto& e : errors)
+      if (e && !failure_) failure_ = e;
+    for (int run = 0; run < combos; ++run) summarise(run);
+    if (stop_ == Stop::None) refine();
+  }
+
+  /// Rethrows what an evaluator threw (a store error), after every run has ended.
+  void rethrow_failure() const {
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+ private:
+  int parallel() const { return std::max(1, options_.parallel); }
+
+  EvaluationRounds::Hooks hooks() {
+    return {[this](const std::vector<RoundAsk*>& asks) { open_round(asks); },
+            [this](const std::vector<RoundAsk*>& asks) { close_round(asks); },
+            [this](RoundAsk& a) { prune_live(a); },
+            [this](RoundAsk& a) { track_live(a); }};
+  }
+
+  /// Without continuous variables no NLopt run reads a value, so pruning cannot change the
+  /// answer: each combination is pruned against the best finished before it starts (with one
+  /// job at a time, every one before it, as the combinations are started in order).
+  void prune_live(RoundAsk& a) {
+    EvaluationRequest& req = a.request;
+    if (spec_.variables.empty() && spec_.prune_factor && req.phase == "search" && live_best_ &&
+        *live_best_ > 0)
+      req.prune_above = *spec_.prune_factor * *live_best_;
+  }
+
+  void track_live(const RoundAsk& a) {
+    if (a.request.phase != "search" || a.result.status != "complete") return;
+    std::map<std::string, double> metrics = a.result.metrics;
+    for (const auto& [k, v] : a.request.design_metrics) metrics.emplace(k, v);
+    const auto objective = objective_value(spec_.objective, metrics);
+    if (!objective) return;
+    for (const auto& c : spec_.constraints) {
+      const auto g = constraint_value(c, metrics);
+      if (!g || *g > 0) return;
     }
-    if (spec_.prune_factor && phase == "search" && best_search() && *best_search() > 0)
-      req.prune_above = *spec_.prune_factor * *best_search();
-    Evaluation e = ev_.evaluate(req);
-    if (e.status == "cancelled") {  // by the cancel flag, else by the max_wall_s deadline
-      stop_ = options_.cancel && options_.cancel->load() ? Stop::Cancelled : Stop::OutOfTime;
-      throw nlopt::forced_stop();
+    if (!live_best_ || *objective < *live_best_) live_best_ = *objective;
+  }
+
+  /// Numbers the round's requests and completes them: design metrics and constraints, and the
+  /// pruning threshold from the best feasible value of the rounds before.
+  void open_round(const std::vector<RoundAsk*>& asks) {
+    check_stop_flags();
+    for (RoundAsk* a : asks) {
+      if (stop_ != Stop::None) {
+        a->stop = true;
+        continue;
+      }
+      EvaluationRequest& req = a->request;
+      req.trial = next_trial_++;
+      try {
+        req.design_metrics = ev_.design_metrics(req.params);
+        req.skip_reason = violated_design_constraint(spec_.constraints, req.design_metrics);
+      } catch (const InputError&) {
+        // Not a valid scene: the evaluator stores it as failed and says why.
+      }
+      if (spec_.prune_factor && req.phase == "search" && best_search() && *best_search() > 0)
+        req.prune_above = *spec_.prune_factor * *best_search();
     }
+  }
+
+  /// Scores and records the round's evaluations in run order; a cancelled evaluation (by the
+  /// cancel flag, else by the max_wall_s deadline) or an evaluator's error stops every run.
+  void close_round(const std::vector<RoundAsk*>& asks) {
+    for (RoundAsk* a : asks) {
+      if (a->error) {
+        if (!failure_) failure_ = a->error;
+        stop_ = Stop::Failed;
+      } else if (a->result.status == "cancelled") {
+        if (stop_ == Stop::None)
+          stop_ = options_.cancel && options_.cancel->load() ? Stop::Cancelled : Stop::OutOfTime;
+      } else {
+        a->result = record(a->request, a->result);
+      }
+    }
+    for (RoundAsk* a : asks)
+      a->stop = stop_ != Stop::None || a->error || a->result.status == "cancelled";
+  }
+
+  /// Scores an evaluation, stores the judgement and appends it to the report.
+  Evaluation record(const EvaluationRequest& req, Evaluation e) {
     for (const auto& [k, v] : req.design_metrics) e.metrics.emplace(k, v);
     score(e);
     ev_.judged(e);
     report_.evaluations.push_back(e);
     const int index = static_cast<int>(report_.evaluations.size()) - 1;
-    if (e.feasible && phase == "search" &&
+    if (e.feasible && e.phase == "search" &&
         (report_.best_search < 0 ||
          e.objective < report_.evaluations[report_.best_search].objective))
       report_.best_search = index;
     progress_.evaluations = index + 1;
     progress_.best_feasible = best_search();
     progress_.elapsed_s = elapsed();
-    if (options_.on_evaluation) options_.on_evaluation(report_.evaluations.back(), progress_);
-    return report_.evaluations.back();
+    if (options_.on_evaluation) options_.on_evaluation(e, progress_);
+    return e;
   }
 
-  /// Throws nlopt::forced_stop when cancelled or past max_wall_s.
-  void check_stop() {
+  /// Asks the rounds for one evaluation of run `run`; throws nlopt::forced_stop when the study
+  /// must end.
+  Evaluation evaluate(EvaluationRounds& rounds, const json& params, const std::string& phase,
+                      int run, int order) {
+    RoundAsk a;
+    a.order = order;
+    a.request.params = params;
+    a.request.phase = phase;
+    a.request.run = run;
+    rounds.ask(a);
+    if (a.stop) throw nlopt::forced_stop();
+    return a.result;
+  }
+
+  /// Sets stop_ when cancelled or past max_wall_s (with the rounds' lock held).
+  void check_stop_flags() {
+    if (stop_ != Stop::None) return;
     if (options_.cancel && options_.cancel->load()) stop_ = Stop::Cancelled;
     if (spec_.max_wall_s && elapsed() >= *spec_.max_wall_s) stop_ = Stop::OutOfTime;
-    if (stop_ != Stop::None) throw nlopt::forced_stop();
   }
 
   /// One NLopt run over the continuous variables for the choices of combination `run`.
-  void nlopt_run(int run, const std::vector<double>& initial) {
-    RunSummary summary;
+  void nlopt_run(EvaluationRounds& rounds, int run, const std::vector<double>& initial) {
+    RunSummary& summary = report_.runs[run];
     summary.choice = combination(spec_, static_cast<std::size_t>(run));
-    const std::size_t first = report_.evaluations.size();
     if (spec_.variables.empty()) {
       try {
-        check_stop();
-        evaluate(summary.choice, "search", run);
+        evaluate(rounds, summary.choice, "search", run, run);
         summary.result = "evaluated (no continuous variables)";
       } catch (const nlopt::forced_stop&) {
         summary.result = stop_words();
       }
     } else {
-      summary.result = optimise(run, summary.choice, initial);
+      summary.result = optimise(rounds, run, summary.choice, initial);
     }
-    summary.evaluations = static_cast<int>(report_.evaluations.size() - first);
-    for (std::size_t i = first; i < report_.evaluations.size(); ++i) {
+  }
+
+  /// The run's evaluation count and best feasible evaluation, from the report.
+  void summarise(int run) {
+    RunSummary& summary = report_.runs[run];
+    for (std::size_t i = 0; i < report_.evaluations.size(); ++i) {
       const Evaluation& e = report_.evaluations[i];
+      if (e.run != run || e.phase != "search") continue;
+      ++summary.evaluations;
       if (e.feasible &&
           (summary.best < 0 || e.objective < report_.evaluations[summary.best].objective))
         summary.best = static_cast<int>(i);
     }
-    report_.runs.push_back(summary);
   }
 
-  /// Re-runs the best distinct feasible search designs at the refine fidelity.
+  /// Re-runs the best distinct feasible search designs at the refine fidelity, side by side.
   void refine() {
     std::vector<int> order;
     for (int i = 0; i < static_cast<int>(report_.evaluations.size()); ++i)
@@ -158,19 +263,25 @@ class Loop {
       if (static_cast<int>(chosen.size()) < spec_.refine_best &&
           seen.insert(report_.evaluations[i].params.dump()).second)
         chosen.push_back(i);
-    for (int i : chosen) {
-      const json params = report_.evaluations[i].params;
-      const int run = report_.evaluations[i].run;
-      try {
-        check_stop();
-        evaluate(params, "refine", run);
-        report_.refined.push_back(static_cast<int>(report_.evaluations.size()) - 1);
-      } catch (const nlopt::forced_stop&) {
-        return;
-      }
-    }
+    if (chosen.empty()) return;
+    std::vector<std::pair<json, int>> designs;  // copied: the report grows meanwhile
+    for (int i : chosen) designs.emplace_back(report_.evaluations[i].params, report_.evaluations[i].run);
+    EvaluationRounds rounds(static_cast<int>(designs.size()), parallel(), ev_, hooks());
+    std::vector<std::thread> threads;
+    for (int k = 0; k < static_cast<int>(designs.size()); ++k)
+      threads.emplace_back([this, k, &rounds, &designs] {
+        try {
+          evaluate(rounds, designs[k].first, "refine", designs[k].second, k);
+        } catch (const nlopt::forced_stop&) {
+        }
+        rounds.leave();
+      });
+    for (auto& t : threads) t.join();
+    for (int i = 0; i < static_cast<int>(report_.evaluations.size()); ++i)
+      if (report_.evaluations[i].phase == "refine") report_.refined.push_back(i);
   }
 
+ public:
   OptimizeReport finish() {
     for (int i : report_.refined)
       if (report_.evaluations[i].feasible &&
@@ -197,8 +308,6 @@ class Loop {
     return report_;
   }
 
-  bool stopped() const { return stop_ != Stop::None; }
-
  private:
   std::optional<double> best_search() const {
     if (report_.best_search < 0) return std::nullopt;
@@ -208,6 +317,7 @@ class Loop {
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
 
   std::string stop_words() const {
+    if (stop_ == Stop::Failed) return "stopped: an evaluation failed (NLopt forced stop)";
     return stop_ == Stop::Cancelled ? "stopped: cancelled (NLopt forced stop)"
                                     : "stopped: max_wall_s reached (NLopt forced stop)";
   }
@@ -263,7 +373,8 @@ class Loop {
     }
   }
 
-  std::string optimise(int run, const json& choice, const std::vector<double>& initial) {
+  std::string optimise(EvaluationRounds& rounds, int run, const json& choice,
+                       const std::vector<double>& initial) {
     const unsigned n = static_cast<unsigned>(spec_.variables.size());
     nlopt::srand(spec_.seed);
     nlopt::opt opt = make_nlopt(spec_.algorithm, n, !spec_.constraints.empty(), spec_.xtol_rel);
@@ -274,7 +385,7 @@ class Loop {
     if (spec_.algorithm.rfind("GN_", 0) != 0)
       opt.set_xtol_abs(std::vector<double>(n, spec_.xtol_rel));
     std::vector<double> u = unit_start(spec_, initial);
-    std::exception_ptr failure;  // an evaluator error, carried through NLopt's C callback
+    std::exception_ptr failure;  // an error of ours, carried through NLopt's C callback
     struct Memo {  // the point last evaluated: NLopt asks for its constraints separately
       std::function<void(const std::vector<double>&)> evaluate;
       std::vector<double> u, constraints;
@@ -283,10 +394,8 @@ class Loop {
     } memo;
     memo.evaluate = [&](const std::vector<double>& x) {
       if (memo.valid && x == memo.u) return;
-      check_stop();
-      const json params = design_at(spec_, choice, x);
       try {
-        const Evaluation& e = evaluate(params, "search", run);
+        const Evaluation e = evaluate(rounds, design_at(spec_, choice, x), "search", run, run);
         memo.objective = e.objective;
         memo.constraints = e.constraints;
       } catch (const nlopt::forced_stop&) {
@@ -345,6 +454,9 @@ class Loop {
   Stop stop_ = Stop::None;
   double max_seen_ = 0;
   Clock::time_point start_ = Clock::now();
+  int next_trial_ = 0;          // the next trial number (rounds' open step)
+  std::optional<double> live_best_;  // best feasible search objective evaluated so far
+  std::exception_ptr failure_;  // the first error thrown, rethrown once every run has ended
 };
 
 }  // namespace
@@ -368,9 +480,8 @@ json initial_design(const OptimizeSpec& spec, const std::vector<double>& initial
 OptimizeReport run_optimization(const OptimizeSpec& spec, const std::vector<double>& initial,
                                 DesignEvaluator& evaluator, const OptimizeOptions& options) {
   Loop loop(spec, evaluator, options);
-  const int combos = static_cast<int>(spec.combinations());
-  for (int run = 0; run < combos && !loop.stopped(); ++run) loop.nlopt_run(run, initial);
-  if (!loop.stopped()) loop.refine();
+  loop.run_all(initial);
+  loop.rethrow_failure();
   return loop.finish();
 }
 

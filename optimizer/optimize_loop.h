@@ -1,8 +1,9 @@
 #pragma once
 /// The optimisation loop (issue 6): one NLopt run per combination of discrete choices over the
-/// continuous variables (scaled to [0, 1]), design constraints checked before a simulation,
-/// penalised values for designs that did not give a result, pruning against the best feasible
-/// value, then the best designs re-run at the refine fidelity.
+/// continuous variables (scaled to [0, 1]), the runs side by side in rounds (issue 17), design
+/// constraints checked before a simulation, penalised values for designs that did not give a
+/// result, pruning against the best feasible value of the rounds before, then the best designs
+/// re-run at the refine fidelity, side by side.
 #include <atomic>
 #include <functional>
 #include <optional>
@@ -25,7 +26,10 @@ struct OptimizeProgress {
 /// How the loop is driven.
 struct OptimizeOptions {
   const std::atomic<bool>* cancel = nullptr;  ///< set to stop (forced stop), trials cancelled
-  /// Called after each evaluation, in order.
+  /// Evaluations run at once. The runs go in rounds (evaluation_rounds.h), so the trials, their
+  /// numbers and the answer are the same for any value.
+  int parallel = 1;
+  /// Called after each evaluation, in order, from the thread that closes its round.
   std::function<void(const Evaluation&, const OptimizeProgress&)> on_evaluation;
 };
 

@@ -1,5 +1,6 @@
 #include "optimize_runner.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "design_score.h"
@@ -80,6 +81,7 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
   config.prune_metric = spec.prune_factor ? spec.single_metric() : "";
   config.threads = options.threads;
   config.cancel = options.cancel;
+  config.remote = options.remote;
   if (spec.max_wall_s)
     config.deadline = std::chrono::steady_clock::now() +
                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -90,6 +92,7 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
   DesignEvaluator& evaluator = wrapped ? *wrapped : simulation;
   OptimizeOptions loop_options;
   loop_options.cancel = options.cancel;
+  loop_options.parallel = std::max(1, options.jobs);
   loop_options.on_evaluation = options.on_evaluation;
   try {
     LeaseKeeper keeper(writer, run.study_id, {owner, options.lease_s, options.lease_s / 4});
@@ -108,6 +111,7 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
     throw StudyFailedError(message);
   }
   run.replayed = simulation.replayed();
+  run.runner_lost = simulation.runner_lost();
   with_optimize(writer, [&](StudyStore&, OptimizeStore& o) {
     o.set_status(run.study_id, run.report.status, run.report.status_text,
                  optimize_report_json(run.report, spec));

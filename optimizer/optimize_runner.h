@@ -11,6 +11,7 @@
 
 #include "optimize_loop.h"
 #include "optimize_study.h"
+#include "remote_runners.h"
 #include "store_writer.h"
 
 namespace shelter {
@@ -18,6 +19,11 @@ namespace shelter {
 /// How an optimisation study is run.
 struct OptimizeRunOptions {
   int threads = 0;                            ///< OpenMP threads per simulation (0 = all)
+  /// Evaluations run at once (the runs of the combinations and the refined designs side by
+  /// side); the trials and the answer do not depend on it (evaluation_rounds.h).
+  int jobs = 1;
+  /// Optional: simulate on these remote runners (`jobs` is then how many may be out at once).
+  RemoteRunners* remote = nullptr;
   const std::atomic<bool>* cancel = nullptr;  ///< set to stop (the study ends cancelled)
   double lease_s = 30;                        ///< lease of a running trial (s)
   /// Optional: wraps the simulation evaluator (tests put a named test double around it).
@@ -33,6 +39,7 @@ struct OptimizeRun {
   std::int64_t study_id = 0;  ///< the study's row id
   bool created = false;       ///< new (false: resumed or run again)
   int replayed = 0;           ///< trials answered from this study's earlier runs
+  int runner_lost = 0;        ///< trials whose remote runner was lost, run again on another
   OptimizeReport report;      ///< the loop's report
 };
 

@@ -1,9 +1,13 @@
 #include "simulation_evaluator.h"
 
+#include <condition_variable>
+#include <thread>
+
 #include "core/hull_geometry.h"
 #include "guarded_run.h"
 #include "lease_keeper.h"
 #include "sweep_runner.h"
+#include "trial_wire.h"
 
 namespace shelter {
 
@@ -14,6 +18,41 @@ namespace {
 bool final_status(const std::string& s) {
   return s == "complete" || s == "unstable" || s == "failed" || s == "pruned";
 }
+
+/// A flag for a remote run, which sees only a flag: set once `cancel` is set or `deadline`
+/// passes, looked at every 50 ms on its own thread.
+class StopFlag {
+ public:
+  StopFlag(const std::atomic<bool>* cancel,
+           std::optional<std::chrono::steady_clock::time_point> deadline)
+      : watch_([this, cancel, deadline] {
+          std::unique_lock lock(mutex_);
+          while (!done_) {
+            if ((cancel && cancel->load()) ||
+                (deadline && std::chrono::steady_clock::now() >= *deadline))
+              flag_ = true;
+            wake_.wait_for(lock, std::chrono::milliseconds(50));
+          }
+        }) {}
+  StopFlag(const StopFlag&) = delete;
+  StopFlag& operator=(const StopFlag&) = delete;
+  ~StopFlag() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    watch_.join();
+  }
+  const std::atomic<bool>* flag() const { return &flag_; }
+
+ private:
+  std::atomic<bool> flag_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool done_ = false;
+  std::thread watch_;  // last: started once the rest is built
+};
 
 }  // namespace
 
@@ -52,9 +91,62 @@ void SimulationEvaluator::finish(std::int64_t id, const TrialOutcome& outcome, i
                          "stored (trials.lease_lost counts it)");
 }
 
+void SimulationEvaluator::remember(int number, std::int64_t id) {
+  std::lock_guard lock(ids_mutex_);
+  trial_ids_[number] = id;
+}
+
+std::optional<TrialOutcome> SimulationEvaluator::simulate(const ClaimedTrial& trial,
+                                                          const Scene& scene) {
+  if (config_.remote) return simulate_remote(trial);
+  const GuardedRun run =
+      run_guarded(scene, config_.threads, config_.cancel, config_.deadline, trial.prune);
+  if (run.cancelled) return std::nullopt;
+  TrialOutcome outcome = outcome_from_result(run.result, scene);
+  if (run.pruned) {
+    outcome.status = "pruned";
+    outcome.metrics = {{pruned_bound_metric(trial.prune->metric), run.bound}};
+  }
+  return outcome;
+}
+
+std::optional<TrialOutcome> SimulationEvaluator::simulate_remote(const ClaimedTrial& trial) {
+  StopFlag stop(config_.cancel, config_.deadline);
+  for (;;) {
+    const int runner = config_.remote->reserve([&] { return stop.flag()->load(); });
+    if (runner < 0) {
+      if (stop.flag()->load()) return std::nullopt;
+      throw RunnersGoneError("trial " + std::to_string(trial.number) + " of study " +
+                             std::to_string(config_.study_id) +
+                             ": no remote runner is left to run it; run the study again to "
+                             "resume (its finished trials are replayed)");
+    }
+    TrialOutcome outcome;
+    std::string why;
+    switch (config_.remote->run(runner, trial, stop.flag(), outcome, why)) {
+      case RemoteEnd::Done:
+        return accepted_remote_outcome(trial, std::move(outcome));
+      case RemoteEnd::Cancelled:
+        return std::nullopt;
+      case RemoteEnd::Lost:
+        break;
+    }
+    // The runner died with it: the trial counts a new attempt (as a sweep's does) and runs on
+    // the next free runner, still under this process's lease.
+    ++runner_lost_;
+    const bool again = store([&](StudyStore& s, OptimizeStore& o) {
+      s.release(trial.id, config_.owner, "queued", "runner lost: " + why);
+      return o.restart_trial(trial.id, config_.owner, lease_clock_now(), config_.lease_s);
+    });
+    if (!again)
+      throw LeaseLostError("trial " + std::to_string(trial.number) +
+                           ": lease lost while its runner was replaced");
+  }
+}
+
 Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
   Evaluation e;
-  e.trial = next_number_++;
+  e.trial = req.trial;
   e.params = req.params;
   e.phase = req.phase;
   e.run = req.run;
@@ -73,7 +165,7 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
     t.scene_hash = sha256_hex(t.scene.dump());
   }
   e.fidelity_dp = t.fidelity_dp;
-  const std::string prune_key = config_.prune_metric + "_so_far";
+  const std::string prune_key = pruned_bound_metric(config_.prune_metric);
   auto from_stored = [&](const StoredTrial& s, bool cached) {
     e.status = s.status;
     e.reason = s.reason;
@@ -92,11 +184,11 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
       store([&](StudyStore&, OptimizeStore& o) { return o.trial(config_.study_id, e.trial); });
   if (old && old->scene_hash == t.scene_hash && final_status(old->status)) {
     ++replayed_;
-    trial_ids_[e.trial] = old->id;
+    remember(e.trial, old->id);
     return from_stored(*old, false);
   }
   const std::int64_t id = open_trial(t, old);
-  trial_ids_[e.trial] = id;
+  remember(e.trial, id);
   TrialOutcome outcome;
   if (!invalid.empty() || !req.skip_reason.empty()) {
     outcome.status = invalid.empty() ? "pruned" : "failed";
@@ -114,12 +206,11 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
       throw LeaseLostError("trial " + std::to_string(e.trial) + ": lease lost before its copy");
     return from_stored(stored(), true);
   }
-  std::optional<PruneRule> rule;
+  ClaimedTrial claimed{id, e.trial, req.params, t.scene, t.scene_hash, false, std::nullopt};
   if (!config_.prune_metric.empty() && req.prune_above)
-    rule = PruneRule{config_.prune_metric, *req.prune_above};
-  const GuardedRun run =
-      run_guarded(*scene, config_.threads, config_.cancel, config_.deadline, rule);
-  if (run.cancelled) {
+    claimed.prune = PruneRule{config_.prune_metric, *req.prune_above};
+  std::optional<TrialOutcome> ran = simulate(claimed, *scene);
+  if (!ran) {
     store([&](StudyStore& s, OptimizeStore&) {
       s.release(id, config_.owner, "cancelled", "optimisation stopped during the run");
       return 0;
@@ -127,11 +218,11 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
     e.status = "cancelled";
     return e;
   }
-  outcome = outcome_from_result(run.result, *scene);
-  if (run.pruned) {
-    outcome.status = "pruned";
+  outcome = std::move(*ran);
+  if (outcome.status == "pruned") {  // the design's own metrics with the bound it reached
+    const double bound = outcome.metrics.at(prune_key);
     outcome.metrics = req.design_metrics;
-    outcome.metrics[prune_key] = run.bound;
+    outcome.metrics[prune_key] = bound;
   }
   finish(id, outcome, e.trial);
   e.simulated = true;
@@ -139,10 +230,15 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
 }
 
 void SimulationEvaluator::judged(const Evaluation& e) {
-  const auto it = trial_ids_.find(e.trial);
-  if (it == trial_ids_.end()) return;
+  std::int64_t id = 0;
+  {
+    std::lock_guard lock(ids_mutex_);
+    const auto it = trial_ids_.find(e.trial);
+    if (it == trial_ids_.end()) return;
+    id = it->second;
+  }
   store([&](StudyStore&, OptimizeStore& o) {
-    o.judge(it->second, e.objective, e.feasible);
+    o.judge(id, e.objective, e.feasible);
     return 0;
   });
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "prune_rule.h"
 #include "sqlite_db.h"
 #include "study_points.h"
 
@@ -63,6 +64,9 @@ struct ClaimedTrial {
   nlohmann::json scene;    ///< the resolved scene
   std::string scene_hash;  ///< sha256 of the scene
   bool cached = false;     ///< already completed from a stored result of the same scene
+  /// An optimisation's search trial sent to a remote runner: stop the run under this rule and
+  /// report it "pruned" with its bound (pruned_bound_metric). Never set for a sweep's trial.
+  std::optional<PruneRule> prune;
 };
 
 /// What a finished run leaves in the store.

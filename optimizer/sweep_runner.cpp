@@ -6,11 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "guarded_run.h"
 #include "io/run_output.h"
 #include "lease_keeper.h"
 #include "lease_owner.h"
 #include "run/simulation.h"
 #include "scene/scene_json.h"
+#include "trial_wire.h"
 
 namespace shelter {
 
@@ -91,11 +93,12 @@ TrialOutcome run_claimed(Coordinator& c, const ClaimedTrial& trial, Reservation&
                          bool& cancelled, bool& lost, std::string& why) {
   cancelled = lost = false;
   if (!c.options.remote)
-    return trial_outcome(trial.scene, c.options.threads_per_job, c.options.cancel, cancelled);
+    return trial_outcome(trial, c.options.threads_per_job, c.options.cancel, cancelled);
   TrialOutcome outcome;
   const int runner = reserved.hand_over();
   switch (c.options.remote->run(runner, trial, c.options.cancel, outcome, why)) {
     case RemoteEnd::Done:
+      outcome = accepted_remote_outcome(trial, std::move(outcome));
       break;
     case RemoteEnd::Cancelled:
       cancelled = true;
@@ -221,12 +224,22 @@ TrialOutcome outcome_from_result(const RunResult& r, const Scene& scene) {
   return o;
 }
 
-TrialOutcome trial_outcome(const nlohmann::json& scene_doc, int threads,
-                           const std::atomic<bool>* cancel, bool& cancelled) {
+TrialOutcome trial_outcome(const ClaimedTrial& trial, int threads, const std::atomic<bool>* cancel,
+                           bool& cancelled) {
   TrialOutcome o;
   cancelled = false;
   try {
-    const Scene scene = parse_scene(scene_doc, SceneLimits{1e300});
+    const Scene scene = parse_scene(trial.scene, SceneLimits{1e300});
+    if (trial.prune) {
+      const GuardedRun run = run_guarded(scene, threads, cancel, std::nullopt, trial.prune);
+      cancelled = run.cancelled;
+      o = outcome_from_result(run.result, scene);
+      if (run.pruned) {  // the partial series stays, as in a local optimisation
+        o.status = "pruned";
+        o.metrics = {{pruned_bound_metric(trial.prune->metric), run.bound}};
+      }
+      return o;
+    }
     RunOptions opt;
     opt.threads = threads;
     opt.cancel = cancel;

@@ -60,8 +60,10 @@ SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOpt
 /// The outcome a run result leaves in the store ("cancelled" when it was stopped).
 TrialOutcome outcome_from_result(const RunResult& r, const Scene& scene);
 
-/// The outcome a run result leaves in the store (status, reason, metrics, series, summary).
-TrialOutcome trial_outcome(const nlohmann::json& scene_doc, int threads,
-                           const std::atomic<bool>* cancel, bool& cancelled);
+/// Runs a trial's scene on `threads` threads and returns what it leaves in the store (status,
+/// reason, metrics, series, summary). With the trial's prune rule, a run stopped by it comes
+/// back "pruned" with its bound (pruned_bound_metric) and no series.
+TrialOutcome trial_outcome(const ClaimedTrial& trial, int threads, const std::atomic<bool>* cancel,
+                           bool& cancelled);
 
 }  // namespace shelter

@@ -34,11 +34,13 @@ double read_number(const json& v, const std::string& path) {
 }  // namespace
 
 json trial_to_wire(const ClaimedTrial& t) {
-  return {{"trial", t.id},
-          {"number", t.number},
-          {"params", t.params},
-          {"scene", t.scene},
-          {"scene_hash", t.scene_hash}};
+  json doc = {{"trial", t.id},
+              {"number", t.number},
+              {"params", t.params},
+              {"scene", t.scene},
+              {"scene_hash", t.scene_hash}};
+  if (t.prune) doc["prune"] = {{"metric", t.prune->metric}, {"above", t.prune->above}};
+  return doc;
 }
 
 ClaimedTrial trial_from_wire(const json& doc) {
@@ -55,6 +57,16 @@ ClaimedTrial trial_from_wire(const json& doc) {
   const json& hash = field(doc, "scene_hash", "/scene_hash");
   if (!hash.is_string()) refuse("/scene_hash", "must be a string");
   t.scene_hash = hash.get<std::string>();
+  if (doc.contains("prune")) {
+    const json& prune = doc["prune"];
+    const json& metric = field(prune, "metric", "/prune/metric");
+    if (!metric.is_string() || metric.get<std::string>().empty())
+      refuse("/prune/metric", "must be a metric name");
+    const json& above = field(prune, "above", "/prune/above");
+    if (!above.is_number() || !std::isfinite(above.get<double>()))
+      refuse("/prune/above", "must be a finite number");
+    t.prune = PruneRule{metric.get<std::string>(), above.get<double>()};
+  }
   return t;
 }
 
@@ -81,8 +93,10 @@ TrialOutcome outcome_from_wire(const json& doc) {
   const json& status = field(doc, "status", "/status");
   if (!status.is_string()) refuse("/status", "must be a string");
   o.status = status.get<std::string>();
-  if (o.status != "complete" && o.status != "unstable" && o.status != "failed")
-    refuse("/status", "must be \"complete\", \"unstable\" or \"failed\", not \"" + o.status + "\"");
+  if (o.status != "complete" && o.status != "unstable" && o.status != "failed" &&
+      o.status != "pruned")
+    refuse("/status", "must be \"complete\", \"unstable\", \"failed\" or \"pruned\", not \"" +
+                          o.status + "\"");
   const json& reason = field(doc, "reason", "/reason");
   if (!reason.is_string()) refuse("/reason", "must be a string");
   o.reason = reason.get<std::string>();
@@ -115,6 +129,26 @@ TrialOutcome outcome_from_wire(const json& doc) {
   if (!summary.is_null() && !summary.is_object()) refuse("/summary", "must be an object or null");
   if (summary.is_object()) o.summary_json = summary.dump();
   return o;
+}
+
+TrialOutcome accepted_remote_outcome(const ClaimedTrial& sent, TrialOutcome o) {
+  if (o.status != "pruned") return o;
+  std::string wrong;
+  if (!sent.prune) {
+    wrong = "the runner reported the trial pruned, but no prune rule was sent with it";
+  } else {
+    const std::string key = pruned_bound_metric(sent.prune->metric);
+    const auto it = o.metrics.find(key);
+    if (it == o.metrics.end() || !(it->second > sent.prune->above))
+      wrong = "the runner reported the trial pruned without " + key + " above " +
+              std::to_string(sent.prune->above);
+  }
+  if (wrong.empty()) return o;
+  TrialOutcome failed;
+  failed.status = "failed";
+  failed.reason = wrong;
+  failed.wall_s = o.wall_s;
+  return failed;
 }
 
 }  // namespace shelter

@@ -87,6 +87,10 @@ void run_optimize_job(StoreWriter& writer, std::int64_t id, const JobControl& co
   options.cancel = &stop;
   options.lease_s = control.lease_s;
   options.wrap_evaluator = control.wrap_evaluator;
+  if (control.remote) {  // the evaluations go to `shelter worker` processes, side by side
+    options.remote = control.remote;
+    options.jobs = std::max(1, control.remote_slots);
+  }
   options.on_evaluation = [&](const Evaluation&, const OptimizeProgress&) {
     if (control.drain && control.drain->load()) drained = stop = true;
   };

@@ -46,7 +46,7 @@ class LosesTheFirstTrialRunners : public RemoteRunners {
       why = "runner " + std::to_string(runner) + " vanished";
     } else {
       bool cancelled = false;
-      outcome = trial_outcome(trial.scene, 1, cancel, cancelled);
+      outcome = trial_outcome(trial, 1, cancel, cancelled);
     }
     std::lock_guard lock(mutex_);
     busy_[runner] = false;

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cmath>
 #include <map>
+#include <mutex>
 #include <string>
 
 #include "design_score.h"
@@ -26,15 +27,16 @@ using shelter::EvaluationRequest;
 
 /// Test double standing in for the solver: f = (x - 0.7)^2 + (y - 0.6)^2, g = x + y, and a
 /// design metric capacity_m3 = 2 - x known without "simulation". Designs with x > 1.8 come
-/// back unstable. It counts what it was asked to simulate.
+/// back unstable. It counts what it was asked to simulate; the loop may ask from several threads.
 class AnalyticSolverDouble : public shelter::DesignEvaluator {
  public:
   std::map<std::string, double> design_metrics(const json& p) override {
     return {{"capacity_m3", 2.0 - p.value("/x", 0.0)}};
   }
   Evaluation evaluate(const EvaluationRequest& r) override {
+    std::lock_guard lock(mutex);
     Evaluation e;
-    e.trial = static_cast<int>(requests.size());
+    e.trial = r.trial;
     e.params = r.params;
     e.phase = r.phase;
     e.run = r.run;
@@ -58,7 +60,8 @@ class AnalyticSolverDouble : public shelter::DesignEvaluator {
   }
   void judged(const Evaluation& e) override { judged_objectives.push_back(e.objective); }
 
-  std::vector<EvaluationRequest> requests;  ///< every request, in order
+  std::mutex mutex;
+  std::vector<EvaluationRequest> requests;  ///< every request, in the order it came
   std::vector<double> judged_objectives;    ///< what the loop made of each
   int simulations = 0;                      ///< requests that were not skipped
 };
