@@ -147,14 +147,19 @@ add_test(NAME DemoRunsThenServes
                  $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR})
 set_tests_properties(DemoRunsThenServes PROPERTIES LABELS integration TIMEOUT 300)
 
-# `mpirun -n 3 shelter sweep` for real (issue 17): every trial once, and a killed rank's trial
-# re-queued. Registered when the build has MPI and mpirun is on the machine.
+# `mpirun -n 3 shelter sweep` and `shelter optimize` for real (issue 17): every trial once, and
+# a killed rank's trial run again. Registered when the build has MPI and mpirun is on the machine.
 find_program(SHELTER_MPIRUN mpirun)
 if(MPI_CXX_FOUND AND SHELTER_MPIRUN)
   add_test(NAME MpiSweepRanksShareTheTrials
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi_sweep_test.sh
                    $<TARGET_FILE:shelter> ${SHELTER_MPIRUN})
   set_tests_properties(MpiSweepRanksShareTheTrials PROPERTIES LABELS integration TIMEOUT 300)
+  add_test(NAME MpiOptimizeRanksRunTheCombinationsSideBySide
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/mpi_optimize_test.sh
+                   $<TARGET_FILE:shelter> ${SHELTER_MPIRUN})
+  set_tests_properties(MpiOptimizeRanksRunTheCombinationsSideBySide
+                       PROPERTIES LABELS integration TIMEOUT 300)
 endif()
 
 # The web page in a real browser (issue 15): Debian's chromium driven by playwright-core from

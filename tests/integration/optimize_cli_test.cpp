@@ -208,6 +208,45 @@ TEST(Optimize, TheSameSeedGivesTheSameTrialSequence) {
   fs::remove_all(dir);
 }
 
+TEST(Optimize, SideBySideEvaluationsStoreTheSameTrialsAndAnswerAsOneAtATime) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "jobs");
+  json doc = tiny_study("jobs", {{kBow, {{"choices", {0.45, 0.1}}}},
+                                 {"/shelter/hull/stern/length", {{"min", 0.0}, {"max", 0.45}}}});
+  doc["max_evals"] = 3;
+  doc["pruning"] = {{"factor", 1.2}};
+  doc["refine"] = {{"best", 1}, {"dp", 0.025}, {"dp_body", 0.015}};
+  const fs::path study = write_study(dir, doc);
+  const fs::path one = dir / "one.db", side = dir / "side.db";
+  ASSERT_EQ(optimize(study, one, dir).code, 0);
+  const auto r = shelter::test::run_shelter(
+      "optimize " + study.string() + " --db " + side.string() + " --threads 1 --jobs 2", dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("evaluations 2 at once, 1 thread(s) each"), std::string::npos)
+      << r.output;
+  const std::string seq =
+      "SELECT number, phase, run_index, params_json, scene_hash, status, objective, feasible "
+      "FROM trials ORDER BY number";
+  const auto rows = query_rows(one, seq);
+  ASSERT_EQ(rows.size(), 7u);  // two runs of 3, one refined
+  EXPECT_EQ(rows, query_rows(side, seq));
+  EXPECT_EQ(rows[0][2], "0");  // round 0: both combinations, in run order
+  EXPECT_EQ(rows[1][2], "1");
+  const std::string answer = "SELECT json_extract(result_json, '$.answer') FROM studies";
+  EXPECT_EQ(query_scalar(one, answer), query_scalar(side, answer));
+  // Side by side for real: the two trials of a round overlap in time.
+  EXPECT_EQ(query_scalar(side,
+                         "SELECT count(*) FROM trials a JOIN trials b ON a.number = 0 AND "
+                         "b.number = 1 WHERE b.started_at < a.finished_at AND "
+                         "a.started_at < b.finished_at"),
+            "1");
+  EXPECT_EQ(query_scalar(one,
+                         "SELECT count(*) FROM trials a JOIN trials b ON a.number = 0 AND "
+                         "b.number = 1 WHERE b.started_at < a.finished_at AND "
+                         "a.started_at < b.finished_at"),
+            "0");
+  fs::remove_all(dir);
+}
+
 TEST(Optimize, MaxWallIsAForcedStopReportedInTheStudyStatus) {
   const fs::path dir = shelter::test::fresh_dir("shelter_opt", "wall");
   const fs::path db = dir / "o.db";

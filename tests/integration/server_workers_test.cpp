@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "server_harness.h"
+#include "support/cli_store_support.h"
 
 extern char** environ;
 
@@ -140,6 +141,46 @@ TEST(ServerWorkers, ThreeWorkersFinishAStudyAndAKilledOneLosesNothing) {
   EXPECT_EQ(lines(a.log()) + lines(b.log()), 6u) << a.log() << b.log();
   EXPECT_GE(lines(a.log()), 1u);
   EXPECT_GE(lines(b.log()), 1u);
+}
+
+TEST(ServerWorkers, TwoWorkersRunAnOptimisationsCombinationsAndGiveTheAnswerOfOneProcess) {
+  const fs::path dir = server_work_dir("workers_opt");
+  const fs::path db = dir / "s.db", alone = dir / "alone.db";
+  const fs::path token = token_file(dir);
+  json study = tiny_optimize_study("workers_opt",
+                                   {{"/shelter/hull/bow/length", {{"choices", {0.45, 0.1}}}},
+                                    {"/shelter/hull/stern/length", {{"min", 0.0}, {"max", 0.45}}}});
+  study["max_evals"] = 3;
+  study["pruning"] = {{"factor", 1.2}};
+  study["refine"] = {{"best", 1}, {"dp", 0.025}, {"dp_body", 0.015}};
+  const fs::path file = dir / "opt.study.json";
+  std::ofstream(file) << study.dump(2);
+  const CliResult one =
+      run_shelter("optimize " + file.string() + " --db " + alone.string() + " --threads 1", dir);
+  ASSERT_EQ(one.code, 0) << one.output;
+  ServerProcess server(db,
+                       {"--remote-slots", "2", "--token-file", token.string(), "--grace-s", "0"},
+                       dir / "server.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  c.set_bearer_token_auth("s3cret-workers");
+  WorkerProcess a(server.port(), token, dir / "a.log");
+  WorkerProcess b(server.port(), token, dir / "b.log");
+  const long long id = submit_study(c, study);
+  ASSERT_GT(id, 0) << server.log();
+  EXPECT_EQ(wait_for_status(c, id, "complete", 120)["status"], "complete") << server.log();
+  const std::string seq =
+      "SELECT number, phase, run_index, params_json, scene_hash, status, objective, feasible "
+      "FROM trials ORDER BY number";
+  const auto rows = query_rows(alone, seq);
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(query_rows(db, seq), rows);
+  const std::string answer = "SELECT json_extract(result_json, '$.answer') FROM studies";
+  EXPECT_EQ(query_scalar(db, answer), query_scalar(alone, answer));
+  // Both workers ran trials (the round's two combinations side by side), and nothing else did.
+  EXPECT_NE(a.log().find(": complete in"), std::string::npos) << a.log();
+  EXPECT_NE(b.log().find(": complete in"), std::string::npos) << b.log();
+  EXPECT_EQ(count_trials(db, "attempts = 1"), "7");
 }
 
 TEST(ServerWorkers, AWrongTokenOrAForeignTrialIsRefusedAndChangesNothing) {

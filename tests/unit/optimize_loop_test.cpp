@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
+#include <thread>
 
 #include "design_score.h"
 #include "optimize_spec.h"
@@ -352,3 +355,112 @@ TEST(ShippedOptimizeStudies, TheMooredStudyBoundsSwayHeaveRollAndMeanPitchButNot
 }
 
 }  // namespace
+
+namespace {
+
+/// Test double: the analytic solver with a max-type metric fx_max = f + k (k the discrete
+/// choice /k), which pruning may watch, each
+/// evaluation held for a few milliseconds drawn from its design (so that evaluations side by
+/// side finish in a shuffled order), designs pruned when f passes their threshold, and the
+/// most evaluations it had in flight at once.
+class ShuffledAnalyticDouble : public AnalyticSolverDouble {
+ public:
+  Evaluation evaluate(const EvaluationRequest& r) override {
+    const int now = ++in_flight;
+    for (int seen = max_in_flight.load(); now > seen;)
+      if (max_in_flight.compare_exchange_weak(seen, now)) break;
+    const std::size_t h = std::hash<std::string>{}(r.params.dump());
+    std::this_thread::sleep_for(std::chrono::microseconds(200 + h % 3000));
+    Evaluation e = AnalyticSolverDouble::evaluate(r);
+    if (e.status == "complete") {
+      const double fx_max = e.metrics["f"] + r.params.value("/k", 0);
+      e.metrics["fx_max"] = fx_max;
+      if (r.prune_above && fx_max > *r.prune_above) {
+        e.status = "pruned";
+        e.pruned_bound = fx_max;
+      }
+    }
+    --in_flight;
+    return e;
+  }
+  std::atomic<int> in_flight{0}, max_in_flight{0};
+};
+
+/// What a run of the loop did, as text: every evaluation in order, the runs and the answer.
+std::vector<std::string> trace(const shelter::OptimizeReport& r) {
+  std::vector<std::string> out;
+  for (const auto& e : r.evaluations) {
+    char line[200];
+    std::snprintf(line, sizeof(line), "trial %d run %d %s %s %.17g %d", e.trial, e.run,
+                  e.phase.c_str(), e.status.c_str(), e.objective, e.feasible ? 1 : 0);
+    out.push_back(line + std::string(" ") + e.params.dump());
+  }
+  for (const auto& run : r.runs)
+    out.push_back(run.result + " " + std::to_string(run.evaluations) + " " +
+                  std::to_string(run.best));
+  out.push_back("answer " + std::to_string(r.answer) + " " + r.status_text);
+  return out;
+}
+
+json three_combination_spec() {
+  json doc = analytic_spec("LN_COBYLA", 80);
+  doc["variables"]["/k"] = {{"choices", {0, 2, 1}}};
+  doc["objective"] = "fx_max";
+  doc["variables"]["/x"]["initial"] = 1.75;  // near the unstable edge: penalties early on
+  doc["pruning"] = {{"factor", 1.5}};
+  doc["refine"] = {{"best", 2}, {"dp", 0.01}};
+  return doc;
+}
+
+}  // namespace
+
+TEST(OptimizeLoop, SideBySideRunsGiveTheSameTrialsNumbersAndAnswerAsOneAtATime) {
+  std::vector<std::string> traces[3];
+  int max_in_flight[3] = {0, 0, 0};
+  const int parallel[3] = {1, 3, 8};
+  for (int i = 0; i < 3; ++i) {
+    ShuffledAnalyticDouble solver;
+    shelter::OptimizeOptions o;
+    o.parallel = parallel[i];
+    const Solved s = solve(three_combination_spec(), solver, o);
+    traces[i] = trace(s.report);
+    max_in_flight[i] = solver.max_in_flight.load();
+    // Trials are numbered 0, 1, 2 ... in the order of the report; the first round holds the
+    // three combinations in run order, with no threshold yet.
+    for (std::size_t n = 0; n < s.report.evaluations.size(); ++n)
+      ASSERT_EQ(s.report.evaluations[n].trial, static_cast<int>(n));
+    for (int n = 0; n < 3; ++n) EXPECT_EQ(s.report.evaluations.at(n).run, n);
+    for (const auto& r : solver.requests)
+      if (r.trial < 3) {
+        EXPECT_FALSE(r.prune_above.has_value()) << r.trial;
+      }
+    EXPECT_EQ(s.report.refined.size(), 2u);
+    EXPECT_NEAR(s.x, kXStar, 1e-2);  // the k = 0 run holds the answer
+    EXPECT_NEAR(s.y, kYStar, 1e-2);
+  }
+  EXPECT_EQ(traces[0], traces[1]);
+  EXPECT_EQ(traces[0], traces[2]);
+  EXPECT_EQ(max_in_flight[0], 1);
+  EXPECT_EQ(max_in_flight[1], 3);  // a round of three combinations, three at once
+  EXPECT_EQ(max_in_flight[2], 3);
+  int pruned = 0;
+  for (const auto& line : traces[0]) pruned += line.find(" pruned ") != std::string::npos;
+  EXPECT_GE(pruned, 1);  // pruning against the rounds before took part, identically
+}
+
+TEST(OptimizeLoop, DiscreteOnlyCombinationsArePrunedAgainstTheBestFinishedBeforeThem) {
+  json doc = analytic_spec("LN_COBYLA", 25);
+  doc["variables"] = {{"/x", {{"choices", {0.55, 0.0, 0.3, 1.6}}}}, {"/y", {{"choices", {0.45}}}}};
+  doc["pruning"] = {{"factor", 1.0}};
+  doc["objective"] = "fx_max";
+  ShuffledAnalyticDouble solver;
+  const Solved s = solve(doc, solver);  // one at a time: each after the ones before
+  ASSERT_EQ(s.report.evaluations.size(), 4u);
+  EXPECT_EQ(s.report.evaluations[0].status, "complete");
+  for (int n = 1; n < 4; ++n) {
+    EXPECT_EQ(s.report.evaluations[n].status, "pruned") << n;
+    ASSERT_TRUE(solver.requests.at(n).prune_above.has_value());
+    EXPECT_DOUBLE_EQ(*solver.requests[n].prune_above, s.report.evaluations[0].metrics.at("fx_max"));
+  }
+  EXPECT_DOUBLE_EQ(s.x, 0.55);
+}

@@ -88,4 +88,48 @@ TEST(TrialWire, AMalformedOutcomeIsRefusedByItsField) {
   EXPECT_EQ(problem_path(json::array()), "/");
 }
 
+TEST(TrialWire, APruneRuleTravelsWithTheTrialAndIsCheckedByField) {
+  ClaimedTrial t;
+  t.scene = {{"name", "s"}};
+  EXPECT_FALSE(trial_to_wire(t).contains("prune"));  // a sweep's trial carries none
+  EXPECT_FALSE(trial_from_wire(trial_to_wire(t)).prune.has_value());
+  t.prune = PruneRule{"fx_max", 12.5};
+  const ClaimedTrial back = trial_from_wire(json::parse(trial_to_wire(t).dump()));
+  ASSERT_TRUE(back.prune.has_value());
+  EXPECT_EQ(back.prune->metric, "fx_max");
+  EXPECT_DOUBLE_EQ(back.prune->above, 12.5);
+  auto path_of = [](const json& doc) {
+    try {
+      trial_from_wire(doc);
+    } catch (const InputError& e) {
+      return e.problems().at(0).path;
+    }
+    return std::string("(accepted)");
+  };
+  json j = trial_to_wire(t);
+  j["prune"]["above"] = "high";
+  EXPECT_EQ(path_of(j), "/prune/above");
+  j = trial_to_wire(t);
+  j["prune"].erase("metric");
+  EXPECT_EQ(path_of(j), "/prune/metric");
+}
+
+TEST(TrialWire, APrunedOutcomeStandsOnlyForARuleSentAndABoundAboveIt) {
+  TrialOutcome pruned;
+  pruned.status = "pruned";
+  pruned.reason = "pruned at t = 0.2 s";
+  pruned.metrics = {{"fx_max_so_far", 14.0}};
+  ClaimedTrial sweep_trial;  // no rule: a forged or confused runner
+  EXPECT_EQ(accepted_remote_outcome(sweep_trial, pruned).status, "failed");
+  EXPECT_NE(accepted_remote_outcome(sweep_trial, pruned).reason.find("no prune rule"),
+            std::string::npos);
+  ClaimedTrial search_trial;
+  search_trial.prune = PruneRule{"fx_max", 12.5};
+  EXPECT_EQ(accepted_remote_outcome(search_trial, pruned).status, "pruned");
+  search_trial.prune->above = 15.0;  // the bound is not above the threshold
+  EXPECT_EQ(accepted_remote_outcome(search_trial, pruned).status, "failed");
+  EXPECT_EQ(outcome_from_wire(outcome_to_wire(pruned)).status, "pruned");
+  EXPECT_EQ(accepted_remote_outcome(sweep_trial, sample_outcome()).status, "unstable");
+}
+
 }  // namespace
