@@ -41,10 +41,12 @@ namespace {
 enum Tag : int { kTagTrial = 1, kTagCancel = 2, kTagStop = 3, kTagHeartbeat = 10, kTagResult = 11 };
 
 constexpr double kHeartbeatS = 1;     // a rank's heartbeat period
-constexpr double kRankSilenceS = 10;  // a rank silent this long is lost, with its trial
+constexpr double kRankSilenceS = 10;  // a rank silent this long is lost, with its trial; rank 0
+                                      // silent this long to a rank is gone: the rank stops
 constexpr auto kCommsTick = std::chrono::milliseconds(5);
 const char* const kStopAndExit = "exit";  // a stop's payload: leave without MPI_Finalize
 constexpr int kExitOnError = 1;           // rank 0 unwound by an exception
+constexpr int kExitCoordinatorLost = 1;   // a rank whose rank 0 went silent
 
 double now_s() {
   return lease_clock_now();
@@ -259,11 +261,22 @@ class MpiRanks : public RemoteRunners {
       }
   }
 
+  /// Rank 0's heartbeat to every live rank, so that a rank whose coordinator died stops.
+  void beat(double& last_beat) {
+    if (now_s() - last_beat < kHeartbeatS) return;
+    last_beat = now_s();
+    std::lock_guard lock(mutex_);
+    for (std::size_t r = 1; r < ranks_.size(); ++r)
+      if (!ranks_[r].silent) outbox_.push_back({static_cast<int>(r), kTagHeartbeat, ""});
+  }
+
   /// The only thread that calls MPI: sends, receives, and at the end tells live ranks to stop.
   void comms() {
     std::list<Sending> sending;
     std::list<Receiving> receiving;
+    double last_beat = 0;
     for (;;) {
+      beat(last_beat);
       start_sends(sending);
       test_sends(sending);
       receive_all(receiving);
@@ -344,7 +357,9 @@ int MpiCluster::rank_worker_main() {
   bool cancelled = false, running = false;
   std::int64_t trial_id = -1;
   TrialOutcome outcome;
-  double last_beat = 0;
+  double last_beat = 0, last_from_coordinator = now_s();
+  std::string result_bytes;  // a result being sent (non-blocking: rank 0 may be gone)
+  MPI_Request result_send = MPI_REQUEST_NULL;
   bool exit_at_once = false;
   for (bool stop = false; !stop;) {
     if (now_s() - last_beat >= kHeartbeatS) {
@@ -352,11 +367,28 @@ int MpiCluster::rank_worker_main() {
       MPI_Send(&me, 1, MPI_INT, 0, kTagHeartbeat, MPI_COMM_WORLD);
       last_beat = now_s();
     }
+    if (result_send != MPI_REQUEST_NULL) {
+      int sent = 0;
+      MPI_Test(&result_send, &sent, MPI_STATUS_IGNORE);
+    }
+    if (now_s() - last_from_coordinator > kRankSilenceS) {
+      // Rank 0 died or hung (Open MPI under --enable-recovery keeps the other ranks running):
+      // nobody will take this rank's result, and MPI_Finalize would wait for the dead rank.
+      std::fprintf(stderr,
+                   "shelter rank %d: rank 0 silent for %.0f s (the coordinator died or hung): "
+                   "stopping; run the same command again to resume the study\n",
+                   rank_, kRankSilenceS);
+      cancel = true;
+      if (running) run.join();
+      std::fflush(nullptr);
+      std::_Exit(kExitCoordinatorLost);
+    }
     int flag = 0;
     MPI_Status status;
     MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
     if (flag) {
       const std::string bytes = receive_bytes(status);
+      last_from_coordinator = now_s();
       if (status.MPI_TAG == kTagTrial && !running) {
         const nlohmann::json doc = nlohmann::json::parse(bytes, nullptr, false);
         try {
@@ -385,13 +417,24 @@ int MpiCluster::rank_worker_main() {
       run.join();
       running = false;
       if (!cancelled && !stop) {
-        const std::string bytes =
+        // Rank 0 sent this trial after it had the last result: that send has completed.
+        if (result_send != MPI_REQUEST_NULL) MPI_Wait(&result_send, MPI_STATUS_IGNORE);
+        result_bytes =
             nlohmann::json{{"trial", trial_id}, {"outcome", outcome_to_wire(outcome)}}.dump();
-        MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_CHAR, 0, kTagResult,
-                 MPI_COMM_WORLD);
+        MPI_Isend(result_bytes.data(), static_cast<int>(result_bytes.size()), MPI_CHAR, 0,
+                  kTagResult, MPI_COMM_WORLD, &result_send);
       }
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (const double until = now_s() + 5; result_send != MPI_REQUEST_NULL && now_s() < until;) {
+    int sent = 0;
+    MPI_Test(&result_send, &sent, MPI_STATUS_IGNORE);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  if (result_send != MPI_REQUEST_NULL) {  // none may be left pending at MPI_Finalize
+    MPI_Cancel(&result_send);
+    MPI_Request_free(&result_send);
   }
   if (exit_at_once) {
     std::fflush(nullptr);

@@ -3,8 +3,9 @@
 # alone writes the store, ranks 1 and 2 run the trials. First a sweep that ends with every
 # trial run exactly once; then a second one where rank 1 is SIGKILLed mid-trial: its trial is
 # sent back to the queue once the rank is silent for 10 s, runs on rank 2, and the sweep ends
-# complete. OpenMPI aborts a job when one of its processes dies unless recovery is enabled
-# (--enable-recovery); docs/cluster.md says so.
+# complete; then a third where rank 0 is killed: the other ranks stop once it has been silent
+# for 10 s, and the same command resumes the study. OpenMPI aborts a job when one of its
+# processes dies unless recovery is enabled (--enable-recovery); docs/cluster.md says so.
 # Usage: mpi_sweep_test.sh SHELTER MPIRUN
 set -euo pipefail
 shelter=$1
@@ -81,4 +82,37 @@ grep -q "lost (rank 1 silent for 10 s" "$work/killed.log" || fail "the lost tria
 [ "$(sql "$work/killed.db" "SELECT count(*) FROM trials WHERE lease_lost > 0")" = 0 ] \
   || fail "a result came back to a lost lease"
 grep -q "6 trials: 6 complete" "$work/killed.log" || fail "the sweep did not end complete"
-echo "PASS: 4 trials on 2 ranks once each; rank 1 killed, its trial re-run, 6 of 6 complete"
+
+# 3. Rank 0, the coordinator, killed mid-sweep: the other ranks hear nothing from it for 10 s and
+# stop (under --enable-recovery Open MPI would leave them waiting); the same command resumes.
+study orphan 0.08 0.012 0.022 0.032 0.042  # about 3 s a trial
+"${mpi[@]}" "$shelter" sweep "$work/orphan.study.json" --db "$work/orphan.db" > "$work/orphan.log" 2>&1 &
+launcher=$!
+running() { [ -f "$work/orphan.db" ] && [ "$(sql "$work/orphan.db" "SELECT count(*) FROM trials WHERE status = 'running'" 2>/dev/null || echo 0)" = 2 ]; }
+seen=0
+for _ in $(seq 1 600); do if running; then seen=1; break; fi; sleep 0.05; done
+[ "$seen" = 1 ] || fail "the ranks never both held a trial"
+rank0=""
+for pid in $(pgrep -f "shelter sweep $work/orphan.study.json" || true); do
+  if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=0"; then
+    rank0=$pid
+  fi
+done
+[ -n "$rank0" ] || fail "rank 0 not found"
+kill -9 "$rank0"
+gone=0
+for _ in $(seq 1 400); do  # 10 s of silence, then the ranks stop: up to 40 s
+  if ! pgrep -f "shelter sweep $work/orphan.study.json" > /dev/null; then gone=1; break; fi
+  sleep 0.1
+done
+[ "$gone" = 1 ] || fail "the ranks kept running 40 s after rank 0 died"
+wait "$launcher" || true
+grep -q "rank 0 silent for 10 s (the coordinator died or hung): stopping" "$work/orphan.log" \
+  || fail "no rank said its coordinator was gone"
+timeout 120 "$mpirun" -n 3 --oversubscribe --allow-run-as-root --enable-recovery \
+  "$shelter" sweep "$work/orphan.study.json" --db "$work/orphan.db" > "$work/resume.log" 2>&1 \
+  || fail "the resumed sweep exited $?"
+[ "$(sql "$work/orphan.db" "SELECT count(*) FROM trials WHERE status = 'complete'")" = 4 ] \
+  || fail "the resumed sweep did not complete every trial"
+echo "PASS: 4 trials on 2 ranks once each; rank 1 killed, its trial re-run, 6 of 6 complete;"
+echo "      rank 0 killed, the ranks stopped by themselves, and the same command finished the study"
