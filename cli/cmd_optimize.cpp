@@ -32,12 +32,13 @@ struct OptimizeArgs {
 };
 
 /// Predicted cost of a whole optimisation: every combination's evaluations at the search
-/// fidelity (each as costly as its initial design) and the refinement at the refine fidelity.
-/// Returns the predicted total (s); prints the lines when `print`.
+/// fidelity (each as costly as its initial design) and the refinement at the refine fidelity,
+/// with `jobs` of them at once (the runs side by side, so at most one per run). Returns the
+/// predicted wall time (s); prints the lines when `print`.
 double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& model, int threads,
-                         bool print) {
+                         int jobs, bool print) {
   const OptimizeSpec& spec = study.spec;
-  const int per_run = spec.variables.empty() ? 1 : spec.max_evals;
+  const int per_run = (spec.variables.empty() ? 1 : spec.max_evals) * spec.starts;
   double search = 0, refine = 0, peak_mb = 0;
   std::string basis;
   const std::size_t stride = spec.refine_best > 0 ? 2 : 1;  // search[, refine] per combination
@@ -58,16 +59,20 @@ double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& mo
                     i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str());
     }
   }
+  const int side = std::max(1, std::min(jobs, static_cast<int>(spec.runs())));
+  const int refine_side = std::max(1, std::min(jobs, spec.refine_best));
+  const double wall = search / side + refine * ((spec.refine_best + refine_side - 1) / refine_side);
   refine *= spec.refine_best;
   const double total = search + refine;
-  if (!print) return spec.max_wall_s ? std::min(total, *spec.max_wall_s) : total;
+  if (!print) return spec.max_wall_s ? std::min(wall, *spec.max_wall_s) : wall;
   std::printf(
-      "estimate: %zu run(s) x %d evaluations: %s; refine %d design(s): %s; in all %s on %d "
-      "thread(s), peak ~%.0f MB (rate: %s; nothing stored or run)\n",
+      "estimate: %zu combination(s) x %d evaluations: %s; refine %d design(s): %s; in all %s "
+      "on %d thread(s), wall %s at %d at once, peak ~%.0f MB a simulation (rate: %s; nothing "
+      "stored or run)\n",
       spec.combinations(), per_run, predicted_text(search).c_str(), spec.refine_best,
-      predicted_text(refine).c_str(), predicted_text(total).c_str(), threads, peak_mb,
-      basis.c_str());
-  if (spec.max_wall_s && *spec.max_wall_s < total)
+      predicted_text(refine).c_str(), predicted_text(total).c_str(), threads,
+      predicted_text(wall).c_str(), jobs, peak_mb, basis.c_str());
+  if (spec.max_wall_s && *spec.max_wall_s < wall)
     std::printf("          the study's max_wall_s of %s stops it sooner\n",
                 format_duration(*spec.max_wall_s).c_str());
   return total;
@@ -96,7 +101,8 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
   const int threads =
       a.threads > 0 ? a.threads : std::max(1, resolve_threads(0) / std::max(1, a.jobs));
   if (a.estimate) {
-    optimize_estimate(study, cost_model_for(a.db), threads, true);
+    optimize_estimate(study, cost_model_for(a.db), threads,
+                      cluster.worker_ranks() > 0 ? cluster.worker_ranks() : a.jobs, true);
     return kExitOk;
   }
   if (a.db.empty()) {
@@ -113,7 +119,8 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
     ProgressBar bar(interactive);
     // the model's ETA until the first evaluation has run and its own rate is known
     bar.set_predicted_s(
-        optimize_estimate(study, cost_model_for(a.db), threads, false));
+        optimize_estimate(study, cost_model_for(a.db), threads,
+                          cluster.worker_ranks() > 0 ? cluster.worker_ranks() : a.jobs, false));
     if (!a.quiet)
       bar.update(0.0, 0.0, "starting: the ETA is the cost model's until an evaluation ends");
     OptimizeRunOptions options;
@@ -132,7 +139,7 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
           "study %lld %s (%s): %s, %zu run(s) of at most %d evaluations, refine %d; "
           "evaluations %s, %d thread(s) each\n",
           static_cast<long long>(id), spec.name.c_str(), created ? "new" : "resumed",
-          spec.algorithm.c_str(), spec.combinations(), spec.variables.empty() ? 1 : spec.max_evals,
+          spec.algorithm.c_str(), spec.runs(), spec.variables.empty() ? 1 : spec.max_evals,
           spec.refine_best, where.c_str(), threads);
       std::fflush(stdout);
     };

@@ -59,6 +59,23 @@ std::vector<double> unit_start(const OptimizeSpec& spec, const std::vector<doubl
   return u;
 }
 
+/// Start `k` >= 1 of a combination in the unit box of `n` variables: point k of Roberts' R_n
+/// sequence (M. Roberts, "The unreasonable effectiveness of quasirandom sequences", 2018):
+/// frac(0.5 + k alpha) with alpha_i = phi^-(i+1), phi the positive root of x^(n+1) = x + 1. Its
+/// points fill the box evenly for any number of starts, with no seed.
+std::vector<double> quasi_random_start(unsigned n, int k) {
+  double phi = 2;
+  for (int i = 0; i < 60; ++i) phi = std::pow(1 + phi, 1.0 / (n + 1));
+  std::vector<double> u(n);
+  double a = 1;
+  for (unsigned i = 0; i < n; ++i) {
+    a /= phi;
+    const double x = 0.5 + k * a;
+    u[i] = x - std::floor(x);
+  }
+  return u;
+}
+
 std::string describe(const json& params) {
   std::string s;
   for (const auto& [k, v] : params.items()) s += (s.empty() ? "" : ", ") + k + "=" + v.dump();
@@ -76,12 +93,12 @@ class Loop {
   Loop(const OptimizeSpec& spec, DesignEvaluator& ev, const OptimizeOptions& options)
       : spec_(spec), ev_(ev), options_(options) {
     const int per_run = spec.variables.empty() ? 1 : spec.max_evals;
-    progress_.planned = static_cast<int>(spec.combinations()) * per_run + spec.refine_best;
+    progress_.planned = static_cast<int>(spec.runs()) * per_run + spec.refine_best;
   }
 
   /// Runs every combination side by side, then the refinement.
   void run_all(const std::vector<double>& initial) {
-    const int combos = static_cast<int>(spec_.combinations());
+    const int combos = static_cast<int>(spec_.runs());  // combinations x starts
     report_.runs.resize(combos);
     EvaluationRounds rounds(combos, parallel(), ev_, hooks());
     std::vector<std::thread> threads;
@@ -219,10 +236,11 @@ class Loop {
     if (spec_.max_wall_s && elapsed() >= *spec_.max_wall_s) stop_ = Stop::OutOfTime;
   }
 
-  /// One NLopt run over the continuous variables for the choices of combination `run`.
+  /// NLopt run `run`: start `run % starts` of combination `run / starts`.
   void nlopt_run(EvaluationRounds& rounds, int run, const std::vector<double>& initial) {
     RunSummary& summary = report_.runs[run];
-    summary.choice = combination(spec_, static_cast<std::size_t>(run));
+    summary.choice = combination(spec_, static_cast<std::size_t>(run / spec_.starts));
+    summary.start = run % spec_.starts;
     if (spec_.variables.empty()) {
       try {
         evaluate(rounds, summary.choice, "search", run, run);
@@ -231,7 +249,7 @@ class Loop {
         summary.result = stop_words();
       }
     } else {
-      summary.result = optimise(rounds, run, summary.choice, initial);
+      summary.result = optimise(rounds, run, summary.choice, initial, summary.start);
     }
   }
 
@@ -296,7 +314,9 @@ class Loop {
       const RunSummary& s = report_.runs[r];
       if (!report_.status_text.empty()) report_.status_text += "; ";
       report_.status_text += "run " + std::to_string(r + 1);
-      if (!s.choice.empty()) report_.status_text += " (" + describe(s.choice) + ")";
+      std::string what = describe(s.choice);
+      if (spec_.starts > 1) what += (what.empty() ? "start " : ", start ") + std::to_string(s.start);
+      if (!what.empty()) report_.status_text += " (" + what + ")";
       report_.status_text +=
           ": " + s.result + " after " + std::to_string(s.evaluations) + " evaluations";
     }
@@ -374,9 +394,9 @@ class Loop {
   }
 
   std::string optimise(EvaluationRounds& rounds, int run, const json& choice,
-                       const std::vector<double>& initial) {
+                       const std::vector<double>& initial, int start) {
     const unsigned n = static_cast<unsigned>(spec_.variables.size());
-    nlopt::srand(spec_.seed);
+    nlopt::srand(spec_.seed + static_cast<unsigned>(start));
     nlopt::opt opt = make_nlopt(spec_.algorithm, n, !spec_.constraints.empty(), spec_.xtol_rel);
     opt.set_lower_bounds(std::vector<double>(n, 0.0));
     opt.set_upper_bounds(std::vector<double>(n, 1.0));
@@ -384,7 +404,7 @@ class Loop {
     opt.set_xtol_rel(spec_.xtol_rel);
     if (spec_.algorithm.rfind("GN_", 0) != 0)
       opt.set_xtol_abs(std::vector<double>(n, spec_.xtol_rel));
-    std::vector<double> u = unit_start(spec_, initial);
+    std::vector<double> u = start == 0 ? unit_start(spec_, initial) : quasi_random_start(n, start);
     std::exception_ptr failure;  // an error of ours, carried through NLopt's C callback
     struct Memo {  // the point last evaluated: NLopt asks for its constraints separately
       std::function<void(const std::vector<double>&)> evaluate;

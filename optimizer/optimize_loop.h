@@ -33,9 +33,10 @@ struct OptimizeOptions {
   std::function<void(const Evaluation&, const OptimizeProgress&)> on_evaluation;
 };
 
-/// One NLopt run (one combination of the discrete choices).
+/// One NLopt run (one start of one combination of the discrete choices).
 struct RunSummary {
   nlohmann::json choice;  ///< {pointer: value} of the discrete variables
+  int start = 0;          ///< which start of its combination (0: the study's initial point)
   std::string result;     ///< how it ended, in words (NLopt's code or ours)
   int evaluations = 0;    ///< evaluations it made
   int best = -1;          ///< index of its best feasible evaluation, -1 when none

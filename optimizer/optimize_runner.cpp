@@ -55,6 +55,7 @@ json optimize_report_json(const OptimizeReport& r, const OptimizeSpec& spec) {
   out["runs"] = json::array();
   for (const auto& run : r.runs)
     out["runs"].push_back({{"choice", run.choice},
+                           {"start", run.start},
                            {"result", run.result},
                            {"evaluations", run.evaluations},
                            {"best_trial", run.best >= 0 ? r.evaluations[run.best].trial : -1}});

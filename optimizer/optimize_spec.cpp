@@ -199,6 +199,18 @@ void read_run_controls(const json& doc, std::vector<InputProblem>& problems, Opt
   if (reader.nullable_number(doc, "penalty", "", penalty) && penalty && !std::isfinite(*penalty))
     problems.push_back({"/penalty", "must be a finite number"});
   spec.penalty = penalty;
+  double starts = 1;
+  if (reader.number(doc, "starts", "", starts)) {
+    if (starts < 1 || starts != std::floor(starts) ||
+        starts * static_cast<double>(spec.combinations()) > kMaxCombinations)
+      problems.push_back({"/starts", "must be an integer >= 1 with starts x combinations (" +
+                                         std::to_string(spec.combinations()) + ") at most " +
+                                         std::to_string(kMaxCombinations)});
+    else if (starts > 1 && spec.variables.empty())
+      problems.push_back({"/starts", "needs a continuous variable to start from elsewhere"});
+    else
+      spec.starts = static_cast<int>(starts);
+  }
   if (doc.contains("pruning")) {
     double factor = 1;
     if (reader.object(doc["pruning"], "/pruning", {"factor"}) &&
@@ -235,6 +247,10 @@ std::string OptimizeSpec::single_metric() const {
              : "";
 }
 
+std::size_t OptimizeSpec::runs() const {
+  return combinations() * static_cast<std::size_t>(starts);
+}
+
 std::size_t OptimizeSpec::combinations() const {
   std::size_t n = 1;
   for (const auto& c : choices) n *= std::max<std::size_t>(c.choices.size(), 1);
@@ -268,7 +284,7 @@ OptimizeSpec parse_optimize_spec(const json& doc) {
           doc, "",
           {"kind", "name", "description", "base_scene", "overrides", "variables", "objective",
            "constraints", "algorithm", "max_evals", "max_wall_s", "xtol_rel", "seed", "initial",
-           "penalty", "fidelity", "refine", "pruning", "record"}))
+           "starts", "penalty", "fidelity", "refine", "pruning", "record"}))
     throw InputError(problems.empty() ? std::vector<InputProblem>{{"", "must be an object"}}
                                       : problems);
   std::string kind;

@@ -11,7 +11,7 @@
 
 namespace shelter {
 
-/// Most discrete combinations (one NLopt run each) a study may have.
+/// Most NLopt runs (discrete combinations x starts) a study may have.
 constexpr std::size_t kMaxCombinations = 64;
 /// Most evaluations one NLopt run may be given.
 constexpr int kMaxEvalsLimit = 100000;
@@ -61,6 +61,7 @@ struct OptimizeSpec {
   double xtol_rel = 1e-3;                     ///< relative tolerance on the design
   unsigned seed = 0;                          ///< NLopt's random seed
   std::string initial = "center";             ///< "center" or a scene whose values start
+  int starts = 1;  ///< NLopt runs per combination: the initial point, then quasi-random ones
   std::optional<double> penalty;              ///< value given to NLopt for a failed design
   Fidelity fidelity;                          ///< resolution of the search
   int refine_best = 0;                        ///< designs re-run at the refine fidelity
@@ -73,6 +74,8 @@ struct OptimizeSpec {
   std::string single_metric() const;
   /// Number of discrete combinations (1 when there are none).
   std::size_t combinations() const;
+  /// Number of NLopt runs: combinations x starts.
+  std::size_t runs() const;
 };
 
 /// Reads an optimisation study; throws InputError listing every problem with its JSON path.

@@ -182,7 +182,8 @@ TEST_F(AccuracyCostReport, EstimatesBeforeRunningFittedToTheStoresRuns) {
              .dump();
   r = shelter_in(*dir_, "optimize DIR/opt.json --estimate --threads 1");
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("estimate: 1 run(s) x 6 evaluations"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("estimate: 1 combination(s) x 6 evaluations"), std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(*dir_ / "opt.db"));
   r = shelter_in(*dir_, "report cost-model --db DIR/ac.db");
   ASSERT_EQ(r.code, 0) << r.output;

@@ -464,3 +464,57 @@ TEST(OptimizeLoop, DiscreteOnlyCombinationsArePrunedAgainstTheBestFinishedBefore
   }
   EXPECT_DOUBLE_EQ(s.x, 0.55);
 }
+
+TEST(OptimizeLoop, SeveralStartsRunSideBySideFromTheInitialPointAndSpreadPoints) {
+  json doc = analytic_spec("LN_COBYLA", 40);
+  doc["starts"] = 3;
+  std::vector<std::vector<std::string>> traces;
+  for (int parallel : {1, 3}) {
+    AnalyticSolverDouble solver;
+    shelter::OptimizeOptions o;
+    o.parallel = parallel;
+    const Solved s = solve(doc, solver, o);
+    ASSERT_EQ(s.report.runs.size(), 3u);
+    std::vector<json> firsts;
+    for (int run = 0; run < 3; ++run) {
+      EXPECT_EQ(s.report.runs[run].start, run);
+      EXPECT_EQ(s.report.evaluations.at(run).run, run);  // round 0: each start's first design
+      firsts.push_back(s.report.evaluations[run].params);
+    }
+    // Start 0 at the study's initial point (the centre), the others elsewhere, all distinct
+    // and inside the bounds.
+    EXPECT_DOUBLE_EQ(firsts[0]["/x"].get<double>(), 0.5);
+    EXPECT_DOUBLE_EQ(firsts[0]["/y"].get<double>(), 0.4);
+    EXPECT_NE(firsts[1], firsts[0]);
+    EXPECT_NE(firsts[2], firsts[1]);
+    for (const auto& f : firsts) {
+      EXPECT_GE(f["/x"].get<double>(), -1.0);
+      EXPECT_LE(f["/x"].get<double>(), 2.0);
+      EXPECT_GE(f["/y"].get<double>(), -1.2);
+      EXPECT_LE(f["/y"].get<double>(), 2.0);
+    }
+    EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3) << s.report.status_text;
+    EXPECT_NE(s.report.status_text.find("run 3 (start 2)"), std::string::npos)
+        << s.report.status_text;
+    traces.push_back(trace(s.report));
+  }
+  EXPECT_EQ(traces[0], traces[1]);
+}
+
+TEST(OptimizeSpec, StartsNeedAContinuousVariableAndStayWithinTheRunLimit) {
+  json doc = analytic_spec("LN_COBYLA", 10);
+  doc["starts"] = 0;
+  EXPECT_TRUE(has(problems_of(doc), "/starts"));
+  doc["starts"] = 2.5;
+  EXPECT_TRUE(has(problems_of(doc), "/starts"));
+  doc["starts"] = 65;
+  EXPECT_TRUE(has(problems_of(doc), "/starts"));
+  doc["starts"] = 64;
+  EXPECT_TRUE(problems_of(doc).empty());
+  EXPECT_EQ(shelter::parse_optimize_spec(doc).runs(), 64u);
+  doc["variables"]["/k"] = {{"choices", {1, 2}}};
+  EXPECT_TRUE(has(problems_of(doc), "/starts"));  // 2 x 64 runs
+  doc["starts"] = 2;
+  doc["variables"] = {{"/k", {{"choices", {1, 2}}}}};
+  EXPECT_TRUE(has(problems_of(doc), "/starts"));  // no continuous variable to start from
+}
