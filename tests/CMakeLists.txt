@@ -40,7 +40,8 @@ shelter_test(validation_tests validation
   validation/free_shelter_test.cpp
   validation/mooring_lines_test.cpp
   validation/mooring_test.cpp
-  validation/precision_test.cpp)
+  validation/precision_test.cpp
+  validation/wall_impact_test.cpp)
 
 # The hard cases of issue 14: scenes that break naive solvers, each with the outcome it must
 # reach (docs/hard-cases.md).

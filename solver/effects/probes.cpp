@@ -7,19 +7,21 @@ namespace shelter {
 
 std::vector<StageAccess> Probes::access() const {
   using namespace field;
-  return {
-      {kStageInit, {}, {}, {kSeriesNames}},
-      {kStagePostStep,
-       {kFluidPos, kFluidVel, kFluidRho, kFluidP, kFluidGrid, kWallPos, kWallP, kWallRho, kClock},
-       {},
-       {kSeriesRow}}};
+  StageAccess post{
+      kStagePostStep,
+      {kFluidPos, kFluidVel, kFluidRho, kFluidP, kFluidGrid, kWallPos, kWallRho, kClock},
+      {},
+      {kSeriesRow}};
+  if (walls_) post.reads.push_back(kWallP);
+  return {{kStageInit, {}, {}, {kSeriesNames}}, post};
 }
 
 Probes::Probes(const Scene& s)
     : probes_(s.probes),
       z_lo_(s.domain.box.min[2]),
       z_hi_(s.domain.box.max[2]),
-      dz_(0.25 * s.resolution.dp) {}
+      dz_(0.25 * s.resolution.dp),
+      walls_(s.fluid.scheme != "isph") {}
 
 void Probes::init(SimState& st) {
   for (const auto& p : probes_) {
@@ -43,7 +45,7 @@ void Probes::run(Stage, SimState& st) {
         break;
       }
       case ProbeKind::Pressure:
-        st.pending_row.push_back(sample_pressure(st, at));
+        st.pending_row.push_back(sample_pressure(st, at, walls_));
         break;
       case ProbeKind::Bore: {
         // Depth, and the velocity at 0.4 of the depth (about the depth-averaged velocity of a

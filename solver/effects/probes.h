@@ -20,6 +20,7 @@ class Probes : public Effect {
  private:
   std::vector<Probe> probes_;
   double z_lo_, z_hi_, dz_;
+  bool walls_;  // pressure probes read the wall particles' pressure too (not under isph)
 };
 
 }  // namespace shelter
