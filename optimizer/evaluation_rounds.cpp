@@ -17,7 +17,11 @@ void EvaluationRounds::open_if_ready() {
                    [](const RoundAsk* a, const RoundAsk* b) { return a->order < b->order; });
   std::vector<RoundAsk*> asks;
   asks.swap(waiting_);
-  hooks_.open(asks);
+  try {
+    hooks_.open(asks);
+  } catch (...) {  // the round cannot be prepared: every run of it ends with the error
+    stop_all(asks, std::current_exception());
+  }
   evaluated_ = started_ = 0;
   for (RoundAsk* a : asks) {
     if (a->stop) {  // the owner stopped the study: this run ends without an evaluation
@@ -42,20 +46,32 @@ void EvaluationRounds::ask(RoundAsk& a) {
   changed_.wait(lock, [&] { return started_ == a.position && in_flight_ < parallel_; });
   ++in_flight_;
   ++started_;
-  if (hooks_.start) hooks_.start(a);
+  try {
+    if (hooks_.start) hooks_.start(a);
+  } catch (...) {
+    a.error = std::current_exception();
+  }
   changed_.notify_all();
   lock.unlock();
   try {
-    a.result = evaluator_.evaluate(a.request);
+    if (!a.error) a.result = evaluator_.evaluate(a.request);
   } catch (...) {
     a.error = std::current_exception();
   }
   lock.lock();
   --in_flight_;
   a.evaluated = true;
-  if (hooks_.evaluated && !a.error) hooks_.evaluated(a);
+  try {
+    if (hooks_.evaluated && !a.error) hooks_.evaluated(a);
+  } catch (...) {
+    a.error = std::current_exception();
+  }
   if (++evaluated_ == static_cast<int>(round_.size())) {
-    hooks_.close(round_);
+    try {
+      hooks_.close(round_);
+    } catch (...) {  // recording failed (a store error): every run of the round ends with it
+      stop_all(round_, std::current_exception());
+    }
     for (RoundAsk* r : round_) r->closed = true;
     // Counted as computing at once, so that no round opens before all of them have asked again.
     computing_ += static_cast<int>(round_.size());
@@ -63,6 +79,13 @@ void EvaluationRounds::ask(RoundAsk& a) {
   }
   changed_.notify_all();
   changed_.wait(lock, [&] { return a.closed; });
+}
+
+void EvaluationRounds::stop_all(const std::vector<RoundAsk*>& asks, std::exception_ptr error) {
+  for (RoundAsk* a : asks) {
+    if (!a->error) a->error = error;
+    a->stop = true;
+  }
 }
 
 void EvaluationRounds::leave() {

@@ -3,9 +3,9 @@
 /// opens once every run still going has asked for its next design (or ended); the owner then
 /// numbers and prepares the round's requests in a fixed order, the evaluations run up to
 /// `parallel` at once (local threads or remote runners), started in that order, and the owner
-/// scores and records them in the same order before any run goes on. What a run sees therefore depends on the rounds
-/// only, never on which evaluation finished first or on how many run at once: the same study
-/// gives the same trials, numbers and answer on one core, on ranks or on workers.
+/// scores and records them in the same order before any run goes on. What a run sees therefore
+/// depends on the rounds only, never on which evaluation finished first or on how many run at once:
+/// the same study gives the same trials, numbers and answer on one core, on ranks or on workers.
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -47,13 +47,17 @@ class EvaluationRounds {
   /// Rounds for `participants` threads, evaluating with `evaluator` at most `parallel` at once.
   EvaluationRounds(int participants, int parallel, DesignEvaluator& evaluator, Hooks hooks);
 
-  /// Called by a participant: parks `ask` in the next round and returns once it is closed.
+  /// Called by a participant: parks `ask` in the next round and returns once it is closed. What
+  /// the evaluator or a hook throws never leaves here: it is in `ask.error`, with `stop` set
+  /// when a hook threw, and the other participants go on.
   void ask(RoundAsk& ask);
   /// Called by a participant that will ask no more (its NLopt run ended).
   void leave();
 
  private:
   void open_if_ready();  // with the lock held
+  /// A hook threw: each ask of the round carries the error and stops.
+  static void stop_all(const std::vector<RoundAsk*>& asks, std::exception_ptr error);
 
   std::mutex mutex_;
   std::condition_variable changed_;

@@ -100,7 +100,7 @@ class Loop {
   void run_all(const std::vector<double>& initial) {
     const int combos = static_cast<int>(spec_.runs());  // combinations x starts
     report_.runs.resize(combos);
-    EvaluationRounds rounds(combos, parallel(), ev_, hooks());
+    EvaluationRounds rounds(combos, search_parallel(), ev_, hooks());
     std::vector<std::thread> threads;
     std::vector<std::exception_ptr> errors(combos);
     for (int run = 0; run < combos; ++run)
@@ -116,7 +116,7 @@ class Loop {
     for (const auto& e : errors)
       if (e && !failure_) failure_ = e;
     for (int run = 0; run < combos; ++run) summarise(run);
-    if (stop_ == Stop::None) refine();
+    if (stop_ == Stop::None && !failure_) refine();
   }
 
   /// Rethrows what an evaluator threw (a store error), after every run has ended.
@@ -127,16 +127,23 @@ class Loop {
  private:
   int parallel() const { return std::max(1, options_.parallel); }
 
+  /// Evaluations of the search at once. Without continuous variables every combination is in
+  /// the one round, pruned against the best finished before it starts (prune_live): that is
+  /// the same for any --jobs only when they go one at a time, so a pruned study of that kind
+  /// does (its refinement still goes side by side).
+  int search_parallel() const {
+    return spec_.variables.empty() && spec_.prune_factor ? 1 : parallel();
+  }
+
   EvaluationRounds::Hooks hooks() {
     return {[this](const std::vector<RoundAsk*>& asks) { open_round(asks); },
             [this](const std::vector<RoundAsk*>& asks) { close_round(asks); },
-            [this](RoundAsk& a) { prune_live(a); },
-            [this](RoundAsk& a) { track_live(a); }};
+            [this](RoundAsk& a) { prune_live(a); }, [this](RoundAsk& a) { track_live(a); }};
   }
 
-  /// Without continuous variables no NLopt run reads a value, so pruning cannot change the
-  /// answer: each combination is pruned against the best finished before it starts (with one
-  /// job at a time, every one before it, as the combinations are started in order).
+  /// Without continuous variables each combination is pruned against the best finished before
+  /// it starts: with the search one at a time (search_parallel), every one before it, as the
+  /// combinations are started in order.
   void prune_live(RoundAsk& a) {
     EvaluationRequest& req = a.request;
     if (spec_.variables.empty() && spec_.prune_factor && req.phase == "search" && live_best_ &&
@@ -225,6 +232,7 @@ class Loop {
     a.request.phase = phase;
     a.request.run = run;
     rounds.ask(a);
+    if (a.stop && a.error) std::rethrow_exception(a.error);  // carried out of NLopt, rethrown
     if (a.stop) throw nlopt::forced_stop();
     return a.result;
   }
@@ -283,18 +291,24 @@ class Loop {
         chosen.push_back(i);
     if (chosen.empty()) return;
     std::vector<std::pair<json, int>> designs;  // copied: the report grows meanwhile
-    for (int i : chosen) designs.emplace_back(report_.evaluations[i].params, report_.evaluations[i].run);
+    for (int i : chosen)
+      designs.emplace_back(report_.evaluations[i].params, report_.evaluations[i].run);
     EvaluationRounds rounds(static_cast<int>(designs.size()), parallel(), ev_, hooks());
     std::vector<std::thread> threads;
+    std::vector<std::exception_ptr> errors(designs.size());
     for (int k = 0; k < static_cast<int>(designs.size()); ++k)
-      threads.emplace_back([this, k, &rounds, &designs] {
+      threads.emplace_back([this, k, &rounds, &designs, &errors] {
         try {
           evaluate(rounds, designs[k].first, "refine", designs[k].second, k);
         } catch (const nlopt::forced_stop&) {
+        } catch (...) {
+          errors[k] = std::current_exception();
         }
         rounds.leave();
       });
     for (auto& t : threads) t.join();
+    for (const auto& e : errors)
+      if (e && !failure_) failure_ = e;
     for (int i = 0; i < static_cast<int>(report_.evaluations.size()); ++i)
       if (report_.evaluations[i].phase == "refine") report_.refined.push_back(i);
   }
@@ -315,7 +329,8 @@ class Loop {
       if (!report_.status_text.empty()) report_.status_text += "; ";
       report_.status_text += "run " + std::to_string(r + 1);
       std::string what = describe(s.choice);
-      if (spec_.starts > 1) what += (what.empty() ? "start " : ", start ") + std::to_string(s.start);
+      if (spec_.starts > 1)
+        what += (what.empty() ? "start " : ", start ") + std::to_string(s.start);
       if (!what.empty()) report_.status_text += " (" + what + ")";
       report_.status_text +=
           ": " + s.result + " after " + std::to_string(s.evaluations) + " evaluations";
@@ -474,9 +489,9 @@ class Loop {
   Stop stop_ = Stop::None;
   double max_seen_ = 0;
   Clock::time_point start_ = Clock::now();
-  int next_trial_ = 0;          // the next trial number (rounds' open step)
+  int next_trial_ = 0;               // the next trial number (rounds' open step)
   std::optional<double> live_best_;  // best feasible search objective evaluated so far
-  std::exception_ptr failure_;  // the first error thrown, rethrown once every run has ended
+  std::exception_ptr failure_;       // the first error thrown, rethrown once every run has ended
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 // Usage: shelter_throwing_serve serve --db FILE --port 0 [--workers N] [--token-file F]
 #include <signal.h>
 
+#include <atomic>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -25,8 +26,9 @@ class ThrowingEvaluatorDouble : public shelter::DesignEvaluator {
     return real_.design_metrics(p);
   }
   shelter::Evaluation evaluate(const shelter::EvaluationRequest& r) override {
-    if (++calls_ == throw_at_)
-      throw std::runtime_error("ThrowingEvaluatorDouble: evaluation " + std::to_string(calls_) +
+    const int call = ++calls_;  // the loop may evaluate side by side
+    if (call == throw_at_)
+      throw std::runtime_error("ThrowingEvaluatorDouble: evaluation " + std::to_string(call) +
                                " throws by design");
     return real_.evaluate(r);
   }
@@ -35,7 +37,7 @@ class ThrowingEvaluatorDouble : public shelter::DesignEvaluator {
  private:
   shelter::DesignEvaluator& real_;
   int throw_at_;
-  int calls_ = 0;
+  std::atomic<int> calls_{0};
 };
 
 std::string token_of(const std::string& file) {

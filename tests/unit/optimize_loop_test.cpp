@@ -454,7 +454,10 @@ TEST(OptimizeLoop, DiscreteOnlyCombinationsArePrunedAgainstTheBestFinishedBefore
   doc["pruning"] = {{"factor", 1.0}};
   doc["objective"] = "fx_max";
   ShuffledAnalyticDouble solver;
-  const Solved s = solve(doc, solver);  // one at a time: each after the ones before
+  shelter::OptimizeOptions side;
+  side.parallel = 3;  // still one at a time, so that the pruning does not depend on it
+  const Solved s = solve(doc, solver, side);
+  EXPECT_EQ(solver.max_in_flight.load(), 1);
   ASSERT_EQ(s.report.evaluations.size(), 4u);
   EXPECT_EQ(s.report.evaluations[0].status, "complete");
   for (int n = 1; n < 4; ++n) {
@@ -517,4 +520,49 @@ TEST(OptimizeSpec, StartsNeedAContinuousVariableAndStayWithinTheRunLimit) {
   doc["starts"] = 2;
   doc["variables"] = {{"/k", {{"choices", {1, 2}}}}};
   EXPECT_TRUE(has(problems_of(doc), "/starts"));  // no continuous variable to start from
+}
+
+namespace {
+
+/// Test double: the analytic solver whose store "fails": judged() throws from its fifth call
+/// on, or evaluate() throws for trial 4, as a full disk would.
+class FailingStoreDouble : public AnalyticSolverDouble {
+ public:
+  explicit FailingStoreDouble(bool in_judged) : in_judged_(in_judged) {}
+  Evaluation evaluate(const EvaluationRequest& r) override {
+    if (!in_judged_ && r.trial == 4) throw std::runtime_error("disk full while evaluating");
+    return AnalyticSolverDouble::evaluate(r);
+  }
+  void judged(const Evaluation& e) override {
+    if (in_judged_ && ++judged_calls_ >= 5) throw std::runtime_error("disk full while judging");
+    AnalyticSolverDouble::judged(e);
+  }
+
+ private:
+  bool in_judged_;
+  int judged_calls_ = 0;
+};
+
+}  // namespace
+
+TEST(OptimizeLoop, AStoreErrorSideBySideEndsEveryRunAndIsThrown) {
+  for (bool in_judged : {true, false})
+    for (int parallel : {1, 3}) {
+      json doc = analytic_spec("LN_COBYLA", 30);
+      doc["variables"]["/k"] = {{"choices", {0, 1, 2}}};
+      doc["refine"] = {{"best", 2}, {"dp", 0.01}};
+      FailingStoreDouble solver(in_judged);
+      shelter::OptimizeOptions o;
+      o.parallel = parallel;
+      const auto spec = shelter::parse_optimize_spec(doc);
+      try {
+        shelter::run_optimization(spec, shelter::initial_point(spec), solver, o);
+        ADD_FAILURE() << "no error thrown";
+      } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("disk full"), std::string::npos) << e.what();
+      }
+      // Nothing was asked after the failing round: no refinement, no run went on.
+      for (const auto& r : solver.requests) EXPECT_EQ(r.phase, "search");
+      EXPECT_LE(solver.requests.size(), 6u) << in_judged << " " << parallel;
+    }
 }
