@@ -10,10 +10,7 @@ shelter=$1
 mpirun=$2
 work=$(mktemp -d /tmp/shelter_mpi_opt.XXXXXX)
 trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; for f in "$work"/*.log; do echo "--- $f"; cat "$f"; done; exit 1; }
-sql() {  # DB QUERY: the first column of the first row
-  python3 -c 'import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])' "$@"
-}
+source "$(dirname "$0")/mpi_test_lib.sh"
 rows() {  # DB QUERY: every row
   python3 -c 'import sqlite3, sys; [print(r) for r in sqlite3.connect(sys.argv[1]).execute(sys.argv[2])]' "$@"
 }
@@ -30,7 +27,6 @@ print(json.dumps({"kind": "optimize", "name": "mpi_opt", "base_scene": "paper_st
   "objective": "fx_max", "max_evals": 3, "pruning": {"factor": 1.2},
   "refine": {"best": 1, "dp": 0.025, "dp_body": 0.015}}))
 PY
-export OMPI_MCA_btl_vader_single_copy_mechanism=none  # see mpi_sweep_test.sh
 mpi=(timeout 150 "$mpirun" -n 3 --oversubscribe --allow-run-as-root --enable-recovery)
 
 # The reference: one process, one evaluation at a time.
@@ -40,23 +36,9 @@ mpi=(timeout 150 "$mpirun" -n 3 --oversubscribe --allow-run-as-root --enable-rec
 "${mpi[@]}" "$shelter" optimize "$work/opt.study.json" --db "$work/ranks.db" --threads 1 \
   > "$work/ranks.log" 2>&1 &
 launcher=$!
-rank1=""
-for _ in $(seq 1 600); do  # up to 60 s for rank 1 to start
-  for pid in $(pgrep -f "shelter optimize $work/opt.study.json --db $work/ranks.db" || true); do
-    if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1"; then
-      rank1=$pid
-    fi
-  done
-  [ -n "$rank1" ] && break
-  sleep 0.1
-done
-[ -n "$rank1" ] || fail "rank 1 never started"
-held="SELECT count(*) FROM trials WHERE status = 'running'"
-held="$held AND (SELECT count(*) FROM trials WHERE status = 'complete') = 0"
-first_two() { [ -f "$work/ranks.db" ] && [ "$(sql "$work/ranks.db" "SELECT ($held) = 2" 2>/dev/null || echo 0)" = 1 ]; }
-seen=0
-for _ in $(seq 1 600); do if first_two; then seen=1; break; fi; sleep 0.05; done
-[ "$seen" = 1 ] || fail "the two ranks never both held a trial of the first round"
+rank1=$(rank_pid "shelter optimize $work/opt.study.json --db $work/ranks.db" 1) \
+  || fail "rank 1 never started"
+wait_both_ranks_busy "$work/ranks.db" || fail "the two ranks never both held a trial of the first round"
 kill -9 "$rank1"
 code=0
 wait "$launcher" || code=$?

@@ -12,7 +12,7 @@ shelter=$1
 mpirun=$2
 work=$(mktemp -d /tmp/shelter_mpi.XXXXXX)
 trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; for f in "$work"/*.log; do echo "--- $f"; cat "$f"; done; exit 1; }
+source "$(dirname "$0")/mpi_test_lib.sh"
 
 # The tiny dam break of the sweep tests (about 1.5 s a trial on one thread at end = 0.04 s).
 study() {  # NAME END VALUES...
@@ -26,12 +26,6 @@ print(json.dumps({"kind": "sweep", "name": name, "base_scene": "dambreak_martin_
   "grid": {"/fluid/artificial_viscosity": values}, "record": ["front_x_max"]}))
 PY
 }
-sql() {  # DB QUERY
-  python3 -c 'import sqlite3, sys; print(sqlite3.connect(sys.argv[1]).execute(sys.argv[2]).fetchone()[0])' "$@"
-}
-# Containers often forbid the cross-memory attach that Open MPI's shared-memory transport uses
-# for large messages; copy-in/copy-out works everywhere.
-export OMPI_MCA_btl_vader_single_copy_mechanism=none
 # Each job gets 120 s: a job that does not end (a rank stuck in MPI_Finalize) fails the test
 # with its logs instead of hanging it.
 mpi=(timeout 120 "$mpirun" -n 3 --oversubscribe --allow-run-as-root --enable-recovery)
@@ -51,25 +45,10 @@ grep -q "computed 4, cache hits 0" "$work/plain.log" || fail "not 4 computed"
 study killed 0.08 0.011 0.021 0.031 0.041 0.051 0.061  # about 3 s a trial
 "${mpi[@]}" "$shelter" sweep "$work/killed.study.json" --db "$work/killed.db" > "$work/killed.log" 2>&1 &
 launcher=$!
-rank1=""
-for _ in $(seq 1 600); do  # up to 60 s for rank 1 to start
-  for pid in $(pgrep -f "shelter sweep $work/killed.study.json" || true); do
-    if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=1"; then
-      rank1=$pid
-    fi
-  done
-  [ -n "$rank1" ] && break
-  sleep 0.1
-done
-[ -n "$rank1" ] || fail "rank 1 never started"
+rank1=$(rank_pid "shelter sweep $work/killed.study.json" 1) || fail "rank 1 never started"
 # Once both ranks hold their first trial (two running, none finished: rank 1 is computing, not
 # sending), kill rank 1.
-held="SELECT count(*) FROM trials WHERE status = 'running'"
-held="$held AND (SELECT count(*) FROM trials WHERE status = 'complete') = 0"
-first_two() { [ -f "$work/killed.db" ] && [ "$(sql "$work/killed.db" "SELECT ($held) = 2" 2>/dev/null || echo 0)" = 1 ]; }
-seen=0
-for _ in $(seq 1 600); do if first_two; then seen=1; break; fi; sleep 0.05; done
-[ "$seen" = 1 ] || fail "the ranks never both held their first trial"
+wait_both_ranks_busy "$work/killed.db" || fail "the ranks never both held their first trial"
 kill -9 "$rank1"
 code=0
 wait "$launcher" || code=$?  # mpirun may report the killed rank in its exit code
@@ -88,17 +67,8 @@ grep -q "6 trials: 6 complete" "$work/killed.log" || fail "the sweep did not end
 study orphan 0.08 0.012 0.022 0.032 0.042  # about 3 s a trial
 "${mpi[@]}" "$shelter" sweep "$work/orphan.study.json" --db "$work/orphan.db" > "$work/orphan.log" 2>&1 &
 launcher=$!
-running() { [ -f "$work/orphan.db" ] && [ "$(sql "$work/orphan.db" "SELECT count(*) FROM trials WHERE status = 'running'" 2>/dev/null || echo 0)" = 2 ]; }
-seen=0
-for _ in $(seq 1 600); do if running; then seen=1; break; fi; sleep 0.05; done
-[ "$seen" = 1 ] || fail "the ranks never both held a trial"
-rank0=""
-for pid in $(pgrep -f "shelter sweep $work/orphan.study.json" || true); do
-  if tr '\0' '\n' < "/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=0"; then
-    rank0=$pid
-  fi
-done
-[ -n "$rank0" ] || fail "rank 0 not found"
+wait_both_ranks_busy "$work/orphan.db" || fail "the ranks never both held a trial"
+rank0=$(rank_pid "shelter sweep $work/orphan.study.json" 0) || fail "rank 0 not found"
 kill -9 "$rank0"
 gone=0
 for _ in $(seq 1 400); do  # 10 s of silence, then the ranks stop: up to 40 s
