@@ -52,6 +52,7 @@ set(SHELTER_SCENES_DIR "${CMAKE_SOURCE_DIR}/studies/scenes")
 
 add_subdirectory(solver)
 add_subdirectory(optimizer)
+add_subdirectory(reports)
 add_subdirectory(server)
 add_subdirectory(cli)
 

@@ -3,7 +3,7 @@
 /// log-log chart of error against wall time (gnuplot, PNG), one panel per case and measure.
 #include <string>
 
-#include "accuracy_cost.h"
+#include "reports/accuracy_cost.h"
 
 namespace shelter::cli {
 

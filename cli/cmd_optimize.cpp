@@ -7,11 +7,11 @@
 #include "commands.h"
 #include "cost_display.h"
 #include "optimize_report.h"
-#include "optimize_runner.h"
 #include "progress_bar.h"
 #include "run/simulation.h"
 #include "scene_files.h"
-#include "store_writer.h"
+#include "search/optimize_runner.h"
+#include "store/store_writer.h"
 
 namespace shelter::cli {
 

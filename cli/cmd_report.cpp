@@ -8,10 +8,10 @@
 #include "accuracy_cost_report.h"
 #include "commands.h"
 #include "cost_display.h"
-#include "paper_report.h"
-#include "store_schema.h"
-#include "study_export.h"
-#include "study_store.h"
+#include "reports/paper_report.h"
+#include "store/store_schema.h"
+#include "store/study_export.h"
+#include "store/study_store.h"
 
 namespace shelter::cli {
 

@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "commands.h"
-#include "study_export.h"
-#include "study_store.h"
+#include "store/study_export.h"
+#include "store/study_store.h"
 #include "study_table.h"
 
 namespace shelter::cli {

@@ -10,10 +10,10 @@
 #include "progress_bar.h"
 #include "scene/scene_json.h"
 #include "scene_files.h"
-#include "store_writer.h"
-#include "study_points.h"
+#include "search/sweep_runner.h"
+#include "store/store_writer.h"
+#include "study/study_resolution.h"
 #include "sweep_plan.h"
-#include "sweep_runner.h"
 
 namespace shelter::cli {
 

@@ -5,7 +5,7 @@
 // Job, ssh.
 // The solver's headers (Eigen) come before httplib's: <resolv.h> defines a macro `_res` that
 // Eigen uses as a parameter name.
-#include "sweep_runner.h"
+#include "search/sweep_runner.h"
 // then httplib and the system headers
 #include <httplib.h>
 #include <unistd.h>
@@ -18,9 +18,9 @@
 #include <thread>
 
 #include "commands.h"
-#include "lease_owner.h"
+#include "execution/trial_wire.h"
+#include "store/lease_owner.h"
 #include "token_file.h"
-#include "trial_wire.h"
 
 namespace shelter::cli {
 

@@ -8,8 +8,8 @@
 
 #include "commands.h"
 #include "progress_bar.h"
-#include "store_schema.h"
-#include "study_store.h"
+#include "store/store_schema.h"
+#include "store/study_store.h"
 
 namespace shelter::cli {
 

@@ -3,7 +3,7 @@
 /// predictions of `--estimate`, and `shelter report cost-model`.
 #include <string>
 
-#include "cost_model.h"
+#include "cost/cost_model.h"
 
 namespace shelter::cli {
 

@@ -16,9 +16,9 @@
 #include <thread>
 #include <vector>
 
-#include "lease_keeper.h"
-#include "sweep_runner.h"
-#include "trial_wire.h"
+#include "execution/trial_wire.h"
+#include "search/sweep_runner.h"
+#include "store/lease_keeper.h"
 #endif
 
 namespace shelter::cli {

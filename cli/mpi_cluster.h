@@ -6,7 +6,7 @@
 #include <atomic>
 #include <memory>
 
-#include "remote_runners.h"
+#include "execution/remote_runners.h"
 
 namespace shelter::cli {
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <set>
 
-#include "design_score.h"
+#include "search/design_score.h"
 
 namespace shelter::cli {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// What `shelter optimize` prints: a line per evaluation and the final report (best design,
 /// its metrics and margins to the constraints, the refined result).
-#include "optimize_loop.h"
+#include "search/nlopt_search.h"
 
 namespace shelter::cli {
 

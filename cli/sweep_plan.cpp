@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "cost/scene_cost.h"
 #include "cost_display.h"
-#include "scene_cost.h"
 
 namespace shelter::cli {
 

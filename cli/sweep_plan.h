@@ -3,8 +3,8 @@
 #include <set>
 #include <string>
 
-#include "cost_model.h"
-#include "study_points.h"
+#include "cost/cost_model.h"
+#include "study/study_resolution.h"
 
 namespace shelter::cli {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "api_error.h"
-#include "study_export.h"
+#include "store/study_export.h"
 
 namespace shelter {
 

@@ -3,8 +3,8 @@
 #include <chrono>
 #include <random>
 
-#include "lease_keeper.h"
-#include "trial_wire.h"
+#include "execution/trial_wire.h"
+#include "store/lease_keeper.h"
 
 namespace shelter {
 

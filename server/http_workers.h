@@ -13,7 +13,7 @@
 #include <optional>
 #include <string>
 
-#include "remote_runners.h"
+#include "execution/remote_runners.h"
 
 namespace shelter {
 

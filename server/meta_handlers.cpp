@@ -1,9 +1,9 @@
 // GET /api/health and GET /api/presets.
 #include "api_error.h"
 #include "api_handlers.h"
+#include "cost/scene_cost.h"
 #include "optimizer_versions.h"
 #include "scene/scene_json.h"
-#include "scene_cost.h"
 #include "server_versions.h"
 
 namespace shelter {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "study_points.h"
+#include "study/study_resolution.h"
 
 namespace shelter {
 

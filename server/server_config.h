@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "design_evaluator.h"
+#include "search/design_evaluator.h"
 
 namespace shelter {
 

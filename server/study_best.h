@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "study_store.h"
+#include "store/study_store.h"
 
 namespace shelter {
 

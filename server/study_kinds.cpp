@@ -5,13 +5,13 @@
 #include <chrono>
 #include <thread>
 
-#include "optimize_runner.h"
-#include "optimize_spec.h"
-#include "optimize_store.h"
-#include "optimize_study.h"
 #include "scene/scene_json.h"
-#include "study_spec.h"
-#include "sweep_runner.h"
+#include "search/optimize_runner.h"
+#include "search/sweep_runner.h"
+#include "store/search_trials.h"
+#include "study/optimize_resolution.h"
+#include "study/optimize_spec.h"
+#include "study/study_spec.h"
 
 namespace shelter {
 
@@ -65,7 +65,7 @@ StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
   // combination at the search fidelity and, when refining, at the refine fidelity.
   plan.points = study->initial_scenes;
   plan.create = [study](StudyStore& store, bool& created) {
-    return OptimizeStore(store).open_study(study->spec.name, study->spec.source, study->spec_hash,
+    return SearchTrials(store).open_study(study->spec.name, study->spec.source, study->spec_hash,
                                            study->parameters, study->spec.record, created);
   };
   return plan;
@@ -112,7 +112,7 @@ void run_optimize_job(StoreWriter& writer, std::int64_t id, const JobControl& co
   watch.join();
   if (by_drain)
     writer.with([&](StudyStore& s) {
-      OptimizeStore(s).set_status(id, "queued",
+      SearchTrials(s).set_status(id, "queued",
                                   "stopped by a server shutdown; resumes at the next start",
                                   nlohmann::json::object());
       return 0;

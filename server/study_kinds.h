@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "design_evaluator.h"
-#include "remote_runners.h"
-#include "store_writer.h"
-#include "study_points.h"
+#include "execution/remote_runners.h"
+#include "search/design_evaluator.h"
+#include "store/store_writer.h"
+#include "study/study_resolution.h"
 
 namespace shelter {
 

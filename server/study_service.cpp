@@ -4,9 +4,9 @@
 #include <cstdio>
 
 #include "api_error.h"
+#include "cost/scene_cost.h"
 #include "scene/scene_json.h"
-#include "scene_cost.h"
-#include "simulation_evaluator.h"
+#include "search/simulation_evaluator.h"
 
 namespace shelter {
 

@@ -7,13 +7,13 @@
 #include <mutex>
 #include <string>
 
-#include "cost_model.h"
+#include "cost/cost_model.h"
+#include "cost/scene_cost.h"
 #include "http_workers.h"
 #include "job_queue.h"
-#include "scene_cost.h"
 #include "scene_presets.h"
 #include "server_config.h"
-#include "store_writer.h"
+#include "store/store_writer.h"
 
 namespace shelter {
 

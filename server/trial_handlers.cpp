@@ -3,7 +3,7 @@
 #include "api_handlers.h"
 #include "api_views.h"
 #include "request_params.h"
-#include "study_export.h"
+#include "store/study_export.h"
 
 namespace shelter {
 

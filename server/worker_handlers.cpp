@@ -2,8 +2,8 @@
 // heartbeats its lease and posts the outcome; the server writes the store.
 #include "api_error.h"
 #include "api_handlers.h"
+#include "execution/trial_wire.h"
 #include "request_params.h"
-#include "trial_wire.h"
 
 namespace shelter {
 

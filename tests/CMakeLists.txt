@@ -72,11 +72,15 @@ endfunction()
 shelter_optimizer_test(optimizer_unit_tests unit
   unit/optimizer_study_test.cpp
   unit/trial_wire_test.cpp
-  unit/accuracy_cost_test.cpp
   unit/optimize_loop_test.cpp
-  unit/paper_study_files_test.cpp
-  support/paper_store_fixture.cpp
   support/cli_store_support.cpp)
+
+# The reports' tests: Richardson/GCI, the accuracy-cost analysis, the seed study files.
+shelter_optimizer_test(reports_unit_tests unit
+  unit/accuracy_cost_test.cpp
+  unit/paper_study_files_test.cpp
+  support/paper_store_fixture.cpp)
+target_link_libraries(reports_unit_tests PRIVATE shelter_reports)
 
 # The server's worker pool without HTTP (issue 17), also under the sanitizers. Its one source
 # file is compiled in, so the sanitizer build does not build the whole server library.
@@ -106,6 +110,7 @@ shelter_optimizer_test(paper_report_integration_tests integration
   integration/paper_report_cli_test.cpp
   support/paper_store_fixture.cpp
   support/cli_store_support.cpp)
+target_link_libraries(paper_report_integration_tests PRIVATE shelter_reports)
 add_dependencies(paper_report_integration_tests shelter)
 
 # What accuracy costs (issue 14): a small accuracy-cost study swept and reported by the CLI.

@@ -3,8 +3,8 @@
 /// copies are refreshed from the double state, the neighbour sums run in float (pair_kernel.h),
 /// and their results go back into the double state.
 #include "core/pair_kernel.h"
+#include "core/pair_terms.h"
 #include "core/sim_state.h"
-#include "effects/effect.h"
 
 namespace shelter {
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/pair_terms.h"
 #include "core/sim_state.h"
 
 namespace shelter {
@@ -33,15 +34,6 @@ struct StageAccess {
   std::vector<std::string> reads;   ///< fields it reads (after their writer and adders)
   std::vector<std::string> writes;  ///< fields it sets or overwrites
   std::vector<std::string> adds;    ///< fields it changes in place, after their writer
-};
-
-/// Terms that are evaluated inside the fluid pair loop rather than in a pass of their own.
-struct PairTerms {
-  double delta = 0;   ///< delta-SPH coefficient (0 = no density diffusion)
-  double alpha = 0;   ///< Monaghan artificial viscosity (0 = off)
-  double nu = 0;      ///< laminar kinematic viscosity (0 = off)
-  bool no_slip = false;  ///< viscous terms also act between fluid and walls
-  bool body = false;     ///< a shelter's boundary particles take part in the loop
 };
 
 /// One physics or output effect: built only when the scene needs it.

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "effects/registry.h"
+#include "run/effect_registry.h"
 #include "run/run_result.h"
 
 namespace shelter {

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "core/mooring_layout.h"
 #include "run/scene_builder.h"
+#include "scene/mooring_layout.h"
 
 namespace shelter {
 

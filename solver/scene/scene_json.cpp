@@ -5,8 +5,8 @@
 #include <map>
 #include <sstream>
 
-#include "core/mooring_layout.h"
 #include "scene/json_reader.h"
+#include "scene/mooring_layout.h"
 
 namespace shelter {
 

@@ -7,8 +7,8 @@
 
 #include <filesystem>
 
-#include "study_store.h"
-#include "trial_wire.h"
+#include "execution/trial_wire.h"
+#include "store/study_store.h"
 
 namespace {
 

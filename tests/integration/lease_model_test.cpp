@@ -7,8 +7,8 @@
 #include <chrono>
 #include <thread>
 
-#include "lease_keeper.h"
-#include "optimize_store.h"
+#include "store/lease_keeper.h"
+#include "store/search_trials.h"
 #include "support/cli_store_support.h"
 #include "support/store_fixtures.h"
 
@@ -34,7 +34,7 @@ TEST(LeaseModel, ARequeueTouchesOnlyItsOwnStudysTrials) {
 TEST(LeaseModel, OptimisationTrialsAreLeasedRenewedAndALateResultIsStoredAsLost) {
   const auto db = shelter::test::fresh_db("lease_optimize");
   StudyStore store(db.string());
-  shelter::OptimizeStore optimize(store);
+  shelter::SearchTrials optimize(store);
   bool created = false;
   const auto sweep = store.open_study(shelter::test::synthetic_study(1, "sweep"), created);
   const auto study = optimize.open_study("opt", {{"name", "opt"}}, "opt-hash", {"/x"}, {}, created);

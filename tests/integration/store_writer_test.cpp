@@ -1,7 +1,7 @@
 // One writer (issue 12): a burst of 100 trials finishing at the same moment on 100 threads,
 // all handed to the process's one writing connection, on a real SQLite file: every result is
 // stored, whole, and the file is sound.
-#include "store_writer.h"
+#include "store/store_writer.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The study store on a real SQLite file: schema version, atomic claims across connections,
 // leases that expire back to the queue, no result written by a trial's former owner, and when a
 // study's trials started and finished.
-#include "study_store.h"
+#include "store/study_store.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include "scene/scene_json.h"
-#include "store_schema.h"
+#include "store/store_schema.h"
 #include "support/store_fixtures.h"
 
 namespace {

@@ -7,10 +7,10 @@
 
 #include <mutex>
 
-#include "remote_runners.h"
+#include "execution/remote_runners.h"
+#include "search/sweep_runner.h"
 #include "support/cli_store_support.h"
 #include "support/store_fixtures.h"
-#include "sweep_runner.h"
 
 namespace {
 

@@ -18,9 +18,9 @@
 #include <vector>
 
 #include "core/hull_geometry.h"
-#include "core/mooring_layout.h"
-#include "effects/health_check.h"
+#include "effects/checks/health_check.h"
 #include "run/simulation.h"
+#include "scene/mooring_layout.h"
 #include "scene/scene_json.h"
 #include "support/test_support.h"
 

@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "scene/scene_json.h"
-#include "study_spec.h"
-#include "study_store.h"
+#include "store/study_store.h"
+#include "study/study_spec.h"
 #include "support/test_support.h"
 
 namespace shelter::test {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "paper_cases.h"
-#include "study_points.h"
+#include "reports/paper_cases.h"
+#include "study/study_resolution.h"
 
 namespace shelter::test {
 

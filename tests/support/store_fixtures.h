@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "study_points.h"
+#include "study/study_resolution.h"
 
 namespace shelter::test {
 

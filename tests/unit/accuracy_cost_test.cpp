@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "cost_model.h"
-#include "martin_moyce_reference.h"
-#include "richardson.h"
+#include "cost/cost_model.h"
+#include "reports/martin_moyce_reference.h"
+#include "reports/richardson.h"
 
 namespace {
 

@@ -8,8 +8,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "effects/registry.h"
 #include "effects/state_fields.h"
+#include "run/effect_registry.h"
 #include "run/pipeline.h"
 #include "run/simulation.h"
 #include "support/test_support.h"

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/eos_tait.h"
-#include "effects/time_integration_verlet.h"
+#include "effects/wcsph/time_integration_verlet.h"
 
 namespace shelter {
 namespace {

@@ -2,7 +2,7 @@
 // that stands in for the solver: known optima under a constraint (COBYLA, DIRECT-L, BOBYQA in
 // AUGLAG), design constraints checked before a "simulation", penalised failures, forced stop,
 // determinism for a seed; and optimisation specs refused by JSON path.
-#include "optimize_loop.h"
+#include "search/nlopt_search.h"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +15,10 @@
 #include <string>
 #include <thread>
 
-#include "design_score.h"
-#include "optimize_spec.h"
-#include "optimize_study.h"
 #include "scene/scene_json.h"
+#include "search/design_score.h"
+#include "study/optimize_resolution.h"
+#include "study/optimize_spec.h"
 #include "support/cli_store_support.h"
 #include "support/test_support.h"
 

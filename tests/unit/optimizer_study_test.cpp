@@ -6,10 +6,10 @@
 #include <map>
 #include <set>
 
-#include "grid_axis.h"
-#include "series_blob.h"
-#include "study_points.h"
-#include "study_spec.h"
+#include "store/series_blob.h"
+#include "study/grid_axis.h"
+#include "study/study_resolution.h"
+#include "study/study_spec.h"
 
 namespace {
 

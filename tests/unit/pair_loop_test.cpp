@@ -9,8 +9,8 @@
 
 #include "core/float_passes.h"
 #include "core/pair_kernel.h"
-#include "effects/pressure_wcsph.h"
-#include "effects/wall_boundary_adami.h"
+#include "effects/walls/wall_boundary_adami.h"
+#include "effects/wcsph/pressure_wcsph.h"
 
 namespace shelter {
 namespace {

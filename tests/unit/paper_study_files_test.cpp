@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "paper_cases.h"
+#include "reports/paper_cases.h"
 #include "support/paper_store_fixture.h"
 
 namespace {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "effects/registry.h"
+#include "run/effect_registry.h"
 #include "run/simulation.h"
 #include "support/test_support.h"
 

@@ -1,6 +1,6 @@
 // The wire form shared by MPI ranks and HTTP workers (issue 17): a trial and an outcome come
 // back as they went, NaN as null; a malformed outcome is refused naming its field.
-#include "trial_wire.h"
+#include "execution/trial_wire.h"
 
 #include <gtest/gtest.h>
 

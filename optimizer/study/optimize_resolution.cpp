@@ -1,0 +1,124 @@
+#include "study/optimize_resolution.h"
+
+#include "scene/json_reader.h"
+#include "search/design_score.h"
+#include "search/nlopt_search.h"
+
+namespace shelter {
+
+using nlohmann::json;
+
+namespace {
+
+void check_metric(const std::string& metric, const std::string& path,
+                  std::vector<InputProblem>& problems) {
+  if (!is_known_metric(metric))
+    problems.push_back(
+        {path, "unknown metric \"" + metric + "\" (known: " + known_metric_names() + ")"});
+}
+
+/// The initial values a named scene gives the variables; problems under /initial.
+std::vector<double> initial_from_scene(const OptimizeSpec& spec, const SceneLoader& load,
+                                       const SceneLimits& limits,
+                                       std::vector<InputProblem>& problems) {
+  if (spec.initial == "center") return initial_point(spec);
+  json resolved;
+  try {
+    resolved = scene_to_json(parse_scene(load(spec.initial), limits));
+  } catch (const InputError& e) {
+    problems.push_back({"/initial", spec.initial + ": " + e.what()});
+    return {};
+  }
+  auto start = [&](const std::string& ptr) -> std::optional<double> {
+    const json::json_pointer p(ptr);
+    if (resolved.contains(p) && resolved[p].is_number()) return resolved[p].get<double>();
+    return std::nullopt;
+  };
+  for (const auto& v : spec.variables) {
+    const auto s = start(v.pointer);
+    if (v.initial) continue;
+    if (!s)
+      problems.push_back({"/initial", spec.initial + " has no number at " + v.pointer});
+    else if (*s < v.min || *s > v.max)
+      problems.push_back({"/initial", spec.initial + " puts " + v.pointer + " at " +
+                                          json(*s).dump() + ", outside its bounds"});
+  }
+  return initial_point(spec, start);
+}
+
+}  // namespace
+
+ResolvedScene design_scene(const ResolvedOptimizeStudy& study, const json& params,
+                           const std::string& phase, const SceneLimits& limits) {
+  return resolve_scene(study.base_scene, params,
+                       phase == "refine" ? study.spec.refine : study.spec.fidelity, limits);
+}
+
+ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const SceneLoader& load,
+                                             const SceneLimits& limits) {
+  const StudyBase base = load_study_base(spec.base_scene, spec.overrides, load, limits);
+  std::vector<InputProblem> problems;
+  ResolvedOptimizeStudy study{spec, base.document, {}, "", {}, {}};
+  for (const auto& v : spec.variables) {
+    study.parameters.push_back(v.pointer);
+    if (!study_field_exists(base, v.pointer))
+      problems.push_back(
+          {"/variables/" + pointer_escape(v.pointer), "does not name a field of the base scene"});
+  }
+  for (const auto& c : spec.choices) {
+    study.parameters.push_back(c.pointer);
+    if (!study_field_exists(base, c.pointer))
+      problems.push_back(
+          {"/variables/" + pointer_escape(c.pointer), "does not name a field of the base scene"});
+  }
+  for (std::size_t i = 0; i < spec.objective.size(); ++i)
+    check_metric(spec.objective[i].metric,
+                 spec.source["objective"].is_string()
+                     ? "/objective"
+                     : "/objective/" + std::to_string(i) + "/metric",
+                 problems);
+  for (std::size_t i = 0; i < spec.constraints.size(); ++i)
+    check_metric(spec.constraints[i].metric, "/constraints/" + std::to_string(i), problems);
+  for (std::size_t i = 0; i < spec.record.size(); ++i)
+    check_metric(spec.record[i], "/record/" + std::to_string(i), problems);
+  if (!problems.empty()) throw InputError(problems);
+  study.initial = initial_from_scene(spec, load, limits, problems);
+  if (!problems.empty()) throw InputError(problems);
+
+  // The initial design with each combination of choices, at both fidelities, must be a scene.
+  const std::size_t combos = spec.combinations();
+  for (std::size_t n = 0; n < combos && problems.empty(); ++n) {
+    const json params = initial_design(spec, study.initial, n);
+    for (const std::string phase : {"search", "refine"}) {
+      if (phase == "refine" && spec.refine_best <= 0) continue;
+      const Fidelity& f = phase == "search" ? spec.fidelity : spec.refine;
+      const std::string where =
+          phase == "refine" ? "/refine" : (f.dp || f.dp_body ? "/fidelity" : "/variables");
+      try {
+        ResolvedScene r = resolve_scene(study.base_scene, params, f, limits);
+        TrialPoint p;
+        p.number = static_cast<int>(n);
+        p.params = params;
+        p.scene = std::move(r.resolved);
+        p.scene_hash = r.scene.hash;
+        p.fidelity_dp = r.scene.resolution.dp;
+        p.parsed = std::move(r.scene);
+        study.initial_scenes.push_back(std::move(p));
+      } catch (const InputError& e) {
+        for (const auto& p : e.problems()) {
+          std::string path = where;
+          for (const auto& [pointer, value] : params.items())
+            if (p.path.rfind(pointer, 0) == 0) path = "/variables/" + pointer_escape(pointer);
+          problems.push_back({path, "the initial design (combination " + std::to_string(n) +
+                                        ") is not a valid scene: " +
+                                        (p.path.empty() ? "/" : p.path) + ": " + p.message});
+        }
+      }
+    }
+  }
+  if (!problems.empty()) throw InputError(problems);
+  study.spec_hash = sha256_hex(spec.source.dump() + "\n" + base.scene.hash);
+  return study;
+}
+
+}  // namespace shelter

@@ -1,0 +1,35 @@
+#pragma once
+/// An optimisation spec checked against its base scene before anything is stored: every
+/// variable names a field, every metric is known, the initial design and each combination of
+/// choices are valid scenes at both fidelities.
+#include <string>
+#include <vector>
+
+#include "study/optimize_spec.h"
+#include "study/study_resolution.h"
+
+namespace shelter {
+
+/// A study ready to run.
+struct ResolvedOptimizeStudy {
+  OptimizeSpec spec;                    ///< as read
+  nlohmann::json base_scene;            ///< base scene document with the overrides applied
+  std::vector<double> initial;          ///< starting values of the continuous variables
+  std::string spec_hash;                ///< identifies the study: spec plus the resolved base
+  std::vector<std::string> parameters;  ///< the variables' pointers, continuous then discrete
+  /// The first design of each combination at the search fidelity, and at the refine fidelity
+  /// when the study refines: the scenes validated here and judged by a cost cap, resolved by
+  /// the same resolve_scene call as the trials that run (number = combination).
+  std::vector<TrialPoint> initial_scenes;
+};
+
+/// The scene of a design at a phase's fidelity ("search" or "refine"): the one resolution
+/// path of an optimisation (scene_resolution.h); throws InputError.
+ResolvedScene design_scene(const ResolvedOptimizeStudy& study, const nlohmann::json& params,
+                           const std::string& phase, const SceneLimits& limits = {});
+
+/// Resolves and validates; throws InputError with paths into the study file.
+ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const SceneLoader& load,
+                                             const SceneLimits& limits = {});
+
+}  // namespace shelter

@@ -1,0 +1,49 @@
+#pragma once
+/// The elastic mooring (DESIGN §3.5): the lines of core/line_system.h laid out by
+/// core/mooring_layout.h, advanced inside the rigid body's solid sub-steps (it is a BodyLoad,
+/// so its stiffest bond sets the sub-step, see rigid_body_6dof.h). Every sub-step the fairleads
+/// follow the hull, the lines are stepped and their fairlead forces (and any element pressing on
+/// the hull) act on the body; the anchor forces summed are the load the mooring puts on the ground
+/// (`support_x`, `support_y`). Series: `tension_i` at the fairlead and `anchor_tension_i` of each
+/// line (N, the mean over the fluid step's sub-steps). Metrics: `tension_max`, `tension_max_i`,
+/// `anchor_tension_max`, `lines_broken`. A non-finite bond force ends the run unstable.
+#include <memory>
+
+#include "core/hull_geometry.h"
+#include "core/line_system.h"
+#include "effects/body/body_load.h"
+#include "effects/effect.h"
+#include "scene/scene.h"
+
+namespace shelter {
+
+/// Mooring lines of bonded elements, coupled to the 6-DOF shelter.
+class MooringEdem : public Effect, public BodyLoad {
+ public:
+  /// Lays out the lines at the shelter's initial pose.
+  explicit MooringEdem(const Scene& scene);
+  std::string name() const override { return "mooring_edem"; }
+  std::vector<StageAccess> access() const override;
+  void init(SimState& st) override;
+  void run(Stage stage, SimState& st) override;
+  void add_metrics(const SimState& st, std::map<std::string, double>& metrics) const override;
+  void add_load(const RigidBody& body, double dt, Eigen::Vector3d& force, Eigen::Vector3d& torque,
+                Eigen::Vector3d& ground) override;
+  double stiffest_frequency(const RigidBody& body) const override;
+
+  /// The lines (for the hydrodynamics and breaking effects, and for tests).
+  LineSystem& lines() { return lines_; }
+  /// The lines, read only.
+  const LineSystem& lines() const { return lines_; }
+
+ private:
+  HullGeometry geometry_;
+  Eigen::Vector3d cog_local_, gravity_;
+  std::vector<Eigen::Vector3d> fairleads_;
+  LineSystem lines_;
+  std::vector<double> fairlead_sum_, anchor_sum_, tension_max_;
+  double anchor_max_ = 0;
+  int substeps_ = 0;
+};
+
+}  // namespace shelter
