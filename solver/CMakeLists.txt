@@ -1,6 +1,7 @@
 # The solver: physics only (scene -> simulation -> results). Depends on Eigen, OpenMP and
 # nlohmann_json (for scene files); knows nothing of studies, SQLite or HTTP.
 add_library(shelter_solver
+  scene/hull_geometry.cpp
   scene/json_reader.cpp
   scene/mooring_layout.cpp
   scene/scene_json.cpp
@@ -9,7 +10,6 @@ add_library(shelter_solver
   core/float_mirror.cpp
   core/float_passes.cpp
   core/free_surface.cpp
-  core/hull_geometry.cpp
   core/line_system.cpp
   core/pair_loop_avx512.cpp
   core/pair_loop_portable.cpp

@@ -3,9 +3,9 @@
 #include <condition_variable>
 #include <thread>
 
-#include "core/hull_geometry.h"
 #include "execution/guarded_run.h"
 #include "execution/trial_wire.h"
+#include "scene/hull_geometry.h"
 #include "search/sweep_runner.h"
 #include "store/lease_keeper.h"
 

@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "core/edem_contact.h"
-#include "core/hull_geometry.h"
+#include "scene/hull_geometry.h"
 
 namespace shelter {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/hull_geometry.h"
+#include "scene/hull_geometry.h"
 
 namespace shelter {
 

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "core/hull_geometry.h"
 #include "core/line_system.h"
+#include "scene/hull_geometry.h"
 
 namespace {
 

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "core/hull_geometry.h"
 #include "effects/checks/health_check.h"
 #include "run/simulation.h"
+#include "scene/hull_geometry.h"
 #include "scene/mooring_layout.h"
 #include "scene/scene_json.h"
 #include "support/test_support.h"

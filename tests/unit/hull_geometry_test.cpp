@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/hull_geometry.h"
+#include "scene/hull_geometry.h"
 
 namespace shelter {
 namespace {

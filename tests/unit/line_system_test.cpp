@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/hull_geometry.h"
+#include "scene/hull_geometry.h"
 
 namespace shelter {
 namespace {

@@ -13,9 +13,9 @@
 /// load is what its anchors carry (DESIGN §3.6), so there the keel contact is not counted.
 #include <vector>
 
-#include "core/hull_geometry.h"
 #include "effects/body/body_load.h"
 #include "effects/effect.h"
+#include "scene/hull_geometry.h"
 #include "scene/scene.h"
 
 namespace shelter {

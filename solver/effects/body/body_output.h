@@ -5,8 +5,8 @@
 /// (Ardianti et al. 2017, §4.1 and Fig. 11), the bore at the hull's edge (h2_local, u2_local at
 /// the `front` gauge) and the mean roll and pitch. Each sample of the loads is their mean over
 /// the output interval. Definitions: docs/solver.md.
-#include "core/hull_geometry.h"
 #include "effects/effect.h"
+#include "scene/hull_geometry.h"
 #include "scene/scene.h"
 
 namespace shelter {

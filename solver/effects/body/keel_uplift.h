@@ -20,8 +20,8 @@
 /// of water running along the floor at a bore's tip (3-9 kPa at the bow's foot of the moored quick
 /// rectangle, against 0-1.7 kPa of WCSPH's Adami pressure there), an impulse that does not seep
 /// under a keel; taken into the uplift it threw the hull 0.19 m up at the bore's arrival.
-#include "core/hull_geometry.h"
 #include "effects/effect.h"
+#include "scene/hull_geometry.h"
 #include "scene/scene.h"
 
 namespace shelter {

@@ -4,10 +4,10 @@
 #include <string>
 #include <utility>
 
-#include "core/hull_geometry.h"
 #include "core/series_signal.h"
 #include "effects/body/shelter_hull.h"
 #include "effects/state_fields.h"
+#include "scene/hull_geometry.h"
 
 namespace shelter {
 

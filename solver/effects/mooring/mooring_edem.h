@@ -9,10 +9,10 @@
 /// `anchor_tension_max`, `lines_broken`. A non-finite bond force ends the run unstable.
 #include <memory>
 
-#include "core/hull_geometry.h"
 #include "core/line_system.h"
 #include "effects/body/body_load.h"
 #include "effects/effect.h"
+#include "scene/hull_geometry.h"
 #include "scene/scene.h"
 
 namespace shelter {

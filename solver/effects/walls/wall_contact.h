@@ -14,8 +14,8 @@
 /// at a quarter of dp and of dp_body, quick rectangle).
 #include <optional>
 
-#include "core/hull_geometry.h"
 #include "effects/effect.h"
+#include "scene/hull_geometry.h"
 #include "scene/scene.h"
 
 namespace shelter {

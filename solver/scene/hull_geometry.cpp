@@ -1,4 +1,4 @@
-#include "core/hull_geometry.h"
+#include "scene/hull_geometry.h"
 
 #include <algorithm>
 #include <cmath>
