@@ -97,7 +97,7 @@ void print_accuracy_cost(const AccuracyCostReport& r, const std::string& db) {
             percent(t.errors, m) + (on_front(r, case_name + "/" + m, t.number) ? "*" : " ");
         std::printf(" %13s", cell.c_str());
       }
-      if (t.status != "complete") std::printf("  %s: %s", t.status.c_str(), t.reason.c_str());
+      if (t.status != TrialState::Complete) std::printf("  %s: %s", state_name(t.status), t.reason.c_str());
       std::printf("\n");
     }
   }

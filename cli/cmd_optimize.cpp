@@ -162,7 +162,7 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
     if (run.runner_lost > 0)
       std::printf("%d evaluation(s) lost with their rank and run again on another\n",
                   run.runner_lost);
-    return run.report.status == "cancelled" ? kExitCancelled : kExitOk;
+    return run.report.status == StudyState::Cancelled ? kExitCancelled : kExitOk;
   } catch (const std::exception& e) {
     if (study_id == 0) {
       std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());

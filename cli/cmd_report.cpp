@@ -95,7 +95,7 @@ void print_cases(const PaperTrials& trials) {
     std::printf("%lld,%lld,%s,%d,%s,%s,%s,%g,%g,%s", static_cast<long long>(t.id),
                 static_cast<long long>(t.study_id), csv_field(t.study).c_str(), t.number,
                 t.what.shape.c_str(), t.what.holding.c_str(), t.what.line.c_str(), t.what.column,
-                t.what.dp, t.status.c_str());
+                t.what.dp, state_name(t.status));
     for (const char* m : kMetrics) {
       const auto it = t.metrics.find(m);
       if (it != t.metrics.end() && std::isfinite(it->second))

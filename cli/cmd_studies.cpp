@@ -34,7 +34,7 @@ int list(StudyStore& store) {
   for (const auto& s : store.studies()) {
     const TrialCounts c = store.counts(s.id);
     std::printf("%-4lld %-24s %-8s %-11s %6d %8d %8d %6d %6d  %s\n", static_cast<long long>(s.id),
-                s.name.c_str(), s.kind.c_str(), s.status.empty() ? "-" : s.status.c_str(), c.total,
+                s.name.c_str(), s.kind.c_str(), s.status ? state_name(*s.status) : "-", c.total,
                 c.complete, c.unstable, c.failed, c.queued + c.running + c.cancelled,
                 date_text(s.created_at).c_str());
   }
@@ -50,8 +50,8 @@ int show(StudyStore& store, const StudyRecord& s, bool table) {
       "%d running, %d cancelled\n",
       c.total, c.complete, c.cache_hits, c.unstable, c.failed, c.pruned, c.queued, c.running,
       c.cancelled);
-  if (!s.status.empty())
-    std::printf("status    %s%s%s\n", s.status.c_str(), s.status_text.empty() ? "" : ": ",
+  if (s.status)
+    std::printf("status    %s%s%s\n", state_name(*s.status), s.status_text.empty() ? "" : ": ",
                 s.status_text.c_str());
   const auto trials = store.trials(s.id, false);
   const auto metrics = export_metric_names(s, trials);
@@ -60,7 +60,7 @@ int show(StudyStore& store, const StudyRecord& s, bool table) {
     return kExitOk;
   }
   for (const auto& t : trials) {
-    std::printf("%-4d %-10s", t.number, t.status.c_str());
+    std::printf("%-4d %-10s", t.number, state_name(t.status));
     if (t.phase != "grid")
       std::printf(" %-6s objective=%.6g%s", t.phase.c_str(), t.objective,
                   t.feasible ? "" : " infeasible");
@@ -77,12 +77,12 @@ int show(StudyStore& store, const StudyRecord& s, bool table) {
 
 /// Marks a failed study queued again: the next `shelter serve` start runs it.
 int retry(StudyStore& store, const StudyRecord& s, const std::string& db) {
-  if (s.status != "failed") {
+  if (s.status != StudyState::Failed) {
     std::fprintf(stderr, "error: ID: study %lld is %s; only a failed study can be retried\n",
-                 static_cast<long long>(s.id), s.status.empty() ? "not failed" : s.status.c_str());
+                 static_cast<long long>(s.id), s.status ? state_name(*s.status) : "not failed");
     return kExitBadInput;
   }
-  store.set_study_status(s.id, "queued", "retry requested after: " + s.status_text);
+  store.set_study_status(s.id, StudyState::Queued, "retry requested after: " + s.status_text);
   std::printf(
       "study %lld %s: queued for a retry; `shelter serve --db %s` runs it at its next start\n",
       static_cast<long long>(s.id), s.name.c_str(), db.c_str());

@@ -60,7 +60,7 @@ void print_trial(const SweepEvent& e, const std::vector<std::string>& record) {
     std::printf("complete (cached)\n");
   } else {
     const TrialOutcome& o = *e.outcome;
-    std::printf("%s %.2f s", o.status.c_str(), o.wall_s);
+    std::printf("%s %.2f s", state_name(o.status), o.wall_s);
     for (const auto& [k, v] : o.metrics)
       if (record.empty() || std::find(record.begin(), record.end(), k) != record.end())
         std::printf(" %s=%.6g", k.c_str(), v);

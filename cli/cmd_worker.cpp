@@ -5,7 +5,7 @@
 // Job, ssh.
 // The solver's headers (Eigen) come before httplib's: <resolv.h> defines a macro `_res` that
 // Eigen uses as a parameter name.
-#include "search/sweep_runner.h"
+#include "execution/trial_run.h"
 // then httplib and the system headers
 #include <httplib.h>
 #include <unistd.h>
@@ -91,7 +91,7 @@ bool run_handed_out(ServerLink& link, const nlohmann::json& claim, int threads) 
   bool cancelled = false;
   TrialOutcome outcome;
   std::thread run([&] {
-    outcome = trial_outcome(trial, threads, &cancel, cancelled);
+    outcome = simulate_trial(trial, {threads, &cancel, std::nullopt}, cancelled);
     done = true;
   });
   bool taken_back = false;
@@ -126,7 +126,7 @@ bool run_handed_out(ServerLink& link, const nlohmann::json& claim, int threads) 
     return false;
   }
   std::printf("trial %lld (number %d): %s in %.2f s\n", static_cast<long long>(trial.id),
-              trial.number, outcome.status.c_str(), outcome.wall_s);
+              trial.number, state_name(outcome.status), outcome.wall_s);
   return true;
 }
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "execution/trial_wire.h"
-#include "search/sweep_runner.h"
+#include "execution/trial_run.h"
 #include "store/lease_keeper.h"
 #endif
 
@@ -174,7 +174,7 @@ class MpiRanks : public RemoteRunners {
       outcome = outcome_from_wire(doc.at("outcome"));
     } catch (const std::exception& e) {
       outcome = TrialOutcome{};
-      outcome.status = "failed";
+      outcome.status = TrialState::Failed;
       outcome.reason = "rank " + std::to_string(runner) + " sent a malformed result: " + e.what();
     }
     return true;
@@ -399,7 +399,7 @@ int MpiCluster::rank_worker_main() {
           done = false;
           running = true;
           run = std::thread([&, t, threads] {
-            outcome = trial_outcome(t, threads, &cancel, cancelled);
+            outcome = simulate_trial(t, {threads, &cancel, std::nullopt}, cancelled);
             done = true;
           });
         } catch (const std::exception& e) {

@@ -59,7 +59,7 @@ void print_design(const char* title, const Evaluation& e, const OptimizeSpec& sp
 
 void print_evaluation(const Evaluation& e, const OptimizeSpec& spec) {
   std::printf("trial %-4d %-6s %s -> %s", e.trial, e.phase.c_str(), params_text(e.params).c_str(),
-              e.status.c_str());
+              state_name(e.status));
   if (e.cached) std::printf(" (cached)");
   if (e.simulated) std::printf(" %.2f s", e.wall_s);
   std::printf(" objective=%.6g%s", e.objective, e.feasible ? "" : " infeasible");
@@ -77,10 +77,10 @@ void print_report(const OptimizeReport& r, const OptimizeSpec& spec, long long s
   for (const auto& e : r.evaluations) {
     simulated += e.simulated;
     cached += e.cached;
-    pruned += e.status == "pruned" && e.simulated;
-    skipped += e.status == "pruned" && !e.simulated && !std::isfinite(e.pruned_bound);
+    pruned += e.status == TrialState::Pruned && e.simulated;
+    skipped += e.status == TrialState::Pruned && !e.simulated && !std::isfinite(e.pruned_bound);
   }
-  std::printf("\nstudy %lld %s: %s in %.1f s\n", study_id, spec.name.c_str(), r.status.c_str(),
+  std::printf("\nstudy %lld %s: %s in %.1f s\n", study_id, spec.name.c_str(), state_name(r.status),
               r.wall_s);
   std::printf("  %s\n", r.status_text.c_str());
   std::printf(

@@ -32,7 +32,7 @@ std::string trial_table(const StudyRecord& s, const std::vector<TrialRecord>& tr
   for (const auto& m : metrics) header.push_back(m);
   std::vector<std::vector<std::string>> rows;
   for (const auto& t : trials) {
-    std::vector<std::string> row = {std::to_string(t.number), t.status};
+    std::vector<std::string> row = {std::to_string(t.number), state_name(t.status)};
     for (const auto& p : s.parameters) row.push_back(t.params.contains(p) ? cell(t.params[p]) : "");
     for (const auto& m : metrics) {
       const auto it = t.metrics.find(m);

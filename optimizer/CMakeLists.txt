@@ -5,6 +5,7 @@ add_library(shelter_optimizer
   cost/scene_cost.cpp
   execution/guarded_run.cpp
   execution/running_max.cpp
+  execution/trial_run.cpp
   execution/trial_wire.cpp
   optimizer_versions.cpp
   search/design_score.cpp
@@ -27,6 +28,7 @@ add_library(shelter_optimizer
   study/optimize_spec.cpp
   study/scene_resolution.cpp
   study/study_resolution.cpp
+  study/states.cpp
   study/study_spec.cpp
 )
 target_include_directories(shelter_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

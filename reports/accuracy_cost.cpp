@@ -63,7 +63,7 @@ std::string label(const json& params, const char* key) {
 }
 
 bool complete(const AccuracyCostTrial& t) {
-  return t.status == "complete";
+  return t.status == TrialState::Complete;
 }
 
 /// The reference of one shelter measure: Richardson on the three finest dp trials when they
@@ -264,7 +264,7 @@ json accuracy_cost_json(const AccuracyCostReport& r) {
                       {"case", t.case_name},
                       {"knob", t.knob},
                       {"value", t.value},
-                      {"status", t.status},
+                      {"status", state_name(t.status)},
                       {"reason", t.reason},
                       {"dp", t.dp},
                       {"particles", t.particles},

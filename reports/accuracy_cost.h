@@ -23,7 +23,7 @@ struct AccuracyCostTrial {
   std::string case_name;  ///< label "case" (dambreak, rect_fixed, ...)
   std::string knob;       ///< label "knob" (dp, cfl, h_over_dp, density_diffusion, ...)
   nlohmann::json value;   ///< label "value": the knob's setting
-  std::string status;     ///< trial state
+  TrialState status = TrialState::Queued;  ///< trial state
   std::string reason;     ///< why, when not complete
   double dp = 0;          ///< fluid particle spacing (m)
   double particles = 0;   ///< fluid, wall, body and mooring particles

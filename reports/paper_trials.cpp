@@ -46,7 +46,7 @@ const PaperTrial* PaperTrials::find(const PaperCase& c, std::string& why) const 
   for (const auto& t : trials_)
     if (same_case(t.what, c)) {
       matches.push_back(&t);
-      if (t.status == "complete") complete.push_back(&t);
+      if (t.status == TrialState::Complete) complete.push_back(&t);
     }
   const std::string what = case_label(c) + " at dp " + dp_text(c.dp);
   if (matches.empty()) {
@@ -65,8 +65,8 @@ const PaperTrial* PaperTrials::find(const PaperCase& c, std::string& why) const 
   if (!complete.empty()) return complete.front();
   const PaperTrial* t = matches.front();
   for (const auto* m : matches)
-    if (m->status == "unstable" || m->status == "failed") t = m;
-  why = trial_label(*t) + ", " + what + ", is " + t->status +
+    if (m->status == TrialState::Unstable || m->status == TrialState::Failed) t = m;
+  why = trial_label(*t) + ", " + what + ", is " + state_name(t->status) +
         (t->reason.empty() ? "" : " (" + t->reason + ")");
   return nullptr;
 }

@@ -19,7 +19,7 @@ struct PaperTrial {
   std::int64_t study_id = 0;              ///< its study's row id
   std::string study;                      ///< name of its study
   int number = 0;                         ///< its grid position in the study
-  std::string status;                     ///< trial state
+  TrialState status = TrialState::Queued;  ///< trial state
   std::string reason;                     ///< why, when not complete
   std::string scene_hash;                 ///< sha256 of its scene
   std::string physics_hash;               ///< sha256 of its scene without name and description

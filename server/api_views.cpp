@@ -47,8 +47,9 @@ double mean_trial_seconds(const std::vector<TrialRecord>& trials) {
 }
 
 bool study_has_ended(const std::string& status) {
-  return status == "complete" || status == "cancelled" || status == "out of time" ||
-         status == "failed";
+  const auto s = study_state_named(status);
+  return s == StudyState::Complete || s == StudyState::Cancelled || s == StudyState::OutOfTime ||
+         s == StudyState::Failed;
 }
 
 json study_summary_view(const StudyRecord& s, const TrialCounts& c, const TrialTimes& times,
@@ -73,7 +74,7 @@ json study_view(const StudyRecord& s, const TrialCounts& c, const TrialTimes& ti
   v["record"] = s.record;
   v["spec"] = s.spec;
   v["status_text"] = s.status_text;
-  v["error"] = status == "failed" ? json(s.status_text) : json(nullptr);
+  v["error"] = s.status == StudyState::Failed ? json(s.status_text) : json(nullptr);
   v["best"] = nullptr;  // filled by the handler (study_best.h)
   return v;
 }

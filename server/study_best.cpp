@@ -30,7 +30,7 @@ json optimisation_best(const StudyRecord& s, const std::vector<TrialRecord>& tri
 json sweep_best(const std::vector<TrialRecord>& trials, const BestQuery& q) {
   const TrialRecord* best = nullptr;
   for (const auto& t : trials) {
-    if (t.status != "complete") continue;
+    if (t.status != TrialState::Complete) continue;
     const auto it = t.metrics.find(q.metric);
     if (it == t.metrics.end() || !std::isfinite(it->second)) continue;
     const double v = it->second, b = best ? best->metrics.at(q.metric) : 0;

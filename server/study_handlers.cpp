@@ -14,12 +14,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::set<std::string>& trial_states() {
-  static const std::set<std::string> states = {"queued", "running", "complete", "unstable",
-                                               "failed", "pruned",  "cancelled"};
-  return states;
-}
-
 }  // namespace
 
 void get_studies(StudyService& s, const httplib::Request&, httplib::Response& res) {
@@ -91,13 +85,16 @@ void post_retry(StudyService& s, const httplib::Request& req, httplib::Response&
 void get_study_trials(StudyService& s, const httplib::Request& req, httplib::Response& res) {
   const std::int64_t id = path_id(req, "study");
   const auto after = query_int(req, "after", -1);
-  const auto statuses = query_list(req, "status");
+  std::vector<TrialState> statuses;
   std::vector<InputProblem> problems;
-  for (const auto& st : statuses)
-    if (!trial_states().count(st))
+  for (const auto& st : query_list(req, "status")) {
+    if (const auto state = trial_state_named(st))
+      statuses.push_back(*state);
+    else
       problems.push_back({"?status", "unknown trial status \"" + st +
                                          "\" (queued, running, complete, unstable, failed, "
                                          "pruned, cancelled)"});
+  }
   if (!problems.empty()) throw ApiError(400, "bad query parameter", problems);
   const json v = s.store().with([&](StudyStore& store) -> json {
     const auto study = store.study(id);

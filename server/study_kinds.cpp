@@ -48,12 +48,12 @@ void run_sweep_job(StoreWriter& writer, std::int64_t id, const JobControl& contr
 
 bool sweep_needs_run(StudyStore& store, const StudyRecord& s) {
   const TrialCounts c = store.counts(s.id);
-  return s.status != "failed" && c.finished() < c.total;  // a failed one waits for a retry
+  return s.status != StudyState::Failed && c.finished() < c.total;  // a failed one waits for a retry
 }
 
 bool sweep_interrupted(StudyStore& store, const StudyRecord& s) {
   const TrialCounts c = store.counts(s.id);
-  return s.status != "failed" && c.queued + c.running > 0;
+  return s.status != StudyState::Failed && c.queued + c.running > 0;
 }
 
 StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
@@ -112,7 +112,7 @@ void run_optimize_job(StoreWriter& writer, std::int64_t id, const JobControl& co
   watch.join();
   if (by_drain)
     writer.with([&](StudyStore& s) {
-      SearchTrials(s).set_status(id, "queued",
+      SearchTrials(s).set_status(id, StudyState::Queued,
                                   "stopped by a server shutdown; resumes at the next start",
                                   nlohmann::json::object());
       return 0;
@@ -120,11 +120,11 @@ void run_optimize_job(StoreWriter& writer, std::int64_t id, const JobControl& co
 }
 
 bool optimize_needs_run(StudyStore&, const StudyRecord& s) {
-  return s.status != "complete" && s.status != "failed";
+  return s.status != StudyState::Complete && s.status != StudyState::Failed;
 }
 
 bool optimize_interrupted(StudyStore&, const StudyRecord& s) {
-  return s.status == "running" || s.status == "queued";
+  return s.status == StudyState::Running || s.status == StudyState::Queued;
 }
 
 }  // namespace

@@ -29,9 +29,9 @@ constexpr std::size_t kMaxCostProblems = 20;
 }  // namespace
 
 std::string study_status(const StudyRecord& s, const TrialCounts& c) {
-  if (!s.status.empty()) return s.status;
-  if (c.total > 0 && c.finished() == c.total) return "complete";
-  if (c.cancelled > 0 && c.queued + c.running == 0) return "cancelled";
+  if (s.status) return state_name(*s.status);
+  if (c.total > 0 && c.finished() == c.total) return state_name(StudyState::Complete);
+  if (c.cancelled > 0 && c.queued + c.running == 0) return state_name(StudyState::Cancelled);
   return "interrupted";
 }
 
@@ -46,7 +46,7 @@ StudyService::StudyService(const ServerConfig& config)
     for (const auto& s : store.studies()) {
       const StudyKind* kind = find_study_kind(s.kind);
       if (!kind || !kind->resume_at_start(store, s)) continue;
-      store.set_study_status(s.id, "queued", "resumed at the server's start");
+      store.set_study_status(s.id, StudyState::Queued, "resumed at the server's start");
       if (queue_->push(s.id, true)) ++resumed_;
     }
     model_ = CostModel(stored_cost_samples(store));
@@ -61,7 +61,7 @@ double StudyService::predicted_remaining_s(StudyStore& store, std::int64_t id) c
   double sum = 0;
   std::size_t predicted = 0, unfinished = 0;
   for (const auto& t : store.trials(id, false)) {
-    if (t.status != "queued" && t.status != "running") continue;
+    if (t.status != TrialState::Queued && t.status != TrialState::Running) continue;
     ++unfinished;
     if (predicted >= kSampled) continue;
     const auto it = scenes.find(t.id);
@@ -100,7 +100,7 @@ void StudyService::run_job(std::int64_t id, const JobControl& control) {
     std::fprintf(stderr, "study %lld failed: %s\n", static_cast<long long>(id), e.what());
     try {
       writer_.with([&](StudyStore& store) {
-        store.set_study_status(id, "failed", e.what());
+        store.set_study_status(id, StudyState::Failed, e.what());
         return 0;
       });
     } catch (const std::exception& again) {
@@ -113,16 +113,16 @@ void StudyService::job_done(std::int64_t id, JobEnd end) {
   try {
     writer_.with([&](StudyStore& store) {
       const auto s = store.study(id);
-      if (!s || s->status == "failed" || end == JobEnd::Finished) return 0;
+      if (!s || s->status == StudyState::Failed || end == JobEnd::Finished) return 0;
       if (end == JobEnd::Cancelled) {
         store.cancel_queued(id, "cancelled by request");
-        if (s->status != "complete")
-          store.set_study_status(id, "cancelled", "cancelled by request");
+        if (s->status != StudyState::Complete)
+          store.set_study_status(id, StudyState::Cancelled, "cancelled by request");
         return 0;
       }
       store.requeue_stale(id, unix_now());  // stopped: resumes at the next start
-      if (s->status != "complete")
-        store.set_study_status(id, "queued",
+      if (s->status != StudyState::Complete)
+        store.set_study_status(id, StudyState::Queued,
                                "stopped by a server shutdown; resumes at the next start");
       return 0;
     });
@@ -222,7 +222,7 @@ SubmitResult StudyService::submit(const std::string& body) {
     r.id = plan.create(store, r.created);
     needs_run = kind.needs_run(store, *store.study(r.id));
     if (needs_run && queue_->place(r.id) == JobPlace::None)
-      store.set_study_status(r.id, "queued", "");
+      store.set_study_status(r.id, StudyState::Queued, "");
     return 0;
   });
   if (needs_run) queue_->push(r.id);
@@ -240,23 +240,23 @@ std::string StudyService::cancel(std::int64_t id) {
   const auto& [study, c] = *found;
   const JobPlace was = queue_->cancel(id);
   if (was == JobPlace::Running) return "cancelling";
-  if (was == JobPlace::None && c.queued + c.running == 0 && study.status != "queued")
+  if (was == JobPlace::None && c.queued + c.running == 0 && study.status != StudyState::Queued)
     throw ApiError(409, "study " + std::to_string(id) + " is " + study_status(study, c) +
                             "; there is nothing to cancel");
   writer_.with([&](StudyStore& store) {
     store.cancel_queued(id, "cancelled by request");
-    store.set_study_status(id, "cancelled", "cancelled by request");
+    store.set_study_status(id, StudyState::Cancelled, "cancelled by request");
     return 0;
   });
-  return "cancelled";
+  return state_name(StudyState::Cancelled);
 }
 
 std::string StudyService::retry(std::int64_t id) {
   const auto study = writer_.with([&](StudyStore& store) { return store.study(id); });
   if (!study) throw ApiError(404, "no study " + std::to_string(id));
-  if (study->status != "failed")
+  if (study->status != StudyState::Failed)
     throw ApiError(409, "study " + std::to_string(id) + " is " +
-                            (study->status.empty() ? "not failed" : study->status) +
+                            (study->status ? state_name(*study->status) : "not failed") +
                             "; only a failed study can be retried");
   std::lock_guard lock(submit_mutex_);
   if (queue_->full())
@@ -264,11 +264,11 @@ std::string StudyService::retry(std::int64_t id) {
                             " studies waiting); try again later");
   writer_.with([&](StudyStore& store) {
     store.requeue_stale(id, unix_now());
-    store.set_study_status(id, "queued", "retry requested after: " + study->status_text);
+    store.set_study_status(id, StudyState::Queued, "retry requested after: " + study->status_text);
     return 0;
   });
   queue_->push_again(id);  // the failed run may still be winding down: queued after it ends
-  return "queued";
+  return state_name(StudyState::Queued);
 }
 
 void StudyService::stop(double grace_s) {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "execution/prune_rule.h"
+#include "study/prune_rule.h"
 #include "run/run_result.h"
 #include "scene/scene.h"
 

@@ -79,7 +79,7 @@ json outcome_to_wire(const TrialOutcome& o) {
     for (double v : row) r.push_back(number_or_null(v));
     rows.push_back(std::move(r));
   }
-  return {{"status", o.status},
+  return {{"status", state_name(o.status)},
           {"reason", o.reason},
           {"wall_s", o.wall_s},
           {"metrics", std::move(metrics)},
@@ -92,11 +92,12 @@ TrialOutcome outcome_from_wire(const json& doc) {
   TrialOutcome o;
   const json& status = field(doc, "status", "/status");
   if (!status.is_string()) refuse("/status", "must be a string");
-  o.status = status.get<std::string>();
-  if (o.status != "complete" && o.status != "unstable" && o.status != "failed" &&
-      o.status != "pruned")
+  const std::string name = status.get<std::string>();
+  const auto state = trial_state_named(name);
+  if (!state || !is_final(*state))
     refuse("/status", "must be \"complete\", \"unstable\", \"failed\" or \"pruned\", not \"" +
-                          o.status + "\"");
+                          name + "\"");
+  o.status = *state;
   const json& reason = field(doc, "reason", "/reason");
   if (!reason.is_string()) refuse("/reason", "must be a string");
   o.reason = reason.get<std::string>();
@@ -132,7 +133,7 @@ TrialOutcome outcome_from_wire(const json& doc) {
 }
 
 TrialOutcome accepted_remote_outcome(const ClaimedTrial& sent, TrialOutcome o) {
-  if (o.status != "pruned") return o;
+  if (o.status != TrialState::Pruned) return o;
   std::string wrong;
   if (!sent.prune) {
     wrong = "the runner reported the trial pruned, but no prune rule was sent with it";
@@ -145,7 +146,7 @@ TrialOutcome accepted_remote_outcome(const ClaimedTrial& sent, TrialOutcome o) {
   }
   if (wrong.empty()) return o;
   TrialOutcome failed;
-  failed.status = "failed";
+  failed.status = TrialState::Failed;
   failed.reason = wrong;
   failed.wall_s = o.wall_s;
   return failed;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "study/states.h"
+
 namespace shelter {
 
 /// One design to evaluate.
@@ -28,7 +30,7 @@ struct Evaluation {
   std::string phase;                      ///< "search" or "refine"
   int run = 0;                            ///< discrete combination
   double fidelity_dp = 0;                 ///< particle spacing it ran at (m)
-  std::string status;                     ///< complete, unstable, failed, pruned or cancelled
+  TrialState status = TrialState::Failed;  ///< complete, unstable, failed, pruned or cancelled
   std::string reason;                     ///< why, when not complete
   std::map<std::string, double> metrics;  ///< named metrics
   bool simulated = false;                 ///< a simulation was run for it now

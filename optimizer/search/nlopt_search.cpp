@@ -152,7 +152,7 @@ class Loop {
   }
 
   void track_live(const RoundAsk& a) {
-    if (a.request.phase != "search" || a.result.status != "complete") return;
+    if (a.request.phase != "search" || a.result.status != TrialState::Complete) return;
     std::map<std::string, double> metrics = a.result.metrics;
     for (const auto& [k, v] : a.request.design_metrics) metrics.emplace(k, v);
     const auto objective = objective_value(spec_.objective, metrics);
@@ -193,7 +193,7 @@ class Loop {
       if (a->error) {
         if (!failure_) failure_ = a->error;
         stop_ = Stop::Failed;
-      } else if (a->result.status == "cancelled") {
+      } else if (a->result.status == TrialState::Cancelled) {
         if (stop_ == Stop::None)
           stop_ = options_.cancel && options_.cancel->load() ? Stop::Cancelled : Stop::OutOfTime;
       } else {
@@ -201,7 +201,7 @@ class Loop {
       }
     }
     for (RoundAsk* a : asks)
-      a->stop = stop_ != Stop::None || a->error || a->result.status == "cancelled";
+      a->stop = stop_ != Stop::None || a->error || a->result.status == TrialState::Cancelled;
   }
 
   /// Scores an evaluation, stores the judgement and appends it to the report.
@@ -321,9 +321,9 @@ class Loop {
            report_.evaluations[i].objective < report_.evaluations[report_.answer].objective))
         report_.answer = i;
     if (report_.answer < 0) report_.answer = report_.best_search;
-    report_.status = stop_ == Stop::Cancelled   ? "cancelled"
-                     : stop_ == Stop::OutOfTime ? "out of time"
-                                                : "complete";
+    report_.status = stop_ == Stop::Cancelled   ? StudyState::Cancelled
+                     : stop_ == Stop::OutOfTime ? StudyState::OutOfTime
+                                                : StudyState::Complete;
     for (std::size_t r = 0; r < report_.runs.size(); ++r) {
       const RunSummary& s = report_.runs[r];
       if (!report_.status_text.empty()) report_.status_text += "; ";
@@ -371,7 +371,7 @@ class Loop {
     const json* ref = nullptr;
     if (report_.best_search >= 0) ref = &report_.evaluations[report_.best_search].params;
     for (const auto& e : report_.evaluations)
-      if (!ref && e.status == "complete" && std::isfinite(e.objective)) ref = &e.params;
+      if (!ref && e.status == TrialState::Complete && std::isfinite(e.objective)) ref = &e.params;
     double sq = 0;
     for (const auto& v : spec_.variables) {
       const double u = to_unit(v, params.value(v.pointer, 0.0));
@@ -392,18 +392,18 @@ class Loop {
       met = met && g && *g <= 0;
       // Unknown: a pruned run or one skipped by a design constraint is neutral (0); a run
       // that went wrong counts as violated (1).
-      e.constraints.push_back(g ? *g : (e.status == "pruned" ? 0.0 : 1.0 + away));
+      e.constraints.push_back(g ? *g : (e.status == TrialState::Pruned ? 0.0 : 1.0 + away));
     }
-    if (e.status == "complete" && objective) {
+    if (e.status == TrialState::Complete && objective) {
       e.objective = *objective;
       e.feasible = all_there && met;
       max_seen_ = std::max(max_seen_, std::abs(*objective));
       if (!all_there && e.reason.empty()) e.reason = "a constrained metric is missing";
-    } else if (e.status == "pruned" && std::isfinite(e.pruned_bound)) {
+    } else if (e.status == TrialState::Pruned && std::isfinite(e.pruned_bound)) {
       e.objective = e.pruned_bound;  // a lower bound, already above the prune threshold
     } else {
       e.objective = penalty() * (1.0 + away);
-      if (e.status == "complete" && e.reason.empty())
+      if (e.status == TrialState::Complete && e.reason.empty())
         e.reason = "an objective metric is missing or not finite";
     }
   }

@@ -49,7 +49,7 @@ struct OptimizeReport {
   int best_search = -1;                 ///< index of the best feasible search evaluation
   std::vector<int> refined;             ///< indices of the refine evaluations
   int answer = -1;                      ///< the study's answer: best refined, else best search
-  std::string status;                   ///< "complete", "cancelled", "out of time" or "failed"
+  StudyState status = StudyState::Complete;  ///< complete, cancelled, out of time or failed
   std::string status_text;              ///< the runs' results in words
   double wall_s = 0;                    ///< wall time (s)
 };

@@ -25,7 +25,7 @@ json design_json(const Evaluation& e, const OptimizeSpec& spec) {
   return {{"trial", e.trial},
           {"phase", e.phase},
           {"params", e.params},
-          {"status", e.status},
+          {"status", state_name(e.status)},
           {"objective", e.objective},
           {"feasible", e.feasible},
           {"fidelity_dp", e.fidelity_dp},
@@ -44,7 +44,7 @@ auto with_optimize(StoreWriter& writer, F&& f) {
 }  // namespace
 
 json optimize_report_json(const OptimizeReport& r, const OptimizeSpec& spec) {
-  json out = {{"status", r.status},
+  json out = {{"status", state_name(r.status)},
               {"status_text", r.status_text},
               {"wall_s", r.wall_s},
               {"evaluations", r.evaluations.size()}};
@@ -106,7 +106,7 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
     const std::string message = e.what();
     with_optimize(writer, [&](StudyStore& s, SearchTrials&) {
       s.release_all(run.study_id, owner, "the study failed: " + message);
-      s.set_study_status(run.study_id, "failed", message);
+      s.set_study_status(run.study_id, StudyState::Failed, message);
       return 0;
     });
     throw StudyFailedError(message);

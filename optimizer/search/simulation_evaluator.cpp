@@ -3,10 +3,9 @@
 #include <condition_variable>
 #include <thread>
 
-#include "execution/guarded_run.h"
+#include "execution/trial_run.h"
 #include "execution/trial_wire.h"
 #include "scene/hull_geometry.h"
-#include "search/sweep_runner.h"
 #include "store/lease_keeper.h"
 
 namespace shelter {
@@ -14,10 +13,6 @@ namespace shelter {
 using nlohmann::json;
 
 namespace {
-
-bool final_status(const std::string& s) {
-  return s == "complete" || s == "unstable" || s == "failed" || s == "pruned";
-}
 
 /// A flag for a remote run, which sees only a flag: set once `cancel` is set or `deadline`
 /// passes, looked at every 50 ms on its own thread.
@@ -99,14 +94,10 @@ void SimulationEvaluator::remember(int number, std::int64_t id) {
 std::optional<TrialOutcome> SimulationEvaluator::simulate(const ClaimedTrial& trial,
                                                           const Scene& scene) {
   if (config_.remote) return simulate_remote(trial);
-  const GuardedRun run =
-      run_guarded(scene, config_.threads, config_.cancel, config_.deadline, trial.prune);
-  if (run.cancelled) return std::nullopt;
-  TrialOutcome outcome = outcome_from_result(run.result, scene);
-  if (run.pruned) {
-    outcome.status = "pruned";
-    outcome.metrics = {{pruned_bound_metric(trial.prune->metric), run.bound}};
-  }
+  bool cancelled = false;
+  TrialOutcome outcome =
+      simulate_trial(trial, scene, {config_.threads, config_.cancel, config_.deadline}, cancelled);
+  if (cancelled) return std::nullopt;
   return outcome;
 }
 
@@ -135,7 +126,7 @@ std::optional<TrialOutcome> SimulationEvaluator::simulate_remote(const ClaimedTr
     // the next free runner, still under this process's lease.
     ++runner_lost_;
     const bool again = store([&](StudyStore& s, SearchTrials& o) {
-      s.release(trial.id, config_.owner, "queued", "runner lost: " + why);
+      s.release(trial.id, config_.owner, TrialState::Queued, "runner lost: " + why);
       return o.restart_trial(trial.id, config_.owner, lease_clock_now(), config_.lease_s);
     });
     if (!again)
@@ -172,7 +163,7 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
     e.metrics = s.metrics;
     e.cached = cached || s.cache_hit;
     e.wall_s = s.wall_s;
-    if (s.status == "pruned" && s.metrics.count(prune_key))
+    if (s.status == TrialState::Pruned && s.metrics.count(prune_key))
       e.pruned_bound = s.metrics.at(prune_key);
     return e;
   };
@@ -182,7 +173,7 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
   };
   const auto old =
       store([&](StudyStore&, SearchTrials& o) { return o.trial(config_.study_id, e.trial); });
-  if (old && old->scene_hash == t.scene_hash && final_status(old->status)) {
+  if (old && old->scene_hash == t.scene_hash && is_final(old->status)) {
     ++replayed_;
     remember(e.trial, old->id);
     return from_stored(*old, false);
@@ -191,7 +182,7 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
   remember(e.trial, id);
   TrialOutcome outcome;
   if (!invalid.empty() || !req.skip_reason.empty()) {
-    outcome.status = invalid.empty() ? "pruned" : "failed";
+    outcome.status = invalid.empty() ? TrialState::Pruned : TrialState::Failed;
     outcome.reason = invalid.empty() ? req.skip_reason : invalid;
     outcome.metrics = req.design_metrics;
     finish(id, outcome, e.trial);
@@ -212,14 +203,14 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
   std::optional<TrialOutcome> ran = simulate(claimed, *scene);
   if (!ran) {
     store([&](StudyStore& s, SearchTrials&) {
-      s.release(id, config_.owner, "cancelled", "optimisation stopped during the run");
+      s.release(id, config_.owner, TrialState::Cancelled, "optimisation stopped during the run");
       return 0;
     });
-    e.status = "cancelled";
+    e.status = TrialState::Cancelled;
     return e;
   }
   outcome = std::move(*ran);
-  if (outcome.status == "pruned") {  // the design's own metrics with the bound it reached
+  if (outcome.status == TrialState::Pruned) {  // the design's own metrics with the bound it reached
     const double bound = outcome.metrics.at(prune_key);
     outcome.metrics = req.design_metrics;
     outcome.metrics[prune_key] = bound;

@@ -6,11 +6,8 @@
 #include <utility>
 #include <vector>
 
-#include "execution/guarded_run.h"
+#include "execution/trial_run.h"
 #include "execution/trial_wire.h"
-#include "io/run_output.h"
-#include "run/simulation.h"
-#include "scene/scene_json.h"
 #include "store/lease_keeper.h"
 #include "store/lease_owner.h"
 
@@ -33,8 +30,8 @@ SweepEvent event(SweepEvent::Kind kind, const std::optional<ClaimedTrial>& trial
 
 /// The sweep's shared state; its mutex guards the counters and the event callback, and is
 /// always taken before the writer's, never inside it.
-struct Coordinator {
-  Coordinator(StoreWriter& w, std::int64_t id, const SweepOptions& o)
+struct SweepRun {
+  SweepRun(StoreWriter& w, std::int64_t id, const SweepOptions& o)
       : writer(w), study_id(id), options(o) {}
   StoreWriter& writer;
   std::int64_t study_id;
@@ -73,14 +70,14 @@ class Reservation {
   ~Reservation() { free(); }
   Reservation(const Reservation&) = delete;
   Reservation& operator=(const Reservation&) = delete;
-  bool held() const { return runner_ >= 0; }
+  bool has_runner() const { return runner_ >= 0; }
   bool take(const std::function<bool()>& give_up) {
     runner_ = pool_->reserve(give_up);
-    return held();
+    return has_runner();
   }
   int hand_over() { return std::exchange(runner_, -1); }
   void free() {
-    if (held()) pool_->unreserve(hand_over());
+    if (has_runner()) pool_->unreserve(hand_over());
   }
 
  private:
@@ -89,11 +86,12 @@ class Reservation {
 };
 
 /// Runs a claimed trial here or on the reserved runner; `lost` (with `why`) when the runner was.
-TrialOutcome run_claimed(Coordinator& c, const ClaimedTrial& trial, Reservation& reserved,
+TrialOutcome run_claimed(SweepRun& c, const ClaimedTrial& trial, Reservation& reserved,
                          bool& cancelled, bool& lost, std::string& why) {
   cancelled = lost = false;
   if (!c.options.remote)
-    return trial_outcome(trial, c.options.threads_per_job, c.options.cancel, cancelled);
+    return simulate_trial(trial, {c.options.threads_per_job, c.options.cancel, std::nullopt},
+                          cancelled);
   TrialOutcome outcome;
   const int runner = reserved.hand_over();
   switch (c.options.remote->run(runner, trial, c.options.cancel, outcome, why)) {
@@ -110,7 +108,8 @@ TrialOutcome run_claimed(Coordinator& c, const ClaimedTrial& trial, Reservation&
   return outcome;
 }
 
-void work(Coordinator& c) {
+/// One of the sweep's threads: claims, runs and stores trials until none is left to claim.
+void claim_and_run(SweepRun& c) {
   Reservation reserved(c.options.remote);
   // A wait for a runner ends when the sweep stops or nothing is left to claim (looked up at
   // most twice a second; a trial lost later returns to its own worker, which claims it again).
@@ -125,7 +124,7 @@ void work(Coordinator& c) {
     return none_queued;
   };
   for (;;) {
-    if (c.options.remote && !reserved.held() && !reserved.take(give_up)) return;
+    if (c.options.remote && !reserved.has_runner() && !reserved.take(give_up)) return;
     std::optional<ClaimedTrial> trial;
     {
       std::lock_guard lock(c.mutex);
@@ -153,7 +152,7 @@ void work(Coordinator& c) {
     std::lock_guard lock(c.mutex);
     if (lost) {  // back to the queue: this or another worker claims it again
       c.writer.with([&](StudyStore& s) {
-        s.release(trial->id, c.owner, "queued", "runner lost: " + why);
+        s.release(trial->id, c.owner, TrialState::Queued, "runner lost: " + why);
         return 0;
       });
       ++c.runner_lost;
@@ -165,7 +164,7 @@ void work(Coordinator& c) {
     }
     if (cancelled) {
       c.writer.with([&](StudyStore& s) {
-        s.release(trial->id, c.owner, "cancelled", "sweep interrupted");
+        s.release(trial->id, c.owner, TrialState::Cancelled, "sweep interrupted");
         return 0;
       });
       return;
@@ -180,9 +179,9 @@ void work(Coordinator& c) {
   }
 }
 
-void worker(Coordinator& c) {
+void sweep_thread(SweepRun& c) {
   try {
-    work(c);
+    claim_and_run(c);
   } catch (const std::exception& e) {
     std::lock_guard lock(c.mutex);
     if (c.error.empty()) c.error = e.what();
@@ -192,77 +191,20 @@ void worker(Coordinator& c) {
 
 /// The status a sweep leaves: complete when every trial is final, cancelled when stopped by
 /// the cancel flag, else queued (drained: the next start resumes it).
-std::string end_status(const TrialCounts& c, bool cancelled) {
-  if (c.total > 0 && c.finished() == c.total) return "complete";
-  return cancelled ? "cancelled" : "queued";
+StudyState end_status(const TrialCounts& c, bool cancelled) {
+  if (c.total > 0 && c.finished() == c.total) return StudyState::Complete;
+  return cancelled ? StudyState::Cancelled : StudyState::Queued;
 }
 
 }  // namespace
 
-TrialOutcome outcome_from_result(const RunResult& r, const Scene& scene) {
-  TrialOutcome o;
-  o.wall_s = r.wall_s;
-  switch (r.status) {
-    case RunStatus::Ok:
-      o.status = "complete";
-      break;
-    case RunStatus::Unstable:
-      o.status = "unstable";
-      break;
-    case RunStatus::Timeout:
-      o.status = "failed";
-      break;
-    case RunStatus::Cancelled:
-      o.status = "cancelled";
-      break;
-  }
-  o.reason = r.status == RunStatus::Timeout ? "timeout: " + r.reason : r.reason;
-  o.metrics = r.metrics;
-  o.series_names = r.series_names;
-  o.series = r.series;
-  o.summary_json = summary_json(r, scene).dump();
-  return o;
-}
-
-TrialOutcome trial_outcome(const ClaimedTrial& trial, int threads, const std::atomic<bool>* cancel,
-                           bool& cancelled) {
-  TrialOutcome o;
-  cancelled = false;
-  try {
-    const Scene scene = parse_scene(trial.scene, SceneLimits{1e300});
-    if (trial.prune) {
-      const GuardedRun run = run_guarded(scene, threads, cancel, std::nullopt, trial.prune);
-      cancelled = run.cancelled;
-      o = outcome_from_result(run.result, scene);
-      if (run.pruned) {  // the partial series stays, as in a local optimisation
-        o.status = "pruned";
-        o.metrics = {{pruned_bound_metric(trial.prune->metric), run.bound}};
-      }
-      return o;
-    }
-    RunOptions opt;
-    opt.threads = threads;
-    opt.cancel = cancel;
-    const RunResult r = run_scene(scene, opt);
-    cancelled = r.status == RunStatus::Cancelled;
-    o = outcome_from_result(r, scene);
-  } catch (const InputError& e) {
-    o.status = "failed";
-    o.reason = "invalid scene: " + std::string(e.what());
-  } catch (const std::exception& e) {
-    o.status = "failed";
-    o.reason = e.what();
-  }
-  return o;
-}
-
 SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOptions& options) {
-  Coordinator c(writer, study_id, options);
+  SweepRun c(writer, study_id, options);
   SweepReport report;
   writer.with([&](StudyStore& store) {
     report.cache_hits = store.counts(study_id).finished();  // final before: reused as they are
     report.requeued = store.requeue_stale(study_id, unix_now());
-    store.set_study_status(study_id, "running", "");
+    store.set_study_status(study_id, StudyState::Running, "");
     return 0;
   });
   const int jobs = std::max(1, options.jobs);
@@ -270,7 +212,7 @@ SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOpt
     LeaseKeeper keeper(writer, study_id, {c.owner, options.lease_s, options.heartbeat_s});
     std::vector<std::thread> workers;
     c.active = jobs;
-    for (int i = 0; i < jobs; ++i) workers.emplace_back(worker, std::ref(c));
+    for (int i = 0; i < jobs; ++i) workers.emplace_back(sweep_thread, std::ref(c));
     auto last_tick = std::chrono::steady_clock::now();
     while (c.active > 0) {
       if (std::chrono::steady_clock::now() - last_tick >
@@ -287,7 +229,7 @@ SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOpt
   if (!c.error.empty()) {
     writer.with([&](StudyStore& store) {
       store.release_all(study_id, c.owner, "the sweep failed: " + c.error);
-      store.set_study_status(study_id, "failed", c.error);
+      store.set_study_status(study_id, StudyState::Failed, c.error);
       return 0;
     });
     throw StudyFailedError(c.error);

@@ -7,8 +7,6 @@
 #include <optional>
 
 #include "execution/remote_runners.h"
-#include "run/run_result.h"
-#include "scene/scene.h"
 #include "store/store_writer.h"
 
 namespace shelter {
@@ -56,14 +54,5 @@ struct SweepReport {
 /// Runs every queued trial of `study_id` until none is left or the sweep is cancelled; a
 /// store error ends the study `failed` with the message and is rethrown.
 SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOptions& options);
-
-/// The outcome a run result leaves in the store ("cancelled" when it was stopped).
-TrialOutcome outcome_from_result(const RunResult& r, const Scene& scene);
-
-/// Runs a trial's scene on `threads` threads and returns what it leaves in the store (status,
-/// reason, metrics, series, summary). With the trial's prune rule, a run stopped by it comes
-/// back "pruned" with its bound (pruned_bound_metric) and no series.
-TrialOutcome trial_outcome(const ClaimedTrial& trial, int threads, const std::atomic<bool>* cancel,
-                           bool& cancelled);
 
 }  // namespace shelter

@@ -23,7 +23,7 @@ StoredTrial read_trial(SqliteDb& db, const SqliteStmt& q) {
   StoredTrial t;
   t.id = q.integer(0);
   t.scene_hash = q.text(1);
-  t.status = q.text(2);
+  t.status = stored_trial_state(q.text(2));
   t.reason = q.text(3);
   t.fidelity_dp = q.real(4);
   t.wall_s = q.real(5);
@@ -155,11 +155,11 @@ void SearchTrials::judge(std::int64_t trial_id, double objective, bool feasible)
   q.run();
 }
 
-void SearchTrials::set_status(std::int64_t study_id, const std::string& status,
+void SearchTrials::set_status(std::int64_t study_id, StudyState status,
                                const std::string& text, const json& result) {
   SqliteStmt q(store_.db(),
                "UPDATE studies SET status = ?, status_text = ?, result_json = ? WHERE id = ?");
-  q.bind(1, status).bind(2, text).bind(3, result.dump()).bind(4, study_id).run();
+  q.bind(1, state_name(status)).bind(2, text).bind(3, result.dump()).bind(4, study_id).run();
 }
 
 }  // namespace shelter

@@ -16,7 +16,7 @@ namespace shelter {
 struct StoredTrial {
   std::int64_t id = 0;                    ///< row id
   std::string scene_hash;                 ///< sha256 of the scene
-  std::string status;                     ///< trial state
+  TrialState status = TrialState::Queued;  ///< trial state
   std::string reason;                     ///< why, when not complete
   double fidelity_dp = 0;                 ///< particle spacing (m)
   double wall_s = 0;                      ///< run wall time (s)
@@ -68,7 +68,7 @@ class SearchTrials {
   /// Stores the value given to NLopt and the feasibility of a trial.
   void judge(std::int64_t trial_id, double objective, bool feasible);
   /// Stores the study's status and its outcome in words (and the report as JSON).
-  void set_status(std::int64_t study_id, const std::string& status, const std::string& text,
+  void set_status(std::int64_t study_id, StudyState status, const std::string& text,
                   const nlohmann::json& result);
 
  private:

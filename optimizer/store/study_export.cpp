@@ -53,7 +53,7 @@ std::string export_csv(const StudyRecord& study, const std::vector<TrialRecord>&
   out += "\n";
   for (const auto& t : trials) {
     for (const std::string& f :
-         {std::to_string(t.number), t.status, csv_field(t.reason), t.scene_hash,
+         {std::to_string(t.number), std::string(state_name(t.status)), csv_field(t.reason), t.scene_hash,
           number(t.fidelity_dp), std::string(t.cache_hit ? "1" : "0"), number(t.wall_s)}) {
       out += f;
       out += ',';
@@ -106,14 +106,14 @@ json export_json(const StudyRecord& study, const std::vector<TrialRecord>& trial
                 {"record", study.record},
                 {"created_at", study.created_at},
                 {"spec", study.spec},
-                {"status", study.status},
+                {"status", state_text(study.status)},
                 {"status_text", study.status_text}}},
               {"trials", json::array()}};
   for (const auto& t : trials) {
     json metrics = json::object();
     for (const auto& [k, v] : t.metrics) metrics[k] = metric_value(v);
     json row = {{"trial", t.number},
-                {"status", t.status},
+                {"status", state_name(t.status)},
                 {"reason", t.reason},
                 {"params", t.params},
                 {"scene_hash", t.scene_hash},

@@ -27,7 +27,7 @@ StudyRecord read_study(const SqliteStmt& q) {
   s.parameters = json::parse(q.text(5)).get<std::vector<std::string>>();
   s.record = json::parse(q.text(6)).get<std::vector<std::string>>();
   s.created_at = q.real(7);
-  s.status = q.text(8);
+  if (!q.is_null(8)) s.status = study_state_named(q.text(8));
   s.status_text = q.text(9);
   if (!q.is_null(10)) s.result = json::parse(q.text(10));
   return s;
@@ -40,7 +40,7 @@ TrialRecord read_trial(const SqliteStmt& q) {
   t.params = json::parse(q.text(2));
   t.scene_hash = q.text(3);
   t.fidelity_dp = q.real(4);
-  t.status = q.text(5);
+  t.status = stored_trial_state(q.text(5));
   t.reason = q.text(6);
   t.cache_hit = q.integer(7) != 0;
   t.attempts = static_cast<int>(q.integer(8));
@@ -61,6 +61,11 @@ constexpr const char* kStudyColumns =
     "FROM studies ";
 
 }  // namespace
+
+TrialState stored_trial_state(const std::string& text) {
+  if (const auto s = trial_state_named(text)) return *s;
+  throw StoreError("a trial's stored status \"" + text + "\" is not a trial state");
+}
 
 StudyStore::StudyStore(const std::string& file) : db_(file) {
   migrate_store(db_);
@@ -199,7 +204,7 @@ bool StudyStore::finish(std::int64_t trial_id, const std::string& owner,
                 "UPDATE trials SET status = ?1, reason = ?2, wall_s = ?3, finished_at = ?4, "
                 "lease_until = NULL, summary_json = ?5 "
                 "WHERE id = ?6 AND owner = ?7 AND status = 'running'");
-  up.bind(1, outcome.status).bind(3, outcome.wall_s).bind(4, now).bind(6, trial_id).bind(7, owner);
+  up.bind(1, state_name(outcome.status)).bind(3, outcome.wall_s).bind(4, now).bind(6, trial_id).bind(7, owner);
   if (outcome.reason.empty())
     up.bind_null(2);
   else
@@ -231,13 +236,13 @@ bool StudyStore::finish(std::int64_t trial_id, const std::string& owner,
   return true;
 }
 
-void StudyStore::release(std::int64_t trial_id, const std::string& owner, const std::string& status,
+void StudyStore::release(std::int64_t trial_id, const std::string& owner, TrialState status,
                          const std::string& reason) {
   SqliteStmt q(db_,
                "UPDATE trials SET status = ?1, reason = ?2, owner = NULL, lease_until = NULL, "
                "finished_at = CASE WHEN ?1 = 'cancelled' THEN ?5 ELSE finished_at END "
                "WHERE id = ?3 AND owner = ?4 AND status = 'running'");
-  q.bind(1, status).bind(2, reason).bind(3, trial_id).bind(4, owner).bind(5, unix_now()).run();
+  q.bind(1, state_name(status)).bind(2, reason).bind(3, trial_id).bind(4, owner).bind(5, unix_now()).run();
 }
 
 int StudyStore::release_all(std::int64_t study_id, const std::string& owner,
@@ -249,10 +254,10 @@ int StudyStore::release_all(std::int64_t study_id, const std::string& owner,
   return db_.changes();
 }
 
-void StudyStore::set_study_status(std::int64_t study_id, const std::string& status,
+void StudyStore::set_study_status(std::int64_t study_id, StudyState status,
                                   const std::string& text) {
   SqliteStmt q(db_, "UPDATE studies SET status = ?, status_text = ? WHERE id = ?");
-  q.bind(1, status).bind(2, text).bind(3, study_id).run();
+  q.bind(1, state_name(status)).bind(2, text).bind(3, study_id).run();
 }
 
 int StudyStore::cancel_queued(std::int64_t study_id, const std::string& reason) {
@@ -270,17 +275,18 @@ TrialCounts StudyStore::counts(std::int64_t study_id) {
                "GROUP BY status");
   q.bind(1, study_id);
   while (q.step()) {
-    const std::string s = q.text(0);
     const int n = static_cast<int>(q.integer(1));
     c.total += n;
     c.cache_hits += static_cast<int>(q.integer(2));
-    if (s == "queued") c.queued = n;
-    if (s == "running") c.running = n;
-    if (s == "complete") c.complete = n;
-    if (s == "unstable") c.unstable = n;
-    if (s == "failed") c.failed = n;
-    if (s == "cancelled") c.cancelled = n;
-    if (s == "pruned") c.pruned = n;
+    switch (stored_trial_state(q.text(0))) {
+      case TrialState::Queued: c.queued = n; break;
+      case TrialState::Running: c.running = n; break;
+      case TrialState::Complete: c.complete = n; break;
+      case TrialState::Unstable: c.unstable = n; break;
+      case TrialState::Failed: c.failed = n; break;
+      case TrialState::Cancelled: c.cancelled = n; break;
+      case TrialState::Pruned: c.pruned = n; break;
+    }
   }
   return c;
 }

@@ -11,11 +11,15 @@
 #include <string>
 #include <vector>
 
-#include "execution/prune_rule.h"
 #include "store/sqlite_db.h"
+#include "study/prune_rule.h"
+#include "study/states.h"
 #include "study/study_resolution.h"
 
 namespace shelter {
+
+/// The state a stored trial's status column holds; throws StoreError for any other text.
+TrialState stored_trial_state(const std::string& text);
 
 /// Thrown by a study's runner after it has stored the study `failed` with this message: the
 /// caller reports it and writes nothing more (a retry may already have queued the study again).
@@ -35,8 +39,7 @@ struct StudyRecord {
   std::vector<std::string> parameters;  ///< grid or variable pointers, in order
   std::vector<std::string> record;      ///< metrics to show (empty = all)
   double created_at = 0;                ///< unix seconds
-  std::string status;       ///< queued, running, complete, cancelled, failed, out of time
-                            ///< ("" for a study stored before issue 12)
+  std::optional<StudyState> status;  ///< empty for a study stored before studies had one
   std::string status_text;  ///< how it ended in words; a failed study's error message
   nlohmann::json result;    ///< optimisation: the stored report (result_json), else null
 };
@@ -71,7 +74,7 @@ struct ClaimedTrial {
 
 /// What a finished run leaves in the store.
 struct TrialOutcome {
-  std::string status;                       ///< "complete", "unstable" or "failed"
+  TrialState status = TrialState::Failed;   ///< complete, unstable, failed or pruned
   std::string reason;                       ///< why, when not complete
   double wall_s = 0;                        ///< run wall time (s)
   std::map<std::string, double> metrics;    ///< named metrics
@@ -87,7 +90,7 @@ struct TrialRecord {
   nlohmann::json params;                    ///< {pointer: value}
   std::string scene_hash;                   ///< sha256 of the scene
   double fidelity_dp = 0;                   ///< particle spacing (m)
-  std::string status;                       ///< trial state
+  TrialState status = TrialState::Queued;   ///< trial state
   std::string reason;                       ///< why, when not complete
   bool cache_hit = false;                   ///< result copied from an earlier trial
   int attempts = 0;                         ///< times it was claimed
@@ -129,15 +132,15 @@ class StudyStore {
   /// which case nothing of the outcome is written but the trial's lease_lost count grows.
   bool finish(std::int64_t trial_id, const std::string& owner, const TrialOutcome& outcome,
               double now);
-  /// Ends the owner's hold on a trial that did not finish: status "cancelled" (its
-  /// finished_at the time of the cancel) or "queued".
-  void release(std::int64_t trial_id, const std::string& owner, const std::string& status,
+  /// Ends the owner's hold on a trial that did not finish: cancelled (its finished_at the
+  /// time of the cancel) or queued.
+  void release(std::int64_t trial_id, const std::string& owner, TrialState status,
                const std::string& reason);
 
   /// Ends the owner's hold on every running trial of a study (after a failed run): queued.
   int release_all(std::int64_t study_id, const std::string& owner, const std::string& reason);
   /// Stores a study's status and its text (a failed study's error message).
-  void set_study_status(std::int64_t study_id, const std::string& status, const std::string& text);
+  void set_study_status(std::int64_t study_id, StudyState status, const std::string& text);
 
   /// Marks the queued trials of a study cancelled with `reason` (finished_at now); returns how
   /// many.
@@ -160,7 +163,7 @@ class StudyStore {
   std::map<std::int64_t, nlohmann::json> trial_scenes(std::int64_t study_id);
   /// True when a trial of any study holds a complete result of this scene (a cache hit).
   bool has_complete(const std::string& scene_hash);
-  /// The connection, for the optimisation store's statements (optimize_store.h).
+  /// The connection, for the search's statements (search_trials.h).
   SqliteDb& db() { return db_; }
 
  private:

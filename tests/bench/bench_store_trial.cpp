@@ -16,7 +16,7 @@ using namespace shelter;
 
 TrialOutcome outcome_with_rows(int rows) {
   TrialOutcome o;
-  o.status = "complete";
+  o.status = shelter::TrialState::Complete;
   o.wall_s = 1500;
   for (int m = 0; m < 30; ++m) o.metrics["metric_" + std::to_string(m)] = 0.5 * m;
   for (int c = 0; c < 20; ++c) o.series_names.push_back("column_" + std::to_string(c));

@@ -15,6 +15,7 @@
 namespace {
 
 using shelter::StudyStore;
+using shelter::TrialState;
 using shelter::test::query_scalar;
 
 TEST(LeaseModel, ARequeueTouchesOnlyItsOwnStudysTrials) {
@@ -49,7 +50,7 @@ TEST(LeaseModel, OptimisationTrialsAreLeasedRenewedAndALateResultIsStoredAsLost)
   EXPECT_EQ(query_scalar(db, "SELECT status" + where), "running");
   EXPECT_EQ(store.requeue_stale(study, 1005.0), 1);  // no heartbeat for 3 s: requeued
   shelter::TrialOutcome late;
-  late.status = "complete";
+  late.status = TrialState::Complete;
   late.metrics = {{"fx_max", 1.0}};
   EXPECT_FALSE(store.finish(id, "hostA:1", late, 1006.0));  // the evaluator is told
   EXPECT_EQ(query_scalar(db, "SELECT status || '/' || lease_lost" + where), "queued/1");

@@ -16,6 +16,7 @@ namespace {
 
 using shelter::StoreWriter;
 using shelter::StudyStore;
+using shelter::TrialState;
 using shelter::test::query_scalar;
 
 TEST(StoreWriter, AHundredTrialsFinishingTogetherAreAllStoredThroughTheOneWriter) {
@@ -34,7 +35,7 @@ TEST(StoreWriter, AHundredTrialsFinishingTogetherAreAllStoredThroughTheOneWriter
       const std::string owner = "burst:" + std::to_string(i);
       const auto t = writer.with([&](StudyStore& s) { return s.claim(study, owner, 1000, 60); });
       shelter::TrialOutcome o;
-      o.status = "complete";
+      o.status = TrialState::Complete;
       o.wall_s = 0.01;
       o.metrics = {{"front_x_max", 0.1 + i}, {"fx_max", 2.0 * i}};
       o.series_names = {"t", "x"};

@@ -17,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using shelter::StudyStore;
+using shelter::TrialState;
 
 using shelter::test::fresh_db;
 
@@ -60,7 +61,7 @@ TEST(StudyStore, ClaimsAreExclusiveAcrossConnectionsAndExpiredLeasesGoBackToTheQ
   EXPECT_EQ(a.requeue_stale(id, 1040.0), 1);
   EXPECT_EQ(a.counts(id).queued, 1);
   shelter::TrialOutcome late;
-  late.status = "complete";
+  late.status = TrialState::Complete;
   EXPECT_FALSE(b.finish(tb->id, "hostB:2", late, 1041.0));  // B lost its lease: nothing written
   const auto again = a.claim(id, "hostA:1", 1041.0, 30.0);
   ASSERT_TRUE(again);
@@ -92,7 +93,7 @@ TEST(StudyStore, TrialTimesAreTheFirstStartAndTheLastEndCancelsIncluded) {
   EXPECT_EQ(store.trial_times(id).first_started_at, t0);
   EXPECT_TRUE(std::isnan(store.trial_times(id).last_finished_at));  // running, not finished
   shelter::TrialOutcome done;
-  done.status = "complete";
+  done.status = TrialState::Complete;
   ASSERT_TRUE(store.finish(first->id, "me:1", done, t0 + 5));
   const auto second = store.claim(id, "me:1", t0 + 6, 30.0);
   ASSERT_TRUE(second);
@@ -100,7 +101,7 @@ TEST(StudyStore, TrialTimesAreTheFirstStartAndTheLastEndCancelsIncluded) {
   EXPECT_EQ(store.trial_times(id).last_finished_at, t0 + 5);
   // A trial cancelled while it runs ends then (the store's clock); requeued, it has not ended.
   const double cancel = unix_seconds();
-  store.release(second->id, "me:1", "cancelled", "test");
+  store.release(second->id, "me:1", TrialState::Cancelled, "test");
   EXPECT_GE(store.trial_times(id).last_finished_at, cancel);
   EXPECT_LE(store.trial_times(id).last_finished_at, unix_seconds());
   EXPECT_EQ(store.requeue_stale(id, unix_seconds()), 1);
@@ -108,7 +109,7 @@ TEST(StudyStore, TrialTimesAreTheFirstStartAndTheLastEndCancelsIncluded) {
   // Released to the queue (a server stop): not an end.
   const auto again = store.claim(id, "me:1", t0 + 7, 30.0);
   ASSERT_TRUE(again);
-  store.release(again->id, "me:1", "queued", "stopped");
+  store.release(again->id, "me:1", TrialState::Queued, "stopped");
   EXPECT_EQ(store.trial_times(id).last_finished_at, t0 + 5);
   // The queued trial cancelled: its end is the cancel.
   const double cancel_queued = unix_seconds();

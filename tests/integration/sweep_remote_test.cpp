@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "execution/remote_runners.h"
+#include "execution/trial_run.h"
 #include "search/sweep_runner.h"
 #include "support/cli_store_support.h"
 #include "support/store_fixtures.h"
@@ -46,7 +47,7 @@ class LosesTheFirstTrialRunners : public RemoteRunners {
       why = "runner " + std::to_string(runner) + " vanished";
     } else {
       bool cancelled = false;
-      outcome = trial_outcome(trial, 1, cancel, cancelled);
+      outcome = simulate_trial(trial, {1, cancel, std::nullopt}, cancelled);
     }
     std::lock_guard lock(mutex_);
     busy_[runner] = false;

@@ -85,11 +85,11 @@ void write_paper_store(const std::filesystem::path& db, const std::vector<std::s
       if (!c) throw std::logic_error(name + " #" + std::to_string(t.number) + " is no seed case");
       const auto o = outcomes(*c);
       if (!o) {
-        store.release(t.id, "paper-fixture", "cancelled", "left unfinished by the fixture");
+        store.release(t.id, "paper-fixture", TrialState::Cancelled, "left unfinished by the fixture");
         continue;
       }
       TrialOutcome out;
-      out.status = o->status;
+      out.status = stored_trial_state(o->status);
       out.reason = o->status == "complete" ? "" : "fixture: " + o->status;
       out.wall_s = 1.0;
       out.metrics = o->metrics;

@@ -18,7 +18,8 @@ ClaimedTrial trial(std::int64_t id) {
   t.number = static_cast<int>(id);
   t.params = {{"/x", id}};
   t.scene = {{"name", "s"}};
-  t.scene_hash = "h" + std::to_string(id);
+  t.scene_hash = "h";
+  t.scene_hash += std::to_string(id);  // not "h" + ...: GCC 12 misreports -Wrestrict there
   return t;
 }
 
@@ -41,7 +42,7 @@ TEST(HttpWorkers, AResultCountsOnlyWithItsTrialsLeaseKey) {
   EXPECT_EQ(given->trial.at("trial"), 7);
   EXPECT_EQ(given->lease.size(), 64u);
   TrialOutcome posted;
-  posted.status = "complete";
+  posted.status = TrialState::Complete;
   posted.metrics = {{"fx_max", 3.5}};
   EXPECT_EQ(pool.heartbeat(7, "wrong"), WorkerReply::NotHeld);
   EXPECT_EQ(pool.finish(8, given->lease, posted), WorkerReply::NotHeld);
@@ -69,7 +70,7 @@ TEST(HttpWorkers, ASilentWorkersTrialIsTakenBackAfterItsLease) {
   EXPECT_LT(waited, 2.0);
   EXPECT_NE(why.find("quiet"), std::string::npos) << why;
   TrialOutcome late;
-  late.status = "complete";
+  late.status = TrialState::Complete;
   EXPECT_EQ(pool.finish(3, given->lease, late), WorkerReply::NotHeld);
 }
 
@@ -87,7 +88,7 @@ TEST(HttpWorkers, AHandedBackTrialReturnsAtOnceAndIsHeldNoMore) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
   EXPECT_NE(why.find("handed it back"), std::string::npos) << why;
   TrialOutcome late;
-  late.status = "complete";
+  late.status = TrialState::Complete;
   EXPECT_EQ(pool.finish(5, given->lease, late), WorkerReply::NotHeld);
   EXPECT_EQ(pool.release(5, given->lease), WorkerReply::NotHeld);
 }

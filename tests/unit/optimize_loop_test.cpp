@@ -26,6 +26,8 @@ namespace {
 
 using nlohmann::json;
 using shelter::Evaluation;
+using shelter::StudyState;
+using shelter::TrialState;
 using shelter::EvaluationRequest;
 
 /// Test double standing in for the solver: f = (x - 0.7)^2 + (y - 0.6)^2, g = x + y, and a
@@ -45,18 +47,18 @@ class AnalyticSolverDouble : public shelter::DesignEvaluator {
     e.run = r.run;
     requests.push_back(r);
     if (!r.skip_reason.empty()) {
-      e.status = "pruned";
+      e.status = TrialState::Pruned;
       e.reason = r.skip_reason;
       return e;
     }
     ++simulations;
     const double x = r.params.value("/x", 0.0), y = r.params.value("/y", 0.0);
     if (x > 1.8) {
-      e.status = "unstable";
+      e.status = TrialState::Unstable;
       e.reason = "test double: unstable beyond x = 1.8";
       return e;
     }
-    e.status = "complete";
+    e.status = TrialState::Complete;
     e.simulated = true;
     e.metrics = {{"f", std::pow(x - 0.7, 2) + std::pow(y - 0.6, 2)}, {"g", x + y}};
     return e;
@@ -110,7 +112,7 @@ TEST(OptimizeLoop, CobylaReachesTheConstrainedOptimumOfTheTestDouble) {
   EXPECT_LT(std::hypot(s.x - kXStar, s.y - kYStar), 1e-3)
       << s.x << ", " << s.y << ": " << s.report.status_text;
   EXPECT_LE(s.x + s.y, 1.0);  // the best design is feasible
-  EXPECT_EQ(s.report.status, "complete");
+  EXPECT_EQ(s.report.status, StudyState::Complete);
   EXPECT_NE(s.report.runs[0].result.find("xtol_rel"), std::string::npos) << s.report.runs[0].result;
   std::printf("COBYLA: design error %.3g, %zu evaluations\n",
               std::hypot(s.x - kXStar, s.y - kYStar), s.report.evaluations.size());
@@ -183,7 +185,7 @@ TEST(OptimizeLoop, UnstableDesignsGetThePenaltyAndTheStudyGoesOn) {
   AnalyticSolverDouble solver;
   const Solved s = solve(doc, solver);
   const auto& first = s.report.evaluations.at(0);
-  EXPECT_EQ(first.status, "unstable");
+  EXPECT_EQ(first.status, TrialState::Unstable);
   EXPECT_FALSE(first.feasible);
   // 50 plus 50 x the unit-box distance to the centre: sloping back to valid designs.
   EXPECT_DOUBLE_EQ(first.objective,
@@ -203,7 +205,7 @@ TEST(OptimizeLoop, CancelIsAForcedStopReportedInWords) {
   AnalyticSolverDouble solver;
   const Solved s = solve(analytic_spec("LN_COBYLA", 200), solver, o);
   EXPECT_EQ(s.report.evaluations.size(), 3u);
-  EXPECT_EQ(s.report.status, "cancelled");
+  EXPECT_EQ(s.report.status, StudyState::Cancelled);
   EXPECT_NE(s.report.runs.at(0).result.find("forced stop"), std::string::npos)
       << s.report.runs[0].result;
 }
@@ -372,11 +374,11 @@ class ShuffledAnalyticDouble : public AnalyticSolverDouble {
     const std::size_t h = std::hash<std::string>{}(r.params.dump());
     std::this_thread::sleep_for(std::chrono::microseconds(200 + h % 3000));
     Evaluation e = AnalyticSolverDouble::evaluate(r);
-    if (e.status == "complete") {
+    if (e.status == TrialState::Complete) {
       const double fx_max = e.metrics["f"] + r.params.value("/k", 0);
       e.metrics["fx_max"] = fx_max;
       if (r.prune_above && fx_max > *r.prune_above) {
-        e.status = "pruned";
+        e.status = TrialState::Pruned;
         e.pruned_bound = fx_max;
       }
     }
@@ -392,7 +394,7 @@ std::vector<std::string> trace(const shelter::OptimizeReport& r) {
   for (const auto& e : r.evaluations) {
     char line[200];
     std::snprintf(line, sizeof(line), "trial %d run %d %s %s %.17g %d", e.trial, e.run,
-                  e.phase.c_str(), e.status.c_str(), e.objective, e.feasible ? 1 : 0);
+                  e.phase.c_str(), state_name(e.status), e.objective, e.feasible ? 1 : 0);
     out.push_back(line + std::string(" ") + e.params.dump());
   }
   for (const auto& run : r.runs)
@@ -459,9 +461,9 @@ TEST(OptimizeLoop, DiscreteOnlyCombinationsArePrunedAgainstTheBestFinishedBefore
   const Solved s = solve(doc, solver, side);
   EXPECT_EQ(solver.max_in_flight.load(), 1);
   ASSERT_EQ(s.report.evaluations.size(), 4u);
-  EXPECT_EQ(s.report.evaluations[0].status, "complete");
+  EXPECT_EQ(s.report.evaluations[0].status, TrialState::Complete);
   for (int n = 1; n < 4; ++n) {
-    EXPECT_EQ(s.report.evaluations[n].status, "pruned") << n;
+    EXPECT_EQ(s.report.evaluations[n].status, TrialState::Pruned) << n;
     ASSERT_TRUE(solver.requests.at(n).prune_above.has_value());
     EXPECT_DOUBLE_EQ(*solver.requests[n].prune_above, s.report.evaluations[0].metrics.at("fx_max"));
   }

@@ -15,7 +15,7 @@ using nlohmann::json;
 
 TrialOutcome sample_outcome() {
   TrialOutcome o;
-  o.status = "unstable";
+  o.status = TrialState::Unstable;
   o.reason = "particle left the domain at t = 0.31 s";
   o.wall_s = 2.25;
   o.metrics = {{"fx_max", 41.5}, {"pitch_max_deg", std::nan("")}};
@@ -38,7 +38,7 @@ TEST(TrialWire, AnOutcomeComesBackAsItWentWithNanAsNull) {
   const json wire = outcome_to_wire(sample_outcome());
   EXPECT_TRUE(wire["metrics"]["pitch_max_deg"].is_null());
   const TrialOutcome back = outcome_from_wire(json::parse(wire.dump()));
-  EXPECT_EQ(back.status, "unstable");
+  EXPECT_EQ(back.status, TrialState::Unstable);
   EXPECT_EQ(back.reason, "particle left the domain at t = 0.31 s");
   EXPECT_DOUBLE_EQ(back.wall_s, 2.25);
   EXPECT_DOUBLE_EQ(back.metrics.at("fx_max"), 41.5);
@@ -116,20 +116,20 @@ TEST(TrialWire, APruneRuleTravelsWithTheTrialAndIsCheckedByField) {
 
 TEST(TrialWire, APrunedOutcomeStandsOnlyForARuleSentAndABoundAboveIt) {
   TrialOutcome pruned;
-  pruned.status = "pruned";
+  pruned.status = TrialState::Pruned;
   pruned.reason = "pruned at t = 0.2 s";
   pruned.metrics = {{"fx_max_so_far", 14.0}};
   ClaimedTrial sweep_trial;  // no rule: a forged or confused runner
-  EXPECT_EQ(accepted_remote_outcome(sweep_trial, pruned).status, "failed");
+  EXPECT_EQ(accepted_remote_outcome(sweep_trial, pruned).status, TrialState::Failed);
   EXPECT_NE(accepted_remote_outcome(sweep_trial, pruned).reason.find("no prune rule"),
             std::string::npos);
   ClaimedTrial search_trial;
   search_trial.prune = PruneRule{"fx_max", 12.5};
-  EXPECT_EQ(accepted_remote_outcome(search_trial, pruned).status, "pruned");
+  EXPECT_EQ(accepted_remote_outcome(search_trial, pruned).status, TrialState::Pruned);
   search_trial.prune->above = 15.0;  // the bound is not above the threshold
-  EXPECT_EQ(accepted_remote_outcome(search_trial, pruned).status, "failed");
-  EXPECT_EQ(outcome_from_wire(outcome_to_wire(pruned)).status, "pruned");
-  EXPECT_EQ(accepted_remote_outcome(sweep_trial, sample_outcome()).status, "unstable");
+  EXPECT_EQ(accepted_remote_outcome(search_trial, pruned).status, TrialState::Failed);
+  EXPECT_EQ(outcome_from_wire(outcome_to_wire(pruned)).status, TrialState::Pruned);
+  EXPECT_EQ(accepted_remote_outcome(sweep_trial, sample_outcome()).status, TrialState::Unstable);
 }
 
 }  // namespace
