@@ -36,8 +36,8 @@ std::string bad_setting(const ServerConfig& c) {
   if (!(c.max_cost > 0)) return "--max-cost: must be > 0";
   if (!(c.max_particles > 0)) return "--max-particles: must be > 0";
   if (!(c.max_seconds >= 0)) return "--max-seconds: must be >= 0 (0 = no cap)";
-  if (!(c.grace_s >= 0)) return "--grace-s: must be >= 0";
-  if (!(c.lease_s > 0)) return "--lease-s: must be > 0";
+  if (!(c.lease.grace_s >= 0)) return "--grace-s: must be >= 0";
+  if (!(c.lease.lease_s > 0)) return "--lease-s: must be > 0";
   if (c.remote_slots < 0) return "--remote-slots: must be >= 0";
   return "";
 }
@@ -74,16 +74,16 @@ int serve(ServeArgs& a) {
     int sig = 0;
     sigwait(&stop_signals, &sig);
     std::printf("shelter serve: %s: stopping (running trials may finish for %.0f s)\n",
-                sig == SIGINT ? "SIGINT" : "SIGTERM", c.grace_s);
+                sig == SIGINT ? "SIGINT" : "SIGTERM", c.lease.grace_s);
     std::fflush(stdout);
     if (HttpWorkers* workers = service.http_workers()) {
       // Workers' results still arrive during the grace period; nothing new is handed out.
       workers->stop();
-      service.stop(c.grace_s);
+      service.stop(c.lease.grace_s);
       api.stop();
     } else {
       api.stop();
-      service.stop(c.grace_s);
+      service.stop(c.lease.grace_s);
     }
     std::printf("shelter serve: stopped; unfinished studies stay queued for the next start\n");
     return kExitOk;
@@ -118,9 +118,9 @@ Runner add_serve_command(CLI::App& app) {
                   "Largest predicted wall time of a trial in seconds (0 = no cap; the rate is "
                   "fitted to the store's runs)")
       ->capture_default_str();
-  cmd->add_option("--grace-s", c.grace_s, "Seconds running trials may finish at stop")
+  cmd->add_option("--grace-s", c.lease.grace_s, "Seconds running trials may finish at stop")
       ->capture_default_str();
-  cmd->add_option("--lease-s", c.lease_s, "Lease of a running trial in seconds")
+  cmd->add_option("--lease-s", c.lease.lease_s, "Lease of a running trial in seconds")
       ->capture_default_str();
   cmd->add_option("--http-threads", c.http_threads, "HTTP request threads")->capture_default_str();
   cmd->add_option("--remote-slots", c.remote_slots,

@@ -12,6 +12,7 @@
 #include "scene_files.h"
 #include "search/sweep_runner.h"
 #include "store/store_writer.h"
+#include "study/params_text.h"
 #include "study/study_resolution.h"
 #include "sweep_plan.h"
 
@@ -35,7 +36,7 @@ struct SweepArgs {
   std::string db;
   int jobs = 0;
   int threads_per_job = 0;
-  double lease_s = 30;
+  LeaseTerms lease;
   bool quiet = false;
   bool dry_run = false;
   bool estimate = false;
@@ -47,15 +48,9 @@ void print_problems(const InputError& e) {
                  p.message.c_str());
 }
 
-std::string params_text(const nlohmann::json& params) {
-  std::string s;
-  for (const auto& [k, v] : params.items()) s += (s.empty() ? "" : " ") + k + "=" + v.dump();
-  return s;
-}
-
 void print_trial(const SweepEvent& e, const std::vector<std::string>& record) {
   const ClaimedTrial& t = *e.trial;
-  std::printf("trial %-4d %s -> ", t.number, params_text(t.params).c_str());
+  std::printf("trial %-4d %s -> ", t.number, params_text(t.params, " ").c_str());
   if (!e.outcome) {
     std::printf("complete (cached)\n");
   } else {
@@ -82,7 +77,7 @@ int sweep(const SweepArgs& a, MpiCluster& cluster) {
     print_sweep_plan(study);
     return kExitOk;
   }
-  if (a.jobs < 0 || a.threads_per_job < 0 || !(a.lease_s > 0)) {
+  if (a.jobs < 0 || a.threads_per_job < 0 || !(a.lease.lease_s > 0)) {
     std::fprintf(stderr,
                  "error: --jobs, --threads-per-job: must be >= 1 (0 = default); "
                  "--lease-s: must be > 0\n");
@@ -115,8 +110,7 @@ int sweep(const SweepArgs& a, MpiCluster& cluster) {
   SweepOptions opt;
   opt.jobs = a.jobs > 0 ? a.jobs : kDefaultJobs;
   opt.threads_per_job = a.threads_per_job > 0 ? a.threads_per_job : kDefaultThreadsPerJob;
-  opt.lease_s = a.lease_s;
-  opt.heartbeat_s = a.lease_s / 4;
+  opt.lease = a.lease;
   opt.cancel = &g_interrupted;
   const char* where = "job(s)";
   if (RemoteRunners* ranks = cluster.runners(opt.threads_per_job)) {  // under mpirun
@@ -198,7 +192,7 @@ Runner add_sweep_command(CLI::App& app, MpiCluster& cluster) {
   cmd->add_option("--jobs", args->jobs, "Trials run at once (0 = default, 2 on this machine)");
   cmd->add_option("--threads-per-job", args->threads_per_job,
                   "OpenMP threads per trial (0 = default)");
-  cmd->add_option("--lease-s", args->lease_s, "Lease of a running trial in seconds");
+  cmd->add_option("--lease-s", args->lease.lease_s, "Lease of a running trial in seconds");
   cmd->add_flag("--quiet", args->quiet, "No per-trial lines or progress bar");
   cmd->add_flag("--estimate", args->estimate,
                 "The plan with each trial's predicted wall time and memory and the study's wall "

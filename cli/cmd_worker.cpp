@@ -20,6 +20,7 @@
 #include "commands.h"
 #include "execution/trial_wire.h"
 #include "store/lease_owner.h"
+#include "store/lease_terms.h"
 #include "token_file.h"
 
 namespace shelter::cli {
@@ -82,7 +83,7 @@ std::string error_of(const nlohmann::json& reply) {
 bool run_handed_out(ServerLink& link, const nlohmann::json& claim, int threads) {
   const ClaimedTrial trial = trial_from_wire(claim);
   const std::string lease = claim.at("lease").get<std::string>();
-  const double heartbeat_s = claim.value("heartbeat_s", 5.0);
+  const double heartbeat_s = claim.value("heartbeat_s", LeaseTerms{}.heartbeat_s());
   const std::string base = "/api/workers/trials/" + std::to_string(trial.id);
   std::printf("trial %lld (number %d): running on %d thread(s)\n", static_cast<long long>(trial.id),
               trial.number, threads);

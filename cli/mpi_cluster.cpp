@@ -19,6 +19,7 @@
 #include "execution/trial_wire.h"
 #include "execution/trial_run.h"
 #include "store/lease_keeper.h"
+#include "store/lease_terms.h"
 #endif
 
 namespace shelter::cli {
@@ -40,9 +41,10 @@ namespace {
 
 enum Tag : int { kTagTrial = 1, kTagCancel = 2, kTagStop = 3, kTagHeartbeat = 10, kTagResult = 11 };
 
-constexpr double kHeartbeatS = 1;     // a rank's heartbeat period
-constexpr double kRankSilenceS = 10;  // a rank silent this long is lost, with its trial; rank 0
-                                      // silent this long to a rank is gone: the rank stops
+// A rank silent for the silence of the lease terms is lost, with its trial; rank 0 silent this
+// long to a rank is gone: the rank stops.
+const double kRankSilenceS = LeaseTerms{}.rank_silence_s;
+const double kHeartbeatS = LeaseTerms{}.rank_beat_s();  // how often both sides signal
 constexpr auto kCommsTick = std::chrono::milliseconds(5);
 const char* const kStopAndExit = "exit";  // a stop's payload: leave without MPI_Finalize
 constexpr int kExitOnError = 1;           // rank 0 unwound by an exception

@@ -8,6 +8,7 @@
 
 #include "cost/scene_cost.h"
 #include "cost_display.h"
+#include "study/params_text.h"
 
 namespace shelter::cli {
 
@@ -39,9 +40,7 @@ void print_sweep_plan(const ResolvedStudy& study, const SweepPlanCost* cost) {
   std::vector<double> seconds;
   std::string basis;
   for (const auto& p : study.points) {
-    std::string params;
-    for (const auto& [k, v] : p.params.items())
-      params += (params.empty() ? "" : " ") + k + "=" + v.dump();
+    const std::string params = params_text(p.params, " ");
     const CostEstimate e = estimate_cost(p.parsed);
     std::printf("trial %-4d %s\n           scene %.12s  dp %g m  ~%.0f particles  ~%.0f steps",
                 p.number, params.c_str(), p.scene_hash.c_str(), p.fidelity_dp, e.particles,

@@ -34,24 +34,24 @@ bool same_key(const std::string& a, const std::string& b) {
 
 std::optional<WorkerAssignment> HttpWorkers::claim(const std::string& worker, double wait_s) {
   std::unique_lock lock(mutex_);
-  const int id = next_poll_++;
-  auto poll = std::make_shared<Poll>();
+  const int id = next_waiting_++;
+  auto poll = std::make_shared<WaitingWorker>();
   poll->worker = worker;
-  polls_[id] = poll;
+  waiting_[id] = poll;
   wake_.notify_all();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
   // A reserved poll waits on past its deadline: its sweep is claiming a trial for it now.
   while (!poll->given && !stopping_ &&
          (poll->reserved || std::chrono::steady_clock::now() < deadline))
     wake_.wait_for(lock, kPollTick);
-  polls_.erase(id);
+  waiting_.erase(id);
   wake_.notify_all();
   return poll->given;
 }
 
-HttpWorkers::Out* HttpWorkers::held(std::int64_t trial_id, const std::string& lease) {
-  const auto it = out_.find(trial_id);
-  if (it == out_.end() || !same_key(it->second->lease, lease) || it->second->outcome ||
+HttpWorkers::HandedOutTrial* HttpWorkers::handed_out(std::int64_t trial_id, const std::string& lease) {
+  const auto it = handed_out_.find(trial_id);
+  if (it == handed_out_.end() || !same_key(it->second->lease, lease) || it->second->outcome ||
       it->second->released)
     return nullptr;
   return it->second.get();
@@ -59,7 +59,7 @@ HttpWorkers::Out* HttpWorkers::held(std::int64_t trial_id, const std::string& le
 
 WorkerReply HttpWorkers::heartbeat(std::int64_t trial_id, const std::string& lease) {
   std::lock_guard lock(mutex_);
-  Out* out = held(trial_id, lease);
+  HandedOutTrial* out = handed_out(trial_id, lease);
   if (!out) return WorkerReply::NotHeld;
   out->last_seen = lease_clock_now();
   return WorkerReply::Accepted;
@@ -68,7 +68,7 @@ WorkerReply HttpWorkers::heartbeat(std::int64_t trial_id, const std::string& lea
 WorkerReply HttpWorkers::finish(std::int64_t trial_id, const std::string& lease,
                                 TrialOutcome outcome) {
   std::lock_guard lock(mutex_);
-  Out* out = held(trial_id, lease);
+  HandedOutTrial* out = handed_out(trial_id, lease);
   if (!out) return WorkerReply::NotHeld;
   out->outcome = std::move(outcome);
   wake_.notify_all();
@@ -77,7 +77,7 @@ WorkerReply HttpWorkers::finish(std::int64_t trial_id, const std::string& lease,
 
 WorkerReply HttpWorkers::release(std::int64_t trial_id, const std::string& lease) {
   std::lock_guard lock(mutex_);
-  Out* out = held(trial_id, lease);
+  HandedOutTrial* out = handed_out(trial_id, lease);
   if (!out) return WorkerReply::NotHeld;
   out->released = true;
   wake_.notify_all();
@@ -86,7 +86,7 @@ WorkerReply HttpWorkers::release(std::int64_t trial_id, const std::string& lease
 
 std::pair<int, int> HttpWorkers::load() const {
   std::lock_guard lock(mutex_);
-  return {static_cast<int>(polls_.size()), static_cast<int>(out_.size())};
+  return {static_cast<int>(waiting_.size()), static_cast<int>(handed_out_.size())};
 }
 
 void HttpWorkers::stop() {
@@ -99,7 +99,7 @@ int HttpWorkers::reserve(const std::function<bool()>& give_up) {
   std::unique_lock lock(mutex_);
   for (;;) {
     if (stopping_ || give_up()) return -1;
-    for (auto& [id, poll] : polls_)
+    for (auto& [id, poll] : waiting_)
       if (!poll->reserved && !poll->given) {
         poll->reserved = true;
         return id;
@@ -110,24 +110,24 @@ int HttpWorkers::reserve(const std::function<bool()>& give_up) {
 
 void HttpWorkers::unreserve(int runner) {
   std::lock_guard lock(mutex_);
-  if (const auto it = polls_.find(runner); it != polls_.end()) it->second->reserved = false;
+  if (const auto it = waiting_.find(runner); it != waiting_.end()) it->second->reserved = false;
   wake_.notify_all();
 }
 
 RemoteEnd HttpWorkers::run(int runner, const ClaimedTrial& trial, const std::atomic<bool>* cancel,
                            TrialOutcome& outcome, std::string& why) {
   std::unique_lock lock(mutex_);
-  const auto poll = polls_.find(runner);
-  if (poll == polls_.end()) {  // only a stop ends a reserved poll
+  const auto poll = waiting_.find(runner);
+  if (poll == waiting_.end()) {  // only a stop ends a reserved poll
     why = "the server is stopping";
     return RemoteEnd::Lost;
   }
-  auto out = std::make_shared<Out>();
+  auto out = std::make_shared<HandedOutTrial>();
   out->worker = poll->second->worker;
   out->lease = new_lease_key();
   out->last_seen = lease_clock_now();
-  out_[trial.id] = out;
-  poll->second->given = WorkerAssignment{trial_to_wire(trial), out->lease, lease_s_};
+  handed_out_[trial.id] = out;
+  poll->second->given = WorkerAssignment{trial_to_wire(trial), out->lease, terms_};
   wake_.notify_all();
   RemoteEnd end = RemoteEnd::Done;
   for (;;) {
@@ -145,14 +145,14 @@ RemoteEnd HttpWorkers::run(int runner, const ClaimedTrial& trial, const std::ato
       break;
     }
     const double silent = lease_clock_now() - out->last_seen;
-    if (silent > lease_s_) {
+    if (silent > terms_.lease_s) {
       why = "worker " + out->worker + " silent for " + std::to_string(silent) + " s";
       end = RemoteEnd::Lost;
       break;
     }
     wake_.wait_for(lock, kPollTick);
   }
-  out_.erase(trial.id);  // its heartbeats and a late result now get 409
+  handed_out_.erase(trial.id);  // its heartbeats and a late result now get 409
   return end;
 }
 

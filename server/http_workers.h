@@ -14,6 +14,7 @@
 #include <string>
 
 #include "execution/remote_runners.h"
+#include "store/lease_terms.h"
 
 namespace shelter {
 
@@ -21,7 +22,7 @@ namespace shelter {
 struct WorkerAssignment {
   nlohmann::json trial;  ///< trial_to_wire()
   std::string lease;     ///< the key its heartbeats and result must carry
-  double lease_s = 0;    ///< silence after which the trial is taken back (s)
+  LeaseTerms terms;      ///< its lease (a worker silent this long loses it) and heartbeat
 };
 
 /// What a heartbeat or a result post found.
@@ -33,8 +34,8 @@ enum class WorkerReply {
 /// The server's pool of HTTP workers; thread-safe (request threads and sweep threads).
 class HttpWorkers : public RemoteRunners {
  public:
-  /// A trial is taken back from a worker silent for `lease_s`.
-  explicit HttpWorkers(double lease_s) : lease_s_(lease_s) {}
+  /// A trial is taken back from a worker silent for the lease of `terms`.
+  explicit HttpWorkers(LeaseTerms terms) : terms_(terms) {}
 
   /// A worker's long poll: waits up to `wait_s` for a sweep to hand it a trial.
   std::optional<WorkerAssignment> claim(const std::string& worker, double wait_s);
@@ -55,12 +56,12 @@ class HttpWorkers : public RemoteRunners {
                 TrialOutcome& outcome, std::string& why) override;
 
  private:
-  struct Poll {
+  struct WaitingWorker {
     std::string worker;
     bool reserved = false;
     std::optional<WorkerAssignment> given;
   };
-  struct Out {
+  struct HandedOutTrial {
     std::string worker;
     std::string lease;
     double last_seen = 0;
@@ -70,15 +71,15 @@ class HttpWorkers : public RemoteRunners {
 
   /// The trial out under this key and still waiting for its worker; nullptr otherwise (the
   /// caller holds the mutex).
-  Out* held(std::int64_t trial_id, const std::string& lease);
+  HandedOutTrial* handed_out(std::int64_t trial_id, const std::string& lease);
 
-  const double lease_s_;
+  const LeaseTerms terms_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
-  int next_poll_ = 0;
+  int next_waiting_ = 0;
   bool stopping_ = false;
-  std::map<int, std::shared_ptr<Poll>> polls_;
-  std::map<std::int64_t, std::shared_ptr<Out>> out_;
+  std::map<int, std::shared_ptr<WaitingWorker>> waiting_;
+  std::map<std::int64_t, std::shared_ptr<HandedOutTrial>> handed_out_;
 };
 
 }  // namespace shelter

@@ -5,14 +5,14 @@
 
 namespace shelter {
 
-JobQueue::JobQueue(int workers, std::size_t max_waiting, int threads_per_trial, double lease_s,
+JobQueue::JobQueue(int workers, std::size_t max_waiting, int threads_per_trial, LeaseTerms lease,
                    RunFn run, DoneFn done)
     : max_waiting_(max_waiting),
       threads_per_trial_(threads_per_trial),
-      lease_s_(lease_s),
+      lease_(lease),
       run_(std::move(run)),
       done_(std::move(done)) {
-  for (int i = 0; i < std::max(1, workers); ++i) threads_.emplace_back([this] { work(); });
+  for (int i = 0; i < std::max(1, workers); ++i) threads_.emplace_back([this] { run_jobs(); });
 }
 
 JobQueue::~JobQueue() {
@@ -81,7 +81,7 @@ bool JobQueue::full() const {
   return stopping_ || waiting_.size() >= max_waiting_;
 }
 
-void JobQueue::work() {
+void JobQueue::run_jobs() {
   for (;;) {
     std::int64_t id = 0;
     std::shared_ptr<Running> job;
@@ -98,7 +98,7 @@ void JobQueue::work() {
     control.cancel = &job->cancel;
     control.drain = &job->drain;
     control.threads_per_trial = threads_per_trial_;
-    control.lease_s = lease_s_;
+    control.lease = lease_;
     try {
       run_(id, control);
     } catch (...) {  // the run function reports its own errors; a worker never dies of one

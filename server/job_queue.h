@@ -33,7 +33,7 @@ class JobQueue {
   using DoneFn = std::function<void(std::int64_t id, JobEnd end)>;
 
   /// Starts `workers` threads; at most `max_waiting` studies may wait for a new push.
-  JobQueue(int workers, std::size_t max_waiting, int threads_per_trial, double lease_s, RunFn run,
+  JobQueue(int workers, std::size_t max_waiting, int threads_per_trial, LeaseTerms lease, RunFn run,
            DoneFn done);
   /// Stops with no grace period.
   ~JobQueue();
@@ -69,11 +69,11 @@ class JobQueue {
     bool by_request = false;
     bool again = false;  // push_again() while running: queue it once this run ends
   };
-  void work();
+  void run_jobs();  // one worker thread: runs studies until the queue stops
 
   const std::size_t max_waiting_;
   const int threads_per_trial_;
-  const double lease_s_;
+  const LeaseTerms lease_;
   RunFn run_;
   DoneFn done_;
   mutable std::mutex mutex_;

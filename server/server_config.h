@@ -6,6 +6,7 @@
 #include <string>
 
 #include "search/design_evaluator.h"
+#include "store/lease_terms.h"
 
 namespace shelter {
 
@@ -23,8 +24,7 @@ struct ServerConfig {
   double max_cost = 2.0e10;        ///< largest estimated trial cost (particles x steps)
   double max_particles = 5.0e6;    ///< largest estimated particle count of a trial
   double max_seconds = 0;          ///< largest predicted wall time of a trial (s; 0 = no cap)
-  double grace_s = 30;             ///< how long running trials may finish at stop
-  double lease_s = 30;             ///< lease of a running trial
+  LeaseTerms lease;                ///< a running trial's lease, and the grace at stop
   int io_timeout_s = 10;           ///< socket read and write timeouts
   int remote_slots = 0;  ///< trials of each sweep out with `shelter worker`s at once (0 = none:
                          ///< trials run on this process's threads)

@@ -35,8 +35,7 @@ void run_sweep_job(StoreWriter& writer, std::int64_t id, const JobControl& contr
   SweepOptions options;
   options.jobs = 1;
   options.threads_per_job = control.threads_per_trial;
-  options.lease_s = control.lease_s;
-  options.heartbeat_s = control.lease_s / 4;
+  options.lease = control.lease;
   options.cancel = control.cancel;
   options.drain = control.drain;
   if (control.remote) {
@@ -85,7 +84,7 @@ void run_optimize_job(StoreWriter& writer, std::int64_t id, const JobControl& co
   OptimizeRunOptions options;
   options.threads = control.threads_per_trial;
   options.cancel = &stop;
-  options.lease_s = control.lease_s;
+  options.lease = control.lease;
   options.wrap_evaluator = control.wrap_evaluator;
   if (control.remote) {  // the evaluations go to `shelter worker` processes, side by side
     options.remote = control.remote;

@@ -11,6 +11,7 @@
 
 #include "execution/remote_runners.h"
 #include "search/design_evaluator.h"
+#include "store/lease_terms.h"
 #include "store/store_writer.h"
 #include "study/study_resolution.h"
 
@@ -28,7 +29,7 @@ struct JobControl {
   const std::atomic<bool>* cancel = nullptr;  ///< set: running trials end now (cancelled)
   const std::atomic<bool>* drain = nullptr;   ///< set: claim nothing more, let running finish
   int threads_per_trial = 1;                  ///< OpenMP threads of each trial
-  double lease_s = 30;                        ///< lease of a running trial
+  LeaseTerms lease;                           ///< lease and heartbeat of a running trial
   RemoteRunners* remote = nullptr;            ///< sweeps' trials run there when set (HTTP workers)
   int remote_slots = 0;                       ///< trials of a sweep out with remote runners at once
   /// Optional: wraps an optimisation's evaluator (ServerConfig::wrap_evaluator).

@@ -37,9 +37,9 @@ std::string study_status(const StudyRecord& s, const TrialCounts& c) {
 
 StudyService::StudyService(const ServerConfig& config)
     : config_(config), writer_(config.db), presets_(config.scenes_dir) {
-  if (config_.remote_slots > 0) http_workers_ = std::make_unique<HttpWorkers>(config_.lease_s);
+  if (config_.remote_slots > 0) http_workers_ = std::make_unique<HttpWorkers>(config_.lease);
   queue_ = std::make_unique<JobQueue>(
-      config_.workers, config_.max_queue, config_.threads_per_trial, config_.lease_s,
+      config_.workers, config_.max_queue, config_.threads_per_trial, config_.lease,
       [this](std::int64_t id, const JobControl& c) { run_job(id, c); },
       [this](std::int64_t id, JobEnd end) { job_done(id, end); });
   writer_.with([this](StudyStore& store) {

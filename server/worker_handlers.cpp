@@ -63,8 +63,8 @@ void post_worker_claim(StudyService& s, const httplib::Request& req, httplib::Re
   }
   json out = given->trial;
   out["lease"] = given->lease;
-  out["lease_s"] = given->lease_s;
-  out["heartbeat_s"] = given->lease_s / 4;
+  out["lease_s"] = given->terms.lease_s;
+  out["heartbeat_s"] = given->terms.heartbeat_s();
   out["threads"] = s.config().threads_per_trial;
   reply_json(res, 200, out);
 }

@@ -12,6 +12,7 @@
 #include "search/design_score.h"
 #include "search/evaluation_rounds.h"
 #include "search/nlopt_names.h"
+#include "study/params_text.h"
 
 namespace shelter {
 
@@ -76,21 +77,15 @@ std::vector<double> quasi_random_start(unsigned n, int k) {
   return u;
 }
 
-std::string describe(const json& params) {
-  std::string s;
-  for (const auto& [k, v] : params.items()) s += (s.empty() ? "" : ", ") + k + "=" + v.dump();
-  return s;
-}
-
 /// Why the loop stops early.
 enum class Stop { None, Cancelled, OutOfTime, Failed };
 
 /// The state of one study's optimisation. Its runs (one per combination) go side by side in
 /// EvaluationRounds; everything below that reads or changes the shared state runs in the
 /// rounds' open and close steps, under their lock, in run order.
-class Loop {
+class StudySearch {
  public:
-  Loop(const OptimizeSpec& spec, DesignEvaluator& ev, const OptimizeOptions& options)
+  StudySearch(const OptimizeSpec& spec, DesignEvaluator& ev, const OptimizeOptions& options)
       : spec_(spec), ev_(ev), options_(options) {
     const int per_run = spec.variables.empty() ? 1 : spec.max_evals;
     progress_.planned = static_cast<int>(spec.runs()) * per_run + spec.refine_best;
@@ -328,7 +323,7 @@ class Loop {
       const RunSummary& s = report_.runs[r];
       if (!report_.status_text.empty()) report_.status_text += "; ";
       report_.status_text += "run " + std::to_string(r + 1);
-      std::string what = describe(s.choice);
+      std::string what = params_text(s.choice);
       if (spec_.starts > 1)
         what += (what.empty() ? "start " : ", start ") + std::to_string(s.start);
       if (!what.empty()) report_.status_text += " (" + what + ")";
@@ -514,10 +509,10 @@ json initial_design(const OptimizeSpec& spec, const std::vector<double>& initial
 
 OptimizeReport run_optimization(const OptimizeSpec& spec, const std::vector<double>& initial,
                                 DesignEvaluator& evaluator, const OptimizeOptions& options) {
-  Loop loop(spec, evaluator, options);
-  loop.run_all(initial);
-  loop.rethrow_failure();
-  return loop.finish();
+  StudySearch search(spec, evaluator, options);
+  search.run_all(initial);
+  search.rethrow_failure();
+  return search.finish();
 }
 
 }  // namespace shelter

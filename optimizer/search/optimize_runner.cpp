@@ -78,7 +78,7 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
   config.study_id = run.study_id;
   config.study = &study;
   config.owner = owner;
-  config.lease_s = options.lease_s;
+  config.lease_s = options.lease.lease_s;
   config.prune_metric = spec.prune_factor ? spec.single_metric() : "";
   config.threads = options.threads;
   config.cancel = options.cancel;
@@ -96,7 +96,7 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
   loop_options.parallel = std::max(1, options.jobs);
   loop_options.on_evaluation = options.on_evaluation;
   try {
-    LeaseKeeper keeper(writer, run.study_id, {owner, options.lease_s, options.lease_s / 4});
+    LeaseKeeper keeper(writer, run.study_id, owner, options.lease);
     run.report = run_optimization(spec, study.initial, evaluator, loop_options);
   } catch (const StudyHeldError&) {  // another process runs it: its status is that one's
     writer.with(

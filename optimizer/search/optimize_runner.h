@@ -12,6 +12,7 @@
 #include "execution/remote_runners.h"
 #include "search/nlopt_search.h"
 #include "store/store_writer.h"
+#include "store/lease_terms.h"
 #include "study/optimize_resolution.h"
 
 namespace shelter {
@@ -25,7 +26,7 @@ struct OptimizeRunOptions {
   /// Optional: simulate on these remote runners (`jobs` is then how many may be out at once).
   RemoteRunners* remote = nullptr;
   const std::atomic<bool>* cancel = nullptr;  ///< set to stop (the study ends cancelled)
-  double lease_s = 30;                        ///< lease of a running trial (s)
+  LeaseTerms lease;                           ///< lease and heartbeat of a running trial
   /// Optional: wraps the simulation evaluator (tests put a named test double around it).
   std::function<std::unique_ptr<DesignEvaluator>(DesignEvaluator& simulation)> wrap_evaluator;
   /// Called once the study is open, before the first evaluation.

@@ -130,7 +130,7 @@ void claim_and_run(SweepRun& c) {
       std::lock_guard lock(c.mutex);
       if (c.cancelled() || c.draining()) return;
       trial = c.writer.with([&](StudyStore& s) {
-        return s.claim(c.study_id, c.owner, unix_now(), c.options.lease_s);
+        return s.claim(c.study_id, c.owner, unix_now(), c.options.lease.lease_s);
       });
       if (trial && trial->cached) {
         ++c.cache_hits;
@@ -209,7 +209,7 @@ SweepReport run_sweep(StoreWriter& writer, std::int64_t study_id, const SweepOpt
   });
   const int jobs = std::max(1, options.jobs);
   {
-    LeaseKeeper keeper(writer, study_id, {c.owner, options.lease_s, options.heartbeat_s});
+    LeaseKeeper keeper(writer, study_id, c.owner, options.lease);
     std::vector<std::thread> workers;
     c.active = jobs;
     for (int i = 0; i < jobs; ++i) workers.emplace_back(sweep_thread, std::ref(c));

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "execution/remote_runners.h"
+#include "store/lease_terms.h"
 #include "store/store_writer.h"
 
 namespace shelter {
@@ -28,8 +29,7 @@ struct SweepEvent {
 struct SweepOptions {
   int jobs = 1;                                     ///< trials run at once (threads)
   int threads_per_job = 1;                          ///< OpenMP threads of each trial
-  double lease_s = 30;                              ///< lease of a running trial
-  double heartbeat_s = 5;                           ///< how often leases are renewed
+  LeaseTerms lease;                                 ///< lease and heartbeat of a running trial
   double tick_s = 0.25;                             ///< how often a Tick event is sent
   const std::atomic<bool>* cancel = nullptr;        ///< set to stop: running trials end cancelled
   const std::atomic<bool>* drain = nullptr;         ///< set to stop claiming: running trials finish

@@ -1,29 +1,23 @@
 #pragma once
 /// The heartbeat of one lease model for sweep and optimisation trials alike: while a study
 /// runs, a thread renews this process's leases on the study's running trials every
-/// `heartbeat_s` through the store's one writer.
+/// LeaseTerms::heartbeat_s() through the store's one writer.
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <string>
 #include <thread>
 
+#include "store/lease_terms.h"
 #include "store/store_writer.h"
 
 namespace shelter {
 
-/// How a study's leases are held.
-struct LeaseTerms {
-  std::string owner;         ///< "host:pid" of the holder (lease_owner.h)
-  double lease_s = 30;       ///< a lease runs out this long after its last renewal
-  double heartbeat_s = 7.5;  ///< renewal period (a quarter of the lease by default)
-};
-
-/// Renews `terms.owner`'s leases on the running trials of one study until destroyed.
+/// Renews `owner`'s leases on the running trials of one study until destroyed.
 class LeaseKeeper {
  public:
   /// Starts the heartbeat thread.
-  LeaseKeeper(StoreWriter& writer, std::int64_t study_id, LeaseTerms terms);
+  LeaseKeeper(StoreWriter& writer, std::int64_t study_id, std::string owner, LeaseTerms terms);
   /// Stops and joins the thread.
   ~LeaseKeeper();
   LeaseKeeper(const LeaseKeeper&) = delete;
@@ -34,6 +28,7 @@ class LeaseKeeper {
 
   StoreWriter& writer_;
   std::int64_t study_id_;
+  std::string owner_;  // "host:pid" of the holder (lease_owner.h)
   LeaseTerms terms_;
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -1,6 +1,7 @@
 #include "study/study_resolution.h"
 
 #include "scene/json_reader.h"
+#include "study/params_text.h"
 #include "study/scene_resolution.h"
 
 namespace shelter {
@@ -75,16 +76,6 @@ bool study_field_exists(const StudyBase& base, const std::string& pointer) {
   };
   return resolves(base.document) || resolves(base.resolved);
 }
-
-namespace {
-
-std::string describe(const json& params) {
-  std::string s;
-  for (const auto& [k, v] : params.items()) s += (s.empty() ? "" : ", ") + k + "=" + v.dump();
-  return s;
-}
-
-}  // namespace
 
 namespace {
 
@@ -182,7 +173,7 @@ ResolvedStudy resolve_study(const StudySpec& spec, const SceneLoader& load,
           std::string where = c.variant ? c.path : "/grid";
           for (const auto& axis : spec.grid)
             if (p.path.rfind(axis.pointer, 0) == 0) where = "/grid/" + pointer_escape(axis.pointer);
-          problems.push_back({where, "point " + std::to_string(n) + " (" + describe(point.params) +
+          problems.push_back({where, "point " + std::to_string(n) + " (" + params_text(point.params) +
                                          "): " + (p.path.empty() ? "/" : p.path) + ": " +
                                          p.message});
         }

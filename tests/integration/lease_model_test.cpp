@@ -70,7 +70,7 @@ TEST(LeaseModel, TheLeaseKeeperRenewsThroughTheOneWriterUntilItStops) {
   const double t0 = shelter::lease_clock_now();
   ASSERT_TRUE(writer.with([&](StudyStore& s) { return s.claim(study, "me:1", t0, 0.4); }));
   {
-    shelter::LeaseKeeper keeper(writer, study, {"me:1", 0.4, 0.1});
+    shelter::LeaseKeeper keeper(writer, study, "me:1", shelter::LeaseTerms{0.4});
     std::this_thread::sleep_for(std::chrono::milliseconds(900));  // twice the lease
     EXPECT_EQ(writer.with([&](StudyStore& s) {
       return s.requeue_stale(study, shelter::lease_clock_now());

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     if (flag == "--db") c.db = value;
     if (flag == "--port") c.port = std::stoi(value);
     if (flag == "--workers") c.workers = std::stoi(value);
-    if (flag == "--lease-s") c.lease_s = std::stod(value);
+    if (flag == "--lease-s") c.lease.lease_s = std::stod(value);
     if (flag == "--token-file") c.token = token_of(value);
   }
   c.wrap_evaluator = [](shelter::DesignEvaluator& real) {

@@ -33,7 +33,7 @@ std::future<RemoteEnd> sweep_side(HttpWorkers& pool, std::int64_t id, TrialOutco
 }
 
 TEST(HttpWorkers, AResultCountsOnlyWithItsTrialsLeaseKey) {
-  HttpWorkers pool(5.0);
+  HttpWorkers pool(LeaseTerms{5.0});
   TrialOutcome outcome;
   std::string why;
   auto sweep = sweep_side(pool, 7, outcome, why);
@@ -56,7 +56,7 @@ TEST(HttpWorkers, AResultCountsOnlyWithItsTrialsLeaseKey) {
 }
 
 TEST(HttpWorkers, ASilentWorkersTrialIsTakenBackAfterItsLease) {
-  HttpWorkers pool(0.6);
+  HttpWorkers pool(LeaseTerms{0.6});
   TrialOutcome outcome;
   std::string why;
   auto sweep = sweep_side(pool, 3, outcome, why);
@@ -75,7 +75,7 @@ TEST(HttpWorkers, ASilentWorkersTrialIsTakenBackAfterItsLease) {
 }
 
 TEST(HttpWorkers, AHandedBackTrialReturnsAtOnceAndIsHeldNoMore) {
-  HttpWorkers pool(30.0);
+  HttpWorkers pool(LeaseTerms{30.0});
   TrialOutcome outcome;
   std::string why;
   auto sweep = sweep_side(pool, 5, outcome, why);
@@ -94,7 +94,7 @@ TEST(HttpWorkers, AHandedBackTrialReturnsAtOnceAndIsHeldNoMore) {
 }
 
 TEST(HttpWorkers, ACancelEndsTheWaitAndAnUnreservedPollReturnsEmpty) {
-  HttpWorkers pool(30.0);
+  HttpWorkers pool(LeaseTerms{30.0});
   std::atomic<bool> cancel{false};
   TrialOutcome outcome;
   std::string why;
