@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "cost/study_time.h"
 #include "cost_display.h"
 #include "optimize_report.h"
 #include "progress_bar.h"
@@ -29,53 +30,39 @@ struct OptimizeArgs {
   int jobs = 1;
   bool quiet = false;
   bool estimate = false;
+  bool json = false;  // --estimate as JSON
 };
 
-/// Predicted cost of a whole optimisation: every combination's evaluations at the search
-/// fidelity (each as costly as its initial design) and the refinement at the refine fidelity,
-/// with `jobs` of them at once (the runs side by side, so at most one per run). Returns the
-/// predicted wall time (s); prints the lines when `print`.
+/// The predicted cost of a whole optimisation (study_time.h); prints each combination's line
+/// and the totals when `print`. Returns the expected wall time (s).
 double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& model, int threads,
                          int jobs, bool print) {
   const OptimizeSpec& spec = study.spec;
-  const int per_run = (spec.variables.empty() ? 1 : spec.max_evals) * spec.starts;
-  double search = 0, refine = 0, peak_mb = 0;
-  std::string basis;
+  const StudyTime t = predict_optimize_time(study, model, threads, jobs);
+  if (!print) return t.expected_wall_s();
+  const int per_run = evaluations_per_combination(spec);
   const std::size_t stride = spec.refine_best > 0 ? 2 : 1;  // search[, refine] per combination
   for (std::size_t i = 0; i < study.initial_scenes.size(); ++i) {
     const CostPrediction p = model.predict(study.initial_scenes[i].parsed, threads);
-    peak_mb = std::max(peak_mb, p.memory_mb);
-    if (i % stride == 0) {
-      search += per_run * p.seconds;
-      basis = p.basis;
-      if (print)
-        std::printf("combination %zu: ~%.0f particles, ~%.0f steps, %s an evaluation x %d\n",
-                    i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str(),
-                    per_run);
-    } else {
-      refine = std::max(refine, p.seconds);
-      if (print)
-        std::printf("combination %zu refined: ~%.0f particles, ~%.0f steps, %s a design\n",
-                    i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str());
-    }
+    if (i % stride == 0)
+      std::printf("combination %zu: ~%.0f particles, ~%.0f steps, %s an evaluation x %d\n",
+                  i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str(),
+                  per_run);
+    else
+      std::printf("combination %zu refined: ~%.0f particles, ~%.0f steps, %s a design\n",
+                  i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str());
   }
-  const int side = std::max(1, std::min(jobs, static_cast<int>(spec.runs())));
-  const int refine_side = std::max(1, std::min(jobs, spec.refine_best));
-  const double wall = search / side + refine * ((spec.refine_best + refine_side - 1) / refine_side);
-  refine *= spec.refine_best;
-  const double total = search + refine;
-  if (!print) return spec.max_wall_s ? std::min(wall, *spec.max_wall_s) : wall;
   std::printf(
       "estimate: %zu combination(s) x %d evaluations: %s; refine %d design(s): %s; in all %s "
       "on %d thread(s), wall %s at %d at once, peak ~%.0f MB a simulation (rate: %s; nothing "
       "stored or run)\n",
-      spec.combinations(), per_run, predicted_text(search).c_str(), spec.refine_best,
-      predicted_text(refine).c_str(), predicted_text(total).c_str(), threads,
-      predicted_text(wall).c_str(), jobs, peak_mb, basis.c_str());
-  if (spec.max_wall_s && *spec.max_wall_s < wall)
+      spec.combinations(), per_run, predicted_text(t.search_s).c_str(), spec.refine_best,
+      predicted_text(t.refine_s).c_str(), predicted_text(t.total_s).c_str(), threads,
+      predicted_text(t.wall_s).c_str(), jobs, t.peak_mb, t.basis.c_str());
+  if (t.budget_s && *t.budget_s < t.wall_s)
     std::printf("          the study's max_wall_s of %s stops it sooner\n",
-                format_duration(*spec.max_wall_s).c_str());
-  return total;
+                format_duration(*t.budget_s).c_str());
+  return t.expected_wall_s();
 }
 
 int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
@@ -100,9 +87,17 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
   // Side by side, the cores are shared out unless --threads says otherwise.
   const int threads =
       a.threads > 0 ? a.threads : std::max(1, resolve_threads(0) / std::max(1, a.jobs));
+  const int at_once = cluster.worker_ranks() > 0 ? cluster.worker_ranks() : a.jobs;
+  if (a.estimate && a.json) {
+    std::printf(
+        "%s\n",
+        prediction_json(predict_optimize_time(study, cost_model_for(a.db), threads, at_once))
+            .dump(2)
+            .c_str());
+    return kExitOk;
+  }
   if (a.estimate) {
-    optimize_estimate(study, cost_model_for(a.db), threads,
-                      cluster.worker_ranks() > 0 ? cluster.worker_ranks() : a.jobs, true);
+    optimize_estimate(study, cost_model_for(a.db), threads, at_once, true);
     return kExitOk;
   }
   if (a.db.empty()) {
@@ -185,6 +180,9 @@ Runner add_optimize_command(CLI::App& app, MpiCluster& cluster) {
   cmd->add_flag("--estimate", args->estimate,
                 "Print the predicted wall time and memory (calibrated by the runs in --db when "
                 "given); nothing stored or run");
+  cmd->add_flag("--json", args->json,
+                "With --estimate: the prediction as JSON (the keys of the API's estimate)")
+      ->needs("--estimate");
   cmd->add_option("--jobs", args->jobs,
                   "Evaluations run at once: the combinations' NLopt runs and the refined designs "
                   "side by side (the answer does not depend on it; under mpirun, the ranks)");

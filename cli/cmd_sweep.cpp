@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "cost/study_time.h"
 #include "cost_display.h"
 #include "progress_bar.h"
 #include "scene/scene_json.h"
@@ -38,6 +39,7 @@ struct SweepArgs {
   int threads_per_job = 0;
   LeaseTerms lease;
   bool quiet = false;
+  bool json = false;  // --estimate as JSON
   bool dry_run = false;
   bool estimate = false;
 };
@@ -91,12 +93,18 @@ int sweep(const SweepArgs& a, MpiCluster& cluster) {
   if (!a.db.empty() && std::filesystem::is_regular_file(a.db)) {
     try {
       StudyStore store(a.db);
-      for (const auto& p : study.points)
-        if (store.has_complete(p.scene_hash)) plan_cost.stored.insert(p.scene_hash);
+      plan_cost.stored = complete_scenes(store, study);
     } catch (const StoreError& e) {
       std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
       return kExitError;
     }
+  }
+  if (a.estimate && a.json) {
+    std::printf("%s\n", prediction_json(predict_sweep_time(study, model, plan_cost.threads_per_job,
+                                                           plan_cost.jobs, plan_cost.stored))
+                             .dump(2)
+                             .c_str());
+    return kExitOk;
   }
   if (a.estimate) {
     print_sweep_plan(study, &plan_cost);
@@ -135,7 +143,10 @@ int sweep(const SweepArgs& a, MpiCluster& cluster) {
     std::signal(SIGTERM, on_sweep_signal);
     const bool interactive = ProgressBar::stderr_is_terminal();
     ProgressBar bar(interactive);
-    bar.set_predicted_s(predicted_sweep_seconds(study, plan_cost));  // until a trial is done
+    // Until a trial is done, the time to go is the prediction.
+    bar.set_predicted_s(
+        predict_sweep_time(study, model, plan_cost.threads_per_job, plan_cost.jobs, plan_cost.stored)
+            .wall_s);
     const int already = start.finished();
     opt.on_event = [&](const SweepEvent& e) {
       if (e.kind == SweepEvent::Kind::TrialRequeued) {
@@ -197,6 +208,9 @@ Runner add_sweep_command(CLI::App& app, MpiCluster& cluster) {
   cmd->add_flag("--estimate", args->estimate,
                 "The plan with each trial's predicted wall time and memory and the study's wall "
                 "time (calibrated by the runs in --db when given); nothing stored or run");
+  cmd->add_flag("--json", args->json,
+                "With --estimate: the prediction as JSON (the keys of the API's estimate)")
+      ->needs("--estimate");
   cmd->add_flag("--dry-run", args->dry_run,
                 "List the trials (scene hash, dp, estimated particles and steps, repeated "
                 "scenes) without a store or a run");

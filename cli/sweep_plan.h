@@ -16,12 +16,9 @@ struct SweepPlanCost {
   std::set<std::string> stored;      ///< scene hashes complete in the store (cost nothing)
 };
 
-/// Predicted wall time of the study's trials not yet stored on cost.jobs slots (s).
-double predicted_sweep_seconds(const ResolvedStudy& study, const SweepPlanCost& cost);
-
 /// Prints each grid point with its scene hash, resolution and estimated size and steps, marks
 /// points whose scene repeats an earlier one (a cache hit, not a second run), and the totals;
-/// with `cost`, each trial's predicted wall time and memory and the study's wall time.
+/// with `cost`, each trial's predicted wall time and memory and the study's (study_time.h).
 void print_sweep_plan(const ResolvedStudy& study, const SweepPlanCost* cost = nullptr);
 
 }  // namespace shelter::cli

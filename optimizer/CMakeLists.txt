@@ -3,6 +3,7 @@
 add_library(shelter_optimizer
   cost/cost_model.cpp
   cost/scene_cost.cpp
+  cost/study_time.cpp
   execution/guarded_run.cpp
   execution/running_max.cpp
   execution/trial_run.cpp

@@ -27,6 +27,9 @@ StudyPlan plan_sweep(const nlohmann::json& doc, const SceneLoader& load) {
   plan.create = [study](StudyStore& store, bool& created) {
     return store.open_study(*study, created);
   };
+  plan.predict = [study](StudyStore& store, const CostModel& model, int threads, int jobs) {
+    return predict_sweep_time(*study, model, threads, jobs, complete_scenes(store, *study));
+  };
   return plan;
 }
 
@@ -66,6 +69,9 @@ StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
   plan.create = [study](StudyStore& store, bool& created) {
     return SearchTrials(store).open_study(study->spec.name, study->spec.source, study->spec_hash,
                                            study->parameters, study->spec.record, created);
+  };
+  plan.predict = [study](StudyStore&, const CostModel& model, int threads, int jobs) {
+    return predict_optimize_time(*study, model, threads, jobs);
   };
   return plan;
 }

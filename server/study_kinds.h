@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cost/study_time.h"
 #include "execution/remote_runners.h"
 #include "search/design_evaluator.h"
 #include "store/lease_terms.h"
@@ -22,6 +23,9 @@ struct StudyPlan {
   std::string name;                ///< the study's name
   std::vector<TrialPoint> points;  ///< trials known up front (cost-checked before queueing)
   std::function<std::int64_t(StudyStore&, bool& created)> create;  ///< writes the study
+  /// Its predicted wall time with `jobs` trials at once on `threads` threads each, given what
+  /// the store holds (study_time.h, the prediction `--estimate` prints).
+  std::function<StudyTime(StudyStore&, const CostModel&, int threads, int jobs)> predict;
 };
 
 /// How a running study is steered by the job queue.

@@ -131,18 +131,24 @@ void StudyService::job_done(std::int64_t id, JobEnd end) {
   }
 }
 
-nlohmann::json estimate_json(const CostEstimate& e, const StudyPrediction& p) {
-  return {{"particles", e.particles},
-          {"steps", e.steps},
-          {"cost", e.cost},
-          {"scene_hash", e.scene_hash},
-          {"predicted_trial_s", p.trial_s},
-          {"predicted_study_s", p.study_s},
-          {"predicted_basis", p.basis}};
+nlohmann::json estimate_json(const CostEstimate& e, const StudyTime& predicted) {
+  json out = {{"particles", e.particles},
+              {"steps", e.steps},
+              {"cost", e.cost},
+              {"scene_hash", e.scene_hash}};
+  out.update(prediction_json(predicted));
+  return out;
+}
+
+StudyTime StudyService::predict(const StudyPlan& plan, const CostModel& model) {
+  // Sweeps and optimisations run one trial at a time on this process, or one a remote slot.
+  const int jobs = config_.remote_slots > 0 ? config_.remote_slots : 1;
+  return writer_.with(
+      [&](StudyStore& store) { return plan.predict(store, model, config_.threads_per_trial, jobs); });
 }
 
 CostEstimate StudyService::check_cost(const StudyPlan& plan, const CostModel& model,
-                                      StudyPrediction& predicted) const {
+                                      const StudyTime& predicted) const {
   CostEstimate worst;
   std::vector<InputProblem> problems;
   std::size_t over = 0;
@@ -152,11 +158,6 @@ CostEstimate StudyService::check_cost(const StudyPlan& plan, const CostModel& mo
     CostEstimate e = c.size;
     e.scene_hash = p.scene_hash;
     if (e.cost > worst.cost) worst = e;
-    predicted.study_s += c.seconds;
-    if (c.seconds >= predicted.trial_s) {
-      predicted.trial_s = c.seconds;
-      predicted.basis = c.basis;
-    }
     const bool too_long = config_.max_seconds > 0 && c.seconds > config_.max_seconds;
     if (e.cost <= config_.max_cost && e.particles <= config_.max_particles && !too_long) continue;
     if (++over > kMaxCostProblems) continue;
@@ -178,7 +179,7 @@ CostEstimate StudyService::check_cost(const StudyPlan& plan, const CostModel& mo
 }
 
 StudyPlan StudyService::checked_plan(const std::string& body, CostEstimate& estimate,
-                                     StudyPrediction& predicted) {
+                                     StudyTime& predicted) {
   json doc;
   try {
     doc = json::parse(body);
@@ -194,6 +195,7 @@ StudyPlan StudyService::checked_plan(const std::string& body, CostEstimate& esti
     std::lock_guard lock(model_mutex_);
     model_ = model;
   }
+  predicted = predict(plan, model);
   estimate = check_cost(plan, model, predicted);
   return plan;
 }
@@ -207,7 +209,7 @@ SubmitResult StudyService::estimate(const std::string& body) {
 
 SubmitResult StudyService::submit(const std::string& body) {
   CostEstimate estimate;
-  StudyPrediction predicted;
+  StudyTime predicted;
   const StudyPlan plan = checked_plan(body, estimate, predicted);
   const StudyKind& kind = study_kind_of(json::parse(body));
   std::lock_guard lock(submit_mutex_);  // the queue's room cannot change between check and push

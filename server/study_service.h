@@ -9,6 +9,7 @@
 
 #include "cost/cost_model.h"
 #include "cost/scene_cost.h"
+#include "cost/study_time.h"
 #include "http_workers.h"
 #include "job_queue.h"
 #include "scene_presets.h"
@@ -17,15 +18,9 @@
 
 namespace shelter {
 
-/// A study's predicted wall time on this server (cost_model.h, fitted to the store's runs).
-struct StudyPrediction {
-  double trial_s = 0;  ///< the costliest trial's predicted wall time (s)
-  double study_s = 0;  ///< all its trials, one after another on one worker (s)
-  std::string basis;   ///< on what the rate rests
-};
-
-/// The estimate as the API shows it: size of the costliest trial and predicted seconds.
-nlohmann::json estimate_json(const CostEstimate& e, const StudyPrediction& p);
+/// The estimate as the API shows it: the size of the costliest trial and the study's predicted
+/// wall time on this server (study_time.h, the cost model fitted to the store's runs).
+nlohmann::json estimate_json(const CostEstimate& e, const StudyTime& predicted);
 
 /// What a submission did.
 struct SubmitResult {
@@ -33,7 +28,7 @@ struct SubmitResult {
   bool created = false;       ///< a new study (false: the same spec was stored before)
   std::string status;         ///< its status after the submission
   CostEstimate estimate;      ///< the estimate of its costliest trial
-  StudyPrediction predicted;  ///< its predicted wall time on this server
+  StudyTime predicted;        ///< its predicted wall time on this server's slots
 };
 
 /// A study's status as the API shows it: the stored status (queued, running, complete,
@@ -87,9 +82,10 @@ class StudyService {
   void run_job(std::int64_t id, const JobControl& control);
   void job_done(std::int64_t id, JobEnd end);
   StudyPlan checked_plan(const std::string& body, CostEstimate& estimate,
-                         StudyPrediction& predicted);
+                         StudyTime& predicted);
   CostEstimate check_cost(const StudyPlan& plan, const CostModel& model,
-                          StudyPrediction& predicted) const;
+                          const StudyTime& predicted) const;
+  StudyTime predict(const StudyPlan& plan, const CostModel& model);
 
   ServerConfig config_;
   StoreWriter writer_;

@@ -311,4 +311,51 @@ TEST(ServerRefusals, PredictedSecondsComeFromTheStoresRunsAndCapTrials) {
   EXPECT_TRUE(done["progress"]["eta_s"].is_null()) << done.dump();
 }
 
+// One prediction of a study's wall time (cost/study_time.h): `shelter sweep|optimize
+// --estimate --json` and the API's estimate give the same numbers for the same study and
+// store, to the last bit, with a scene already stored (it costs nothing) and the rate fitted to
+// the store's run.
+TEST(ServerRefusals, TheCliAndTheApiPredictTheSameWallTimeForAStudy) {
+  const fs::path dir = server_work_dir("same_prediction");
+  const fs::path db = dir / "s.db";
+  ServerProcess server(db, {"--workers", "1", "--threads-per-trial", "1"}, dir / "serve.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  const long long one = submit_study(c, tiny_study("one", {{"/fluid/artificial_viscosity", {0.01}}}));
+  ASSERT_GT(one, 0);
+  ASSERT_EQ(wait_for_status(c, one, "complete", 60)["status"], "complete") << server.log();
+
+  const json sweep =
+      tiny_study("three", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}});
+  const json optimize = tiny_optimize_study("bow", {{"/shelter/hull/bow/length",
+                                                     {{"min", 0.0}, {"max", 0.45}}}});
+  for (const json& study : {sweep, optimize}) {
+    const fs::path file = dir / (study["name"].get<std::string>() + ".study.json");
+    std::ofstream(file) << study.dump();
+    const std::string how = study["kind"] == "optimize" ? "optimize " + file.string() +
+                                                              " --jobs 1 --threads 1"
+                                                        : "sweep " + file.string() +
+                                                              " --jobs 1 --threads-per-job 1";
+    const CliResult cli = run_shelter(how + " --db " + db.string() + " --estimate --json", dir);
+    ASSERT_EQ(cli.code, 0) << cli.output;
+    const json from_cli = json::parse(cli.output, nullptr, false);
+    ASSERT_TRUE(from_cli.is_object()) << cli.output;
+    const auto r = c.Post("/api/studies/estimate", study.dump(), "application/json");
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 200) << r->body;
+    const json from_api = body_json(r)["estimate"];
+    for (const char* key : {"predicted_study_s", "predicted_trial_s", "predicted_basis"})
+      EXPECT_EQ(from_cli[key], from_api[key]) << study["name"] << " " << key << "\n"
+                                              << cli.output << "\n" << r->body;
+    EXPECT_GT(from_api["predicted_study_s"].get<double>(), 0) << r->body;
+  }
+  // The sweep's stored scene costs nothing: two trials to run, at the rate of the store's one
+  // run of that class.
+  const CliResult plan = run_shelter("sweep " + (dir / "three.study.json").string() + " --db " +
+                                         db.string() + " --estimate --jobs 1",
+                                     dir);
+  EXPECT_NE(plan.output.find("1 stored already, 2 to run"), std::string::npos) << plan.output;
+  EXPECT_NE(plan.output.find("fitted to 1 stored"), std::string::npos) << plan.output;
+}
+
 }  // namespace
