@@ -1,20 +1,18 @@
 #include "accuracy_cost_report.h"
 
-#include <unistd.h>
-
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <set>
+#include <optional>
+
+#include "store/study_export.h"
 
 namespace shelter::cli {
 
 namespace {
 
+/// A knob's value as the table shows it ("-" when the label has none).
 std::string value_text(const nlohmann::json& v) {
   if (v.is_string()) return v.get<std::string>();
   if (v.is_number()) {
@@ -25,50 +23,49 @@ std::string value_text(const nlohmann::json& v) {
   return v.is_null() ? "-" : v.dump();
 }
 
-std::string percent(const std::map<std::string, double>& m, const std::string& k) {
+/// The value of `k` in `m`, when it is there and finite.
+std::optional<double> finite_at(const std::map<std::string, double>& m, const std::string& k) {
   const auto it = m.find(k);
-  if (it == m.end() || !std::isfinite(it->second)) return "-";
+  if (it == m.end() || !std::isfinite(it->second)) return std::nullopt;
+  return it->second;
+}
+
+/// A relative error as a percentage for the table ("-" when unknown).
+std::string percent(const std::map<std::string, double>& m, const std::string& k) {
+  const auto v = finite_at(m, k);
+  if (!v) return "-";
   char buf[32];
-  std::snprintf(buf, sizeof(buf), "%.1f%%", 100 * it->second);
+  std::snprintf(buf, sizeof(buf), "%.1f%%", 100 * *v);
   return buf;
 }
 
+/// A number for the CSV: the shortest text that reads back as the same double ("" when it is
+/// not finite).
+std::string csv_number(double v) {
+  if (!std::isfinite(v)) return "";
+  char buf[32];
+  const auto end = std::to_chars(buf, buf + sizeof(buf), v).ptr;
+  return std::string(buf, end);
+}
+
+/// The value of `k` in `m` for the CSV ("" when unknown).
+std::string csv_number(const std::map<std::string, double>& m, const std::string& k) {
+  const auto v = finite_at(m, k);
+  return v ? csv_number(*v) : "";
+}
+
+/// True when trial `number` is on the Pareto front `key` ("case/measure").
 bool on_front(const AccuracyCostReport& r, const std::string& key, int number) {
   const auto it = r.pareto.find(key);
   return it != r.pareto.end() &&
          std::find(it->second.begin(), it->second.end(), number) != it->second.end();
 }
 
+/// The trial with grid position `n`, or null.
 const AccuracyCostTrial* trial_number(const AccuracyCostReport& r, int n) {
   for (const auto& t : r.trials)
     if (t.number == n) return &t;
   return nullptr;
-}
-
-/// The trials of a case's knob, in the knob's order, with the dp line's trial at the same
-/// spacing as the knob's base setting (the point every knob line passes through).
-std::vector<const AccuracyCostTrial*> knob_line(const AccuracyCostReport& r,
-                                                const std::string& case_name,
-                                                const std::string& knob) {
-  std::vector<const AccuracyCostTrial*> line;
-  for (const auto& t : r.trials)
-    if (t.case_name == case_name && t.knob == knob) line.push_back(&t);
-  if (knob != "dp" && !line.empty())
-    for (const auto& t : r.trials)
-      if (t.case_name == case_name && t.knob == "dp" && std::abs(t.dp - line[0]->dp) < 1e-9)
-        line.push_back(&t);
-  std::sort(line.begin(), line.end(), [](const AccuracyCostTrial* a, const AccuracyCostTrial* b) {
-    return a->wall_s < b->wall_s;
-  });
-  return line;
-}
-
-std::vector<std::string> knobs_of(const AccuracyCostReport& r, const std::string& case_name) {
-  std::vector<std::string> k;
-  for (const auto& t : r.trials)
-    if (t.case_name == case_name && std::find(k.begin(), k.end(), t.knob) == k.end())
-      k.push_back(t.knob);
-  return k;
 }
 
 }  // namespace
@@ -124,73 +121,29 @@ void print_accuracy_cost(const AccuracyCostReport& r, const std::string& db) {
   }
 }
 
-std::string write_accuracy_cost_chart(const AccuracyCostReport& r, const std::string& png) {
-  namespace fs = std::filesystem;
-  std::vector<std::pair<std::string, std::string>> panels;  // (case, measure)
+void print_accuracy_cost_csv(const AccuracyCostReport& r) {
+  // Free text (the variant's name, the reason) last, so that a reader splitting on commas finds
+  // every number in its place.
+  std::printf(
+      "case,measure,trial,knob,value,dp_m,particles,steps,wall_s,threads,memory_mb,cached,status,"
+      "measured,error,error_vs_finest,on_front,variant,reason\n");
   for (const auto& [case_name, measures] : r.measures)
-    for (const auto& m : measures) panels.push_back({case_name, m});
-  if (panels.empty()) return "no trial has an error to draw";
-  std::error_code ec;
-  const fs::path dir =
-      fs::temp_directory_path() / ("shelter_accuracy_" + std::to_string(::getpid()));
-  fs::create_directories(dir, ec);
-  if (ec) return "cannot make a scratch folder: " + ec.message();
-  const int cols = panels.size() < 3 ? static_cast<int>(panels.size()) : 3;
-  const int rows = static_cast<int>((panels.size() + cols - 1) / cols);
-  std::ofstream gp(dir / "chart.gp");
-  gp << "set terminal pngcairo noenhanced size " << 520 * cols << "," << 400 * rows
-     << " font \",9\"\nset output '" << png << "'\nset logscale xy\nset grid\n"
-     << "set key top right font \",8\"\nset multiplot layout " << rows << "," << cols << "\n";
-  int file = 0;
-  for (const auto& [case_name, measure] : panels) {
-    std::string plot;
-    auto data = [&](const std::vector<const AccuracyCostTrial*>& ts) {
-      std::string name = std::to_string(file++);
-      name.append(".dat");
-      const fs::path f = dir / name;
-      std::ofstream out(f);
-      int n = 0;
-      for (const auto* t : ts) {
-        const auto it = t->errors.find(measure);
-        if (it == t->errors.end() || !(it->second > 0) || !(t->wall_s > 0)) continue;
-        out << t->wall_s << " " << 100 * it->second << "\n";
-        ++n;
+    for (const auto& m : measures)
+      for (const auto& t : r.trials) {
+        if (t.case_name != case_name) continue;
+        const std::string value = t.value.is_string() ? t.value.get<std::string>()
+                                  : t.value.is_null() ? ""
+                                                      : t.value.dump();
+        std::printf("%s,%s,%d,%s,%s,%s,%s,%s,%s,%d,%s,%d,%s,%s,%s,%s,%d,%s,%s\n",
+                    csv_field(case_name).c_str(), csv_field(m).c_str(), t.number,
+                    csv_field(t.knob).c_str(), csv_field(value).c_str(), csv_number(t.dp).c_str(),
+                    csv_number(t.particles).c_str(), csv_number(t.steps).c_str(),
+                    csv_number(t.wall_s).c_str(), t.threads, csv_number(t.memory_mb).c_str(),
+                    t.cached ? 1 : 0, csv_field(t.status).c_str(), csv_number(t.values, m).c_str(),
+                    csv_number(t.errors, m).c_str(), csv_number(t.errors_vs_finest, m).c_str(),
+                    on_front(r, case_name + "/" + m, t.number) ? 1 : 0,
+                    csv_field(t.variant).c_str(), csv_field(t.reason).c_str());
       }
-      return std::make_pair(f.string(), n);
-    };
-    for (const auto& knob : knobs_of(r, case_name)) {
-      const auto [f, n] = data(knob_line(r, case_name, knob));
-      if (n == 0) continue;
-      plot.append(plot.empty() ? "plot '" : ", '").append(f);
-      plot.append("' using 1:2 with linespoints lw 1.5 pt 7 title '").append(knob).append("'");
-    }
-    std::vector<const AccuracyCostTrial*> front;
-    for (int n : r.pareto.at(case_name + "/" + measure)) front.push_back(trial_number(r, n));
-    const auto [f, n] = data(front);
-    if (n > 0) {
-      plot.append(plot.empty() ? "plot '" : ", '").append(f);
-      plot.append("' using 1:2 with steps dt 2 lc rgb 'black' title 'Pareto front'");
-    }
-    gp << "set title '" << case_name << ": " << measure << "'\nset xlabel 'wall time (s)'\n"
-       << "set ylabel 'error (%)'\n";
-    if (plot.empty())
-      gp << "set multiplot next\n";
-    else
-      gp << plot << "\n";
-  }
-  gp << "unset multiplot\n";
-  gp.close();
-  const std::string cmd =
-      "gnuplot '" + (dir / "chart.gp").string() + "' 2>'" + (dir / "gnuplot.err").string() + "'";
-  const int rc = std::system(cmd.c_str());
-  std::string why;
-  if (rc != 0) {
-    std::ifstream err(dir / "gnuplot.err");
-    std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
-    why = "gnuplot failed (is it installed? scripts/setup installs gnuplot-nox): " + text;
-  }
-  fs::remove_all(dir, ec);
-  return why;
 }
 
 }  // namespace shelter::cli

@@ -1,6 +1,6 @@
 #pragma once
-/// `shelter report accuracy-cost`: the accuracy-cost study as a table in the terminal and as a
-/// log-log chart of error against wall time (gnuplot, PNG), one panel per case and measure.
+/// `shelter report accuracy-cost`: the accuracy-cost study as a table in the terminal, and as
+/// CSV for scripts (scripts/plot_accuracy_cost draws the chart of error against wall time).
 #include <string>
 
 #include "reports/accuracy_cost.h"
@@ -11,8 +11,9 @@ namespace shelter::cli {
 /// and the cheapest setting for screening, a search and a final answer.
 void print_accuracy_cost(const AccuracyCostReport& r, const std::string& db);
 
-/// Writes the chart to `png` through gnuplot (one line per knob through its base point, the
-/// Pareto front dashed); returns "" or the reason it could not.
-std::string write_accuracy_cost_chart(const AccuracyCostReport& r, const std::string& png);
+/// Prints the CSV (`--csv`): a header, then one row per case, measure and trial of the case, in
+/// the report's case and measure order and grid order, with the trial's cost, its error in the
+/// measure and whether it is on the measure's Pareto front.
+void print_accuracy_cost_csv(const AccuracyCostReport& r);
 
 }  // namespace shelter::cli

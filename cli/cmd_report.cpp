@@ -1,5 +1,6 @@
-// `shelter report paper --db FILE [--dp M] [--fine-dp M] [--json | --cases]`: the seed's statements
-// against the trials of a store (optimizer/paper_report.h).
+// `shelter report paper|accuracy-cost|cost-model --db FILE`: reports over the trials of a store,
+// the seed paper's statements (reports/paper_report.h), what accuracy costs in time
+// (reports/accuracy_cost.h) and the cost model's fit (cost_display.h).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,16 +18,18 @@ namespace shelter::cli {
 
 namespace {
 
+/// The options of the three reports (each reads the ones it has).
 struct ReportArgs {
   std::string db;
   std::string study = "accuracy_cost";  // accuracy-cost: the study reported on
-  std::string png;                      // accuracy-cost: the chart written
-  double dp = 0.02;
-  double fine_dp = 0.015;
+  double dp = 0.02;                     // paper: the statements' resolution (m)
+  double fine_dp = 0.015;               // paper: the convergence checks' resolution (m)
   bool json = false;
-  bool cases = false;
+  bool cases = false;  // paper: the seed-case trials as CSV instead of the report
+  bool csv = false;    // accuracy-cost: the errors as CSV instead of the table
 };
 
+/// The verdict rules, printed at the head of the paper report (reports/paper_checks.h).
 const char* const kRules =
     "Rules: a direction claim (a < b, an order) agrees when the sign matches; \"about X%\" agrees "
     "within ±15 percentage points; \"over X%\" / \"X% or more\" agrees at X - 15 points or more; "
@@ -35,6 +38,7 @@ const char* const kRules =
     "failed, or lacks the metric. A statement disagrees when any of its checks disagrees, else "
     "is inconclusive when any is, else agrees; checks at the finer dp give their own verdict.";
 
+/// "N checks: a agree, d disagree, i inconclusive" over a statement's checks at `dp`.
 std::string counts_text(const PaperStatement& s, double dp) {
   int n = 0, agree = 0, disagree = 0;
   for (const auto& c : s.checks) {
@@ -48,6 +52,7 @@ std::string counts_text(const PaperStatement& s, double dp) {
          " inconclusive";
 }
 
+/// The paper report as text: the verdicts, each check with its rule, the resolution table.
 void print_text(const PaperReport& r, const std::string& db) {
   int tally[3] = {0, 0, 0};
   for (const auto& s : r.statements) ++tally[static_cast<int>(s.verdict)];
@@ -107,6 +112,7 @@ void print_cases(const PaperTrials& trials) {
   }
 }
 
+/// `shelter report paper`.
 int report(const ReportArgs& a) {
   if (const int bad = check_store_file(a.db); bad != kExitOk) return bad;
   if (!(a.dp > 0) || !(a.fine_dp > 0)) {
@@ -139,6 +145,7 @@ int report(const ReportArgs& a) {
   }
 }
 
+/// `shelter report accuracy-cost`.
 int report_accuracy_cost(const ReportArgs& a) {
   if (const int bad = check_store_file(a.db); bad != kExitOk) return bad;
   try {
@@ -147,17 +154,10 @@ int report_accuracy_cost(const ReportArgs& a) {
         build_accuracy_cost_report(store, find_accuracy_cost_study(store, a.study));
     if (a.json)
       std::cout << accuracy_cost_json(r).dump(2) << "\n";
+    else if (a.csv)
+      print_accuracy_cost_csv(r);
     else
       print_accuracy_cost(r, a.db);
-    std::fflush(stdout);
-    if (!a.png.empty()) {
-      const std::string why = write_accuracy_cost_chart(r, a.png);
-      if (!why.empty()) {
-        std::fprintf(stderr, "error: --png %s: %s\n", a.png.c_str(), why.c_str());
-        return kExitError;
-      }
-      std::fprintf(stderr, "wrote %s\n", a.png.c_str());
-    }
     return kExitOk;
   } catch (const InputError& e) {
     for (const auto& p : e.problems())
@@ -204,8 +204,11 @@ Runner add_report_command(CLI::App& app) {
       "What accuracy costs in time: error against wall time per knob of an accuracy-cost study");
   ac->add_option("--db", args->db, "SQLite store (read)")->required();
   ac->add_option("--study", args->study, "The study's name (the newest of that name)");
-  ac->add_option("--png", args->png, "Also write the log-log chart (error against wall time)");
-  ac->add_flag("--json", args->json, "The report as JSON");
+  CLI::Option* ac_json = ac->add_flag("--json", args->json, "The report as JSON");
+  ac->add_flag("--csv", args->csv,
+               "Instead of the table, each trial's cost and error per measure as CSV (the data "
+               "scripts/plot_accuracy_cost draws the chart from)")
+      ->excludes(ac_json);
   CLI::App* cm = cmd->add_subcommand(
       "cost-model", "The cost model's rates fitted to the stored runs and how far it was off");
   cm->add_option("--db", args->db, "SQLite store (read)")->required();

@@ -118,6 +118,9 @@ shelter_optimizer_test(accuracy_cost_integration_tests integration
   integration/accuracy_cost_cli_test.cpp
   support/cli_store_support.cpp)
 add_dependencies(accuracy_cost_integration_tests shelter)
+# It runs scripts/plot_accuracy_cost from the source tree.
+target_compile_definitions(accuracy_cost_integration_tests PRIVATE
+                           SHELTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # The HTTP server (issue 7): the real `shelter serve` on a 127.0.0.1 port, a real client.
 # The real server with a named test double around the optimisation evaluator (issue 12).

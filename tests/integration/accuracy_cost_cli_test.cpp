@@ -1,13 +1,20 @@
-// `shelter report accuracy-cost` (issue 14) on a real store written by a real `shelter sweep` of
-// a small accuracy-cost study: a coarse Martin & Moyce dam break at four spacings and one other
+// `shelter report accuracy-cost` on a real store written by a real `shelter sweep` of a small
+// accuracy-cost study: a coarse Martin & Moyce dam break at four spacings and one other
 // time-step factor, and a tiny fixed shelter at three spacings. The errors, references, Pareto
-// front and recommendations come from those runs, the chart from gnuplot.
+// front and recommendations come from those runs; the chart is drawn by
+// scripts/plot_accuracy_cost from the CLI's CSV, through gnuplot.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <fstream>
-#include <sstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 
 #include "support/cli_store_support.h"
 
@@ -57,6 +64,48 @@ CliResult shelter_in(const fs::path& dir, std::string args) {
   for (auto at = args.find("DIR"); at != std::string::npos; at = args.find("DIR"))
     args.replace(at, 3, dir.string());
   return shelter::test::run_shelter(args, dir);
+}
+
+/// `scripts/plot_accuracy_cost ARGS` (DIR replaced) with the built `shelter`, from the test's
+/// folder: exit code and combined output.
+CliResult plot_in(const fs::path& dir, std::string args) {
+  for (auto at = args.find("DIR"); at != std::string::npos; at = args.find("DIR"))
+    args.replace(at, 3, dir.string());
+  const fs::path log = dir / "plot.log";
+  const std::string cmd = "cd '" + dir.string() + "' && SHELTER='" + SHELTER_BINARY + "' '" +
+                          SHELTER_SOURCE_DIR + "/scripts/plot_accuracy_cost' " + args + " > '" +
+                          log.string() + "' 2>&1";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, shelter::test::file_text(log)};
+}
+
+/// The fields of one CSV line (a field quoted when it holds a comma or a quote).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> f(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"')
+      f.back() += line[++i];
+    else if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      f.emplace_back();
+    else
+      f.back() += c;
+  }
+  return f;
+}
+
+/// Width and height from a PNG's IHDR chunk (0 x 0 when it is not a PNG).
+std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& png) {
+  if (png.size() < 24 || png.substr(1, 3) != "PNG" || png.substr(12, 4) != "IHDR") return {0, 0};
+  auto be32 = [&](std::size_t at) {
+    std::uint32_t v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(png[at + i]);
+    return v;
+  };
+  return {be32(16), be32(20)};
 }
 
 class AccuracyCostReport : public ::testing::Test {
@@ -141,19 +190,108 @@ TEST_F(AccuracyCostReport, JsonHasEveryTrialsCostAndItsErrorAgainstItsReference)
   EXPECT_EQ(choices, 3 * (2 + refs));  // screening, search, final per measure
 }
 
-TEST_F(AccuracyCostReport, TextTableAndChart) {
-  fs::remove(*dir_ / "ac.png");
-  const CliResult r = shelter_in(*dir_, "report accuracy-cost --db DIR/ac.db --png DIR/ac.png");
+TEST_F(AccuracyCostReport, TextTable) {
+  const CliResult r = shelter_in(*dir_, "report accuracy-cost --db DIR/ac.db");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("dambreak"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("residual_rms"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("Cheapest setting within each tolerance"), std::string::npos);
-  const std::string png = shelter::test::file_text(*dir_ / "ac.png");
-  ASSERT_GT(png.size(), 10000u) << "chart not written";
-  EXPECT_EQ(png.substr(1, 3), "PNG");
 }
 
-// --estimate (issue 14 part 2) before anything runs: fitted to the store's runs when given.
+// The CSV the chart is drawn from: one row per case, measure and trial of the case, with the
+// JSON's cost, error and Pareto front.
+TEST_F(AccuracyCostReport, CsvHasEveryTrialsErrorPerMeasureAsTheJson) {
+  const CliResult js = shelter_in(*dir_, "report accuracy-cost --db DIR/ac.db --json");
+  ASSERT_EQ(js.code, 0) << js.output;
+  const json j = json::parse(js.output);
+  const CliResult r = shelter_in(*dir_, "report accuracy-cost --db DIR/ac.db --csv");
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::istringstream in(r.output);
+  std::string line;
+  ASSERT_TRUE(std::getline(in, line));
+  ASSERT_EQ(line,
+            "case,measure,trial,knob,value,dp_m,particles,steps,wall_s,threads,memory_mb,cached,"
+            "status,measured,error,error_vs_finest,on_front,variant,reason");
+  const std::vector<std::string> header = csv_fields(line);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t i = 0; i < header.size(); ++i) col[header[i]] = i;
+  std::set<std::string> seen;  // "case/measure/trial"
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = csv_fields(line);
+    ASSERT_EQ(f.size(), header.size()) << line;
+    const std::string measure = f[col["measure"]];
+    const int n = std::stoi(f[col["trial"]]);
+    ASSERT_GE(n, 0);
+    ASSERT_LT(n, static_cast<int>(j["trials"].size())) << line;
+    const json& t = j["trials"][n];
+    EXPECT_EQ(f[col["case"]], t["case"].get<std::string>()) << line;
+    EXPECT_EQ(f[col["knob"]], t["knob"].get<std::string>()) << line;
+    EXPECT_EQ(f[col["variant"]], t["variant"].get<std::string>()) << line;
+    EXPECT_EQ(f[col["status"]], t["status"].get<std::string>()) << line;
+    EXPECT_EQ(f[col["reason"]], t["reason"].get<std::string>()) << line;
+    EXPECT_EQ(f[col["value"]],
+              t["value"].is_string() ? t["value"].get<std::string>() : t["value"].dump())
+        << line;
+    EXPECT_EQ(f[col["cached"]], t["cached"].get<bool>() ? "1" : "0") << line;
+    // the numbers as the JSON has them, to the last bit
+    EXPECT_EQ(std::stod(f[col["dp_m"]]), t["dp"].get<double>()) << line;
+    EXPECT_EQ(std::stod(f[col["wall_s"]]), t["wall_s"].get<double>()) << line;
+    EXPECT_EQ(std::stod(f[col["particles"]]), t["particles"].get<double>()) << line;
+    EXPECT_EQ(std::stod(f[col["steps"]]), t["steps"].get<double>()) << line;
+    EXPECT_EQ(std::stod(f[col["memory_mb"]]), t["memory_mb"].get<double>()) << line;
+    EXPECT_EQ(std::stoi(f[col["threads"]]), t["threads"].get<int>()) << line;
+    for (const auto& [column, object] : {std::pair{"measured", "values"},
+                                         {"error", "errors"},
+                                         {"error_vs_finest", "errors_vs_finest"}}) {
+      const json& o = t[object];
+      if (o.contains(measure) && !o[measure].is_null())
+        EXPECT_EQ(std::stod(f[col[column]]), o[measure].get<double>()) << column << ": " << line;
+      else
+        EXPECT_EQ(f[col[column]], "") << column << ": " << line;
+    }
+    const json& front = j["pareto"].at(t["case"].get<std::string>() + "/" + measure);
+    const bool on = std::find(front.begin(), front.end(), json(n)) != front.end();
+    EXPECT_EQ(f[col["on_front"]], on ? "1" : "0") << line;
+    EXPECT_TRUE(seen.insert(f[col["case"]] + "/" + measure + "/" + f[col["trial"]]).second)
+        << "twice: " << line;
+  }
+  std::size_t rows = 0;
+  for (const auto& [case_name, measures] : j["measures"].items())
+    for (const auto& t : j["trials"])
+      if (t["case"] == case_name) rows += measures.size();
+  EXPECT_EQ(seen.size(), rows);
+  EXPECT_EQ(rows, 5 * 2 + 3 * j["references"].size());  // dam break: residual and front
+  // the table or the CSV, not both
+  EXPECT_EQ(shelter_in(*dir_, "report accuracy-cost --db DIR/ac.db --csv --json").code, 2);
+}
+
+// The chart, drawn by scripts/plot_accuracy_cost through gnuplot: one 520 x 400 panel per case
+// and measure, three to a row.
+TEST_F(AccuracyCostReport, ScriptDrawsTheChartFromTheCsv) {
+  fs::remove(*dir_ / "charts/ac.png");
+  const CliResult r = plot_in(*dir_, "--db ac.db --out charts/ac.png");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("wrote " + (*dir_ / "charts/ac.png").string()), std::string::npos)
+      << r.output;
+  const std::string png = shelter::test::file_text(*dir_ / "charts/ac.png");
+  ASSERT_GT(png.size(), 10000u) << "chart not written";
+  const json j =
+      json::parse(shelter_in(*dir_, "report accuracy-cost --db DIR/ac.db --json").output);
+  std::uint32_t panels = 0;
+  for (const auto& [case_name, measures] : j["measures"].items())
+    panels += static_cast<std::uint32_t>(measures.size());
+  ASSERT_GE(panels, 5u);  // dam break: 2, the shelter: fx_max, fx_mean, h2
+  const auto [width, height] = png_size(png);
+  EXPECT_EQ(width, 520u * 3);
+  EXPECT_EQ(height, 400u * ((panels + 2) / 3));
+  // the CLI's refusal comes through
+  const CliResult absent = plot_in(*dir_, "--db DIR/ac.db --study nothing --out DIR/no.png");
+  EXPECT_EQ(absent.code, 2) << absent.output;
+  EXPECT_NE(absent.output.find("no study named nothing"), std::string::npos) << absent.output;
+  EXPECT_FALSE(fs::exists(*dir_ / "no.png"));
+}
+
+// --estimate before anything runs: fitted to the store's runs when given.
 TEST_F(AccuracyCostReport, EstimatesBeforeRunningFittedToTheStoresRuns) {
   CliResult r = shelter_in(*dir_, "run dambreak_martin_moyce --estimate --threads 1");
   ASSERT_EQ(r.code, 0) << r.output;
