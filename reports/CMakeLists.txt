@@ -1,7 +1,8 @@
 # The reports library: judges stored results against the literature and against themselves (the
-# seed paper's statements and cases, what accuracy costs, Richardson extrapolation and the grid
-# convergence index, reference measurements). Depends on the optimizer's store; used by the CLI
-# and the server only. Its headers are included as "reports/NAME.h".
+# seed paper's statements and cases, what accuracy costs, Richardson extrapolation with the
+# observed order, the Martin & Moyce measurements). It reads the optimizer's store; only the
+# front ends (the CLI) link it, and the optimizer and the solver never include it, so what judges
+# the results stays apart from what produces them. Its headers are included as "reports/NAME.h".
 add_library(shelter_reports
   accuracy_cost.cpp
   martin_moyce_reference.cpp

@@ -1,5 +1,5 @@
 #pragma once
-/// What accuracy costs in time (issue 14): the trials of an accuracy-cost study (a sweep whose
+/// What accuracy costs in time: the trials of an accuracy-cost study (a sweep whose
 /// variants carry the labels case, knob and value, studies/accuracy_cost.study.json), each with
 /// its particles, steps, wall time and memory and its errors: against the Martin & Moyce
 /// experiment for a dam break, against the finest run and a Richardson extrapolation for a

@@ -1,5 +1,5 @@
 #pragma once
-/// The seed's cases (Ardianti et al. 2017, issue 13): which of the seed's shelters, supports,
+/// The seed's cases (Ardianti et al. 2017): which of the seed's shelters, supports,
 /// mooring types and bore heights a stored trial's resolved scene is, read from the scene
 /// itself (hull dimensions and end shapes, support, layout, line stiffness and slack, column
 /// height, dp), never from a study's name.

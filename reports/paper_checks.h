@@ -1,5 +1,5 @@
 #pragma once
-/// The comparison rules of the paper report (issue 13): each check compares stored numbers with
+/// The comparison rules of the paper report: each check compares stored numbers with
 /// one claim of the seed and gives agrees / disagrees / inconclusive with the rule in words.
 /// Rules: a direction claim (a < b, an order) agrees when the sign matches; "about X%" agrees
 /// within ±15 percentage points; "over X%" / "X% or more" agrees at X - 15 points or more (the

@@ -1,8 +1,8 @@
 // The seed's five statements as checks (paper_report.h).
+#include "reports/paper_report.h"
+
 #include <algorithm>
 #include <cstdio>
-
-#include "reports/paper_report.h"
 
 namespace shelter {
 
@@ -83,29 +83,30 @@ void shapes(Builder& b, bool with_trapezoid, const std::vector<Holding>& holding
   }
 }
 
+/// A reduction the seed claims of the moored shelter against the fixed one.
+struct MooredReduction {
+  const char* metric;  ///< the metric compared
+  const char* note;    ///< what the metric stands for, when it needs saying
+  int seed_pct;        ///< "about X% below fixed"
+};
+// The seed's experiment read the moored shelter's force on dynamometers in its lines (§4.1) and
+// the fixed one's on the jig that held it: the load to the ground in both cases, beside the
+// fluid force on the hull.
+constexpr MooredReduction kMooredReductions[] = {
+    {"fx_mean", "", 35},
+    {"fx_max", "", 50},
+    {"support_mean", " (load to the ground, as the seed's dynamometers)", 35},
+    {"support_max", " (load to the ground, as the seed's dynamometers)", 50},
+};
+
 void moored_vs_fixed(Builder& b) {
-  for (const char* shape : {kRect, kTrap, kStream}) {
-    b.add(check_reduction(
-        std::string("fx_mean: 4-point elastic about 35% below fixed (") + shape + ")",
-        b.term("moored", shape, kFour.holding, kFour.line, "fx_mean"),
-        b.term("fixed", shape, "fixed", "", "fx_mean"), 35, Claim::About));
-    b.add(check_reduction(
-        std::string("fx_max: 4-point elastic about 50% below fixed (") + shape + ")",
-        b.term("moored", shape, kFour.holding, kFour.line, "fx_max"),
-        b.term("fixed", shape, "fixed", "", "fx_max"), 50, Claim::About));
-    // The seed's experiment read the moored shelter's force on dynamometers in its lines (§4.1)
-    // and the fixed one's on the jig that held it: the load to the ground in both cases.
-    b.add(check_reduction(std::string("support_mean (load to the ground, as the seed's "
-                                      "dynamometers): 4-point elastic about 35% below fixed (") +
-                              shape + ")",
-                          b.term("moored", shape, kFour.holding, kFour.line, "support_mean"),
-                          b.term("fixed", shape, "fixed", "", "support_mean"), 35, Claim::About));
-    b.add(check_reduction(std::string("support_max (load to the ground, as the seed's "
-                                      "dynamometers): 4-point elastic about 50% below fixed (") +
-                              shape + ")",
-                          b.term("moored", shape, kFour.holding, kFour.line, "support_max"),
-                          b.term("fixed", shape, "fixed", "", "support_max"), 50, Claim::About));
-  }
+  for (const char* shape : {kRect, kTrap, kStream})
+    for (const MooredReduction& m : kMooredReductions)
+      b.add(check_reduction(std::string(m.metric) + m.note + ": 4-point elastic about " +
+                                std::to_string(m.seed_pct) + "% below fixed (" + shape + ")",
+                            b.term("moored", shape, kFour.holding, kFour.line, m.metric),
+                            b.term("fixed", shape, "fixed", "", m.metric), m.seed_pct,
+                            Claim::About));
 }
 
 void motions(Builder& b) {

@@ -1,5 +1,5 @@
 #pragma once
-/// The paper report (issue 13): the seed's five statements (Ardianti et al. 2017: abstract,
+/// The paper report: the seed's five statements (Ardianti et al. 2017: abstract,
 /// §5, Figs. 11-15, 22-24) checked against the seed cases stored in a study store, each with
 /// our numbers, their resolution and a verdict (paper_checks.h gives the rules).
 #include <nlohmann/json.hpp>
@@ -21,7 +21,7 @@ struct PaperReportOptions {
 
 /// One seed statement and its checks.
 struct PaperStatement {
-  int id = 0;                               ///< 1-5, as in issue 13
+  int id = 0;                               ///< 1-5, as numbered in docs/paper-reproduction.md
   std::string claim;                        ///< the seed's claim in short
   std::string source;                       ///< where the seed makes it
   std::vector<Check> checks;                ///< at the report's dp, then any at the fine dp

@@ -1,5 +1,5 @@
 #pragma once
-/// The paper fixture store (issue 13): the trials of the real seed study files
+/// The paper fixture store: the trials of the real seed study files
 /// (studies/paper_2017_*.study.json, resolved from the real presets) written into a real
 /// SQLite store through the store API and finished with hand-chosen metrics, without any
 /// simulation, so that the paper report's verdicts on it are known.

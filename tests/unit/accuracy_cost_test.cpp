@@ -1,4 +1,4 @@
-// The pieces of the accuracy-cost report (issue 14) that are pure functions: Richardson
+// The pieces of the accuracy-cost report that are pure functions: Richardson
 // extrapolation with the observed order, and the errors of a dam-break run against the
 // Martin & Moyce experiment.
 #include <gtest/gtest.h>
@@ -74,7 +74,7 @@ TEST(MartinMoyceErrors, ScaleWithTheRunsDistanceFromTheExperiment) {
   EXPECT_FALSE(shelter::martin_moyce_errors(t, x, eta, 0.0).has_value());
 }
 
-// The cost model (issue 14): a rate per class and thread count, the median of its runs.
+// The cost model: a rate per class and thread count, the median of its runs.
 shelter::CostSample sample(const std::string& cls, int threads, double work, double wall) {
   shelter::CostSample s;
   s.cost_class = cls;
@@ -107,7 +107,8 @@ TEST(CostModel, FitsTheMedianRatePerClassAndThreadCount) {
   EXPECT_NEAR(m.seconds("isph/single/none", 1, 1e9, &basis),
               1e9 * shelter::kDefaultSecondsPerWork * shelter::kDefaultIsphFactor, 1e-9);
   EXPECT_NEAR(m.seconds("isph/double/moored", 1, 1e9, nullptr),
-              1e9 * shelter::kDefaultMooredSecondsPerWork * shelter::kDefaultDoubleFactor * shelter::kDefaultIsphFactor,
+              1e9 * shelter::kDefaultMooredSecondsPerWork * shelter::kDefaultDoubleFactor *
+                  shelter::kDefaultIsphFactor,
               1e-9);
   EXPECT_NE(basis.find("built-in"), std::string::npos) << basis;
   EXPECT_EQ(m.samples(), 5u);

@@ -1,4 +1,4 @@
-// The seed study files (studies/paper_2017_*.study.json, issue 13) resolved against the real
+// The seed study files (studies/paper_2017_*.study.json) resolved against the real
 // presets, as `shelter sweep` resolves them: how many trials each makes, that no scene is made
 // twice, and that each trial is the seed case it is meant to be.
 #include <gtest/gtest.h>
