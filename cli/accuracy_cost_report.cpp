@@ -139,7 +139,7 @@ void print_accuracy_cost_csv(const AccuracyCostReport& r) {
                     csv_field(t.knob).c_str(), csv_field(value).c_str(), csv_number(t.dp).c_str(),
                     csv_number(t.particles).c_str(), csv_number(t.steps).c_str(),
                     csv_number(t.wall_s).c_str(), t.threads, csv_number(t.memory_mb).c_str(),
-                    t.cached ? 1 : 0, csv_field(t.status).c_str(), csv_number(t.values, m).c_str(),
+                    t.cached ? 1 : 0, csv_field(state_name(t.status)).c_str(), csv_number(t.values, m).c_str(),
                     csv_number(t.errors, m).c_str(), csv_number(t.errors_vs_finest, m).c_str(),
                     on_front(r, case_name + "/" + m, t.number) ? 1 : 0,
                     csv_field(t.variant).c_str(), csv_field(t.reason).c_str());
