@@ -65,7 +65,7 @@ double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& mo
   return t.expected_wall_s();
 }
 
-int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
+int optimize(const OptimizeArgs& a, MpiJob& mpi) {
   ResolvedOptimizeStudy study;
   try {
     const auto loader = study_scene_loader(a.study);
@@ -87,7 +87,7 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
   // Side by side, the cores are shared out unless --threads says otherwise.
   const int threads =
       a.threads > 0 ? a.threads : std::max(1, resolve_threads(0) / std::max(1, a.jobs));
-  const int at_once = cluster.worker_ranks() > 0 ? cluster.worker_ranks() : a.jobs;
+  const int at_once = mpi.worker_ranks() > 0 ? mpi.worker_ranks() : a.jobs;
   if (a.estimate && a.json) {
     std::printf(
         "%s\n",
@@ -115,7 +115,7 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
     // the model's ETA until the first evaluation has run and its own rate is known
     bar.set_predicted_s(
         optimize_estimate(study, cost_model_for(a.db), threads,
-                          cluster.worker_ranks() > 0 ? cluster.worker_ranks() : a.jobs, false));
+                          mpi.worker_ranks() > 0 ? mpi.worker_ranks() : a.jobs, false));
     if (!a.quiet)
       bar.update(0.0, 0.0, "starting: the ETA is the cost model's until an evaluation ends");
     OptimizeRunOptions options;
@@ -123,9 +123,9 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
     options.jobs = a.jobs;
     options.cancel = &g_stop;
     std::string where = std::to_string(a.jobs) + " at once";
-    if (RemoteRunners* ranks = cluster.runners(threads)) {  // under mpirun
+    if (RemoteRunners* ranks = mpi.runners(threads)) {  // under mpirun
       options.remote = ranks;
-      options.jobs = cluster.worker_ranks();
+      options.jobs = mpi.worker_ranks();
       where = "on " + std::to_string(options.jobs) + " rank(s)";
     }
     options.on_open = [&](std::int64_t id, bool created) {
@@ -171,7 +171,7 @@ int optimize(const OptimizeArgs& a, MpiCluster& cluster) {
 
 }  // namespace
 
-Runner add_optimize_command(CLI::App& app, MpiCluster& cluster) {
+Runner add_optimize_command(CLI::App& app, MpiJob& mpi) {
   auto args = std::make_shared<OptimizeArgs>();
   CLI::App* cmd = app.add_subcommand(
       "optimize", "Optimise a design with NLopt, every evaluation a trial in a SQLite store");
@@ -189,9 +189,9 @@ Runner add_optimize_command(CLI::App& app, MpiCluster& cluster) {
   cmd->add_option("--threads", args->threads,
                   "OpenMP threads per simulation (0 = the cores shared out over --jobs)");
   cmd->add_flag("--quiet", args->quiet, "No per-evaluation lines or progress bar");
-  return [args, cmd, &cluster]() -> int {
+  return [args, cmd, &mpi]() -> int {
     if (!*cmd) return -1;
-    return optimize(*args, cluster);
+    return optimize(*args, mpi);
   };
 }
 

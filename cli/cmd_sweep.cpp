@@ -67,7 +67,7 @@ void print_trial(const SweepEvent& e, const std::vector<std::string>& record) {
   std::fflush(stdout);
 }
 
-int sweep(const SweepArgs& a, MpiCluster& cluster) {
+int sweep(const SweepArgs& a, MpiJob& mpi) {
   ResolvedStudy study;
   try {
     study = resolve_study(parse_study_spec(read_json_file(a.study)), study_scene_loader(a.study));
@@ -121,9 +121,9 @@ int sweep(const SweepArgs& a, MpiCluster& cluster) {
   opt.lease = a.lease;
   opt.cancel = &g_interrupted;
   const char* where = "job(s)";
-  if (RemoteRunners* ranks = cluster.runners(opt.threads_per_job)) {  // under mpirun
+  if (RemoteRunners* ranks = mpi.runners(opt.threads_per_job)) {  // under mpirun
     opt.remote = ranks;
-    opt.jobs = cluster.worker_ranks();
+    opt.jobs = mpi.worker_ranks();
     where = "rank(s)";
   }
   long long failed_id = 0;
@@ -194,7 +194,7 @@ int sweep(const SweepArgs& a, MpiCluster& cluster) {
 
 }  // namespace
 
-Runner add_sweep_command(CLI::App& app, MpiCluster& cluster) {
+Runner add_sweep_command(CLI::App& app, MpiJob& mpi) {
   auto args = std::make_shared<SweepArgs>();
   CLI::App* cmd =
       app.add_subcommand("sweep", "Run every grid point of a study into a SQLite store");
@@ -214,7 +214,7 @@ Runner add_sweep_command(CLI::App& app, MpiCluster& cluster) {
   cmd->add_flag("--dry-run", args->dry_run,
                 "List the trials (scene hash, dp, estimated particles and steps, repeated "
                 "scenes) without a store or a run");
-  return [args, cmd, &cluster]() -> int { return *cmd ? sweep(*args, cluster) : -1; };
+  return [args, cmd, &mpi]() -> int { return *cmd ? sweep(*args, mpi) : -1; };
 }
 
 }  // namespace shelter::cli

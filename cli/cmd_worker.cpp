@@ -1,11 +1,11 @@
 // `shelter worker --server URL --token-file F [--threads N] [--idle-exit S] [--max-trials K]`:
-// runs trials that a `shelter serve --remote-slots N` hands out (issue 17 §2). It claims one
-// by a long poll, heartbeats its lease while it runs it, and posts the outcome; the server
-// alone writes the store. Any scheduler scales a study with it: a Slurm array, a Kubernetes
+// runs trials that a `shelter serve --remote-slots N` hands out, through the one worker loop
+// (execution/trial_worker.h). It claims one by a long poll, heartbeats its lease while it runs
+// it, and posts the outcome; the server alone writes the store. Any scheduler scales a study with it: a Slurm array, a Kubernetes
 // Job, ssh.
 // The solver's headers (Eigen) come before httplib's: <resolv.h> defines a macro `_res` that
 // Eigen uses as a parameter name.
-#include "execution/trial_run.h"
+#include "execution/trial_worker.h"
 // then httplib and the system headers
 #include <httplib.h>
 #include <unistd.h>
@@ -79,59 +79,121 @@ std::string error_of(const nlohmann::json& reply) {
              : std::string("(no message)");
 }
 
-/// Runs one handed-out trial to its end, heartbeating; false when the server took it back.
-bool run_handed_out(ServerLink& link, const nlohmann::json& claim, int threads) {
-  const ClaimedTrial trial = trial_from_wire(claim);
-  const std::string lease = claim.at("lease").get<std::string>();
-  const double heartbeat_s = claim.value("heartbeat_s", LeaseTerms{}.heartbeat_s());
-  const std::string base = "/api/workers/trials/" + std::to_string(trial.id);
-  std::printf("trial %lld (number %d): running on %d thread(s)\n", static_cast<long long>(trial.id),
-              trial.number, threads);
-  std::fflush(stdout);
-  std::atomic<bool> cancel{false}, done{false};
-  bool cancelled = false;
-  TrialOutcome outcome;
-  std::thread run([&] {
-    outcome = simulate_trial(trial, {threads, &cancel, std::nullopt}, cancelled);
-    done = true;
-  });
-  bool taken_back = false;
-  auto last = Clock::now();
-  while (!done.load()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    if (g_worker_stop.load()) cancel = true;
-    if (seconds_since(last) < heartbeat_s) continue;
-    last = Clock::now();
+/// A `shelter serve --remote-slots N` as the worker's coordinator: a trial by long poll, its
+/// lease kept by heartbeat, the outcome posted; a trial stopped by a signal is released.
+class HttpTrialLink : public TrialLink {
+ public:
+  HttpTrialLink(ServerLink& link, const WorkerArgs& a, std::string name)
+      : link_(link), args_(a), name_(std::move(name)) {}
+
+  std::optional<HandedTrial> next() override {
+    if (args_.idle_exit_s > 0 && seconds_since(idle_since_) > args_.idle_exit_s) {
+      std::printf("shelter worker %s: idle for %.0f s; %d trial(s) run; exiting\n", name_.c_str(),
+                  args_.idle_exit_s, ran_);
+      end(kExitOk);
+      return std::nullopt;
+    }
     nlohmann::json reply;
-    if (link.post(base + "/heartbeat", {{"lease", lease}}, reply) == 409) {
-      std::printf("trial %lld: taken back by the server (%s); stopping it\n",
-                  static_cast<long long>(trial.id), error_of(reply).c_str());
-      taken_back = cancel = true;
+    const double wait = args_.idle_exit_s > 0 ? std::min(kPollS, args_.idle_exit_s) : kPollS;
+    const int status =
+        link_.post("/api/workers/claim", {{"worker", name_}, {"wait_s", wait}}, reply);
+    if (status == 0) {
+      if (!unreachable_)
+        std::fprintf(stderr, "shelter worker: %s unreachable; retrying\n", args_.server.c_str());
+      unreachable_ = true;
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+      return std::nullopt;
+    }
+    unreachable_ = false;
+    if (status == 204) return std::nullopt;
+    if (status != 200) {
+      std::fprintf(stderr, "error: --server %s: HTTP %d: %s\n", args_.server.c_str(), status,
+                   error_of(reply).c_str());
+      end(status == 401 ? kExitBadInput : kExitError);
+      return std::nullopt;
+    }
+    try {
+      HandedTrial h{trial_from_wire(reply),
+                    args_.threads > 0 ? args_.threads : reply.value("threads", 1)};
+      lease_ = reply.at("lease").get<std::string>();
+      heartbeat_s_ = reply.value("heartbeat_s", LeaseTerms{}.heartbeat_s());
+      last_beat_ = Clock::now();
+      std::printf("trial %lld (number %d): running on %d thread(s)\n",
+                  static_cast<long long>(h.trial.id), h.trial.number, h.threads);
+      std::fflush(stdout);
+      return h;
+    } catch (const std::exception& e) {  // a malformed hand-out: the lease runs out on it
+      std::fprintf(stderr, "shelter worker: cannot run the trial handed out: %s\n", e.what());
+      idle_since_ = Clock::now();
+      return std::nullopt;
     }
   }
-  run.join();
-  if (cancelled && !taken_back) {  // stopped by a signal: hand the trial back at once
+
+  bool keep(const HandedTrial& h) override {
+    if (seconds_since(last_beat_) < heartbeat_s_) return true;
+    last_beat_ = Clock::now();
     nlohmann::json reply;
-    const int status = link.post(base + "/release", {{"lease", lease}}, reply);
-    std::printf("trial %lld: stopped; %s\n", static_cast<long long>(trial.id),
-                status == 200 ? "handed back to the server's queue"
-                              : "the server takes it back when its lease runs out");
-  }
-  if (taken_back || cancelled) return false;
-  nlohmann::json reply;
-  const int status =
-      link.post(base + "/result", {{"lease", lease}, {"outcome", outcome_to_wire(outcome)}}, reply);
-  if (status != 200) {
-    std::printf("trial %lld: result not stored (HTTP %d: %s)\n", static_cast<long long>(trial.id),
-                status, error_of(reply).c_str());
+    if (link_.post(path(h, "heartbeat"), {{"lease", lease_}}, reply) != 409) return true;
+    std::printf("trial %lld: taken back by the server (%s); stopping it\n",
+                static_cast<long long>(h.trial.id), error_of(reply).c_str());
+    idle_since_ = Clock::now();
     return false;
   }
-  std::printf("trial %lld (number %d): %s in %.2f s\n", static_cast<long long>(trial.id),
-              trial.number, state_name(outcome.status), outcome.wall_s);
-  return true;
-}
 
-int work(const WorkerArgs& a) {
+  void report(const HandedTrial& h, const TrialOutcome& outcome) override {
+    idle_since_ = Clock::now();
+    nlohmann::json reply;
+    const int status =
+        link_.post(path(h, "result"), {{"lease", lease_}, {"outcome", outcome_to_wire(outcome)}},
+                   reply);
+    if (status != 200) {
+      std::printf("trial %lld: result not stored (HTTP %d: %s)\n",
+                  static_cast<long long>(h.trial.id), status, error_of(reply).c_str());
+    } else {
+      std::printf("trial %lld (number %d): %s in %.2f s\n", static_cast<long long>(h.trial.id),
+                  h.trial.number, state_name(outcome.status), outcome.wall_s);
+      ++ran_;
+    }
+    std::fflush(stdout);
+    if (args_.max_trials > 0 && ran_ >= args_.max_trials) end(kExitOk);
+  }
+
+  void hand_back(const HandedTrial& h) override {
+    nlohmann::json reply;
+    const int status = link_.post(path(h, "release"), {{"lease", lease_}}, reply);
+    std::printf("trial %lld: stopped; %s\n", static_cast<long long>(h.trial.id),
+                status == 200 ? "handed back to the server's queue"
+                              : "the server takes it back when its lease runs out");
+    std::fflush(stdout);
+  }
+
+  bool stopping() const override { return exit_code_ >= 0 || g_worker_stop.load(); }
+
+  /// The exit code the loop ended with: its own, or cancelled by a signal.
+  int exit_code() const { return exit_code_ >= 0 ? exit_code_ : kExitCancelled; }
+  /// Trials whose results the server stored.
+  int ran() const { return ran_; }
+
+ private:
+  static std::string path(const HandedTrial& h, const char* what) {
+    return "/api/workers/trials/" + std::to_string(h.trial.id) + "/" + what;
+  }
+  void end(int code) {
+    if (exit_code_ < 0) exit_code_ = code;
+  }
+
+  ServerLink& link_;
+  const WorkerArgs& args_;
+  std::string name_;
+  std::string lease_;
+  double heartbeat_s_ = LeaseTerms{}.heartbeat_s();
+  Clock::time_point last_beat_ = Clock::now(), idle_since_ = Clock::now();
+  bool unreachable_ = false;
+  int ran_ = 0;
+  int exit_code_ = -1;
+};
+
+int run_worker(const WorkerArgs& a) {
   if (a.threads < 0 || a.idle_exit_s < 0 || a.max_trials < 0) {
     std::fprintf(stderr,
                  "error: --threads, --idle-exit, --max-trials: must be >= 0 (0 = default)\n");
@@ -150,44 +212,12 @@ int work(const WorkerArgs& a) {
   const std::string name = a.name.empty() ? this_lease_owner() : a.name;
   std::printf("shelter worker %s: taking trials from %s\n", name.c_str(), a.server.c_str());
   std::fflush(stdout);
-  int ran = 0;
-  bool unreachable = false;
-  auto idle_since = Clock::now();
-  while (!g_worker_stop.load()) {
-    if (a.idle_exit_s > 0 && seconds_since(idle_since) > a.idle_exit_s) {
-      std::printf("shelter worker %s: idle for %.0f s; %d trial(s) run; exiting\n", name.c_str(),
-                  a.idle_exit_s, ran);
-      return kExitOk;
-    }
-    nlohmann::json reply;
-    const double wait = a.idle_exit_s > 0 ? std::min(kPollS, a.idle_exit_s) : kPollS;
-    const int status = link.post("/api/workers/claim", {{"worker", name}, {"wait_s", wait}}, reply);
-    if (status == 0) {
-      if (!unreachable)
-        std::fprintf(stderr, "shelter worker: %s unreachable; retrying\n", a.server.c_str());
-      unreachable = true;
-      std::this_thread::sleep_for(std::chrono::seconds(1));
-      continue;
-    }
-    unreachable = false;
-    if (status == 204) continue;
-    if (status != 200) {
-      std::fprintf(stderr, "error: --server %s: HTTP %d: %s\n", a.server.c_str(), status,
-                   error_of(reply).c_str());
-      return status == 401 ? kExitBadInput : kExitError;
-    }
-    const int threads = a.threads > 0 ? a.threads : reply.value("threads", 1);
-    try {
-      if (run_handed_out(link, reply, threads)) ++ran;
-    } catch (const std::exception& e) {  // a malformed hand-out: the lease runs out on it
-      std::fprintf(stderr, "shelter worker: cannot run the trial handed out: %s\n", e.what());
-    }
-    std::fflush(stdout);
-    idle_since = Clock::now();
-    if (a.max_trials > 0 && ran >= a.max_trials) return kExitOk;
-  }
-  std::printf("shelter worker %s: stopped by a signal; %d trial(s) run\n", name.c_str(), ran);
-  return kExitCancelled;
+  HttpTrialLink trials(link, a, name);
+  run_handed_trials(trials);
+  if (trials.exit_code() == kExitCancelled)
+    std::printf("shelter worker %s: stopped by a signal; %d trial(s) run\n", name.c_str(),
+                trials.ran());
+  return trials.exit_code();
 }
 
 }  // namespace
@@ -206,7 +236,7 @@ Runner add_worker_command(CLI::App& app) {
                   "Exit after this many seconds without a trial (0 = never)");
   cmd->add_option("--max-trials", a->max_trials, "Exit after this many trials (0 = no limit)");
   cmd->add_option("--name", a->name, "Name shown by the server (default host:pid)");
-  return [a, cmd]() -> int { return *cmd ? work(*a) : -1; };
+  return [a, cmd]() -> int { return *cmd ? run_worker(*a) : -1; };
 }
 
 }  // namespace shelter::cli

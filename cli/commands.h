@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
-#include "mpi_cluster.h"
+#include "execution/mpi_job.h"
 
 namespace shelter::cli {
 
@@ -30,10 +30,10 @@ Runner add_run_command(CLI::App& app);
 /// `shelter presets`
 Runner add_presets_command(CLI::App& app);
 /// `shelter sweep STUDY.json --db FILE [--jobs N] [--threads-per-job M]` or `--dry-run`; under
-/// mpirun its trials run on the cluster's other ranks.
-Runner add_sweep_command(CLI::App& app, MpiCluster& cluster);
+/// mpirun its trials run on the MPI job's other ranks.
+Runner add_sweep_command(CLI::App& app, MpiJob& mpi);
 /// `shelter optimize STUDY.json --db FILE [--threads N]`
-Runner add_optimize_command(CLI::App& app, MpiCluster& cluster);
+Runner add_optimize_command(CLI::App& app, MpiJob& mpi);
 /// `shelter studies list|show ID|export ID --db FILE`
 Runner add_studies_command(CLI::App& app);
 /// `shelter report paper --db FILE [--dp M] [--fine-dp M] [--json | --cases]`

@@ -7,6 +7,7 @@ add_library(shelter_optimizer
   execution/guarded_run.cpp
   execution/running_max.cpp
   execution/trial_run.cpp
+  execution/trial_worker.cpp
   execution/trial_wire.cpp
   optimizer_versions.cpp
   search/design_score.cpp
@@ -35,3 +36,13 @@ add_library(shelter_optimizer
 target_include_directories(shelter_optimizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_optimizer PUBLIC shelter_solver NLopt::nlopt_cxx SQLite::SQLite3
                       PRIVATE shelter_warnings)
+
+# The MPI transport (execution/mpi_job): rank 0's other ranks as remote runners, and the ranks'
+# side of the one worker loop. Its MPI code is compiled only when CMake finds MPI; without it,
+# MpiJob says there is no job (and warns when an MPI launcher started the program).
+add_library(shelter_mpi execution/mpi_job.cpp)
+target_link_libraries(shelter_mpi PUBLIC shelter_optimizer PRIVATE shelter_warnings)
+if(MPI_CXX_FOUND)
+  target_link_libraries(shelter_mpi PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(shelter_mpi PRIVATE SHELTER_HAVE_MPI=1)
+endif()

@@ -1,4 +1,4 @@
-#include "mpi_cluster.h"
+#include "execution/mpi_job.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "execution/trial_wire.h"
-#include "execution/trial_run.h"
+#include "execution/trial_worker.h"
 #include "store/lease_keeper.h"
 #include "store/lease_terms.h"
 #endif
 
-namespace shelter::cli {
+namespace shelter {
 
 namespace {
 
@@ -322,7 +322,7 @@ class MpiRanks : public RemoteRunners {
 
 }  // namespace
 
-MpiCluster::MpiCluster(int& argc, char**& argv) {
+MpiJob::MpiJob(int& argc, char**& argv) {
   if (!launched_by_mpi()) return;
   int provided = 0;
   MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
@@ -336,11 +336,11 @@ MpiCluster::MpiCluster(int& argc, char**& argv) {
   if (rank_ == 0 && size_ > 1) runners_ = std::make_unique<MpiRanks>(size_, threads_);
 }
 
-MpiCluster::~MpiCluster() {
+MpiJob::~MpiJob() {
   finish(kExitOnError);
 }
 
-int MpiCluster::finish(int code) {
+int MpiJob::finish(int code) {
   if (!started_) return code;
   started_ = false;
   const bool lost = runners_ && static_cast<MpiRanks&>(*runners_).lost_any();
@@ -353,92 +353,122 @@ int MpiCluster::finish(int code) {
   return code;
 }
 
-int MpiCluster::rank_worker_main() {
-  std::thread run;
-  std::atomic<bool> cancel{false}, done{false};
-  bool cancelled = false, running = false;
-  std::int64_t trial_id = -1;
-  TrialOutcome outcome;
-  double last_beat = 0, last_from_coordinator = now_s();
-  std::string result_bytes;  // a result being sent (non-blocking: rank 0 may be gone)
-  MPI_Request result_send = MPI_REQUEST_NULL;
-  bool exit_at_once = false;
-  for (bool stop = false; !stop;) {
-    if (now_s() - last_beat >= kHeartbeatS) {
+namespace {
+
+/// Rank 0 as the coordinator of a rank's trials: a trial arrives as a message, both sides beat
+/// every LeaseTerms::rank_beat_s(), and a result goes back without blocking (rank 0 may be
+/// gone). A cancel takes the trial back; a stop ends the rank.
+class RankTrialLink : public TrialLink {
+ public:
+  explicit RankTrialLink(int rank) : rank_(rank) {}
+  RankTrialLink(const RankTrialLink&) = delete;
+  RankTrialLink& operator=(const RankTrialLink&) = delete;
+
+  std::optional<HandedTrial> next() override {
+    listen();
+    if (!handed_) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    return std::exchange(handed_, std::nullopt);
+  }
+
+  bool keep(const HandedTrial&) override {
+    listen();
+    return !taken_back_;
+  }
+
+  void report(const HandedTrial& h, const TrialOutcome& outcome) override {
+    if (stop_) return;  // rank 0 said stop: it takes no more results
+    // Rank 0 sent this trial after it had the last result: that send has completed.
+    if (result_send_ != MPI_REQUEST_NULL) MPI_Wait(&result_send_, MPI_STATUS_IGNORE);
+    result_bytes_ =
+        nlohmann::json{{"trial", h.trial.id}, {"outcome", outcome_to_wire(outcome)}}.dump();
+    MPI_Isend(result_bytes_.data(), static_cast<int>(result_bytes_.size()), MPI_CHAR, 0,
+              kTagResult, MPI_COMM_WORLD, &result_send_);
+  }
+
+  void hand_back(const HandedTrial&) override {}  // only a stop or a lost rank 0 stops a run
+
+  bool stopping() const override { return stop_ || coordinator_lost_; }
+
+  /// Rank 0 went silent: nobody will take this rank's result.
+  bool coordinator_lost() const { return coordinator_lost_; }
+  /// Rank 0's stop asked to leave without MPI_Finalize (a rank of the job died).
+  bool exit_at_once() const { return exit_at_once_; }
+
+  /// Waits a few seconds for the last result to go out; none may be left pending at
+  /// MPI_Finalize.
+  void flush() {
+    for (const double until = now_s() + 5; result_send_ != MPI_REQUEST_NULL && now_s() < until;) {
+      int sent = 0;
+      MPI_Test(&result_send_, &sent, MPI_STATUS_IGNORE);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    if (result_send_ != MPI_REQUEST_NULL) {
+      MPI_Cancel(&result_send_);
+      MPI_Request_free(&result_send_);
+    }
+  }
+
+ private:
+  /// Beats, watches rank 0's silence, and takes in what rank 0 sent.
+  void listen() {
+    if (now_s() - last_beat_ >= kHeartbeatS) {
       int me = rank_;
       MPI_Send(&me, 1, MPI_INT, 0, kTagHeartbeat, MPI_COMM_WORLD);
-      last_beat = now_s();
+      last_beat_ = now_s();
     }
-    if (result_send != MPI_REQUEST_NULL) {
+    if (result_send_ != MPI_REQUEST_NULL) {
       int sent = 0;
-      MPI_Test(&result_send, &sent, MPI_STATUS_IGNORE);
+      MPI_Test(&result_send_, &sent, MPI_STATUS_IGNORE);
     }
-    if (now_s() - last_from_coordinator > kRankSilenceS) {
-      // Rank 0 died or hung (Open MPI under --enable-recovery keeps the other ranks running):
-      // nobody will take this rank's result, and MPI_Finalize would wait for the dead rank.
+    if (!coordinator_lost_ && now_s() - last_from_coordinator_ > kRankSilenceS) {
+      // Rank 0 died or hung (Open MPI under --enable-recovery keeps the other ranks running).
       std::fprintf(stderr,
                    "shelter rank %d: rank 0 silent for %.0f s (the coordinator died or hung): "
                    "stopping; run the same command again to resume the study\n",
                    rank_, kRankSilenceS);
-      cancel = true;
-      if (running) run.join();
-      std::fflush(nullptr);
-      std::_Exit(kExitCoordinatorLost);
+      coordinator_lost_ = true;
     }
     int flag = 0;
     MPI_Status status;
     MPI_Iprobe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status);
-    if (flag) {
-      const std::string bytes = receive_bytes(status);
-      last_from_coordinator = now_s();
-      if (status.MPI_TAG == kTagTrial && !running) {
-        const nlohmann::json doc = nlohmann::json::parse(bytes, nullptr, false);
-        try {
-          const ClaimedTrial t = trial_from_wire(doc);
-          const int threads = doc.value("threads", 1);
-          trial_id = t.id;
-          cancel = false;
-          done = false;
-          running = true;
-          run = std::thread([&, t, threads] {
-            outcome = simulate_trial(t, {threads, &cancel, std::nullopt}, cancelled);
-            done = true;
-          });
-        } catch (const std::exception& e) {
-          std::fprintf(stderr, "shelter rank %d: a malformed trial: %s\n", rank_, e.what());
-        }
-      } else if (status.MPI_TAG == kTagCancel) {
-        cancel = true;
-      } else if (status.MPI_TAG == kTagStop) {
-        cancel = true;
-        stop = true;
-        exit_at_once = bytes == kStopAndExit;
+    if (!flag) return;
+    const std::string bytes = receive_bytes(status);
+    last_from_coordinator_ = now_s();
+    if (status.MPI_TAG == kTagTrial) {
+      const nlohmann::json doc = nlohmann::json::parse(bytes, nullptr, false);
+      try {
+        handed_ = HandedTrial{trial_from_wire(doc), doc.value("threads", 1)};
+        taken_back_ = false;
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "shelter rank %d: a malformed trial: %s\n", rank_, e.what());
       }
+    } else if (status.MPI_TAG == kTagCancel) {
+      taken_back_ = true;
+    } else if (status.MPI_TAG == kTagStop) {
+      stop_ = true;
+      exit_at_once_ = bytes == kStopAndExit;
     }
-    if (running && (done.load() || stop)) {
-      run.join();
-      running = false;
-      if (!cancelled && !stop) {
-        // Rank 0 sent this trial after it had the last result: that send has completed.
-        if (result_send != MPI_REQUEST_NULL) MPI_Wait(&result_send, MPI_STATUS_IGNORE);
-        result_bytes =
-            nlohmann::json{{"trial", trial_id}, {"outcome", outcome_to_wire(outcome)}}.dump();
-        MPI_Isend(result_bytes.data(), static_cast<int>(result_bytes.size()), MPI_CHAR, 0,
-                  kTagResult, MPI_COMM_WORLD, &result_send);
-      }
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  for (const double until = now_s() + 5; result_send != MPI_REQUEST_NULL && now_s() < until;) {
-    int sent = 0;
-    MPI_Test(&result_send, &sent, MPI_STATUS_IGNORE);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+
+  int rank_;
+  std::optional<HandedTrial> handed_;  // a trial received, not yet taken by the loop
+  bool taken_back_ = false, stop_ = false, exit_at_once_ = false, coordinator_lost_ = false;
+  double last_beat_ = 0, last_from_coordinator_ = now_s();
+  std::string result_bytes_;  // a result being sent
+  MPI_Request result_send_ = MPI_REQUEST_NULL;
+};
+
+}  // namespace
+
+int MpiJob::rank_worker_main() {
+  RankTrialLink link(rank_);
+  run_handed_trials(link);
+  if (link.coordinator_lost()) {  // MPI_Finalize would wait for the dead rank 0
+    std::fflush(nullptr);
+    std::_Exit(kExitCoordinatorLost);
   }
-  if (result_send != MPI_REQUEST_NULL) {  // none may be left pending at MPI_Finalize
-    MPI_Cancel(&result_send);
-    MPI_Request_free(&result_send);
-  }
-  if (exit_at_once) {
+  link.flush();
+  if (link.exit_at_once()) {
     std::fflush(nullptr);
     std::_Exit(0);
   }
@@ -447,23 +477,23 @@ int MpiCluster::rank_worker_main() {
 
 #else  // no MPI in this build
 
-MpiCluster::MpiCluster(int&, char**&) {
+MpiJob::MpiJob(int&, char**&) {
   if (launched_by_mpi())
     std::fprintf(stderr,
                  "shelter: warning: started by an MPI launcher, but this build has no MPI "
                  "(install libopenmpi-dev and rebuild): every rank runs the whole command\n");
 }
 
-MpiCluster::~MpiCluster() = default;
+MpiJob::~MpiJob() = default;
 
-int MpiCluster::finish(int code) {
+int MpiJob::finish(int code) {
   return code;
 }
 
-int MpiCluster::rank_worker_main() {
+int MpiJob::rank_worker_main() {
   return 1;
 }
 
 #endif
 
-}  // namespace shelter::cli
+}  // namespace shelter
