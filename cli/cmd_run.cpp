@@ -11,6 +11,7 @@
 #include "run/simulation.h"
 #include "scene/scene_json.h"
 #include "scene_files.h"
+#include "study/scene_resolution.h"
 
 namespace shelter::cli {
 
@@ -62,12 +63,12 @@ void print_summary(const RunResult& r, const Scene& s) {
 int run(const RunArgs& a) {
   Scene scene;
   try {
-    nlohmann::json doc = read_json_file(resolve_scene_path(a.scene));
     std::vector<Override> overrides;
     for (const auto& s : a.sets) overrides.push_back(parse_override(s));
     if (a.vtk_every >= 0) overrides.push_back({"/output/vtk_every", a.vtk_every});
-    apply_overrides(doc, overrides);
-    scene = parse_scene(doc, SceneLimits{a.max_particles});
+    scene = resolve_scene(read_json_file(resolve_scene_path(a.scene)), overrides, Fidelity{},
+                          SceneLimits{a.max_particles})
+                .scene;
   } catch (const InputError& e) {
     print_problems(e);
     return kExitBadInput;

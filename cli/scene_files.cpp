@@ -1,10 +1,10 @@
 #include "scene_files.h"
 
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
 #include "scene/scene_json.h"
+#include "study/scene_presets.h"
 
 namespace shelter::cli {
 
@@ -17,9 +17,7 @@ std::string scenes_dir() {
 
 std::string resolve_scene_path(const std::string& arg) {
   if (fs::is_regular_file(arg)) return arg;
-  const fs::path preset = fs::path(scenes_dir()) / (arg + ".json");
-  if (fs::is_regular_file(preset)) return preset.string();
-  return arg;
+  return ScenePresets(scenes_dir()).file(arg).value_or(arg);
 }
 
 std::function<nlohmann::json(const std::string&)> study_scene_loader(
@@ -33,13 +31,7 @@ std::function<nlohmann::json(const std::string&)> study_scene_loader(
 }
 
 std::vector<std::string> preset_names() {
-  std::vector<std::string> names;
-  std::error_code ec;
-  for (const auto& e : fs::directory_iterator(scenes_dir(), ec))
-    if (e.is_regular_file() && e.path().extension() == ".json")
-      names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
-  return names;
+  return ScenePresets(scenes_dir()).names();
 }
 
 }  // namespace shelter::cli

@@ -28,6 +28,7 @@ add_library(shelter_optimizer
   study/grid_axis.cpp
   study/optimize_resolution.cpp
   study/optimize_spec.cpp
+  study/scene_presets.cpp
   study/scene_resolution.cpp
   study/study_resolution.cpp
   study/states.cpp

@@ -3,7 +3,6 @@
 add_library(shelter_server
   server_versions.cpp
   api_error.cpp
-  scene_presets.cpp
   study_kinds.cpp
   job_queue.cpp
   study_service.cpp

@@ -5,6 +5,7 @@
 #include "optimizer_versions.h"
 #include "scene/scene_json.h"
 #include "server_versions.h"
+#include "study/scene_resolution.h"
 
 namespace shelter {
 
@@ -35,7 +36,7 @@ void get_presets(StudyService& s, const httplib::Request&, httplib::Response& re
   for (const auto& name : s.presets().names()) {
     json p = {{"name", name}};
     try {
-      const Scene scene = parse_scene(s.presets().load(name), SceneLimits{1e300});
+      const Scene scene = stored_scene(s.presets().load(name));
       const CostEstimate e = estimate_cost(scene);
       p["description"] = scene.description;
       p["end_time"] = scene.time.end;

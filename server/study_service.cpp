@@ -7,6 +7,7 @@
 #include "cost/scene_cost.h"
 #include "scene/scene_json.h"
 #include "search/simulation_evaluator.h"
+#include "study/scene_resolution.h"
 
 namespace shelter {
 
@@ -67,7 +68,7 @@ double StudyService::predicted_remaining_s(StudyStore& store, std::int64_t id) c
     const auto it = scenes.find(t.id);
     if (it == scenes.end()) continue;
     try {
-      sum += model.predict(parse_scene(it->second, SceneLimits{1e300}), config_.threads_per_trial)
+      sum += model.predict(stored_scene(it->second), config_.threads_per_trial)
                  .seconds;
       ++predicted;
     } catch (const InputError&) {

@@ -12,9 +12,9 @@
 #include "cost/study_time.h"
 #include "http_workers.h"
 #include "job_queue.h"
-#include "scene_presets.h"
 #include "server_config.h"
 #include "store/store_writer.h"
+#include "study/scene_presets.h"
 
 namespace shelter {
 

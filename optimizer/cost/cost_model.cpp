@@ -7,6 +7,7 @@
 #include "scene/scene_json.h"
 #include "store/sqlite_db.h"
 #include "store/study_store.h"
+#include "study/scene_resolution.h"
 
 namespace shelter {
 
@@ -131,7 +132,7 @@ std::vector<CostSample> stored_cost_samples(StudyStore& store) {
     const json scene_doc = json::parse(q.text(0), nullptr, false);
     if (summary.is_discarded() || scene_doc.is_discarded()) continue;
     try {
-      const Scene scene = parse_scene(scene_doc, SceneLimits{1e300});
+      const Scene scene = stored_scene(scene_doc);
       CostSample s;
       s.cost_class = cost_class(scene);
       s.threads = summary.value("threads", 1);

@@ -4,6 +4,7 @@
 #include "io/run_output.h"
 #include "run/simulation.h"
 #include "scene/scene_json.h"
+#include "study/scene_resolution.h"
 
 namespace shelter {
 
@@ -58,7 +59,7 @@ TrialOutcome simulate_trial(const ClaimedTrial& trial, const TrialRunLimits& lim
   TrialOutcome o;
   cancelled = false;
   try {
-    return simulate_trial(trial, parse_scene(trial.scene, SceneLimits{1e300}), limits, cancelled);
+    return simulate_trial(trial, stored_scene(trial.scene), limits, cancelled);
   } catch (const InputError& e) {
     o.status = TrialState::Failed;
     o.reason = "invalid scene: " + std::string(e.what());

@@ -3,6 +3,7 @@
 #include "scene/json_reader.h"
 #include "search/design_score.h"
 #include "search/nlopt_search.h"
+#include "study/scene_resolution.h"
 
 namespace shelter {
 
@@ -24,7 +25,7 @@ std::vector<double> initial_from_scene(const OptimizeSpec& spec, const SceneLoad
   if (spec.initial == "center") return initial_point(spec);
   json resolved;
   try {
-    resolved = scene_to_json(parse_scene(load(spec.initial), limits));
+    resolved = resolve_scene(load(spec.initial), json::object(), Fidelity{}, limits).resolved;
   } catch (const InputError& e) {
     problems.push_back({"/initial", spec.initial + ": " + e.what()});
     return {};

@@ -12,30 +12,17 @@ namespace {
 
 constexpr std::size_t kMaxReported = 20;  // point problems listed before "... and more"
 
-/// The base scene document with the study's overrides applied.
-json base_document(const json& base_scene, const std::vector<Override>& overrides,
-                   const SceneLoader& load, std::vector<InputProblem>& problems) {
-  json doc;
-  if (base_scene.is_string()) {
-    try {
-      doc = load(base_scene.get<std::string>());
-    } catch (const InputError& e) {
-      for (const auto& p : e.problems())
-        problems.push_back({"/base_scene", p.path.empty() ? p.message : p.path + ": " + p.message});
-      return doc;
-    }
-  } else {
-    doc = base_scene;
+/// The base scene document the study names (a preset or a file) or holds inline.
+json base_document(const json& base_scene, const SceneLoader& load) {
+  if (!base_scene.is_string()) return base_scene;
+  try {
+    return load(base_scene.get<std::string>());
+  } catch (const InputError& e) {
+    std::vector<InputProblem> problems;
+    for (const auto& p : e.problems())
+      problems.push_back({"/base_scene", p.path.empty() ? p.message : p.path + ": " + p.message});
+    throw InputError(problems);
   }
-  for (const auto& o : overrides) {
-    try {
-      apply_overrides(doc, {o});
-    } catch (const InputError& e) {
-      for (const auto& p : e.problems())
-        problems.push_back({"/overrides/" + pointer_escape(o.pointer), p.message});
-    }
-  }
-  return doc;
 }
 
 /// Where a scene problem of the base scene is reported in the study file.
@@ -52,18 +39,15 @@ InputProblem base_problem(const json& base_scene, const std::vector<Override>& o
 
 StudyBase load_study_base(const json& base_scene, const std::vector<Override>& overrides,
                           const SceneLoader& load, const SceneLimits& limits) {
-  std::vector<InputProblem> problems;
-  StudyBase base;
-  base.document = base_document(base_scene, overrides, load, problems);
-  if (!problems.empty()) throw InputError(problems);
+  const json document = base_document(base_scene, load);
   try {
-    base.scene = parse_scene(base.document, limits);
+    ResolvedScene r = resolve_scene(document, overrides, Fidelity{}, limits);
+    return {std::move(r.document), std::move(r.scene), std::move(r.resolved)};
   } catch (const InputError& e) {
+    std::vector<InputProblem> problems;
     for (const auto& p : e.problems()) problems.push_back(base_problem(base_scene, overrides, p));
     throw InputError(problems);
   }
-  base.resolved = scene_to_json(base.scene);
-  return base;
 }
 
 bool study_field_exists(const StudyBase& base, const std::string& pointer) {

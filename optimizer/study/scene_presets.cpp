@@ -1,4 +1,4 @@
-#include "scene_presets.h"
+#include "study/scene_presets.h"
 
 #include <algorithm>
 #include <cctype>
@@ -33,14 +33,21 @@ std::vector<std::string> ScenePresets::names() const {
   return out;
 }
 
-nlohmann::json ScenePresets::load(const std::string& name) const {
+std::optional<std::string> ScenePresets::file(const std::string& name) const {
   const auto known = names();
   if (!plain_name(name) || std::find(known.begin(), known.end(), name) == known.end())
+    return std::nullopt;
+  return (fs::path(dir_) / (name + ".json")).string();
+}
+
+nlohmann::json ScenePresets::load(const std::string& name) const {
+  const auto path = file(name);
+  if (!path)
     throw InputError(std::vector<InputProblem>{
         {"", "\"" + name +
                  "\" is not a preset of this server (see /api/presets); give a "
                  "preset name or an inline scene"}});
-  return read_json_file((fs::path(dir_) / (name + ".json")).string());
+  return read_json_file(*path);
 }
 
 SceneLoader ScenePresets::loader() const {
