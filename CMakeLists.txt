@@ -28,7 +28,7 @@ if(SHELTER_NATIVE)
   add_compile_options(-march=native)
 endif()
 
-# The five packages of DESIGN §7, found once here so set-up installs them all at once.
+# The packages the project builds with, found once here so set-up installs them all at once.
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(OpenMP REQUIRED)
@@ -40,7 +40,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
-# MPI is optional (issue 17): with it `mpirun -n N shelter sweep ...` spreads trials over ranks.
+# MPI is optional: with it `mpirun -n N shelter sweep ...` spreads trials over ranks.
 option(SHELTER_WITH_MPI "Build the MPI cluster path when MPI is found" ON)
 if(SHELTER_WITH_MPI)
   find_package(MPI COMPONENTS CXX)

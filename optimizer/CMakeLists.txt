@@ -1,5 +1,5 @@
-# The optimizer library: study specs, the SQLite study store, sweeps (issue 5) and the NLopt
-# design optimisation (issue 6). It depends on the solver, never on HTTP.
+# The optimizer library: study specs, the SQLite study store, sweeps and the NLopt
+# design optimisation. It depends on the solver, never on HTTP.
 add_library(shelter_optimizer
   cost/cost_model.cpp
   cost/scene_cost.cpp

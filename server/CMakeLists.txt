@@ -1,4 +1,4 @@
-# The HTTP server library (issue 7): the API over the optimizer's store, the job queue that
+# The HTTP server library: the API over the optimizer's store, the job queue that
 # runs studies, and the static web pages. Depends on the optimizer, never on the CLI.
 add_library(shelter_server
   server_versions.cpp

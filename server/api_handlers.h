@@ -1,5 +1,5 @@
 #pragma once
-/// The API's request handlers (DESIGN §5). Each answers JSON (or CSV) and throws ApiError
+/// The API's request handlers. Each answers JSON (or CSV) and throws ApiError
 /// or InputError for a refused request; api_routes turns those into error replies.
 #include <httplib.h>
 

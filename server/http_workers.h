@@ -1,5 +1,5 @@
 #pragma once
-/// The `shelter worker` processes of one server (issue 17 §2), as remote runners of its
+/// The `shelter worker` processes of one server, as remote runners of its
 /// sweeps: a worker asks for a trial by a long poll, heartbeats while it runs it and posts the
 /// outcome; the server alone writes the store. Each handed-out trial carries a lease key that
 /// only its worker knows: heartbeats and results for a trial must present it, and a trial whose

@@ -1,5 +1,5 @@
 #pragma once
-/// A study's `best` as GET /api/studies/{id} shows it (issue 12): for an optimisation, the
+/// A study's `best` as GET /api/studies/{id} shows it: for an optimisation, the
 /// answer trial of its stored report with design, objective, constraint margins and refined
 /// figures; for a sweep, the trial with the best value of one metric, the direction stated.
 #include <nlohmann/json.hpp>

@@ -32,7 +32,7 @@ struct SubmitResult {
 };
 
 /// A study's status as the API shows it: the stored status (queued, running, complete,
-/// cancelled, failed, out of time); for a study stored before statuses were (issue 12), one
+/// cancelled, failed, out of time); for a study stored before studies had a status, one
 /// derived from its trial counts (complete, cancelled, interrupted).
 std::string study_status(const StudyRecord& study, const TrialCounts& counts);
 

@@ -1,4 +1,4 @@
-// The worker endpoints (issue 17 §2): a `shelter worker` claims a trial by a long poll,
+// The worker endpoints: a `shelter worker` claims a trial by a long poll,
 // heartbeats its lease and posts the outcome; the server writes the store.
 #include "api_error.h"
 #include "api_handlers.h"

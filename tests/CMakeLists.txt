@@ -43,14 +43,14 @@ shelter_test(validation_tests validation
   validation/precision_test.cpp
   validation/wall_impact_test.cpp)
 
-# The hard cases of issue 14: scenes that break naive solvers, each with the outcome it must
+# The hard cases: scenes that break naive solvers, each with the outcome it must
 # reach (docs/hard-cases.md).
 shelter_test(stability_tests stability
   stability/hard_cases_test.cpp
   stability/fuzz_test.cpp
   fuzz/scene_fuzz.cpp)
 
-# The scene fuzzer (issue 14 part 4): `scripts/fuzz --count N --seed S`.
+# The scene fuzzer: `scripts/fuzz --count N --seed S`.
 add_executable(shelter_fuzz fuzz/fuzz_main.cpp fuzz/scene_fuzz.cpp)
 target_link_libraries(shelter_fuzz PRIVATE shelter_solver shelter_warnings)
 target_include_directories(shelter_fuzz PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
@@ -63,7 +63,7 @@ add_dependencies(integration_tests shelter)
 
 add_subdirectory(bench)
 
-# The optimizer's tests (issue 5): the same harness, linked with the optimizer and SQLite.
+# The optimizer's tests: the same harness, linked with the optimizer and SQLite.
 function(shelter_optimizer_test name label)
   shelter_test(${name} ${label} ${ARGN})
   target_link_libraries(${name} PRIVATE shelter_optimizer SQLite::SQLite3)
@@ -82,7 +82,7 @@ shelter_optimizer_test(reports_unit_tests unit
   support/paper_store_fixture.cpp)
 target_link_libraries(reports_unit_tests PRIVATE shelter_reports)
 
-# The server's worker pool without HTTP (issue 17), also under the sanitizers. Its one source
+# The server's worker pool without HTTP, also under the sanitizers. Its one source
 # file is compiled in, so the sanitizer build does not build the whole server library.
 shelter_optimizer_test(server_unit_tests unit
   unit/http_workers_test.cpp
@@ -104,7 +104,7 @@ shelter_optimizer_test(optimize_integration_tests integration
   support/cli_store_support.cpp)
 add_dependencies(optimize_integration_tests shelter)
 
-# The paper report (issue 13): `shelter report paper` on stores written from the real seed
+# The paper report: `shelter report paper` on stores written from the real seed
 # study files with hand-chosen metrics (no simulation).
 shelter_optimizer_test(paper_report_integration_tests integration
   integration/paper_report_cli_test.cpp
@@ -113,7 +113,7 @@ shelter_optimizer_test(paper_report_integration_tests integration
 target_link_libraries(paper_report_integration_tests PRIVATE shelter_reports)
 add_dependencies(paper_report_integration_tests shelter)
 
-# What accuracy costs (issue 14): a small accuracy-cost study swept and reported by the CLI.
+# What accuracy costs: a small accuracy-cost study swept and reported by the CLI.
 shelter_optimizer_test(accuracy_cost_integration_tests integration
   integration/accuracy_cost_cli_test.cpp
   support/cli_store_support.cpp)
@@ -122,8 +122,8 @@ add_dependencies(accuracy_cost_integration_tests shelter)
 target_compile_definitions(accuracy_cost_integration_tests PRIVATE
                            SHELTER_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# The HTTP server (issue 7): the real `shelter serve` on a 127.0.0.1 port, a real client.
-# The real server with a named test double around the optimisation evaluator (issue 12).
+# The HTTP server: the real `shelter serve` on a 127.0.0.1 port, a real client.
+# The real server with a named test double around the optimisation evaluator.
 add_executable(shelter_throwing_serve support/throwing_evaluator_serve.cpp)
 target_link_libraries(shelter_throwing_serve PRIVATE shelter_server shelter_warnings)
 target_compile_definitions(shelter_throwing_serve PRIVATE
@@ -143,20 +143,20 @@ target_compile_definitions(server_integration_tests PRIVATE
                            SHELTER_THROWING_SERVE="$<TARGET_FILE:shelter_throwing_serve>")
 add_dependencies(server_integration_tests shelter shelter_throwing_serve)
 
-# The README's HTTP command block, run as written against a real server (issue 15).
+# The README's HTTP command block, run as written against a real server.
 add_test(NAME ReadmeHttpCommandsRunAsWritten
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/readme_http_test.sh
                  ${CMAKE_SOURCE_DIR}/README.md $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR})
 set_tests_properties(ReadmeHttpCommandsRunAsWritten PROPERTIES LABELS integration TIMEOUT 300)
 
-# `make demo`'s script run for real (issue 15): a 2-trial study through DEMO_STUDY into a
+# `make demo`'s script run for real: a 2-trial study through DEMO_STUDY into a
 # temporary store, the table, then again serving on a free loopback port with the trials reused.
 add_test(NAME DemoRunsThenServes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/integration/demo_test.sh
                  $<TARGET_FILE:shelter> ${CMAKE_SOURCE_DIR})
 set_tests_properties(DemoRunsThenServes PROPERTIES LABELS integration TIMEOUT 300)
 
-# `mpirun -n 3 shelter sweep` and `shelter optimize` for real (issue 17): every trial once, and
+# `mpirun -n 3 shelter sweep` and `shelter optimize` for real: every trial once, and
 # a killed rank's trial run again. Registered when the build has MPI and mpirun is on the machine.
 find_program(SHELTER_MPIRUN mpirun)
 if(MPI_CXX_FOUND AND SHELTER_MPIRUN)
@@ -171,7 +171,7 @@ if(MPI_CXX_FOUND AND SHELTER_MPIRUN)
                        PROPERTIES LABELS integration TIMEOUT 300)
 endif()
 
-# The web page in a real browser (issue 15): Debian's chromium driven by playwright-core from
+# The web page in a real browser: Debian's chromium driven by playwright-core from
 # web/node_modules (scripts/setup installs both) against the real server.
 find_program(SHELTER_NODE node)
 if(SHELTER_NODE)

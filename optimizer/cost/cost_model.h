@@ -1,5 +1,5 @@
 #pragma once
-/// A scene's cost in seconds and memory before it runs (issue 14): the size from scene_cost.h
+/// A scene's cost in seconds and memory before it runs: the size from scene_cost.h
 /// (estimated particles x steps) times a rate fitted to the stored trials of this machine,
 /// per cost class (scheme, precision, what holds the shelter) and thread count. The rate is
 /// seconds per particle-step scaled by (h/dp / 1.3)^3, the neighbours each particle sees.
@@ -71,7 +71,7 @@ constexpr double kDefaultMooredSecondsPerWork = 6.3e-7;
 /// Double precision against single on the same runs (2.4x fixed, 1.9x dam break).
 constexpr double kDefaultDoubleFactor = 2.1;
 /// Built-in cost of an isph particle-step over a wcsph double one on the development machine
-/// (issue 16: 9.8 s for the fixed rectangle quick preset's 283 steps against the 2 s the wcsph
+/// (measured: 9.8 s for the fixed rectangle quick preset's 283 steps against the 2 s the wcsph
 /// double rate gives; 36 s against 3 s for the dam break at dp 2.5 mm, whose Poisson solve takes
 /// more iterations; 5 splits them): rough, as the iterations grow with resolution; stored runs
 /// replace it.

@@ -1,7 +1,7 @@
 #pragma once
 /// Where a coordinator's trials run when they do not run on its own threads: runners in other
 /// processes (MPI ranks, HTTP workers). The coordinator alone claims trials in the store,
-/// holds their leases and writes their results (DESIGN §4); a runner only receives a resolved
+/// holds their leases and writes their results; a runner only receives a resolved
 /// scene and sends back what the run gave. A runner that goes silent loses its trial, which the
 /// coordinator sends back to the queue.
 #include <atomic>

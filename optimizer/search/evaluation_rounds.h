@@ -1,5 +1,5 @@
 #pragma once
-/// Several NLopt runs of one optimisation side by side (issue 17), evaluated in rounds: a round
+/// Several NLopt runs of one optimisation side by side, evaluated in rounds: a round
 /// opens once every run still going has asked for its next design (or ended); the owner then
 /// numbers and prepares the round's requests in a fixed order, the evaluations run up to
 /// `parallel` at once (local threads or remote runners), started in that order, and the owner

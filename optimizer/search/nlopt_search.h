@@ -1,6 +1,6 @@
 #pragma once
-/// The optimisation loop (issue 6): one NLopt run per combination of discrete choices over the
-/// continuous variables (scaled to [0, 1]), the runs side by side in rounds (issue 17), design
+/// The optimisation loop: one NLopt run per combination of discrete choices over the
+/// continuous variables (scaled to [0, 1]), the runs side by side in rounds, design
 /// constraints checked before a simulation, penalised values for designs that did not give a
 /// result, pruning against the best feasible value of the rounds before, then the best designs
 /// re-run at the refine fidelity, side by side.

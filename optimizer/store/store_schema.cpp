@@ -59,7 +59,7 @@ CREATE TABLE series (
   data BLOB NOT NULL
 ) STRICT;
 )sql",
-    // 1 -> 2 (issue 6): optimisation studies. A study's outcome in words; each trial's phase
+    // 1 -> 2: optimisation studies. A study's outcome in words; each trial's phase
     // (grid point, search, refine), NLopt run, the value NLopt was given and its feasibility.
     R"sql(
 ALTER TABLE studies ADD COLUMN status TEXT;
@@ -71,7 +71,7 @@ ALTER TABLE trials ADD COLUMN run_index INTEGER;
 ALTER TABLE trials ADD COLUMN objective REAL;
 ALTER TABLE trials ADD COLUMN feasible INTEGER;
 )sql",
-    // 2 -> 3 (issue 12): one lease model. How many results came back from an owner that had
+    // 2 -> 3: one lease model. How many results came back from an owner that had
     // lost the trial's lease (stored as such, never over the new owner's result).
     R"sql(
 ALTER TABLE trials ADD COLUMN lease_lost INTEGER NOT NULL DEFAULT 0;

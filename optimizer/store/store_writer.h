@@ -1,5 +1,5 @@
 #pragma once
-/// The one connection of a process that writes the store (DESIGN §4, issue 12): a StudyStore
+/// The one connection of a process that writes the store: a StudyStore
 /// behind a mutex. Sweep workers, optimisation trials, server jobs and request threads all
 /// hand their writes to it through with(); no other connection of the process writes.
 #include <mutex>

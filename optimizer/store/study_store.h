@@ -1,5 +1,5 @@
 #pragma once
-/// The study store (DESIGN §4): studies, trials, metrics and series in one SQLite file,
+/// The study store: studies, trials, metrics and series in one SQLite file,
 /// written by one connection per process (store_writer.h); each finished trial is one
 /// transaction. Sweep and optimisation trials share one lease model: claimed or started with a
 /// lease, renewed by heartbeat, requeued per study when the lease runs out or the owner dies.

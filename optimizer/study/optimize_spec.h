@@ -1,5 +1,5 @@
 #pragma once
-/// Optimisation study files (DESIGN §4, issue 6): variables, objective, constraints, algorithm,
+/// Optimisation study files: variables, objective, constraints, algorithm,
 /// stopping rules, fidelity, refinement and pruning, read strictly with problems by JSON path.
 #include <nlohmann/json.hpp>
 #include <optional>

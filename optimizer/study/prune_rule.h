@@ -1,5 +1,5 @@
 #pragma once
-/// The pruning rule of an optimisation's search (issue 6): a run stops early once the certain
+/// The pruning rule of an optimisation's search: a run stops early once the certain
 /// part of a max-type metric is above a threshold (running_max.h). Plain data, so that it can
 /// travel with a trial to a remote runner (trial_wire.h).
 #include <string>

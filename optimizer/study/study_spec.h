@@ -1,5 +1,5 @@
 #pragma once
-/// Study files (DESIGN §4): the spec of a sweep, read strictly with problems by JSON path.
+/// Study files: the spec of a sweep, read strictly with problems by JSON path.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

@@ -6,6 +6,6 @@ target_compile_definitions(bench_wcsph_step PRIVATE SHELTER_SCENES_DIR="${SHELTE
 add_executable(bench_mooring_substep bench_mooring_substep.cpp)
 target_link_libraries(bench_mooring_substep PRIVATE shelter_solver benchmark::benchmark shelter_warnings)
 
-# The coordinator's work per trial (issue 17): a result off the wire, claim + finish in SQLite.
+# The coordinator's work per trial: a result off the wire, claim + finish in SQLite.
 add_executable(bench_store_trial bench_store_trial.cpp)
 target_link_libraries(bench_store_trial PRIVATE shelter_optimizer benchmark::benchmark shelter_warnings)

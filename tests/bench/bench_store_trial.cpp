@@ -1,4 +1,4 @@
-// The coordinator's own work per trial (issue 17's throughput model): reading a runner's
+// The coordinator's own work per trial: reading a runner's
 // result off the wire (outcome_from_wire on its JSON text), then claiming the next trial and
 // writing the result in one transaction (StudyStore::claim + finish) on a real SQLite file.
 // Series of 500 and 5000 rows x 20 columns: a quick preset's and a seed-resolution trial's.

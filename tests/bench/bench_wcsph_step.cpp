@@ -1,5 +1,5 @@
 // One full WCSPH time step of the 3D dam break at about 100k and 300k particles (fluid + wall),
-// 1 and 2 threads, in double and in single precision (issue 11): particle-steps/s,
+// 1 and 2 threads, in double and in single precision: particle-steps/s,
 // particle-neighbour interactions/s and bytes per particle. Both precisions run back to back
 // in the same process, and the single/double speed-up of each size and thread count is
 // printed at the end: a ratio measured in one run, since the machine is shared and noisy.

@@ -1,4 +1,4 @@
-// Browser tests of the web page (issue 15, label `browser`): Debian's chromium driven by
+// Browser tests of the web page (label `browser`): Debian's chromium driven by
 // playwright-core against the real `shelter serve` on a loopback port, with a store this test
 // makes with the real CLI (a finished sweep over 4 against 6 lines, a finished optimisation, a
 // study whose trial ends unstable). Screenshots of each page go to ARTIFACTS_DIR.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `make demo`'s script run for real (issue 15): scripts/demo on a 2-trial study
+# `make demo`'s script run for real: scripts/demo on a 2-trial study
 # (tests/data/demo_tiny.study.json through DEMO_STUDY) into a temporary store, first with
 # DEMO_SERVE=0 (the table, the study finished in the store), then again serving on a free
 # loopback port: it reuses the stored trials, serves at once, the page and the API answer, and

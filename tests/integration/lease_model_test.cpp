@@ -1,4 +1,4 @@
-// One lease model (issue 12) on a real SQLite file: a study's requeue touches only its own
+// One lease model on a real SQLite file: a study's requeue touches only its own
 // trials; an optimisation trial is started under a lease, renewed by heartbeat and requeued
 // only once it runs out; a result that comes back after its lease is stored as such (counted,
 // never over the new owner's); the LeaseKeeper renews leases through the one writer.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `mpirun -n 3 shelter optimize` (issue 17 §1), for real on this machine: the optimisation's two
+# `mpirun -n 3 shelter optimize`, for real on this machine: the optimisation's two
 # NLopt runs (one per bow length) go side by side on ranks 1 and 2,
 # rank 1 is SIGKILLed while both ranks compute the first round, its trial runs again on rank 2,
 # and the study ends with the very trials, numbers and answer of `shelter optimize` run alone

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `mpirun -n 3 shelter sweep` (issue 17 §1), for real on this machine: rank 0 coordinates and
+# `mpirun -n 3 shelter sweep`, for real on this machine: rank 0 coordinates and
 # alone writes the store, ranks 1 and 2 run the trials. First a sweep that ends with every
 # trial run exactly once; then a second one where rank 1 is SIGKILLed mid-trial: its trial is
 # sent back to the queue once the rank is silent for 10 s, runs on rank 2, and the sweep ends

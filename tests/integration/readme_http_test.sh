@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's HTTP section, run as written (issue 15): its command block against a real
+# The README's HTTP section, run as written: its command block against a real
 # `shelter serve` on a loopback port, so the front door cannot drift from the product. Only the
 # program path, the store, the token file and the port are swapped for the test's own.
 #   readme_http_test.sh README.md SHELTER_BINARY SOURCE_DIR

@@ -1,4 +1,4 @@
-// One store, one writer, one lease model, seen from outside (issue 12): a sweep and an
+// One store, one writer, one lease model, seen from outside: a sweep and an
 // optimisation on two workers of one `shelter serve`, over one SQLite file, with 1 s leases
 // (renewed every 0.25 s) and trials longer than a lease; the server is SIGKILLed mid-run so
 // that the next start requeues what the dead process held. Every trial of both studies ends

@@ -245,7 +245,7 @@ TEST(ServerRefusals, StaticPathsNeverReachAFileOutsideWeb) {
 
 }  // namespace
 
-// The cost model in the API (issue 14): every submission's answer carries the predicted
+// The cost model in the API: every submission's answer carries the predicted
 // seconds, fitted to the runs the server's store holds; --max-seconds refuses a study whose
 // trial is predicted above it (422 with the estimate) and accepts one below; until a trial of
 // a study has run, its ETA is the model's.

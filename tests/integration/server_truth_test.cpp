@@ -1,4 +1,4 @@
-// The API tells the truth (issue 12), on real stores and a real server on 127.0.0.1: a study
+// The API tells the truth, on real stores and a real server on 127.0.0.1: a study
 // whose evaluation throws ends `failed` with the message (the API, `studies show`), is not run
 // again at the next start, and runs again only when retried (API and CLI); `best` of an
 // optimisation is what `shelter optimize` printed, of a sweep the best trial by its first

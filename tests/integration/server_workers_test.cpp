@@ -1,4 +1,4 @@
-// Workers over HTTP (issue 17 §2): three real `shelter worker` processes against one real
+// Workers over HTTP: three real `shelter worker` processes against one real
 // `shelter serve --remote-slots 3` on loopback finish a study; one SIGKILLed mid-trial loses
 // nothing (its trial returns to the queue when its lease runs out and runs again elsewhere);
 // a wrong token gets 401 and a result for a trial the caller does not hold gets 409, and

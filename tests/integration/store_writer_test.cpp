@@ -1,4 +1,4 @@
-// One writer (issue 12): a burst of 100 trials finishing at the same moment on 100 threads,
+// One writer: a burst of 100 trials finishing at the same moment on 100 threads,
 // all handed to the process's one writing connection, on a real SQLite file: every result is
 // stored, whole, and the file is sound.
 #include "store/store_writer.h"

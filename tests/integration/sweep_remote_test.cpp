@@ -1,4 +1,4 @@
-// A sweep whose trials run on remote runners (issue 17): the coordinator claims and writes
+// A sweep whose trials run on remote runners: the coordinator claims and writes
 // every trial; a runner lost mid-trial sends its trial back to the queue, where it runs again;
 // with no runner at all, nothing is claimed and the study stays queued. The runners here are
 // named test doubles in this process (the real ones, MPI ranks and HTTP workers, are tested

@@ -1,7 +1,7 @@
 // `shelter_throwing_serve`: the real server (StudyService + ApiServer over a real store) with
 // every optimisation's simulation evaluator wrapped in ThrowingEvaluatorDouble, a test double
 // that forwards the first evaluation of each run to the solver and throws at the second. It
-// stands in for an evaluation that throws, for the tests of "errors are data" (issue 12).
+// stands in for an evaluation that throws, for the tests of "errors are data".
 // Usage: shelter_throwing_serve serve --db FILE --port 0 [--workers N] [--token-file F]
 #include <signal.h>
 
