@@ -11,20 +11,11 @@ namespace shelter {
 TrialOutcome outcome_from_result(const RunResult& r, const Scene& scene) {
   TrialOutcome o;
   o.wall_s = r.wall_s;
-  switch (r.status) {
-    case RunStatus::Ok:
-      o.status = TrialState::Complete;
-      break;
-    case RunStatus::Unstable:
-      o.status = TrialState::Unstable;
-      break;
-    case RunStatus::Timeout:
-      o.status = TrialState::Failed;
-      break;
-    case RunStatus::Cancelled:
-      o.status = TrialState::Cancelled;
-      break;
-  }
+  // A run out of its wall budget has no result: the trial failed, with the timeout its reason.
+  o.status = r.status == RunStatus::Ok          ? TrialState::Complete
+             : r.status == RunStatus::Unstable  ? TrialState::Unstable
+             : r.status == RunStatus::Cancelled ? TrialState::Cancelled
+                                                : TrialState::Failed;
   o.reason = r.status == RunStatus::Timeout ? "timeout: " + r.reason : r.reason;
   o.metrics = r.metrics;
   o.series_names = r.series_names;

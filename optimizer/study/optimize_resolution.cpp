@@ -96,15 +96,8 @@ ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const Sce
       const std::string where =
           phase == "refine" ? "/refine" : (f.dp || f.dp_body ? "/fidelity" : "/variables");
       try {
-        ResolvedScene r = resolve_scene(study.base_scene, params, f, limits);
-        TrialPoint p;
-        p.number = static_cast<int>(n);
-        p.params = params;
-        p.scene = std::move(r.resolved);
-        p.scene_hash = r.scene.hash;
-        p.fidelity_dp = r.scene.resolution.dp;
-        p.parsed = std::move(r.scene);
-        study.initial_scenes.push_back(std::move(p));
+        study.initial_scenes.push_back(trial_point(static_cast<int>(n), params,
+                                                   resolve_scene(study.base_scene, params, f, limits)));
       } catch (const InputError& e) {
         for (const auto& p : e.problems()) {
           std::string path = where;

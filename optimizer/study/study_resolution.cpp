@@ -37,6 +37,17 @@ InputProblem base_problem(const json& base_scene, const std::vector<Override>& o
 
 }  // namespace
 
+TrialPoint trial_point(int number, json params, ResolvedScene resolved) {
+  TrialPoint p;
+  p.number = number;
+  p.params = std::move(params);
+  p.scene = std::move(resolved.resolved);
+  p.scene_hash = resolved.scene.hash;
+  p.fidelity_dp = resolved.scene.resolution.dp;
+  p.parsed = std::move(resolved.scene);
+  return p;
+}
+
 StudyBase load_study_base(const json& base_scene, const std::vector<Override>& overrides,
                           const SceneLoader& load, const SceneLimits& limits) {
   const json document = base_document(base_scene, load);
@@ -146,11 +157,7 @@ ResolvedStudy resolve_study(const StudySpec& spec, const SceneLoader& load,
       point.params.update(grid_params);
       try {
         ResolvedScene r = resolve_scene(bases[k].document, grid_params, Fidelity{}, limits);
-        point.scene = std::move(r.resolved);
-        point.scene_hash = r.scene.hash;
-        point.fidelity_dp = r.scene.resolution.dp;
-        point.parsed = std::move(r.scene);
-        study.points.push_back(std::move(point));
+        study.points.push_back(trial_point(point.number, point.params, std::move(r)));
       } catch (const InputError& e) {
         if (++failed_points > kMaxReported) continue;
         for (const auto& p : e.problems()) {

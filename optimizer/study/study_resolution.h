@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "study/scene_resolution.h"
 #include "study/study_spec.h"
 
 namespace shelter {
@@ -36,6 +37,9 @@ struct TrialPoint {
   double fidelity_dp = 0;  ///< particle spacing of the point (m)
   Scene parsed;            ///< the scene itself (resolve_scene's), for the cost cap
 };
+
+/// Grid point or design `number` with its `params`, made of the scene they resolved to.
+TrialPoint trial_point(int number, nlohmann::json params, ResolvedScene resolved);
 
 /// A study whose every point is a valid scene.
 struct ResolvedStudy {

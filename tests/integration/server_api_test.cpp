@@ -53,7 +53,7 @@ TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
   httplib::Client c = server.client();
   const auto posted =
       c.Post("/api/studies",
-             tiny_study("api", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}).dump(),
+             tiny_sweep_study("api", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}).dump(),
              "application/json");
   ASSERT_TRUE(posted);
   ASSERT_EQ(posted->status, 201) << posted->body;
@@ -152,7 +152,7 @@ TEST(Server, ASubmittedSweepRunsAndItsNumbersEqualTheExport) {
   const std::string rows = query_scalar(db, "SELECT count(*) || '/' || sum(attempts) FROM trials");
   const auto again =
       c.Post("/api/studies",
-             tiny_study("api", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}).dump(),
+             tiny_sweep_study("api", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}).dump(),
              "application/json");
   ASSERT_TRUE(again);
   EXPECT_EQ(again->status, 200) << again->body;
@@ -213,11 +213,11 @@ TEST(Server, AStudyCarriesWhenItStartedAndFinishesOnlyOnceItHasEnded) {
   httplib::Client c = server.client();
   const double t0 = unix_seconds();
   const long long first = submit_study(
-      c, tiny_study("first", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03));
+      c, tiny_sweep_study("first", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03));
   const long long second =
-      submit_study(c, tiny_study("second", {{"/fluid/artificial_viscosity", {0.01}}}, 0.02));
+      submit_study(c, tiny_sweep_study("second", {{"/fluid/artificial_viscosity", {0.01}}}, 0.02));
   const long long third =
-      submit_study(c, tiny_study("third", {{"/fluid/artificial_viscosity", {0.04}}}, 0.02));
+      submit_study(c, tiny_sweep_study("third", {{"/fluid/artificial_viscosity", {0.04}}}, 0.02));
   ASSERT_GT(first, 0);
   ASSERT_GT(second, 0);
   ASSERT_GT(third, 0);
@@ -314,7 +314,7 @@ TEST(Server, TwoHundredConcurrentReadsWhileAStudyRunsAllSucceed) {
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
   const long long id = submit_study(
-      c, tiny_study("load", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.05));
+      c, tiny_sweep_study("load", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.05));
   ASSERT_GT(id, 0);
   ASSERT_EQ(wait_for_status(c, id, "running", 30)["status"], "running");
   const std::vector<std::string> paths = {"/api/health", "/api/studies",
@@ -357,7 +357,7 @@ TEST(Server, TwoHundredConcurrentReadsWhileAStudyRunsAllSucceed) {
 TEST(Server, KilledMidStudyThenRestartedFinishesEveryTrialExactlyOnce) {
   const fs::path dir = server_work_dir("kill");
   const fs::path db = dir / "s.db";
-  const json spec = tiny_study(
+  const json spec = tiny_sweep_study(
       "kill", {{"/fluid/artificial_viscosity", {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}});
   long long id = 0;
   {
@@ -404,7 +404,7 @@ TEST(Server, SigtermLetsTheRunningTrialFinishAndRequeuesTheRest) {
   const fs::path dir = server_work_dir("term");
   const fs::path db = dir / "s.db";
   const json spec =
-      tiny_study("term", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.02);
+      tiny_sweep_study("term", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.02);
   long long id = 0;
   {
     ServerProcess server(db, {"--workers", "1", "--grace-s", "60"}, dir / "first.log");

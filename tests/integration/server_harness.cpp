@@ -95,21 +95,6 @@ std::string ServerProcess::log() const {
   return ss.str();
 }
 
-json tiny_study(const std::string& name, json grid, double end) {
-  return {{"kind", "sweep"},
-          {"name", name},
-          {"base_scene", "dambreak_martin_moyce"},
-          {"overrides",
-           {{"/resolution/dp", 0.005},
-            {"/domain/max/1", 0.04},
-            {"/fluid/columns/0/max/1", 0.04},
-            {"/probes/0/at/1", 0.02},
-            {"/probes/1/at/1", 0.02},
-            {"/time/end", end}}},
-          {"grid", std::move(grid)},
-          {"record", {"front_x_max"}}};
-}
-
 long long submit_study(httplib::Client& c, const json& spec) {
   const auto r = c.Post("/api/studies", spec.dump(), "application/json");
   if (!r || r->status != 201) return 0;

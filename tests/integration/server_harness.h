@@ -1,6 +1,6 @@
 #pragma once
 /// Runs the real `shelter serve` on a free 127.0.0.1 port for the server tests, and the
-/// helpers they share: tiny studies, HTTP calls, raw requests, SQL on the store file.
+/// helpers they share: HTTP calls, raw requests, SQL on the store file.
 #include <httplib.h>
 #include <sys/types.h>
 
@@ -43,10 +43,6 @@ class ServerProcess {
   int port_ = 0;
   std::filesystem::path log_;
 };
-
-/// The tiny dam break study of the sweep tests (about 6000 particles, 0.4 s a trial at
-/// end = 0.01 s on one thread) over the given grid.
-nlohmann::json tiny_study(const std::string& name, nlohmann::json grid, double end = 0.01);
 
 /// POSTs a study document; its id when the server answers 201, else 0.
 long long submit_study(httplib::Client& c, const nlohmann::json& spec);

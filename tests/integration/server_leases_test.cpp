@@ -26,7 +26,7 @@ TEST(ServerLeases, ASweepAndAnOptimisationOnTwoWorkersEndEveryTrialExactlyOnce) 
   const fs::path db = dir / "s.db";
   const std::vector<std::string> flags = {"--workers", "2", "--lease-s", "1", "--grace-s", "0"};
   // A sweep of 5 trials of about 1.5 s (longer than a lease) and an optimisation of 5.
-  const json sweep = tiny_study(
+  const json sweep = tiny_sweep_study(
       "leases_sweep", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04, 0.05}}}, 0.04);
   json optimisation = tiny_optimize_study(
       "leases_opt", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});

@@ -60,7 +60,7 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
   const auto auth = bearer("s3cret");
-  const json ok = tiny_study("ok", {{"/fluid/artificial_viscosity", {0.01}}}, 0.002);
+  const json ok = tiny_sweep_study("ok", {{"/fluid/artificial_viscosity", {0.01}}}, 0.002);
   auto r = c.Post("/api/studies", auth, ok.dump(), "application/json");
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 201) << r->body;
@@ -70,7 +70,7 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
 
   // 400: not JSON; every problem of an invalid spec, each by its path; an optimisation.
   store.refused(c.Post("/api/studies", auth, "{not json", "application/json"), 400, "");
-  json bad = tiny_study(
+  json bad = tiny_sweep_study(
       "bad", {{"/fluid/artificial_viscosity", {{"from", 0.05}, {"to", 0.01}, {"steps", 3}}},
               {"/fluid/no_such_field", {1}}});
   bad["colour"] = "red";
@@ -127,26 +127,26 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
                 413);
 
   // 422: a trial whose estimated cost (particles x steps) is over the cap.
-  const json costly = tiny_study("costly", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 1.0);
+  const json costly = tiny_sweep_study("costly", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 1.0);
   r = c.Post("/api/studies", auth, costly.dump(), "application/json");
   store.refused(r, 422, "/grid");
   EXPECT_EQ(body_json(r)["details"].size(), 2u) << r->body;
   // Also one whose cost is low but whose particle count alone is over the cap of 5 million.
-  const json fine = tiny_study("fine", {{"/resolution/dp", {0.0003}}}, 1e-6);
+  const json fine = tiny_sweep_study("fine", {{"/resolution/dp", {0.0003}}}, 1e-6);
   store.refused(c.Post("/api/studies", auth, fine.dump(), "application/json"), 422, "/grid");
 
   // 429: one study running and one waiting fill a queue of one.
-  const json slow = tiny_study("slow", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03);
+  const json slow = tiny_sweep_study("slow", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03);
   r = c.Post("/api/studies", auth, slow.dump(), "application/json");
   ASSERT_EQ(r->status, 201) << r->body;
   const long long slow_id = body_json(r)["id"].get<long long>();
   ASSERT_EQ(wait_for_status(c, slow_id, "running", 30)["status"], "running");
-  const json waiting = tiny_study("waiting", {{"/fluid/artificial_viscosity", {0.05}}});
+  const json waiting = tiny_sweep_study("waiting", {{"/fluid/artificial_viscosity", {0.05}}});
   r = c.Post("/api/studies", auth, waiting.dump(), "application/json");
   ASSERT_EQ(r->status, 201) << r->body;
   const long long waiting_id = body_json(r)["id"].get<long long>();
   EXPECT_EQ(body_json(c.Get("/api/health"))["queue_length"], 1);
-  const json third = tiny_study("third", {{"/fluid/artificial_viscosity", {0.06}}});
+  const json third = tiny_sweep_study("third", {{"/fluid/artificial_viscosity", {0.06}}});
   r = c.Post("/api/studies", auth, third.dump(), "application/json");
   expect_error(r, 429);
   EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM studies WHERE name = 'third'"), "0");
@@ -174,7 +174,7 @@ TEST(ServerRefusals, MutatingRequestsNeedTheTokenAndReadsDoNot) {
   ServerProcess server(db, {"--token-file", (dir / "token").string()}, dir / "serve.log");
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
-  const json spec = tiny_study("tok", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 0.002);
+  const json spec = tiny_sweep_study("tok", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 0.002);
   for (const auto& headers : {httplib::Headers{}, bearer("wrong"), bearer("t0ken-4"),
                               bearer("t0ken-42x"), httplib::Headers{{"Authorization", "t0ken-42"}},
                               httplib::Headers{{"Authorization", "Basic t0ken-42"}}}) {
@@ -259,7 +259,7 @@ TEST(ServerRefusals, PredictedSecondsComeFromTheStoresRunsAndCapTrials) {
     ServerProcess first(db, {"--workers", "1"}, dir / "serve1.log");
     ASSERT_GT(first.port(), 0) << first.log();
     httplib::Client c = first.client();
-    const json one = tiny_study("one", {{"/fluid/artificial_viscosity", {0.01}}}, 0.01);
+    const json one = tiny_sweep_study("one", {{"/fluid/artificial_viscosity", {0.01}}}, 0.01);
     auto r = c.Post("/api/studies", one.dump(), "application/json");
     ASSERT_TRUE(r);
     ASSERT_EQ(r->status, 201) << r->body;
@@ -280,7 +280,7 @@ TEST(ServerRefusals, PredictedSecondsComeFromTheStoresRunsAndCapTrials) {
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
   const std::string before = store_fingerprint(db);
-  const json too_long = tiny_study("long", {{"/fluid/artificial_viscosity", {0.01}}}, 0.4);
+  const json too_long = tiny_sweep_study("long", {{"/fluid/artificial_viscosity", {0.01}}}, 0.4);
   auto r = c.Post("/api/studies", too_long.dump(), "application/json");
   expect_error(r, 422, "/grid");
   const json refused = body_json(r);
@@ -293,7 +293,7 @@ TEST(ServerRefusals, PredictedSecondsComeFromTheStoresRunsAndCapTrials) {
   EXPECT_NE(refused["error"].get<std::string>().find("s predicted"), std::string::npos) << r->body;
   EXPECT_EQ(store_fingerprint(db), before) << "a refused study wrote to the store";
 
-  const json shorter = tiny_study("shorter", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 0.15);
+  const json shorter = tiny_sweep_study("shorter", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 0.15);
   r = c.Post("/api/studies", shorter.dump(), "application/json");
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 201) << r->body;
@@ -321,12 +321,12 @@ TEST(ServerRefusals, TheCliAndTheApiPredictTheSameWallTimeForAStudy) {
   ServerProcess server(db, {"--workers", "1", "--threads-per-trial", "1"}, dir / "serve.log");
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
-  const long long one = submit_study(c, tiny_study("one", {{"/fluid/artificial_viscosity", {0.01}}}));
+  const long long one = submit_study(c, tiny_sweep_study("one", {{"/fluid/artificial_viscosity", {0.01}}}));
   ASSERT_GT(one, 0);
   ASSERT_EQ(wait_for_status(c, one, "complete", 60)["status"], "complete") << server.log();
 
   const json sweep =
-      tiny_study("three", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}});
+      tiny_sweep_study("three", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}});
   const json optimize = tiny_optimize_study("bow", {{"/shelter/hull/bow/length",
                                                      {{"min", 0.0}, {"max", 0.45}}}});
   for (const json& study : {sweep, optimize}) {

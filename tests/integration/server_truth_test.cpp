@@ -168,7 +168,7 @@ TEST(ServerTruth, BestIsWhatShelterOptimizePrintedAndASweepsBestTrialByItsFirstR
   // A sweep: the best trial by its first recorded metric (front_x_max), lowest by default.
   const auto posted = c.Post(
       "/api/studies",
-      tiny_study("best_sweep", {{"/fluid/artificial_viscosity", {0.01, 0.05, 0.2}}}, 0.02).dump(),
+      tiny_sweep_study("best_sweep", {{"/fluid/artificial_viscosity", {0.01, 0.05, 0.2}}}, 0.02).dump(),
       "application/json");
   ASSERT_TRUE(posted);
   ASSERT_EQ(posted->status, 201) << posted->body;
@@ -217,7 +217,7 @@ TEST(ServerTruth, TheSceneTheCostCapJudgedIsTheSceneThatRan) {
   EXPECT_EQ(judged.size(), 64u) << opt->body;
   // A sweep: the costliest of its points (the finest dp) is judged.
   const auto sweep = c.Post(
-      "/api/studies", tiny_study("judged_sweep", {{"/resolution/dp", {0.005, 0.0045}}}).dump(),
+      "/api/studies", tiny_sweep_study("judged_sweep", {{"/resolution/dp", {0.005, 0.0045}}}).dump(),
       "application/json");
   ASSERT_TRUE(sweep);
   ASSERT_EQ(sweep->status, 201) << sweep->body;

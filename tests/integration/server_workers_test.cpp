@@ -99,7 +99,7 @@ TEST(ServerWorkers, ThreeWorkersFinishAStudyAndAKilledOneLosesNothing) {
   httplib::Client c = server.client();
   c.set_bearer_token_auth("s3cret-workers");
   // Six trials of about 1.5 s on one thread.
-  const json study = tiny_study(
+  const json study = tiny_sweep_study(
       "workers", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04, 0.05, 0.06}}}, 0.04);
   const long long id = submit_study(c, study);
   ASSERT_GT(id, 0) << server.log();
@@ -193,7 +193,7 @@ TEST(ServerWorkers, AWrongTokenOrAForeignTrialIsRefusedAndChangesNothing) {
   httplib::Client c = server.client();
   c.set_bearer_token_auth("s3cret-workers");
   const long long id =
-      submit_study(c, tiny_study("refused", {{"/fluid/artificial_viscosity", {0.02}}}));
+      submit_study(c, tiny_sweep_study("refused", {{"/fluid/artificial_viscosity", {0.02}}}));
   ASSERT_GT(id, 0) << server.log();
   const json claim_body = {{"worker", "test"}, {"wait_s", 10}};
   // A wrong token: 401, nothing handed out.
@@ -260,7 +260,7 @@ TEST(ServerWorkers, ASignalledWorkerHandsItsTrialBackAtOnce) {
   httplib::Client c = server.client();
   c.set_bearer_token_auth("s3cret-workers");
   const long long id =
-      submit_study(c, tiny_study("signal", {{"/fluid/artificial_viscosity", {0.02}}}, 0.04));
+      submit_study(c, tiny_sweep_study("signal", {{"/fluid/artificial_viscosity", {0.02}}}, 0.04));
   ASSERT_GT(id, 0) << server.log();
   WorkerProcess first(server.port(), token, dir / "first.log");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);

@@ -26,6 +26,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 using Result = shelter::test::CliResult;
+using shelter::test::tiny_sweep_study;
 
 fs::path work_dir(const std::string& name) {
   return shelter::test::fresh_dir("shelter_sweep", name);
@@ -37,22 +38,6 @@ std::string read_file(const fs::path& f) {
 
 Result shelter(const std::string& args, const fs::path& dir) {
   return shelter::test::run_shelter(args, dir);
-}
-
-// The tiny dam break: about 6000 particles, 0.4 s of wall time per 10 ms simulated.
-json tiny_study(const std::string& name, json grid, double end = 0.01) {
-  return {{"kind", "sweep"},
-          {"name", name},
-          {"base_scene", "dambreak_martin_moyce"},
-          {"overrides",
-           {{"/resolution/dp", 0.005},
-            {"/domain/max/1", 0.04},
-            {"/fluid/columns/0/max/1", 0.04},
-            {"/probes/0/at/1", 0.02},
-            {"/probes/1/at/1", 0.02},
-            {"/time/end", end}}},
-          {"grid", std::move(grid)},
-          {"record", {"front_x_max"}}};
 }
 
 fs::path write_study(const fs::path& dir, const json& study) {
@@ -97,7 +82,7 @@ TEST(Sweep, KilledMidSweepThenRerunCompletesEveryPointExactlyOnce) {
   const fs::path dir = work_dir("kill");
   const fs::path db = dir / "s.db";
   const fs::path study =
-      write_study(dir, tiny_study("kill", {{"/fluid/artificial_viscosity",
+      write_study(dir, tiny_sweep_study("kill", {{"/fluid/artificial_viscosity",
                                             {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
   const pid_t pid = spawn_sweep(study, db, dir / "killed.log");
   ASSERT_GT(pid, 0);
@@ -128,7 +113,7 @@ TEST(Sweep, CtrlCStopsCleanlyAndTheSameCommandResumes) {
   const fs::path dir = work_dir("sigint");
   const fs::path db = dir / "s.db";
   const fs::path study =
-      write_study(dir, tiny_study("sigint", {{"/fluid/artificial_viscosity",
+      write_study(dir, tiny_sweep_study("sigint", {{"/fluid/artificial_viscosity",
                                               {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
   const pid_t pid = spawn_sweep(study, db, dir / "interrupted.log");
   ASSERT_GT(pid, 0);
@@ -157,7 +142,7 @@ TEST(Sweep, RerunningAFinishedSweepComputesNothing) {
   const fs::path dir = work_dir("rerun");
   const fs::path db = dir / "s.db";
   const fs::path study =
-      write_study(dir, tiny_study("rerun", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}));
+      write_study(dir, tiny_sweep_study("rerun", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}));
   Result r = shelter("sweep " + study.string() + " --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("computed 3, cache hits 0"), std::string::npos) << r.output;
@@ -172,7 +157,7 @@ TEST(Sweep, RerunningAFinishedSweepComputesNothing) {
   EXPECT_EQ(query(db, "SELECT number, finished_at, attempts FROM trials ORDER BY number"), before);
   // A second study sharing one scene reuses its stored result.
   const fs::path wider =
-      write_study(dir, tiny_study("wider", {{"/fluid/artificial_viscosity", {0.03, 0.04}}}));
+      write_study(dir, tiny_sweep_study("wider", {{"/fluid/artificial_viscosity", {0.03, 0.04}}}));
   r = shelter("sweep " + wider.string() + " --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("computed 1, cache hits 1"), std::string::npos) << r.output;
@@ -183,7 +168,7 @@ TEST(Sweep, RerunningAFinishedSweepComputesNothing) {
 TEST(Sweep, AnUnstablePointIsStoredWithItsReasonAndTheSweepGoesOn) {
   const fs::path dir = work_dir("unstable");
   const fs::path db = dir / "s.db";
-  json spec = tiny_study("unstable", {{"/time/end", {0.2, 0.02}}});
+  json spec = tiny_sweep_study("unstable", {{"/time/end", {0.2, 0.02}}});
   spec["overrides"]["/fluid/sound_speed"] = 1.0;  // far too slow: the density leaves its band
   const fs::path study = write_study(dir, spec);
   const Result r = shelter("sweep " + study.string() + " --db " + db.string() + " --jobs 1", dir);
@@ -201,25 +186,25 @@ TEST(Sweep, MalformedStudiesAreRefusedByPathAndWriteNothing) {
   const fs::path dir = work_dir("bad");
   const fs::path db = dir / "s.db";
   const fs::path ok =
-      write_study(dir, tiny_study("ok", {{"/fluid/artificial_viscosity", {0.01}}}, 0.002));
+      write_study(dir, tiny_sweep_study("ok", {{"/fluid/artificial_viscosity", {0.01}}}, 0.002));
   ASSERT_EQ(shelter("sweep " + ok.string() + " --db " + db.string(), dir).code, 0);
   const std::string bytes = read_file(db);
   const fs::path fresh = dir / "fresh.db";
   const json range = {{"from", 0.0}, {"to", 1.0}, {"steps", 1000}};
   std::vector<std::pair<json, std::string>> cases;
-  json unknown = tiny_study("bad", {{"/fluid/artificial_viscosity", {0.01}}});
+  json unknown = tiny_sweep_study("bad", {{"/fluid/artificial_viscosity", {0.01}}});
   unknown["colour"] = "red";
   cases.push_back({unknown, "error: /colour: unknown key"});
-  cases.push_back({tiny_study("bad", {{"/fluid/no_such_field", {1}}}),
+  cases.push_back({tiny_sweep_study("bad", {{"/fluid/no_such_field", {1}}}),
                    "error: /grid/~1fluid~1no_such_field: does not name a field"});
-  cases.push_back({tiny_study("bad", json::object()), "error: /grid: must be a non-empty object"});
-  cases.push_back({tiny_study("bad", {{"/fluid/artificial_viscosity",
+  cases.push_back({tiny_sweep_study("bad", json::object()), "error: /grid: must be a non-empty object"});
+  cases.push_back({tiny_sweep_study("bad", {{"/fluid/artificial_viscosity",
                                        {{"from", 0.05}, {"to", 0.01}, {"steps", 3}}}}),
                    "error: /grid/~1fluid~1artificial_viscosity/to: must be greater than from"});
-  cases.push_back({tiny_study("bad", {{"/fluid/artificial_viscosity", range},
+  cases.push_back({tiny_sweep_study("bad", {{"/fluid/artificial_viscosity", range},
                                       {"/fluid/density_diffusion", range}}),
                    "error: /grid: has 1000000 points"});
-  cases.push_back({tiny_study("bad", {{"/resolution/cfl", {0.2, 5.0}}}),
+  cases.push_back({tiny_sweep_study("bad", {{"/resolution/cfl", {0.2, 5.0}}}),
                    "error: /grid/~1resolution~1cfl: point 1"});
   for (const auto& [doc, expected] : cases) {
     const fs::path f = write_study(dir, doc);
@@ -240,7 +225,7 @@ TEST(Sweep, CsvExportHasOneRowPerTrialWithParametersAndMetrics) {
   const fs::path dir = work_dir("export");
   const fs::path db = dir / "s.db";
   const fs::path study =
-      write_study(dir, tiny_study("export", {{"/fluid/artificial_viscosity",
+      write_study(dir, tiny_sweep_study("export", {{"/fluid/artificial_viscosity",
                                               {{"from", 0.01}, {"to", 0.03}, {"step", 0.01}}}}));
   ASSERT_EQ(shelter("sweep " + study.string() + " --db " + db.string(), dir).code, 0);
   Result r = shelter("studies export 1 --format csv --db " + db.string(), dir);

@@ -81,4 +81,19 @@ nlohmann::json tiny_optimize_study(const std::string& name, nlohmann::json varia
           {"max_evals", 6}};
 }
 
+nlohmann::json tiny_sweep_study(const std::string& name, nlohmann::json grid, double end) {
+  return {{"kind", "sweep"},
+          {"name", name},
+          {"base_scene", "dambreak_martin_moyce"},
+          {"overrides",
+           {{"/resolution/dp", 0.005},
+            {"/domain/max/1", 0.04},
+            {"/fluid/columns/0/max/1", 0.04},
+            {"/probes/0/at/1", 0.02},
+            {"/probes/1/at/1", 0.02},
+            {"/time/end", end}}},
+          {"grid", std::move(grid)},
+          {"record", {"front_x_max"}}};
+}
+
 }  // namespace shelter::test

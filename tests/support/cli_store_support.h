@@ -34,4 +34,8 @@ std::string query_scalar(const std::filesystem::path& db, const std::string& sql
 /// 30 mm): minimise fx_max over `variables` in at most 6 evaluations.
 nlohmann::json tiny_optimize_study(const std::string& name, nlohmann::json variables);
 
+/// The tiny dam break sweep of the CLI and server tests over `grid`: about 6000 particles,
+/// 0.4 s of wall time per 10 ms simulated on one thread.
+nlohmann::json tiny_sweep_study(const std::string& name, nlohmann::json grid, double end = 0.01);
+
 }  // namespace shelter::test
