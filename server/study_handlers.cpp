@@ -1,6 +1,5 @@
 // The study endpoints: list, submit, show, cancel, retry, and a study's trials.
 #include <algorithm>
-#include <set>
 
 #include "api_error.h"
 #include "api_handlers.h"
