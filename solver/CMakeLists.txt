@@ -4,7 +4,13 @@ add_library(shelter_solver
   scene/hull_geometry.cpp
   scene/json_reader.cpp
   scene/mooring_layout.cpp
-  scene/scene_json.cpp
+  scene/scene_check.cpp
+  scene/scene_estimate.cpp
+  scene/scene_fields.cpp
+  scene/scene_overrides.cpp
+  scene/scene_value_fields.cpp
+  scene/scene_read.cpp
+  scene/scene_write.cpp
   scene/sha256.cpp
   core/cell_grid.cpp
   core/float_mirror.cpp

@@ -21,6 +21,7 @@ shelter_test(unit_tests unit
   unit/cell_grid_test.cpp
   unit/eos_dt_test.cpp
   unit/scene_test.cpp
+  unit/scene_fields_test.cpp
   unit/pipeline_test.cpp
   unit/effect_order_test.cpp
   unit/effect_order_made_up_test.cpp

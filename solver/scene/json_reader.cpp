@@ -5,21 +5,25 @@
 namespace shelter {
 
 namespace {
-std::string type_name(const nlohmann::json& j) { return j.type_name(); }
+std::string type_name(const nlohmann::json& j) {
+  return j.type_name();
+}
 std::string join(const std::string& path, const std::string& key) {
   return path + "/" + pointer_escape(key);
 }
-std::string fmt(double v) {
+}  // namespace
+
+std::string number_text(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
 }
-}  // namespace
 
 InputError::InputError(std::vector<InputProblem> problems)
     : std::runtime_error([&] {
         std::string m;
-        for (const auto& p : problems) m += (m.empty() ? "" : "\n") + (p.path.empty() ? "/" : p.path) + ": " + p.message;
+        for (const auto& p : problems)
+          m += (m.empty() ? "" : "\n") + (p.path.empty() ? "/" : p.path) + ": " + p.message;
         return m;
       }()),
       problems_(std::move(problems)) {}
@@ -120,15 +124,15 @@ const nlohmann::json* JsonReader::array(const nlohmann::json& o, const std::stri
 }
 
 void JsonReader::positive(double value, const std::string& path) {
-  if (!(value > 0)) fail(path, "must be > 0 (got " + fmt(value) + ")");
+  if (!(value > 0)) fail(path, "must be > 0 (got " + number_text(value) + ")");
 }
 
 void JsonReader::in_range(double value, double lo, double hi, bool lo_open,
                           const std::string& path) {
   bool ok = (lo_open ? value > lo : value >= lo) && value <= hi;
   if (!ok)
-    fail(path, std::string("must be in ") + (lo_open ? "(" : "[") + fmt(lo) + ", " + fmt(hi) +
-                   "] (got " + fmt(value) + ")");
+    fail(path, std::string("must be in ") + (lo_open ? "(" : "[") + number_text(lo) + ", " +
+                   number_text(hi) + "] (got " + number_text(value) + ")");
 }
 
 }  // namespace shelter

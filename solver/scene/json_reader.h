@@ -19,8 +19,11 @@ class JsonReader {
 
   /// Records a problem at `path`.
   void fail(const std::string& path, const std::string& message);
+  /// True while no problem has been recorded.
+  bool ok() const { return problems_.empty(); }
   /// True when `j` is an object whose keys are all in `allowed`; reports the rest.
-  bool object(const nlohmann::json& j, const std::string& path, const std::set<std::string>& allowed);
+  bool object(const nlohmann::json& j, const std::string& path,
+              const std::set<std::string>& allowed);
   /// Reads an optional number; false (and a problem) when present with another type.
   bool number(const nlohmann::json& o, const std::string& key, const std::string& path,
               double& out);
@@ -43,6 +46,9 @@ class JsonReader {
  private:
   std::vector<InputProblem>& problems_;
 };
+
+/// A number as the messages print it (iostream's default form, e.g. 0.1, 1e+06).
+std::string number_text(double v);
 
 /// Escapes a key for use in a JSON pointer (RFC 6901).
 std::string pointer_escape(const std::string& key);

@@ -175,7 +175,7 @@ namespace {
 [[noreturn]] void child_run(const json& doc, int threads, int fd) {
   json out;
   try {
-    const Scene s = parse_scene(doc, SceneLimits{1e300});
+    const Scene s = parse_scene(doc, SceneLimits::unlimited());
     RunOptions opt;
     opt.threads = threads;
     const RunResult r = run_scene(s, opt);
@@ -378,7 +378,7 @@ json shrink(const json& scene, const FuzzOutcome& failure, int threads, double l
       json candidate = best;
       if (!step(candidate)) continue;
       try {
-        (void)parse_scene(candidate, SceneLimits{1e300});
+        (void)parse_scene(candidate, SceneLimits::unlimited());
       } catch (const InputError&) {
         continue;  // the simpler scene is not valid: keep the step out
       }

@@ -1,0 +1,279 @@
+#include "scene/scene_fields.h"
+
+#include <cmath>
+
+#include "scene/scene_value_fields.h"
+
+namespace shelter {
+
+using nlohmann::json;
+
+namespace {
+
+Section<Domain> domain_fields() {
+  return {
+      named<Domain, bool>("wall_slip", &Domain::no_slip, {{"free", false}, {"no_slip", true}},
+                          "must be \"free\" or \"no_slip\""),
+      {"min",
+       [](JsonReader& r, const json& j, const std::string& path, Domain& d) {
+         if (j.contains("min")) r.vec(j["min"], path + "/min", 3, d.box.min);
+       },
+       [](const Domain& d, json& out) { out["min"] = d.box.min; }},
+      {"max",
+       [](JsonReader& r, const json& j, const std::string& path, Domain& d) {
+         if (j.contains("max")) r.vec(j["max"], path + "/max", 3, d.box.max);
+       },
+       [](const Domain& d, json& out) { out["max"] = d.box.max; }},
+      rule<Domain>([](JsonReader& r, const std::string& path, Domain& d) {
+        for (int a = 0; a < 3; ++a)
+          if (!(d.box.max[a] > d.box.min[a]))
+            r.fail(path + "/max/" + std::to_string(a),
+                   "must be > /domain/min/" + std::to_string(a) + " (domain size along " +
+                       kAxisNames[a] + " must be > 0)");
+      }),
+      faces("walls", &Domain::walls),
+      faces("outflow", &Domain::outflow),
+      rule<Domain>([](JsonReader& r, const std::string& path, Domain& d) {
+        for (std::size_t i = 0; i < d.outflow.size(); ++i)
+          for (const auto& w : d.walls)
+            if (w.axis == d.outflow[i].axis && w.upper == d.outflow[i].upper)
+              r.fail(path + "/outflow/" + std::to_string(i),
+                     "face is also listed in /domain/walls");
+      }),
+      periodic_axes(),
+  };
+}
+
+Section<Fluid> fluid_fields() {
+  return {
+      number("density", &Fluid::density, positive()),
+      number("viscosity", &Fluid::viscosity, non_negative()),
+      one_of("scheme", &Fluid::scheme, {"wcsph", "isph"}, "must be \"wcsph\" or \"isph\"", true),
+      {"shifting",
+       [](JsonReader& r, const json& j, const std::string& path, Fluid& f) {
+         f.shifting = f.scheme == "isph";  // the scheme's default, unless the file says
+         if (!j.contains("shifting")) return;
+         if (j["shifting"].is_boolean())
+           f.shifting = j["shifting"].get<bool>();
+         else
+           r.fail(path + "/shifting", "must be true or false");
+       },
+       [](const Fluid& f, json& out) {
+         // Written when it is on or the scheme is isph: a wcsph scene without shifting hashes
+         // as a file without the key.
+         if (f.shifting || f.scheme != "wcsph") out["shifting"] = f.shifting;
+       }},
+      number("artificial_viscosity", &Fluid::artificial_viscosity, in_range(0.0, 1.0)),
+      number("density_diffusion", &Fluid::density_diffusion, in_range(0.0, 1.0)),
+      nullable("sound_speed", &Fluid::sound_speed, positive()),
+      nullable("still_water_depth", &Fluid::still_water_depth, positive()),
+      number("gravity", &Fluid::gravity, non_negative()),
+      items("columns", &Fluid::columns, read_column, write_column),
+  };
+}
+
+Section<Resolution> resolution_fields() {
+  return {
+      number("dp", &Resolution::dp, positive()),
+      nullable("dp_body", &Resolution::dp_body, positive()),
+      number("h_over_dp", &Resolution::h_over_dp, in_range(1.0, 3.0)),
+      number("cfl", &Resolution::cfl, in_range(0.0, 0.5, true)),
+      nullable("fixed_dt", &Resolution::fixed_dt, positive(), Unset::kOmit),
+      {"precision",
+       [](JsonReader& r, const json& j, const std::string& path, Resolution& res) {
+         res.precision_given = j.contains("precision");
+         if (r.string(j, "precision", path, res.precision) && res.precision != "single" &&
+             res.precision != "double")
+           r.fail(path + "/precision",
+                  "must be \"single\" or \"double\" (got \"" + res.precision + "\")");
+       },
+       [](const Resolution& res, json& out) { out["precision"] = res.precision; }},
+  };
+}
+
+Section<TimeControl> time_fields() {
+  return {
+      number("end", &TimeControl::end, positive()),
+      number("output_every", &TimeControl::output_every, positive()),
+      number("max_wall_s", &TimeControl::max_wall_s, positive()),
+  };
+}
+
+Section<Output> output_fields() {
+  return {number("vtk_every", &Output::vtk_every, non_negative("(0 = no snapshots)"))};
+}
+
+Section<HullEnd> hull_end_fields() {
+  return {
+      number("length", &HullEnd::length, in_range(0.0, 1.0)),
+      number("exponent", &HullEnd::exponent, in_range(0.5, 20.0)),
+  };
+}
+
+Section<Hull> hull_fields() {
+  return {
+      number("length", &Hull::length, positive()),
+      number("breadth", &Hull::breadth, positive()),
+      number("height", &Hull::height, positive()),
+      nested("bow", &Hull::bow, hull_end_fields()),
+      nested("stern", &Hull::stern, hull_end_fields()),
+      rule<Hull>([](JsonReader& r, const std::string& path, Hull& h) {
+        if (h.bow.length + h.stern.length > 1.0 + 1e-12)
+          r.fail(path + "/stern/length",
+                 "bow and stern lengths together must not exceed 1 (the hull length)");
+      }),
+      number("plan_rounding", &Hull::plan_rounding,
+             unless([](double v) { return v == 0.0; },
+                    "plan-view rounding is not available yet; use 0")),
+  };
+}
+
+Section<GroundContact> ground_contact_fields() {
+  return {
+      number("modulus", &GroundContact::modulus, positive()),
+      number("thickness", &GroundContact::thickness, positive()),
+      number("damping_ratio", &GroundContact::damping_ratio,
+             unless([](double v) { return !(v < 0 || v >= 1); },
+                    "must be in [0, 1) (a fraction of critical damping)")),
+  };
+}
+
+Section<Shelter> shelter_fields() {
+  return {
+      nested("hull", &Shelter::hull, hull_fields()),
+      {"position",
+       [](JsonReader& r, const json& j, const std::string& path, Shelter& sh) {
+         if (!j.contains("position")) return;
+         const json& p = j["position"];
+         if (p.is_array() && p.size() == 2 && p[0].is_number() && p[1].is_number()) {
+           sh.position = {p[0].get<double>(), p[1].get<double>()};
+         } else {
+           Vec3d ignored{0, 0, 0};
+           r.vec(p, path + "/position", 2, ignored);
+         }
+       },
+       [](const Shelter& sh, json& out) {
+         out["position"] = {sh.position[0], sh.position[1]};
+       }},
+      number("elevation", &Shelter::elevation,
+             non_negative("(height of the keel above the floor)")),
+      number("heading_deg", &Shelter::heading_deg),
+      number("mass", &Shelter::mass, positive()),
+      named<Shelter, Support>(
+          "support", &Shelter::support,
+          {{"fixed", Support::Fixed}, {"free", Support::Free}, {"moored", Support::Moored}},
+          "must be \"fixed\", \"free\" or \"moored\""),
+      number("friction", &Shelter::friction, non_negative()),
+      nested("ground_contact", &Shelter::ground_contact, ground_contact_fields()),
+      nullable("toe_distance", &Shelter::toe_distance,
+               non_negative("(the toe gauge lies upstream of the hull's centre)")),
+      vec3("applied_force", &Shelter::applied_force),
+  };
+}
+
+Section<LineMaterial> line_material_fields() {
+  return {
+      number("young_modulus", &LineMaterial::young_modulus, positive()),
+      number("poisson_ratio", &LineMaterial::poisson_ratio,
+             unless([](double v) { return v >= 0 && v < 0.5; }, "must be in [0, 0.5)")),
+      number("density", &LineMaterial::density, positive()),
+  };
+}
+
+Section<Mooring> mooring_fields() {
+  return {
+      one_of("layout", &Mooring::layout, {"corners4", "corners4+sides2", "explicit"},
+             "must be \"corners4\", \"corners4+sides2\" or \"explicit\" (with /mooring/lines)",
+             false),
+      {"lines",
+       [](JsonReader& r, const json& j, const std::string& path, Mooring& m) {
+         if (r.array(j, "lines", path)) {
+           if (m.layout != "explicit")
+             r.fail(path + "/lines", "is given only with \"layout\": \"explicit\"");
+           read_items(r, j, "lines", path, [&](const json& l, const std::string& lp) {
+             if (!r.object(l, lp, {"fairlead", "anchor"})) return;
+             MooringLineSpec spec;
+             read_line(r, l, lp, spec);
+             m.lines.push_back(spec);
+           });
+         }
+         if (m.layout == "explicit" && m.lines.empty())
+           r.fail(path + "/lines", "an explicit layout needs at least one line");
+       },
+       [](const Mooring& m, json& out) {
+         if (m.layout != "explicit") return;
+         json lines = json::array();
+         for (const auto& l : m.lines)
+           lines.push_back({{"fairlead", l.fairlead}, {"anchor", l.anchor}});
+         out["lines"] = lines;
+       }},
+      number("line_length", &Mooring::line_length, positive()),
+      number("stiffness", &Mooring::stiffness, positive()),
+      number("diameter", &Mooring::diameter, positive()),
+      nested("material", &Mooring::material, line_material_fields()),
+      {"elements_per_line",
+       [](JsonReader& r, const json& j, const std::string& path, Mooring& m) {
+         double elements = m.elements_per_line;
+         if (!r.number(j, "elements_per_line", path, elements)) return;
+         if (elements != std::floor(elements) || elements < 3 || elements > 1000)
+           r.fail(path + "/elements_per_line",
+                  "must be a whole number from 3 to 1000 (anchor and fairlead included)");
+         else
+           m.elements_per_line = static_cast<int>(elements);
+       },
+       [](const Mooring& m, json& out) { out["elements_per_line"] = m.elements_per_line; }},
+      number("damping_ratio", &Mooring::damping_ratio, in_range(0.0, 1.0)),
+      nullable(
+          "breaking_strain", &Mooring::breaking_strain,
+          unless([](double v) { return v > 0; }, "must be > 0 (or null: the line never breaks)")),
+      number("slack", &Mooring::slack, in_range(-0.5, 0.9)),
+      number("friction", &Mooring::friction, non_negative()),
+      number("drag_coefficient", &Mooring::drag_coefficient, non_negative()),
+      rule<Mooring>([](JsonReader& r, const std::string& path, Mooring& m) {
+        if (m.line_length > 0 && m.diameter > 0 && m.elements_per_line >= 3 &&
+            m.line_length / (m.elements_per_line - 1) < m.diameter)
+          r.fail(path + "/elements_per_line",
+                 "too many for the line: neighbouring elements would overlap (spacing " +
+                     number_text(m.line_length / (m.elements_per_line - 1)) + " m < diameter " +
+                     number_text(m.diameter) + " m)");
+      }),
+  };
+}
+
+Section<Scene> make_scene_fields() {
+  return {
+      text("name", &Scene::name),
+      text("description", &Scene::description),
+      nested("domain", &Scene::domain, domain_fields()),
+      nested("resolution", &Scene::resolution, resolution_fields()),
+      {"fluid",
+       [fluid = fluid_fields()](JsonReader& r, const json& j, const std::string&, Scene& s) {
+         if (j.contains("fluid")) read_section(r, fluid, j["fluid"], "/fluid", s.fluid);
+         if (s.fluid.scheme != "isph") return;
+         // The Poisson solve runs in double; single precision is the wcsph pair loop's option.
+         if (s.resolution.precision_given && s.resolution.precision == "single")
+           r.fail("/resolution/precision",
+                  "the isph scheme runs in double (its Poisson solve needs it); set \"double\" or "
+                  "leave it out");
+         s.resolution.precision = "double";
+       },
+       [fluid = fluid_fields()](const Scene& s, json& out) {
+         out["fluid"] = write_section(fluid, s.fluid);
+       }},
+      items("obstacles", &Scene::obstacles, read_box, write_box),
+      probes(),
+      nested("time", &Scene::time, time_fields()),
+      nested("output", &Scene::output, output_fields()),
+      optional_nested("shelter", &Scene::shelter, shelter_fields()),
+      optional_nested("mooring", &Scene::mooring, mooring_fields()),
+  };
+}
+
+}  // namespace
+
+const Section<Scene>& scene_fields() {
+  static const Section<Scene> fields = make_scene_fields();
+  return fields;
+}
+
+}  // namespace shelter
