@@ -52,6 +52,7 @@ add_library(shelter_solver
   effects/wcsph/time_integration_verlet.cpp
   run/effect_order.cpp
   run/effect_registry.cpp
+  run/estimate.cpp
   run/pipeline.cpp
   run/scene_builder.cpp
   run/simulation.cpp

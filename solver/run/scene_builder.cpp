@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/box_sdf.h"
+
 namespace shelter {
 
 namespace {
@@ -13,21 +15,10 @@ bool in_box(const Eigen::Vector3d& p, const Box& b) {
   return true;
 }
 
-/// Distance from p to the box when outside (0 inside).
-double outside_distance(const Eigen::Vector3d& p, const Box& b) {
-  double d2 = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double d = std::max({b.min[a] - p[a], 0.0, p[a] - b.max[a]});
-    d2 += d * d;
-  }
-  return std::sqrt(d2);
-}
-
-/// Depth of p inside the box (distance to the nearest face; negative outside).
-double inside_depth(const Eigen::Vector3d& p, const Box& b) {
-  double d = 1e300;
-  for (int a = 0; a < 3; ++a) d = std::min({d, p[a] - b.min[a], b.max[a] - p[a]});
-  return d;
+/// Signed distance from p to the box surface (< 0 inside).
+double box_distance(const Eigen::Vector3d& p, const Box& b) {
+  Eigen::Vector3d normal;
+  return box_signed_distance(p, b, normal);
 }
 
 bool is_wall(const Scene& s, int axis, bool upper) {
@@ -58,11 +49,6 @@ double sound_speed(const Scene& s) {
   return std::max(10.0 * std::max(std::sqrt(2.0 * g * hmax), vmax), 1e-6);
 }
 
-int boundary_layers(const Scene& s) {
-  // A fluid particle on the wall face sees layers at 0.5, 1.5, ... dp up to its support 2h.
-  return std::max(1, static_cast<int>(std::ceil(2.0 * smoothing_length(s) / s.resolution.dp - 0.5 - 1e-9)));
-}
-
 void build_particles(const Scene& s, SimState& st) {
   const Box& d = s.domain.box;
   const double dp = s.resolution.dp;
@@ -72,8 +58,10 @@ void build_particles(const Scene& s, SimState& st) {
   for (int a = 0; a < 3; ++a) {
     const double len = d.max[a] - d.min[a];
     n[a] = std::max(1, static_cast<int>(std::lround(len / dp)));
-    if (s.domain.periodic[a]) spacing[a] = len / n[a];
-    else n[a] = static_cast<int>(std::floor(len / dp + 1e-9));
+    if (s.domain.periodic[a])
+      spacing[a] = len / n[a];
+    else
+      n[a] = static_cast<int>(std::floor(len / dp + 1e-9));
   }
   st.spacing = spacing;
 
@@ -85,13 +73,15 @@ void build_particles(const Scene& s, SimState& st) {
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {
-        const Eigen::Vector3d p(d.min[0] + (i + 0.5) * spacing.x(), d.min[1] + (j + 0.5) * spacing.y(),
+        const Eigen::Vector3d p(d.min[0] + (i + 0.5) * spacing.x(),
+                                d.min[1] + (j + 0.5) * spacing.y(),
                                 d.min[2] + (k + 0.5) * spacing.z());
         bool wet = s.fluid.still_water_depth && p.z() < d.min[2] + *s.fluid.still_water_depth;
         for (const auto& c : s.fluid.columns) wet = wet || in_box(p, c);
         if (!wet) continue;
         bool blocked = false;
-        for (const auto& o : s.obstacles) blocked = blocked || outside_distance(p, o) < 0.5 * dp - 1e-12;
+        for (const auto& o : s.obstacles)
+          blocked = blocked || box_distance(p, o) < 0.5 * dp - 1e-12;
         for (int a = 0; a < 3 && !blocked; ++a)
           if (!s.domain.periodic[a] && d.max[a] - p[a] < 0.5 * dp - 1e-12) blocked = true;
         if (!blocked) fluid.push_back(p);
@@ -143,8 +133,10 @@ void build_particles(const Scene& s, SimState& st) {
             p[a] = d.min[a] + (idx[a] + 0.5) * spacing[a];
             continue;
           }
-          if (is_wall(s, a, upper)) beyond_wall = true;
-          else if (!is_outflow(s, a, upper)) allowed = false;
+          if (is_wall(s, a, upper))
+            beyond_wall = true;
+          else if (!is_outflow(s, a, upper))
+            allowed = false;
         }
         const bool outside = beyond_wall;
         if (outside && allowed) wall.push_back(p);
@@ -152,14 +144,15 @@ void build_particles(const Scene& s, SimState& st) {
   // Obstacles: their own lattice from the box corner, only the shell that fluid can see.
   for (const auto& o : s.obstacles) {
     std::array<int, 3> m{};
-    for (int a = 0; a < 3; ++a) m[a] = std::max(1, static_cast<int>(std::lround((o.max[a] - o.min[a]) / dp)));
+    for (int a = 0; a < 3; ++a)
+      m[a] = std::max(1, static_cast<int>(std::lround((o.max[a] - o.min[a]) / dp)));
     for (int k = 0; k < m[2]; ++k)
       for (int j = 0; j < m[1]; ++j)
         for (int i = 0; i < m[0]; ++i) {
           const Eigen::Vector3d p(o.min[0] + (i + 0.5) * (o.max[0] - o.min[0]) / m[0],
                                   o.min[1] + (j + 0.5) * (o.max[1] - o.min[1]) / m[1],
                                   o.min[2] + (k + 0.5) * (o.max[2] - o.min[2]) / m[2]);
-          if (inside_depth(p, o) < layers * dp) wall.push_back(p);
+          if (-box_distance(p, o) < layers * dp) wall.push_back(p);
         }
   }
   st.wall.pos = std::move(wall);

@@ -9,9 +9,6 @@ namespace shelter {
 /// Sound speed of a scene: the given one, or 10 x sqrt(2 g H) of the tallest water column.
 double sound_speed(const Scene& scene);
 
-/// Number of boundary layers: enough to fill the kernel support 2h.
-int boundary_layers(const Scene& scene);
-
 /// Fills state.fluid, state.wall, the lattice spacing and the grid geometry.
 void build_particles(const Scene& scene, SimState& state);
 

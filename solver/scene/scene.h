@@ -1,6 +1,8 @@
 #pragma once
 /// Plain scene structs: what the solver sees after parsing. No JSON here (STYLE 7).
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -182,6 +184,13 @@ struct Scene {
 
 /// Smoothing length h of a scene.
 inline double smoothing_length(const Scene& s) { return s.resolution.h_over_dp * s.resolution.dp; }
+
+/// Layers of boundary particles behind a wall face or inside an obstacle: enough to fill the
+/// kernel support 2h of a fluid particle on the face, which sees layers at 0.5, 1.5, ... dp.
+inline int boundary_layers(const Scene& s) {
+  return std::max(1, static_cast<int>(std::ceil(2.0 * smoothing_length(s) / s.resolution.dp -
+                                                0.5 - 1e-9)));
+}
 
 /// Spacing of the shelter's surface particles (dp_body, or dp).
 inline double body_spacing(const Scene& s) { return s.resolution.dp_body.value_or(s.resolution.dp); }

@@ -1,7 +1,5 @@
 #include "scene/scene_estimate.h"
 
-#include <cmath>
-
 namespace shelter {
 
 double estimate_particles(const Scene& s) {
@@ -12,7 +10,7 @@ double estimate_particles(const Scene& s) {
     fluid += (c.max[0] - c.min[0]) * (c.max[1] - c.min[1]) * (c.max[2] - c.min[2]);
   if (s.fluid.still_water_depth)
     fluid += (d.max[0] - d.min[0]) * (d.max[1] - d.min[1]) * *s.fluid.still_water_depth;
-  const double layers = std::ceil(2.0 * smoothing_length(s) / dp);
+  const double layers = boundary_layers(s);  // as the builder lays them
   double wall_area = 0;
   for (const auto& f : s.domain.walls) {
     const int a1 = (f.axis + 1) % 3, a2 = (f.axis + 2) % 3;

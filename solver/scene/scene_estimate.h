@@ -5,8 +5,8 @@
 
 namespace shelter {
 
-/// Estimated particle count of a scene: fluid volume / dp^3, the wall shells of the wall faces
-/// and obstacles ceil(2h / dp) deep, and the hull's box at its own spacing.
+/// Estimated particle count of a scene: fluid volume / dp^3, the boundary_layers deep wall
+/// shells of the wall faces and obstacles, and the hull's box at its own spacing.
 double estimate_particles(const Scene& scene);
 
 }  // namespace shelter
