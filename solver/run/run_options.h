@@ -1,34 +1,45 @@
 #pragma once
 /// How a run is driven: threads, output directory, progress and cancellation.
 #include <atomic>
+#include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace shelter {
 
 /// Progress of a running simulation, reported to the caller.
 struct Progress {
-  double t = 0;         ///< simulated time (s)
-  double t_end = 0;     ///< end time (s)
-  long steps = 0;       ///< steps so far
-  double wall_s = 0;    ///< wall time so far (s)
+  double t = 0;       ///< simulated time (s)
+  double t_end = 0;   ///< end time (s)
+  long steps = 0;     ///< steps so far
+  double wall_s = 0;  ///< wall time so far (s)
 };
+
+struct SimState;
+
+/// Asked after every step with the state reached: a reason to end the run there (status
+/// cancelled, with that reason), or nothing to go on.
+using StopHook = std::function<std::optional<std::string>(const SimState&)>;
 
 /// Options of one run that are not part of the scene (and so not part of its hash).
 struct RunOptions {
-  int threads = 0;                  ///< OpenMP threads; 0 = all cores
-  std::string output_dir;           ///< where VTK snapshots go ("" = no files)
-  double progress_every_s = 0.5;    ///< wall seconds between progress callbacks
+  int threads = 0;                                   ///< OpenMP threads; 0 = all cores
+  std::string output_dir;                            ///< where VTK snapshots go ("" = no files)
+  double progress_every_s = 0.5;                     ///< wall seconds between progress callbacks
   std::function<void(const Progress&)> on_progress;  ///< optional progress callback
   const std::atomic<bool>* cancel = nullptr;         ///< set to true to stop the run
+  /// Past this instant the run ends cancelled, as if the cancel flag were set.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  StopHook stop_after_step;  ///< optional: asked after the budget checks of each step
 };
 
 /// What the effect registry may look at when deciding and building effects.
 struct Scene;
 /// The scene and the run options, together.
 struct RunContext {
-  const Scene& scene;          ///< the validated scene
-  const RunOptions& options;   ///< options of this run
+  const Scene& scene;         ///< the validated scene
+  const RunOptions& options;  ///< options of this run
 };
 
 }  // namespace shelter

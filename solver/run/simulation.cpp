@@ -91,8 +91,8 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   if (st.unstable) {
     r.status = RunStatus::Unstable;
     r.instability = st.unstable;
-    r.reason = st.unstable->reason + " (step " + std::to_string(st.unstable->step) + ", t = " +
-               std::to_string(st.unstable->time) + " s)";
+    r.reason = st.unstable->reason + " (step " + std::to_string(st.unstable->step) +
+               ", t = " + std::to_string(st.unstable->time) + " s)";
   }
   pipeline_.report(r.loop_s, r);
   r.scene_hash = scene_.hash;
@@ -118,7 +118,8 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   const double n = static_cast<double>(st.initial_fluid + st.wall.size());
   // Particle fields, the sort buffers (order, cell, scratch vector), the two cell tables and the
   // float copies of single precision.
-  const double bytes = static_cast<double>(st.initial_fluid * FluidParticles::bytes_per_particle() + st.wall.bytes()) +
+  const double bytes = static_cast<double>(st.initial_fluid * FluidParticles::bytes_per_particle() +
+                                           st.wall.bytes()) +
                        st.initial_fluid * (4.0 + 4.0 + 24.0) + 2.0 * 4.0 * st.geometry.cells() +
                        static_cast<double>(st.fluid_f32.bytes() + st.wall_f32.bytes());
   r.bytes_per_particle = n > 0 ? bytes / n : 0;
@@ -136,15 +137,20 @@ RunResult plan_scene(const Scene& scene, const RunOptions& options) {
   RunResult r;
   pipeline.report(0, r);
   if (scene.mooring)
-    r.particles.mooring = mooring_anchorages(scene).size() * static_cast<std::size_t>(scene.mooring->elements_per_line);
+    r.particles.mooring = mooring_anchorages(scene).size() *
+                          static_cast<std::size_t>(scene.mooring->elements_per_line);
   r.scene_hash = scene.hash;
   return r;
 }
 
-RunResult run_scene(const Scene& scene, const RunOptions& options) {
+RunResult run_scene(const Scene& scene, const RunOptions& options, LoopEnd* ended) {
   const auto t0 = Clock::now();
   Simulation sim(scene, options);
   double next_progress = options.progress_every_s;
+  auto end = [&](LoopEnd how, RunStatus status, const std::string& reason) {
+    if (ended) *ended = how;
+    return sim.finish(status, reason);
+  };
   while (!sim.done()) {
     sim.step();
     const double wall = seconds_since(t0);
@@ -152,12 +158,18 @@ RunResult run_scene(const Scene& scene, const RunOptions& options) {
       options.on_progress({sim.state().t, scene.time.end, sim.state().step, wall});
       next_progress = wall + options.progress_every_s;
     }
-    if (options.cancel && options.cancel->load()) return sim.finish(RunStatus::Cancelled, "cancelled");
+    if ((options.cancel && options.cancel->load()) ||
+        (options.deadline && Clock::now() >= *options.deadline))
+      return end(LoopEnd::kCancelled, RunStatus::Cancelled, "cancelled");
     if (wall > scene.time.max_wall_s)
-      return sim.finish(RunStatus::Timeout, "wall-time budget of " + std::to_string(scene.time.max_wall_s) +
-                                                " s spent at t = " + std::to_string(sim.state().t) + " s");
+      return end(LoopEnd::kTimeout, RunStatus::Timeout,
+                 "wall-time budget of " + std::to_string(scene.time.max_wall_s) +
+                     " s spent at t = " + std::to_string(sim.state().t) + " s");
+    if (options.stop_after_step)
+      if (auto reason = options.stop_after_step(sim.state()))
+        return end(LoopEnd::kStopHook, RunStatus::Cancelled, *reason);
   }
-  return sim.finish();
+  return end(LoopEnd::kEnd, RunStatus::Ok, "");
 }
 
 }  // namespace shelter

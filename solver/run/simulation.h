@@ -38,8 +38,20 @@ class Simulation {
   std::chrono::steady_clock::time_point t_start_, t_loop_;
 };
 
-/// Simulates a validated scene to its end time (or budget, or cancellation).
-RunResult run_scene(const Scene& scene, const RunOptions& options = {});
+/// What ended a run's step loop.
+enum class LoopEnd {
+  kEnd,        ///< the end time, or an instability
+  kCancelled,  ///< the cancel flag or the deadline
+  kTimeout,    ///< the scene's wall-time budget
+  kStopHook,   ///< RunOptions::stop_after_step
+};
+
+/// Simulates a validated scene to its end time. After each step, in this order: the progress
+/// callback, the cancel flag and the deadline (status cancelled, reason "cancelled"), the
+/// scene's wall-time budget (status timeout) and the stop hook (status cancelled, its reason);
+/// an instability in that step still makes the status unstable. `ended`, when given, says
+/// which of them ended the loop.
+RunResult run_scene(const Scene& scene, const RunOptions& options = {}, LoopEnd* ended = nullptr);
 
 /// The effects a scene would build and the ones it would skip, without running it.
 RunResult plan_scene(const Scene& scene, const RunOptions& options = {});
