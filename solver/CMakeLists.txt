@@ -53,6 +53,7 @@ add_library(shelter_solver
   run/effect_order.cpp
   run/effect_registry.cpp
   run/estimate.cpp
+  run/peak_filter.cpp
   run/pipeline.cpp
   run/scene_builder.cpp
   run/simulation.cpp

@@ -74,6 +74,7 @@ shelter_optimizer_test(optimizer_unit_tests unit
   unit/optimizer_study_test.cpp
   unit/trial_wire_test.cpp
   unit/optimize_loop_test.cpp
+  unit/running_max_test.cpp
   support/cli_store_support.cpp)
 
 # The reports' tests: Richardson/GCI, the accuracy-cost analysis, the seed study files.

@@ -1,8 +1,7 @@
 #include "execution/running_max.h"
 
+#include <algorithm>
 #include <cmath>
-
-#include "effects/body/body_output.h"
 
 namespace shelter {
 
@@ -29,33 +28,31 @@ RunningMax::RunningMax(const std::string& metric, const std::vector<std::string>
   if (metric == "support_max") columns_ = {column(names, "support_x"), column(names, "support_y")};
   for (int c : columns_)
     if (c < 0) columns_.clear();
-}
-
-/// Centred moving average of column c at row i over BodyOutput::kFilterS, as the final metric
-/// reads it; false while later samples may still fall inside the window.
-bool RunningMax::filtered(const std::vector<std::vector<double>>& rows, std::size_t i, int c,
-                          double& out) const {
-  const double half = 0.5 * BodyOutput::kFilterS, ti = rows[i][0];
-  if (!(rows.back()[0] > ti + half)) return false;
-  double sum = 0;
-  int n = 0;
-  for (std::size_t j = i + 1; j-- > 0 && rows[j][0] >= ti - half;) sum += rows[j][c], ++n;
-  for (std::size_t j = i + 1; j < rows.size() && rows[j][0] <= ti + half; ++j)
-    sum += rows[j][c], ++n;
-  out = sum / n;
-  return true;
+  filters_.assign(columns_.size(), peak_load_filter());
 }
 
 double RunningMax::update(const std::vector<std::vector<double>>& rows) {
+  return take(rows, false);
+}
+
+double RunningMax::finish(const std::vector<std::vector<double>>& rows) {
+  return take(rows, true);
+}
+
+double RunningMax::take(const std::vector<std::vector<double>>& rows, bool closed) {
   if (columns_.empty()) return value_;
-  for (; next_ < rows.size(); ++next_) {
-    double sq = 0, v = 0;
-    for (int c : columns_) {
-      if (!filtered(rows, next_, c, v)) return value_;
-      sq += v * v;
-    }
-    // fx_max keeps its sign (a single column); support_max is a magnitude.
-    value_ = std::max(value_, columns_.size() == 1 ? v : std::sqrt(sq));
+  for (; fed_ < rows.size(); ++fed_)
+    for (std::size_t k = 0; k < columns_.size(); ++k)
+      filters_[k].push(rows[fed_][0], rows[fed_][columns_[k]]);
+  if (closed)
+    for (auto& f : filters_) f.close();
+  // Every column shares the sample times, so their averages complete together.
+  const auto& first = filters_[0].averages();
+  for (; next_ < first.size(); ++next_) {
+    // fx_max keeps its sign (a single column); support_max is the magnitude BodyOutput reads.
+    const double v = columns_.size() == 1 ? first[next_]
+                                          : std::hypot(first[next_], filters_[1].averages()[next_]);
+    value_ = std::max(value_, v);
   }
   return value_;
 }

@@ -15,17 +15,34 @@ std::vector<double> series_column(const SimState& st, const std::string& name) {
   return out;
 }
 
+void MovingAverage::push(double t, double v) {
+  t_.push_back(t);
+  v_.push_back(v);
+  complete(false);
+}
+
+void MovingAverage::close() {
+  complete(true);
+}
+
+void MovingAverage::complete(bool closed) {
+  // The window of sample i runs from the first sample at or after t_i - width/2 to the last at
+  // or before t_i + width/2; its sum is kept running, so each sample is added and taken out
+  // once, in the same order however the series arrives.
+  for (std::size_t i = out_.size(); i < t_.size(); ++i) {
+    if (!closed && !(t_.back() > t_[i] + half_)) return;  // later samples may still fall inside
+    while (hi_ < v_.size() && t_[hi_] <= t_[i] + half_) sum_ += v_[hi_++];
+    while (t_[lo_] < t_[i] - half_) sum_ -= v_[lo_++];
+    out_.push_back(sum_ / static_cast<double>(hi_ - lo_));
+  }
+}
+
 std::vector<double> moving_average(const std::vector<double>& t, const std::vector<double>& v,
                                    double width) {
-  std::vector<double> out(v.size());
-  std::size_t lo = 0, hi = 0;
-  double sum = 0;
-  for (std::size_t i = 0; i < v.size(); ++i) {
-    while (hi < v.size() && t[hi] <= t[i] + 0.5 * width) sum += v[hi++];
-    while (t[lo] < t[i] - 0.5 * width) sum -= v[lo++];
-    out[i] = sum / static_cast<double>(hi - lo);
-  }
-  return out;
+  MovingAverage filter(width);
+  for (std::size_t i = 0; i < v.size(); ++i) filter.push(t[i], v[i]);
+  filter.close();
+  return filter.averages();
 }
 
 namespace {

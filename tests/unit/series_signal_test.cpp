@@ -1,5 +1,6 @@
-// The low-pass through which accelerations are read (issue 13): 3 dB down at its cut-off,
-// flat well below it, a stop band well above it, and no phase shift.
+// The filters through which peaks are read: the low-pass of the accelerations (3 dB down at its
+// cut-off, flat well below it, a stop band well above it, no phase shift) and the centred
+// moving average of the loads (the mean over its window, the same fed whole or while it grows).
 #include "core/series_signal.h"
 
 #include <gtest/gtest.h>
@@ -50,6 +51,51 @@ TEST(LowPass, KeepsThePhaseAndRefusesACutOffTheSamplingCannotCarry) {
   EXPECT_TRUE(low_pass_applies(t, 100.0));
   EXPECT_FALSE(low_pass_applies(t, 250.0));  // 0.4 x 500 Hz is the limit
   EXPECT_EQ(low_pass(t, v, 250.0), v);
+}
+
+/// Uneven samples of a rough signal: steps of 1 to 3 ms.
+void rough_series(std::vector<double>& t, std::vector<double>& v) {
+  double time = 0;
+  for (int i = 0; i < 400; ++i) {
+    t.push_back(time);
+    v.push_back(std::sin(37.0 * time) + 0.3 * std::cos(911.0 * time) + (i % 7 == 0 ? 2.0 : 0.0));
+    time += 0.001 * (1 + (i * 7919) % 3);
+  }
+}
+
+TEST(MovingAverage, IsTheMeanOverTheCentredWindow) {
+  std::vector<double> t, v;
+  rough_series(t, v);
+  const double width = 0.01;
+  const auto out = moving_average(t, v, width);
+  ASSERT_EQ(out.size(), v.size());
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t j = 0; j < t.size(); ++j)
+      if (t[j] >= t[i] - 0.5 * width && t[j] <= t[i] + 0.5 * width) sum += v[j], ++n;
+    EXPECT_NEAR(out[i], sum / n, 1e-12) << i;
+  }
+}
+
+TEST(MovingAverage, FedWhileTheSeriesGrowsGivesTheFinalAveragesBitForBit) {
+  std::vector<double> t, v;
+  rough_series(t, v);
+  const double width = 0.01;
+  const auto whole = moving_average(t, v, width);
+  MovingAverage growing(width);
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    growing.push(t[i], v[i]);
+    const auto& done = growing.averages();
+    // A sample's average is final once a later sample lies beyond its window, not before.
+    std::size_t complete = 0;
+    while (complete <= i && t[i] > t[complete] + 0.5 * width) ++complete;
+    ASSERT_EQ(done.size(), complete) << i;
+    for (std::size_t k = 0; k < done.size(); ++k) ASSERT_EQ(done[k], whole[k]) << i << " " << k;
+  }
+  growing.close();
+  ASSERT_EQ(growing.averages().size(), whole.size());
+  for (std::size_t k = 0; k < whole.size(); ++k) EXPECT_EQ(growing.averages()[k], whole[k]) << k;
 }
 
 }  // namespace
