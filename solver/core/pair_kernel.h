@@ -1,8 +1,8 @@
 #pragma once
-/// The single-precision WCSPH pair loop (issue 11): plain arrays in, accelerations and density
-/// rates out. Two builds of one formula (pair_math.h): a portable one and an AVX-512 one chosen
-/// at run time when the CPU has it. This header holds no Eigen or std templates so that the
-/// AVX-512 translation unit shares no inline code with the rest of the program.
+/// The single-precision WCSPH pair loop: plain arrays in, accelerations and density rates out.
+/// Two builds of one loop (pair_math.h, its pair terms from pair_formulas.h): a portable one and an
+/// AVX-512 one chosen at run time when the CPU has it. This header holds no Eigen or std templates
+/// so that the AVX-512 translation unit shares no inline code with the rest of the program.
 #include <cstdint>
 
 namespace shelter {

@@ -12,25 +12,7 @@ namespace shelter {
 namespace {
 
 /// A lane of one float.
-struct LaneScalar {
-  static constexpr int kWidth = 1;
-  using F = float;
-  using M = bool;
-  using I = std::uint32_t;
-  static F set(float a) { return a; }
-  static M tail(int) { return true; }
-  static I index(const std::uint32_t* p, M) { return *p; }
-  static F gather(const float* base, I j, M) { return base[j]; }
-  /// The packed fields of neighbour idx[0].
-  static void load_packed(const float* packed, const std::uint32_t* idx, F* out) {
-    const float* q = packed + kPackedFields * static_cast<std::size_t>(*idx);
-    for (int f = 0; f < kPackedFields; ++f) out[f] = q[f];
-  }
-  static F sqrt(F a) { return std::sqrt(a); }
-  static F rcp(F a) { return 1.f / a; }
-  static M less(F a, F b) { return a < b; }
-  static F select(M m, F a, F b) { return m ? a : b; }
-  static F zero_unless(M, F a) { return a; }
+struct LaneScalar : LaneOne<float> {
   static float sum(F a) { return a; }
   /// No search of its own: the scalar one serves.
   static bool search_rows(const PairConstants&, const int*, float, float, float, RowList&) {

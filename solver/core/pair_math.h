@@ -1,19 +1,16 @@
 #pragma once
-/// The pair formulas of the single-precision WCSPH loop, written once over a "lane" type: a
-/// plain float (portable build) or 16 floats of an AVX-512 register. Included only by the two
-/// pair_loop_*.cpp files; everything here has internal linkage, so each build keeps its own
-/// copy compiled for its own instruction set.
-///
-/// The physics is that of PressureWcsph (its class comment cites the equations): Monaghan's
-/// symmetric pressure term, continuity, Monaghan (1992) artificial viscosity, Lo & Shao (2002)
-/// laminar viscosity, Fourtakas et al. (2019) density diffusion, and the Adami et al. (2012)
-/// boundary particles. A fluid particle's candidates are scanned one row of cells at a time
-/// (distances only, the hits compacted into a small index buffer), then the hits are evaluated
-/// a full lane at a time. Each particle's sums are its own (a gather loop), in a fixed order,
-/// so 1 and N threads give identical results.
+/// The single-precision WCSPH loop, written once over a "lane" type: a plain float (portable
+/// build) or 16 floats of an AVX-512 register; the pair terms it evaluates for each hit are those
+/// of core/pair_formulas.h, shared with the double-precision loop. Included only by the two
+/// pair_loop_*.cpp files; everything here has internal linkage, so each build keeps its own copy
+/// compiled for its own instruction set. A fluid particle's candidates are scanned one row of
+/// cells at a time (distances only, the hits compacted into a small index buffer), then the hits
+/// are evaluated a full lane at a time. Each particle's sums are its own (a gather loop), in a
+/// fixed order, so 1 and N threads give identical results.
 #include <cmath>
 #include <cstdint>
 
+#include "core/pair_formulas.h"
 #include "core/pair_kernel.h"
 
 namespace shelter {
@@ -23,134 +20,6 @@ namespace {
 constexpr int kHitCapacity = 2048;
 /// Candidates scanned in one call (so that a scan always fits the buffer).
 constexpr std::uint32_t kScanChunk = 1024;
-
-/// Constants broadcast into lanes once per pass.
-template <class L>
-struct LaneConstants {
-  using F = typename L::F;
-  F zero, one, half_inv_h, grad_factor, eta2, alpha_ch2, rho0, two_rho0, hydro;
-  float r2max;
-  explicit LaneConstants(const PairConstants& c)
-      : zero(L::set(0.f)),
-        one(L::set(1.f)),
-        half_inv_h(L::set(0.5f * c.inv_h)),
-        grad_factor(L::set(c.grad_factor)),
-        eta2(L::set(c.eta2)),
-        alpha_ch2(L::set(c.alpha_ch2)),
-        rho0(L::set(c.rho0)),
-        two_rho0(L::set(2.f * c.rho0)),
-        hydro(L::set(c.hydro)),
-        r2max(c.radius * c.radius) {}
-};
-
-/// The particle whose sums are being taken, broadcast into lanes.
-template <class L>
-struct Self {
-  using F = typename L::F;
-  F x, y, z, vx, vy, vz, p, p_wall, rel, inv_rho;
-};
-
-/// Running sums of one particle against one kind of neighbour.
-template <class L>
-struct Sums {
-  using F = typename L::F;
-  F ax, ay, az, drho, vx, vy, vz, diff;
-  explicit Sums(F zero)
-      : ax(zero), ay(zero), az(zero), drho(zero), vx(zero), vy(zero), vz(zero), diff(zero) {}
-};
-
-/// Kernel gradient factor F(r) (grad_a W = F r_ab) of Wendland C2, zero outside the lanes in use.
-template <class L>
-inline typename L::F kernel_f(const LaneConstants<L>& c, typename L::F r2, typename L::M m) {
-  const typename L::F t = c.one - c.half_inv_h * L::sqrt(r2);
-  return L::zero_unless(m, c.grad_factor * t * t * t);
-}
-
-/// Fluid neighbours: pressure, continuity, and the optional viscosity and diffusion terms.
-template <class L, bool kDiff, bool kArt, bool kLam>
-inline void fluid_hits(const FluidPairView& f, const std::uint32_t* idx, int n, const Self<L>& me,
-                       const LaneConstants<L>& c, Sums<L>& s) {
-  using F = typename L::F;
-  for (int k = 0; k < n; k += L::kWidth) {
-    const auto m = L::tail(n - k);
-    F q[kPackedFields];  // the neighbours' packed fields, one lane each
-    L::load_packed(f.packed, idx + k, q);
-    const F rx = me.x - q[kPx], ry = me.y - q[kPy], rz = me.z - q[kPz];
-    const F r2 = rx * rx + ry * ry + rz * rz;
-    const F fr = kernel_f(c, r2, m);
-    const F vx = me.vx - q[kPvx], vy = me.vy - q[kPvy], vz = me.vz - q[kPvz];
-    const F vr = vx * rx + vy * ry + vz * rz;
-    const F relj = q[kPrel];
-    const F inv_rhoj = L::rcp(c.rho0 + relj);  // cheaper than a gather of 1/rho
-    s.drho = s.drho + fr * vr;
-    F sc = (me.p + q[kPp]) * me.inv_rho * inv_rhoj;
-    if constexpr (kArt || kLam || kDiff) {
-      const F inv_r2eta = L::rcp(r2 + c.eta2);
-      if constexpr (kArt || kLam) {
-        const F inv_sum_rho = L::rcp(c.two_rho0 + me.rel + relj);
-        if constexpr (kArt)
-          sc = sc -
-               L::select(L::less(vr, c.zero), c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho, c.zero);
-        if constexpr (kLam) {
-          const F w = fr * r2 * inv_r2eta * inv_sum_rho;
-          s.vx = s.vx + w * vx;
-          s.vy = s.vy + w * vy;
-          s.vz = s.vz + w * vz;
-        }
-      }
-      if constexpr (kDiff)
-        s.diff = s.diff + ((me.rel - relj) + c.hydro * rz) * fr * r2 * inv_r2eta * inv_rhoj;
-    }
-    const F fs = fr * sc;
-    s.ax = s.ax - fs * rx;
-    s.ay = s.ay - fs * ry;
-    s.az = s.az - fs * rz;
-  }
-}
-
-/// Boundary neighbours (Adami et al. 2012): pressure, continuity against the boundary's own
-/// velocity, and with no slip the viscous terms against the ghost velocity.
-template <class L, bool kNoSlip, bool kArt, bool kLam, bool kMoving>
-inline void boundary_hits(const BoundaryPairView& w, const std::uint32_t* idx, int n,
-                          const Self<L>& me, const LaneConstants<L>& c, Sums<L>& s) {
-  using F = typename L::F;
-  for (int k = 0; k < n; k += L::kWidth) {
-    const auto m = L::tail(n - k);
-    const auto j = L::index(idx + k, m);
-    const F rx = me.x - L::gather(w.x, j, m), ry = me.y - L::gather(w.y, j, m),
-            rz = me.z - L::gather(w.z, j, m);
-    const F r2 = rx * rx + ry * ry + rz * rz;
-    const F fr = kernel_f(c, r2, m);
-    if constexpr (kMoving) {
-      const F dvx = me.vx - L::gather(w.mx, j, m), dvy = me.vy - L::gather(w.my, j, m),
-              dvz = me.vz - L::gather(w.mz, j, m);
-      s.drho = s.drho + fr * (dvx * rx + dvy * ry + dvz * rz);
-    } else {
-      s.drho = s.drho + fr * (me.vx * rx + me.vy * ry + me.vz * rz);
-    }
-    F sc = (me.p_wall + L::gather(w.p, j, m)) * me.inv_rho * L::gather(w.inv_rho, j, m);
-    if constexpr (kNoSlip && (kArt || kLam)) {
-      const F vx = me.vx - L::gather(w.vx, j, m), vy = me.vy - L::gather(w.vy, j, m),
-              vz = me.vz - L::gather(w.vz, j, m);
-      const F vr = vx * rx + vy * ry + vz * rz;
-      const F inv_r2eta = L::rcp(r2 + c.eta2);
-      const F inv_sum_rho = L::rcp(c.two_rho0 + me.rel + L::gather(w.rel, j, m));
-      if constexpr (kArt)
-        sc =
-            sc - L::select(L::less(vr, c.zero), c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho, c.zero);
-      if constexpr (kLam) {
-        const F wv = fr * r2 * inv_r2eta * inv_sum_rho;
-        s.vx = s.vx + wv * vx;
-        s.vy = s.vy + wv * vy;
-        s.vz = s.vz + wv * vz;
-      }
-    }
-    const F fs = fr * sc;
-    s.ax = s.ax - fs * rx;
-    s.ay = s.ay - fs * ry;
-    s.az = s.az - fs * rz;
-  }
-}
 
 /// The rows a search visits, each a run of cells contiguous in x [c0, c1) with the periodic
 /// shift of its particles: at most (2 reach + 1)^2 rows, or (2 reach + 1)^3 single cells when

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/pair_formulas.h"
 #include "effects/state_fields.h"
 
 namespace shelter {
@@ -29,47 +30,85 @@ std::vector<StageAccess> PressureWcsph::access() const {
 
 namespace {
 
-/// Constants of one force pass.
-struct LoopConstants {
-  double h, radius, inv_h, grad_factor, eta2, alpha_ch2, visc4;
+/// A lane of one double: the pair terms of core/pair_formulas.h evaluated in double, one pair
+/// at a time.
+using LaneDouble = LaneOne<double>;
+
+using Constants = LaneConstants<LaneDouble>;
+
+/// One neighbour's packed fields in double, for fluid_hits.
+struct PackedPair {
+  const double* packed;  ///< kPackedFields values
 };
 
-/// F(r) of the Wendland kernel inside the support: grad_a W = F r_ab.
-inline double kernel_f(const LoopConstants& c, double r2) {
-  const double t = 1.0 - 0.5 * std::sqrt(r2) * c.inv_h;
-  return c.grad_factor * t * t * t;
+/// One boundary neighbour's fields in double, for boundary_hits (each array of one).
+struct BoundaryPair {
+  double x, y, z, p, rel, inv_rho, vx, vy, vz, mx, my, mz;
+};
+
+/// boundary_hits' view of a BoundaryPair.
+struct BoundaryPairArrays {
+  const double *x, *y, *z, *p, *rel, *inv_rho, *vx, *vy, *vz, *mx, *my, *mz;
+  explicit BoundaryPairArrays(const BoundaryPair& b)
+      : x(&b.x),
+        y(&b.y),
+        z(&b.z),
+        p(&b.p),
+        rel(&b.rel),
+        inv_rho(&b.inv_rho),
+        vx(&b.vx),
+        vy(&b.vy),
+        vz(&b.vz),
+        mx(&b.mx),
+        my(&b.my),
+        mz(&b.mz) {}
+};
+
+constexpr std::uint32_t kFirst = 0;  // the one pair of a PackedPair or BoundaryPair
+
+/// A fluid particle as the pair terms see it: at the origin of the separations, which the
+/// neighbours carry as -r (so that r = 0 - (-r) exactly).
+Self<LaneDouble> self_of(const Eigen::Vector3d& vi, double pi, double rel, double inv_rhoi) {
+  Self<LaneDouble> me{};
+  me.vx = vi.x();
+  me.vy = vi.y();
+  me.vz = vi.z();
+  me.p = pi;
+  // A boundary cannot pull on the water: tension in the fluid does not draw it into a wall.
+  me.p_wall = std::max(pi, 0.0);
+  me.rel = rel;
+  me.inv_rho = inv_rhoi;
+  return me;
 }
 
-/// Pressure (and, with no slip, viscous) terms of one fluid particle against one set of
-/// boundary particles (walls or the hull, Adami et al. 2012): adds to acc and drho.
+/// One fluid particle against one set of boundary particles (walls or the hull, Adami et al.
+/// 2012): adds their terms, without the boundary's particle mass, to s.
 template <bool kNoSlip, bool kArtificial, bool kLaminar, bool kMoving>
-inline void boundary_terms(const WallParticles& w, const CellGrid& grid, const std::vector<double>& inv_rho_w,
-                           const LoopConstants& c, const Eigen::Vector3d& xi, const Eigen::Vector3d& vi,
-                           double rhoi, double pi, double inv_rhoi, Eigen::Vector3d& acc, double& drho) {
-  // A boundary cannot pull on the water: tension in the fluid does not draw it into a wall.
-  const double pi_wall = std::max(pi, 0.0);
-  Eigen::Vector3d acc_w = Eigen::Vector3d::Zero(), visc_w = Eigen::Vector3d::Zero();
-  double drho_w = 0;
-  grid.for_each_near(xi, c.radius, w.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
-    const double fr = kernel_f(c, r2);
-    if constexpr (kMoving)
-      drho_w += fr * (vi - w.motion[j]).dot(r);
-    else
-      drho_w += fr * vi.dot(r);
-    double s = (pi_wall + w.p[j]) * inv_rhoi * inv_rho_w[j];
-    if constexpr (kNoSlip && (kArtificial || kLaminar)) {
-      const Eigen::Vector3d vij = vi - w.vel[j];
-      const double vr = vij.dot(r);
-      const double inv_r2eta = 1.0 / (r2 + c.eta2), inv_sum_rho = 1.0 / (rhoi + w.rho[j]);
-      if constexpr (kArtificial)
-        if (vr < 0) s -= c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho;
-      if constexpr (kLaminar) visc_w += (fr * r2 * inv_r2eta * inv_sum_rho) * vij;
+inline void boundary_terms(const WallParticles& w, const CellGrid& grid,
+                           const std::vector<double>& inv_rho_w, const Constants& c, double radius,
+                           double rho0, const Eigen::Vector3d& xi, const Self<LaneDouble>& me,
+                           Sums<LaneDouble>& s) {
+  grid.for_each_near(xi, radius, w.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double) {
+    BoundaryPair b{};
+    b.x = -r.x();
+    b.y = -r.y();
+    b.z = -r.z();
+    b.p = w.p[j];
+    b.rel = w.rho[j] - rho0;
+    b.inv_rho = inv_rho_w[j];
+    if constexpr (kNoSlip) {
+      b.vx = w.vel[j].x();
+      b.vy = w.vel[j].y();
+      b.vz = w.vel[j].z();
     }
-    acc_w -= (fr * s) * r;
+    if constexpr (kMoving) {
+      b.mx = w.motion[j].x();
+      b.my = w.motion[j].y();
+      b.mz = w.motion[j].z();
+    }
+    boundary_hits<LaneDouble, kNoSlip, kArtificial, kLaminar, kMoving>(BoundaryPairArrays(b),
+                                                                       &kFirst, 1, me, c, s);
   });
-  acc += w.mass * acc_w;
-  if constexpr (kNoSlip && kLaminar) acc += (w.mass * c.visc4) * visc_w;
-  drho += w.mass * drho_w;
 }
 
 /// The fluid pair loop with the optional terms chosen at compile time. Particle masses are
@@ -79,60 +118,44 @@ void pair_loop(SimState& st, const PairTerms& terms, const std::vector<double>& 
                const std::vector<double>& inv_rho_wall, const std::vector<double>& inv_rho_body) {
   FluidParticles& f = st.fluid;
   const KernelWendland& k = st.kernel;
-  LoopConstants c;
-  c.h = k.h();
-  c.radius = k.support();
-  c.inv_h = 1.0 / c.h;
-  c.grad_factor = k.gradient_over_r(0.0);  // F(r) = grad_factor (1 - q/2)^3
-  c.eta2 = 0.01 * c.h * c.h;
-  c.alpha_ch2 = 2.0 * terms.alpha * st.eos.c0() * c.h;  // 2: rho_ab = (rho_a + rho_b) / 2
-  c.visc4 = 4.0 * terms.nu;
+  const double h = k.h(), radius = k.support();
   const double c0 = st.eos.c0(), rho0 = st.eos.rho0();
+  const Constants c(h, k.gradient_over_r(0.0), terms.alpha, c0, rho0, -st.g.z());
+  const double visc4 = 4.0 * terms.nu;
   const double m = f.mass;
-  const double diff_coef = 2.0 * terms.delta * c.h * c0;
-  const double hydro = rho0 * (-st.g.z()) / (c0 * c0);  // d rho_H / dz, linearised
+  const double diff_coef = 2.0 * terms.delta * h * c0;
   const Eigen::Vector3d g = st.g;
   const long n = static_cast<long>(f.size());
 #pragma omp parallel for schedule(static) num_threads(st.threads)
   for (long i = 0; i < n; ++i) {
     const Eigen::Vector3d xi = f.pos[i], vi = f.vel[i];
-    const double rhoi = f.rho[i], pi = f.p[i], inv_rhoi = inv_rho[i];
-    Eigen::Vector3d acc = Eigen::Vector3d::Zero(), visc = Eigen::Vector3d::Zero();
-    double drho = 0, diff = 0;
-    st.fluid_grid.for_each_near(xi, c.radius, f.pos, [&](std::uint32_t j, const Eigen::Vector3d& r,
-                                                         double r2) {
-      if (j == static_cast<std::uint32_t>(i)) return;
-      const double fr = kernel_f(c, r2);  // grad_a W = fr * r
-      const Eigen::Vector3d vij = vi - f.vel[j];
-      const double vr = vij.dot(r);
-      const double inv_rhoj = inv_rho[j];
-      drho += fr * vr;
-      double s = (pi + f.p[j]) * inv_rhoi * inv_rhoj;
-      if constexpr (kArtificial || kLaminar || kDiffusion) {
-        const double inv_r2eta = 1.0 / (r2 + c.eta2);
-        if constexpr (kArtificial || kLaminar) {
-          const double inv_sum_rho = 1.0 / (rhoi + f.rho[j]);
-          // Monaghan (1992), Annu. Rev. Astron. Astrophys. 30, Eq. 4.1.
-          if constexpr (kArtificial)
-            if (vr < 0) s -= c.alpha_ch2 * vr * inv_r2eta * inv_sum_rho;
-          // Lo & Shao (2002), Appl. Ocean Res. 24, Eq. 8 (Morris et al. 1997 form).
-          if constexpr (kLaminar) visc += (fr * r2 * inv_r2eta * inv_sum_rho) * vij;
-        }
-        // Fourtakas et al. (2019), Comput. Fluids 190, Eq. 14: diffuse only the dynamic part
-        // of the density; the hydrostatic difference rho0 g (z_b - z_a) / c0^2 is linearised.
-        if constexpr (kDiffusion) diff += ((rhoi - f.rho[j]) + hydro * r.z()) * fr * r2 * inv_r2eta * inv_rhoj;
-      }
-      acc -= (fr * s) * r;
-    });
-    acc *= m;
-    drho *= m;
-    if constexpr (kLaminar) acc += (m * c.visc4) * visc;
-    if constexpr (kDiffusion) drho += diff_coef * m * diff;
-    boundary_terms<kNoSlip, kArtificial, kLaminar, false>(st.wall, st.wall_grid, inv_rho_wall, c, xi, vi, rhoi, pi,
-                                                   inv_rhoi, acc, drho);
-    if constexpr (kBody)  // the hull: free slip
-      boundary_terms<false, kArtificial, kLaminar, true>(st.body, st.body_grid, inv_rho_body, c, xi, vi, rhoi, pi,
-                                                   inv_rhoi, acc, drho);
+    const Self<LaneDouble> me = self_of(vi, f.p[i], f.rho[i] - rho0, inv_rho[i]);
+    Sums<LaneDouble> sf(0.0), sw(0.0), sb(0.0);
+    st.fluid_grid.for_each_near(
+        xi, radius, f.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double) {
+          if (j == static_cast<std::uint32_t>(i)) return;
+          const double q[kPackedFields] = {-r.x(),       -r.y(),         -r.z(),
+                                           f.p[j],       f.vel[j].x(),   f.vel[j].y(),
+                                           f.vel[j].z(), f.rho[j] - rho0};
+          fluid_hits<LaneDouble, kDiffusion, kArtificial, kLaminar>(PackedPair{q}, &kFirst, 1, me,
+                                                                    c, sf);
+        });
+    Eigen::Vector3d acc = m * Eigen::Vector3d(sf.ax, sf.ay, sf.az);
+    double drho = m * sf.drho;
+    if constexpr (kLaminar) acc += (m * visc4) * Eigen::Vector3d(sf.vx, sf.vy, sf.vz);
+    if constexpr (kDiffusion) drho += diff_coef * m * sf.diff;
+    boundary_terms<kNoSlip, kArtificial, kLaminar, false>(st.wall, st.wall_grid, inv_rho_wall, c,
+                                                          radius, rho0, xi, me, sw);
+    acc += st.wall.mass * Eigen::Vector3d(sw.ax, sw.ay, sw.az);
+    if constexpr (kNoSlip && kLaminar)
+      acc += (st.wall.mass * visc4) * Eigen::Vector3d(sw.vx, sw.vy, sw.vz);
+    drho += st.wall.mass * sw.drho;
+    if constexpr (kBody) {  // the hull: free slip
+      boundary_terms<false, kArtificial, kLaminar, true>(st.body, st.body_grid, inv_rho_body, c,
+                                                         radius, rho0, xi, me, sb);
+      acc += st.body.mass * Eigen::Vector3d(sb.ax, sb.ay, sb.az);
+      drho += st.body.mass * sb.drho;
+    }
     f.acc[i] = acc + g;
     f.drho[i] = drho;
   }

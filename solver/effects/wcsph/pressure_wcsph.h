@@ -1,24 +1,21 @@
 #pragma once
-/// Weakly compressible SPH (Monaghan 1994, J. Comput. Phys. 110, 399; Monaghan 2005, Rep.
-/// Prog. Phys. 68, Eqs. 2.13 and 4.1): Tait pressure, continuity
-/// d rho_a/dt = sum_b m_b v_ab . grad_a W_ab and momentum
-/// d v_a/dt = -sum_b m_b (p_a + p_b) / (rho_a rho_b) grad_a W_ab + g, over fluid and wall
-/// neighbours. The pair terms of density diffusion and viscosity are evaluated in the same
-/// pass over neighbours; which of them are compiled in is decided once, when the pipeline is
-/// built, so an absent term costs nothing.
-///
-/// Two arithmetics (`resolution.precision`): "double" evaluates the sums below in double over
-/// the Eigen state; "single" (issue 11) evaluates them in float over structure-of-arrays
-/// copies (core/float_passes.h), in the AVX-512 build of the loop when the CPU has it and the
-/// portable build otherwise. Integration, the hull force and the gauges stay in double. In
-/// single precision this effect's PreForce stage refreshes the fluid's float copy, which the
-/// Adami boundary effects after it read.
+/// Weakly compressible SPH: pressure from density, then one pass over each fluid particle's
+/// fluid, wall and hull neighbours that evaluates every pair term the pipeline built (the
+/// optional ones compiled in or out once, so an absent term costs nothing). The pair terms are
+/// those of core/pair_formulas.h, in the arithmetic `resolution.precision` names: "double" over
+/// the Eigen state, "single" over float structure-of-arrays copies (core/float_passes.h) in the
+/// AVX-512 build of the loop when the CPU has it and the portable build otherwise. Integration,
+/// the hull force and the gauges stay in double. In single precision this effect's PreForce
+/// stage refreshes the fluid's float copy, which the Adami boundary effects after it read.
 #include "core/float_passes.h"
 #include "effects/effect.h"
 
 namespace shelter {
 
-/// Pressure from density (PreForce), then the fluid pair loop (Force).
+/// Tait pressure from density (PreForce), then the fluid pair loop (Force): continuity
+/// d rho_a/dt = sum_b m_b v_ab . grad_a W_ab and momentum d v_a/dt = -sum_b m_b (p_a + p_b) /
+/// (rho_a rho_b) grad_a W_ab + g (Monaghan 1994, J. Comput. Phys. 110, 399; Monaghan 2005,
+/// Rep. Prog. Phys. 68, Eqs. 2.13 and 4.1), over fluid and boundary neighbours.
 class PressureWcsph : public Effect {
  public:
   /// precision: "single" or "double" (validated by the scene reader).
@@ -30,8 +27,8 @@ class PressureWcsph : public Effect {
 
   /// Signature of one compiled variant of the pair loop.
   using PairLoop = void (*)(SimState&, const PairTerms&, const std::vector<double>& inv_rho,
-                           const std::vector<double>& inv_rho_wall,
-                           const std::vector<double>& inv_rho_body);
+                            const std::vector<double>& inv_rho_wall,
+                            const std::vector<double>& inv_rho_body);
 
  private:
   bool single_ = false;
