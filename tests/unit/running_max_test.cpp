@@ -5,8 +5,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
+#include <utility>
+#include <vector>
 
+#include "core/series_signal.h"
+#include "effects/body/body_output.h"
 #include "execution/guarded_run.h"
 #include "run/simulation.h"
 #include "support/test_support.h"
@@ -14,49 +21,88 @@
 namespace shelter {
 namespace {
 
-/// The quick fixed rectangle, coarse and short: the bore reaches the hull at about 0.3 s.
+/// The quick fixed rectangle, coarse and short, turned 30 degrees so that its load has a y
+/// part too: the bore strikes the hull at about 0.43 s and its force peaks soon after.
 Scene quick_fixed_rectangle() {
-  return test::load_scene("paper_rect_fixed_quick", {"/resolution/dp=0.04", "/time/end=0.45"});
+  return test::load_scene("paper_rect_fixed_quick",
+                          {"/resolution/dp=0.04", "/time/end=0.47", "/shelter/heading_deg=30"});
+}
+
+/// One unpruned run of the quick rectangle, with RunningMax fed its series after every step.
+struct WatchedRun {
+  RunResult result;
+  std::optional<RunningMax> fx, support;
+  /// After each step: the rows sampled so far and the two bounds.
+  std::vector<std::pair<std::size_t, std::pair<double, double>>> bounds;
+};
+
+const WatchedRun& watched_run() {
+  static const WatchedRun run = [] {
+    WatchedRun w;
+    RunOptions options;
+    options.threads = 1;
+    options.stop_after_step = [&w](const SimState& st) -> std::optional<std::string> {
+      if (!w.fx) {
+        w.fx.emplace("fx_max", st.series_names);
+        w.support.emplace("support_max", st.series_names);
+      }
+      const double fx = w.fx->update(st.series), support = w.support->update(st.series);
+      w.bounds.push_back({st.series.size(), {fx, support}});
+      return std::nullopt;
+    };
+    w.result = run_scene(quick_fixed_rectangle(), options);
+    return w;
+  }();
+  return run;
 }
 
 TEST(RunningMax, AtTheEndOfAnUnprunedRunItsBoundIsTheFinalMetric) {
-  const Scene scene = quick_fixed_rectangle();
-  std::optional<RunningMax> fx, support;
-  double fx_running = -1e300, support_running = -1e300;
-  RunOptions options;
-  options.threads = 2;
-  options.stop_after_step = [&](const SimState& st) -> std::optional<std::string> {
-    if (!fx) fx.emplace("fx_max", st.series_names), support.emplace("support_max", st.series_names);
-    fx_running = fx->update(st.series);
-    support_running = support->update(st.series);
-    return std::nullopt;
-  };
-  const RunResult r = run_scene(scene, options);
-  ASSERT_EQ(r.status, RunStatus::Ok) << r.reason;
-  ASSERT_TRUE(fx && support);
-  const double fx_max = r.metrics.at("fx_max"), support_max = r.metrics.at("support_max");
+  WatchedRun w = watched_run();
+  ASSERT_EQ(w.result.status, RunStatus::Ok) << w.result.reason;
+  ASSERT_TRUE(w.fx && w.support);
+  const double fx_max = w.result.metrics.at("fx_max");
+  const double support_max = w.result.metrics.at("support_max");
   ASSERT_GT(fx_max, 1.0);  // the bore has struck the hull
-  EXPECT_LE(fx_running, fx_max);
-  EXPECT_LE(support_running, support_max);
-  EXPECT_EQ(fx->finish(r.series), fx_max);
-  EXPECT_EQ(support->finish(r.series), support_max);
+  EXPECT_EQ(w.fx->finish(w.result.series), fx_max);
+  EXPECT_EQ(w.support->finish(w.result.series), support_max);
+}
+
+TEST(RunningMax, WhileTheRunGoesItsBoundIsThePeakOfTheMetricsFilterOverTheCompleteWindows) {
+  const WatchedRun& w = watched_run();
+  const auto& names = w.result.series_names;
+  const auto t = test::series_column(names, w.result.series, "t");
+  const double width = BodyOutput::kFilterS;
+  const auto fx = moving_average(t, test::series_column(names, w.result.series, "fx"), width);
+  const auto sx =
+      moving_average(t, test::series_column(names, w.result.series, "support_x"), width);
+  const auto sy =
+      moving_average(t, test::series_column(names, w.result.series, "support_y"), width);
+  ASSERT_GT(w.bounds.size(), 100u);
+  for (const auto& [rows, bound] : w.bounds) {
+    // The samples whose window a later sample closes, and the metric's peak over them.
+    double fx_peak = -std::numeric_limits<double>::infinity(), support_peak = fx_peak;
+    for (std::size_t i = 0; i < rows && t[rows - 1] > t[i] + 0.5 * width; ++i) {
+      fx_peak = std::max(fx_peak, fx[i]);
+      support_peak = std::max(support_peak, std::hypot(sx[i], sy[i]));
+    }
+    ASSERT_EQ(bound.first, fx_peak) << rows << " rows";
+    ASSERT_EQ(bound.second, support_peak) << rows << " rows";
+  }
 }
 
 TEST(RunningMax, APrunedRunStopsOnceItsBoundPassesTheThresholdAndNotAbove) {
-  const Scene scene = quick_fixed_rectangle();
-  const GuardedRun full = run_guarded(scene, 2, nullptr, std::nullopt, std::nullopt);
-  ASSERT_EQ(full.result.status, RunStatus::Ok) << full.result.reason;
-  EXPECT_FALSE(full.pruned || full.cancelled);
-  const double fx_max = full.result.metrics.at("fx_max");
-  const GuardedRun pruned =
-      run_guarded(scene, 2, nullptr, std::nullopt, PruneRule{"fx_max", 0.5 * fx_max});
+  const RunResult& full = watched_run().result;
+  ASSERT_EQ(full.status, RunStatus::Ok) << full.reason;
+  const double fx_max = full.metrics.at("fx_max");
+  const GuardedRun pruned = run_guarded(quick_fixed_rectangle(), 1, nullptr, std::nullopt,
+                                        PruneRule{"fx_max", 0.5 * fx_max});
   EXPECT_TRUE(pruned.pruned);
   EXPECT_FALSE(pruned.cancelled);
   EXPECT_EQ(pruned.result.status, RunStatus::Cancelled);
   EXPECT_EQ(pruned.result.reason.rfind("pruned at t = ", 0), 0u) << pruned.result.reason;
   EXPECT_GT(pruned.bound, 0.5 * fx_max);
   EXPECT_LE(pruned.bound, fx_max);  // a value the finished run's metric reaches
-  EXPECT_LT(pruned.result.sim_time, full.result.sim_time);
+  EXPECT_LT(pruned.result.sim_time, full.sim_time);
 }
 
 }  // namespace
