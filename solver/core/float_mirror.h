@@ -1,6 +1,6 @@
 #pragma once
 /// Float structure-of-arrays copies of the particle fields that the single-precision loops
-/// read (issue 11). The state itself (integration, gauges, forces on the hull) stays in
+/// read. The state itself (integration, gauges, forces on the hull) stays in
 /// double; only the neighbour sums run in float. Positions are kept relative to the grid
 /// origin, density as rho - rho0 (a float keeps about seven digits of the difference rather
 /// than three of rho).

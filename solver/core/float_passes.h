@@ -1,5 +1,5 @@
 #pragma once
-/// The single-precision passes over the float copies of core/float_mirror.h (issue 11): the
+/// The single-precision passes over the float copies of core/float_mirror.h: the
 /// copies are refreshed from the double state, the neighbour sums run in float (pair_kernel.h),
 /// and their results go back into the double state.
 #include "core/pair_kernel.h"

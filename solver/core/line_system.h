@@ -1,25 +1,6 @@
 #pragma once
-/// Mooring lines as chains of spherical elements: the EDEM of the seed (§3.4, Eqs. 15-20,
-/// after Meguro & Hakuno 1989). Each element has a position, velocity, attitude quaternion and
-/// angular velocity and obeys M u'' + C u' + F = 0 and I phi'' + D phi' + M = 0 (Eqs. 15-16).
-///
-/// Neighbouring elements of a line are joined by a "void" spring-dashpot bond (Fig. 4):
-/// - axial: k_b = (bonds of the line) x the requested line stiffness, so the whole line has
-///   the requested axial stiffness; tension only (a rope goes slack, it does not push);
-/// - tangential and bending/twisting, as a parallel bond of the element radius r (Potyondy &
-///   Cundall 2004, Int. J. Rock Mech. Min. Sci. 41, 1329-1364, Eqs. 3-5): shear k_s =
-///   k_b / (2 (1 + nu)) (seed Eq. 18), bending k_b r^2 / 4, twisting k_s r^2 / 2, each kept
-///   incrementally from the relative motion. The first and last bond of a line are pinned
-///   joints (axial only), as a shackle at the anchor and the fairlead.
-/// A bond whose strain passes the breaking strain is released for good (the seed's collapsing
-/// condition). Touching elements that are not bonded neighbours, and elements touching the floor
-/// or the hull, interact through the compression-only "element" contact of core/edem_contact.h.
-/// Submerged elements get buoyancy and a Morison drag, 0.5 rho C_d pi r^2 |u - v| (u - v),
-/// from the fluid velocity set by the caller.
-///
-/// A sub-step is symplectic Euler: every force from the state at the start of the sub-step,
-/// then v += F dt / m, x += v dt, omega += M dt / I, q = exp(omega dt / 2) q. It is stable for
-/// dt < 2 / max_frequency(); the rigid-body integrator takes 0.2 / max_frequency().
+/// Mooring lines as chains of bonded spherical elements, integrated in sub-steps by symplectic
+/// Euler (derivation: docs/solver.md, "Derivations").
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -86,7 +67,10 @@ struct LineBond {
   double strain = 0;                  ///< (l - l0) / l0 of the last sub-step
 };
 
-/// Every line of a mooring, integrated together.
+/// Every line of a mooring, integrated together: the EDEM of the seed (Ardianti et al. 2017,
+/// §3.4, Eqs. 15-20, after Meguro & Hakuno 1989), void bonds of the parallel-bond stiffnesses
+/// of Potyondy & Cundall (2004, Int. J. Rock Mech. Min. Sci. 41, Eqs. 3-5), the element contact
+/// of core/edem_contact.h, buoyancy and a Morison drag. Stable for dt < 2 / max_frequency().
 class LineSystem {
  public:
   /// Element mass and inertia follow from the radius and density.

@@ -1,18 +1,15 @@
 #pragma once
-/// The WCSPH pair terms, written once over a "lane" type L: 16 floats of an AVX-512 register or
-/// one float (the two builds of the single-precision loop, core/pair_math.h), or one double
-/// (the double-precision loop of PressureWcsph). A lane type gives F (a value), M (the lanes in
-/// use), I (neighbour indices), kWidth, and set, tail, index, gather, load_packed, sqrt, rcp,
-/// less, select and zero_unless.
-///
-/// Per pair of a particle a and a neighbour b, with r = x_a - x_b, v = v_a - v_b and the Wendland
-/// C2 gradient grad_a W = F(r) r: continuity F v.r and momentum -F (p_a + p_b) / (rho_a rho_b) r
-/// (Monaghan 2005, Rep. Prog. Phys. 68, Eqs. 2.13 and 4.1); Monaghan (1992, Annu. Rev. Astron.
-/// Astrophys. 30, Eq. 4.1) artificial viscosity; Lo & Shao (2002, Appl. Ocean Res. 24, Eq. 8)
-/// laminar viscosity; Fourtakas et al. (2019, Comput. Fluids 190, Eq. 14) density diffusion of
-/// the dynamic density; the Adami et al. (2012, J. Comput. Phys. 231) boundary particles. Sums
-/// leave out the uniform masses, which the caller applies once per particle. Everything here has
-/// internal linkage, so each build keeps its own copy compiled for its own instruction set.
+/// The WCSPH pair terms, written once over a "lane" type L (F a value, M the lanes in use, I
+/// neighbour indices, and set, tail, index, gather, load_packed, sqrt, rcp, less, select,
+/// zero_unless): 16 floats of an AVX-512 register or one float in the two builds of the
+/// single-precision loop (core/pair_math.h), one double in the double-precision loop of
+/// PressureWcsph. Per pair, with r = x_a - x_b, v = v_a - v_b and grad_a W = F(r) r: continuity
+/// F v.r and momentum -F (p_a + p_b) / (rho_a rho_b) r (Monaghan 2005, Rep. Prog. Phys. 68, Eqs.
+/// 2.13 and 4.1), artificial viscosity (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, Eq.
+/// 4.1), laminar viscosity (Lo & Shao 2002, Appl. Ocean Res. 24, Eq. 8), density diffusion of
+/// the dynamic density (Fourtakas et al. 2019, Comput. Fluids 190, Eq. 14), and the boundary
+/// particles of Adami et al. (2012, J. Comput. Phys. 231). Sums leave out the uniform masses.
+/// Everything here has internal linkage, so each build keeps its own copy for its instruction set.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-/// Particle storage in structure-of-arrays form with named fields (STYLE 9).
+/// Particle storage in structure-of-arrays form with named fields.
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>

@@ -1,5 +1,6 @@
 #pragma once
-/// The base of every effect in the time-step pipeline (DESIGN §3.2, STYLE 1-5).
+/// The base of every effect in the time-step pipeline: the stages it runs in, the state it
+/// reads, writes and adds to, and the metrics it reports.
 #include <map>
 #include <string>
 #include <vector>
@@ -53,7 +54,7 @@ class Effect {
   virtual void run(Stage, SimState&) {}
   /// Called once after the last step (also when the run ends early).
   virtual void finish(SimState&) {}
-  /// Adds this effect's summary metrics (DESIGN §3.6), computed from the sampled series.
+  /// Adds this effect's summary metrics, computed from the sampled series.
   virtual void add_metrics(const SimState&, std::map<std::string, double>&) const {}
   /// For effects evaluated inside the fluid pair loop: adds their coefficients.
   virtual void add_pair_terms(PairTerms&) const {}

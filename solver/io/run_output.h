@@ -1,5 +1,5 @@
 #pragma once
-/// summary.json (schema 1) and series.csv of a run (DESIGN §3.6), written atomically.
+/// summary.json (schema 1) and series.csv of a run, written atomically.
 #include <nlohmann/json.hpp>
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The one list of every effect the solver has (STYLE 2): a plain table of
+/// The one list of every effect the solver has: a plain table of
 /// {name, needed(scene) with its reason, make(scene)}. No macros, no self-registration.
 #include <memory>
 #include <string>
@@ -18,9 +18,9 @@ struct Need {
 
 /// One row of the registry.
 struct EffectEntry {
-  const char* name;                                     ///< registry name
-  Need (*needed)(const RunContext&);                    ///< decides from the scene and options
-  std::unique_ptr<Effect> (*make)(const RunContext&);   ///< builds the effect
+  const char* name;                                    ///< registry name
+  Need (*needed)(const RunContext&);                   ///< decides from the scene and options
+  std::unique_ptr<Effect> (*make)(const RunContext&);  ///< builds the effect
 };
 
 /// Every effect; within a stage they run in this order where their declared access

@@ -1,5 +1,5 @@
 #pragma once
-/// The parametric hull as geometry (DESIGN §3.4): an inside test and a signed distance in the
+/// The parametric hull as geometry: an inside test and a signed distance in the
 /// body frame, and from them volume (capacity), centroid, frontal area, inertia and the
 /// boundary particles. Body frame: x along the length (bow at -L/2), y across, z up from the
 /// keel (z = 0 .. d).

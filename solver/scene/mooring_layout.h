@@ -1,5 +1,5 @@
 #pragma once
-/// Where the lines of a scene's mooring run (DESIGN §3.5, seed §4.2):
+/// Where the lines of a scene's mooring run (Ardianti et al. 2017, §4.2):
 /// - `corners4`: one line from each corner of the keel footprint, 45 degrees out in plan (the
 ///   seed's four-point mooring); lines 1-2 at the bow (-y, +y), 3-4 at the stern (-y, +y);
 /// - `corners4+sides2`: the same and two more from the middle of the long sides, square to

@@ -6,7 +6,7 @@ namespace shelter {
 
 BodyGroundContact::BodyGroundContact(const Scene& s) : mu_(s.shelter->friction) {
   // Every wall face holds the hull, the floor first; a hull pushed against a side wall went
-  // through it with a contact on the floor alone (issue 14, hard case 8).
+  // through it with a contact on the floor alone (docs/hard-cases.md, case 8).
   for (const Face& f : s.domain.walls) {
     const Plane p{f.axis, f.upper ? -1.0 : 1.0,
                   f.upper ? s.domain.box.max[f.axis] : s.domain.box.min[f.axis]};
@@ -21,7 +21,8 @@ BodyGroundContact::BodyGroundContact(const Scene& s) : mu_(s.shelter->friction) 
   const Eigen::Vector3d c = g.centroid();
   // A 7 x 3 grid over the keel, from the bow's toe to the stern's heel, and the same over the
   // deck: a hull that capsizes lands on its deck or on the edges of its sides, which a keel-only
-  // contact let fall through the floor (issue 14, hard case 3). Upright, only the keel touches.
+  // contact let fall through the floor (docs/hard-cases.md, case 3). Upright, only the keel
+  // touches.
   const double x0 = g.bow_x(0), x1 = g.stern_x(0);
   for (const double z : {0.0, h.height}) {
     const double a = g.bow_x(z), b = g.stern_x(z);

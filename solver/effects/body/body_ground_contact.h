@@ -10,7 +10,7 @@
 /// spring and dashpot ratios k_s = k_n / (2 (1 + nu)), c_s = c_n / sqrt(2 (1 + nu)) of the
 /// seed's Eqs. 18-20). The shelter rests on dry ground until the water lifts it. The contact's
 /// load on the ground is the shelter's support load when it is free; a moored shelter's support
-/// load is what its anchors carry (DESIGN §3.6), so there the keel contact is not counted.
+/// load is what its anchors carry, so there the keel contact is not counted.
 #include <vector>
 
 #include "effects/body/body_load.h"

@@ -1,6 +1,6 @@
 #pragma once
-/// The shelter's series (fx fy fz mx my mz support_x support_y) and metrics (DESIGN §3.6): peak and
-/// mean force over the impact window, their values normalised by rho g H2 A_front, the support
+/// The shelter's series (fx fy fz mx my mz support_x support_y) and metrics: peak and mean
+/// force over the impact window, their values normalised by rho g H2 A_front, the support
 /// load, the capacity, the incident bore (h2, u2) at the `toe` gauge where the seed measures H2
 /// (Ardianti et al. 2017, §4.1 and Fig. 11), the bore at the hull's edge (h2_local, u2_local at
 /// the `front` gauge) and the mean roll and pitch. Each sample of the loads is their mean over

@@ -1,21 +1,9 @@
 #pragma once
-/// The free shelter's 6-DOF motion (core/rigid_body.h) and its coupling with the fluid.
-/// Step order, once per fluid step:
-///  1. advance: with the fluid force and moment of the last force pass held fixed, integrate
-///     the body over the fluid step in solid sub-steps, asking every BodyLoad (ground contact,
-///     later mooring lines) for its force at each sub-step; the sub-step is 0.2 / omega of the
-///     stiffest load, so a stiffer spring gets smaller steps, never a fixed count;
-///  2. pre_force: move the body particles with the body (position, velocity, acceleration),
-///     re-sort them by cell; body_boundary_adami then sets their pressure with that acceleration;
-///  3. force: the fluid pass sees the moving hull; fluid_body_force sums the new load.
-/// Under the isph scheme the coupling is monolithic (effects/isph_body_rows.h): the advance is a
-/// predictor, the Poisson solve of step 3 takes the body's velocity correction as an unknown, and
-///  4. correct: the body's velocity and angular momentum take the change of the fluid load over
-///     the step, V += dt (F - F_held) / M and L += dt (T - T_held), with F, T the load that
-///     fluid_body_force (and keel_uplift) summed from the solved pressure, so the body ends the
-///     step at V^n + dt (F^(n+1) + F_other) / M: implicit in the fluid force.
-/// A body whose centre leaves the domain, or a non-finite state, ends the run unstable.
-/// Series ax, ay, az are the mean accelerations over each output interval; the metrics
+/// The free shelter's 6-DOF motion (core/rigid_body.h) and its coupling with the fluid, once per
+/// fluid step: advance in solid sub-steps under the held fluid load, move the body particles,
+/// and under isph correct the velocity with the solved load (step order: docs/solver.md,
+/// "Derivations"). A body whose centre leaves the domain, or a non-finite state, ends the run
+/// unstable. Series ax, ay, az are the mean accelerations over each output interval; the metrics
 /// `*_max_g` read them through a zero-phase low-pass at kAccelCutoffHz (SAE J211-1).
 #include <vector>
 
@@ -27,7 +15,8 @@
 
 namespace shelter {
 
-/// Newton-Euler integration of the shelter with solid sub-steps.
+/// Newton-Euler integration of the shelter with solid sub-steps of 0.2 / omega of the stiffest
+/// BodyLoad, the fluid force and moment of the last force pass held over the step.
 class RigidBody6dof : public Effect, public CoupledBody {
  public:
   /// Mass properties from the hull (uniform solid of the given mass).

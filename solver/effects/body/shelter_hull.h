@@ -1,6 +1,6 @@
 #pragma once
 /// Places the shelter's hull in the scene: its boundary particles (dp_body lattice filling the
-/// hull to the fluid kernel's support 2h below the surface, DESIGN §3.4), its pose, centre of
+/// hull to the fluid kernel's support 2h below the surface), its pose, centre of
 /// gravity and the removal of any fluid inside it or closer than half a spacing.
 #include "effects/effect.h"
 #include "scene/hull_geometry.h"

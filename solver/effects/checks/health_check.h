@@ -1,5 +1,5 @@
 #pragma once
-/// Per-step health checks of DESIGN §3.6: finite positions, densities inside a physical band
+/// Per-step health checks: finite positions, densities inside a physical band
 /// (a weakly compressible fluid stays within a few percent of rho0), and no growth of the
 /// fluid's mechanical energy beyond what it had at the start (gravity is the only source).
 #include "effects/effect.h"

@@ -2,8 +2,7 @@
 /// Cell-linked neighbour search with particles re-sorted by cell every step (counting sort;
 /// Green 2010, "Particle simulation using CUDA", §2; DualSPHysics' cell ordering), and removal
 /// of fluid that left the domain: through an open face it is counted as `left_domain`; a
-/// particle more than half a spacing past a wall face is a leak, which ends the run unstable
-/// (DESIGN §3.3a).
+/// particle more than half a spacing past a wall face is a leak, which ends the run unstable.
 #include "effects/effect.h"
 #include "scene/scene.h"
 

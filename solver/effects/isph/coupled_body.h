@@ -1,6 +1,6 @@
 #pragma once
 /// What the pressure Poisson solve of the isph scheme needs from a moving hull to take its
-/// velocity as an unknown (monolithic fluid-body coupling, effects/isph_body_rows.h): the mass
+/// velocity as an unknown (monolithic fluid-body coupling, effects/isph/isph_body_rows.h): the mass
 /// properties and the fluid load the body was advanced with. The rigid body publishes it, the
 /// Poisson solve finds it through Effect::connect (as the rigid body finds its BodyLoads).
 #include <Eigen/Core>

@@ -1,23 +1,6 @@
 #pragma once
 /// The moving hull's new velocity as six unknowns of the isph pressure Poisson equation: a
-/// monolithic fluid-body coupling, free of the added-mass instability of the explicit
-/// (staggered) coupling of a light body with an incompressible fluid (Causin, Gerbeau & Nobile
-/// 2005, Comput. Methods Appl. Mech. Engrg. 194, 4506, §4: the staggered scheme is unstable
-/// whatever the step once the added mass exceeds the body's). The unknowns are the corrections
-/// dV, dOmega to the velocity the rigid body reached under the fluid load it held over the step
-/// (F_held, T_held; gravity, contact and mooring already in it):
-///  - each hull particle's row (Adami et al. 2012, Eq. 27 as pressure_isph writes it) takes the
-///    wall velocity v_w = v_w,pred + dV + dOmega x arm, so its left-hand side gains
-///    rho0 / dt (s . dV + (arm x s) . dOmega), s = sum_f W_wf r_wf, r_wf = x_w - x_f;
-///  - six rows state Newton-Euler over the step, M dV / dt = F(p) + F_contact - F_held and
-///    I dOmega / dt = T(p) + T_contact - T_held, where F(p) = sum_b sum_f m_f m_b (p_f + p_b) /
-///    (rho_f rho_b) grad_f W_fb is the linear function of the pressures that fluid_body_force
-///    sums (the seed's Eq. 9; the clipping of negative pressures aside), T(p) its moment about
-///    the centre of gravity, and F_contact the wall_contact safeguard's momentum this step over dt.
-/// The six rows are scaled so that a pressure error dp on the hull weighs as much in them as in
-/// a hull particle's row (the diagonal preconditioner is blind to row scaling, the residual's
-/// norm is not). The rigid body applies the correction with the force fluid_body_force sums
-/// from the solved pressure (rigid_body_6dof, correct stage), so body and fluid see one load.
+/// monolithic fluid-body coupling (derivation of its rows: docs/solver.md, "Derivations").
 #include <Eigen/Core>
 #include <vector>
 
@@ -27,7 +10,12 @@
 
 namespace shelter {
 
-/// The body's rows and columns of the Poisson system for one step.
+/// The body's rows and columns of the Poisson system for one step: the corrections dV, dOmega
+/// of the body's velocity as unknowns, its hull rows Adami et al. (2012) Eq. 27 with the moving
+/// wall's velocity, six Newton-Euler rows over the step with the force of the seed's Eq. 9.
+/// Monolithic, since the staggered coupling of a light body with an incompressible fluid is
+/// unstable once the added mass exceeds the body's (Causin, Gerbeau & Nobile 2005, Comput.
+/// Methods Appl. Mech. Engrg. 194, 4506, §4).
 class IsphBodyRows {
  public:
   /// Unknowns the body adds: dV (3) then dOmega (3).

@@ -1,32 +1,7 @@
 #pragma once
-/// Incompressible SPH by projection, the seed's own scheme (Ardianti et al. 2017, §3.1,
-/// Eqs. 1-3; Cummins & Rudman 1999, J. Comput. Phys. 152, 584, the divergence-free form; the
-/// operators of Shao & Lo 2003, Adv. Water Resour. 26, 787, Eqs. 12-16). Each step, at the
-/// positions the integrator has just drifted to:
-///  1. predict without pressure: v* = v + dt (g + nu lap v) (Morris et al. 1997 viscosity);
-///  2. solve the pressure Poisson equation lap p / rho0 = div v* / dt (seed Eq. 3), with
-///     lap p_a = sum_b 2 V_b (p_a - p_b) r_ab . grad_a W_ab / (r_ab^2 + eta^2) and
-///     div v*_a = -sum_b V_b (v*_a - v*_b) . grad_a W_ab over the fluid; free-surface particles
-///     (core/free_surface.h) get a given pressure (Dirichlet): zero at the surface, which lies
-///     half a spacing beyond the outer particles' centres, so p_s = rho0 (dp/2) (a_s - g) . n
-///     with n the outward normal (-sum_b V_b grad_a W_ab normalised) and a_s the particle's
-///     last acceleration (rho0 g dp/2 in still water, 0 in free fall; our form of the
-///     hydrostatic relation Adami Eq. 27 uses, never below 0); the boundary particles (walls and
-///     hull, the same ones WCSPH uses) are unknowns of the Laplacian whose rows are Adami et
-///     al. (2012) Eq. 27 with the acceleration that stops the fluid at the wall,
-///     p_w sum_f W_wf - sum_f p_f W_wf = rho0 sum_f W_wf (v*_f - v_w) / dt . r_wf: the Neumann
-///     condition dp/dn = rho0 (v* - v_w) . n / dt of the projection (no flow through a wall at
-///     the end of the step), which is Adami's rho0 (g - a_w) . n for fluid at rest; the hull
-///     force (seed Eq. 9, fluid_body_force) is then computed as in WCSPH;
-///  3. the acceleration a = g + nu lap v - sum_b m_b (p_a + p_b) / rho0^2 grad_a W_ab, which the
-///     integrator applies (v = v* - dt grad p / rho0).
-/// The system is assembled in compressed rows and solved with BiCGSTAB and a diagonal
-/// preconditioner, warm-started from the last pressure; iterations and residual are sampled in
-/// the series (ppe_iterations, ppe_residual) and summarised in the numerics. The density stays
-/// rho0; there is no equation of state, no sound speed and no density diffusion. A solve that
-/// does not converge ends the run unstable with the residual it reached. A free or moored hull's
-/// new velocity joins the unknowns (six more, effects/isph_body_rows.h): the coupling is
-/// monolithic, as the added mass of a light hull in an incompressible fluid requires.
+/// The pressure of the incompressible scheme: one projection per step at the positions the
+/// integrator has just drifted to, solved as a sparse system (BiCGSTAB, diagonal
+/// preconditioner, warm-started). The derivation of its rows: docs/solver.md, "Derivations".
 #include <Eigen/Core>
 #include <vector>
 
@@ -38,7 +13,12 @@
 
 namespace shelter {
 
-/// The pressure Poisson solve and the pressure acceleration of the isph scheme.
+/// Incompressible SPH by projection (Ardianti et al. 2017, §3.1, Eqs. 1-3; Cummins & Rudman
+/// 1999, J. Comput. Phys. 152, 584; operators of Shao & Lo 2003, Adv. Water Resour. 26, 787,
+/// Eqs. 12-16): predicts v* = v + dt (g + nu lap v), solves lap p / rho0 = div v* / dt (seed
+/// Eq. 3) with a given pressure at the free surface and Adami et al. (2012) Eq. 27 rows at the
+/// boundary particles, and sets a = g + nu lap v - sum_b m_b (p_a + p_b) / rho0^2 grad_a W_ab.
+/// A free or moored hull's velocity joins the unknowns (isph_body_rows.h).
 class PressureIsph : public Effect {
  public:
   /// Reads CFL, viscosity flags and the wall condition from the scene.

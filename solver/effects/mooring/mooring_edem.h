@@ -1,9 +1,10 @@
 #pragma once
-/// The elastic mooring (DESIGN §3.5): the lines of core/line_system.h laid out by
-/// core/mooring_layout.h, advanced inside the rigid body's solid sub-steps (it is a BodyLoad,
-/// so its stiffest bond sets the sub-step, see rigid_body_6dof.h). Every sub-step the fairleads
-/// follow the hull, the lines are stepped and their fairlead forces (and any element pressing on
-/// the hull) act on the body; the anchor forces summed are the load the mooring puts on the ground
+/// The elastic mooring of the seed (Ardianti et al. 2017, §3.4): the lines of core/line_system.h
+/// laid out by scene/mooring_layout.h, advanced inside the rigid body's solid sub-steps (it is a
+/// BodyLoad, so its stiffest bond sets the sub-step, see rigid_body_6dof.h). Every sub-step the
+/// fairleads follow the hull, the lines are stepped and their fairlead forces (and any element
+/// pressing on the hull) act on the body; the anchor forces summed are the load the mooring puts on
+/// the ground
 /// (`support_x`, `support_y`). Series: `tension_i` at the fairlead and `anchor_tension_i` of each
 /// line (N, the mean over the fluid step's sub-steps). Metrics: `tension_max`, `tension_max_i`,
 /// `anchor_tension_max`, `lines_broken`. A non-finite bond force ends the run unstable.

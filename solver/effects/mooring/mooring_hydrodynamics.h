@@ -1,5 +1,5 @@
 #pragma once
-/// Buoyancy and drag on the mooring's elements from the water around them (DESIGN §3.5): after
+/// Buoyancy and drag on the mooring's elements from the water around them: after
 /// each fluid step it samples, at every element, the kernel-smoothed fluid fraction (the wetted
 /// fraction, clamped to [0, 1]) and the Shepard-normalised SPH velocity (core/sph_sampling.h);
 /// the lines then apply buoyancy rho V g and the Morison drag 0.5 rho C_d A |u - v| (u - v)

@@ -1,5 +1,5 @@
 #pragma once
-/// Records front_x, the leading edge of the fluid in +x ignoring isolated spray (DESIGN §3.1):
+/// Records front_x, the leading edge of the fluid in +x ignoring isolated spray:
 /// the largest x of a fluid particle with at least 4 fluid neighbours within 2h.
 #include "effects/effect.h"
 
