@@ -21,6 +21,7 @@ shelter_test(unit_tests unit
   unit/cell_grid_test.cpp
   unit/eos_dt_test.cpp
   unit/scene_test.cpp
+  unit/scene_fields_test.cpp
   unit/pipeline_test.cpp
   unit/effect_order_test.cpp
   unit/effect_order_made_up_test.cpp
@@ -73,6 +74,7 @@ shelter_optimizer_test(optimizer_unit_tests unit
   unit/optimizer_study_test.cpp
   unit/trial_wire_test.cpp
   unit/optimize_loop_test.cpp
+  unit/running_max_test.cpp
   support/cli_store_support.cpp)
 
 # The reports' tests: Richardson/GCI, the accuracy-cost analysis, the seed study files.
