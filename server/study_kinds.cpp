@@ -20,7 +20,7 @@ namespace {
 StudyPlan plan_sweep(const nlohmann::json& doc, const SceneLoader& load) {
   // No particle cap here: the server's cost cap (422) is the one gate on size.
   auto study = std::make_shared<ResolvedStudy>(
-      resolve_study(parse_study_spec(doc), load, SceneLimits{1e300}));
+      resolve_study(parse_study_spec(doc), load, SceneLimits::unlimited()));
   StudyPlan plan;
   plan.name = study->spec.name;
   plan.points = study->points;

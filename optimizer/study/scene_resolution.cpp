@@ -23,7 +23,7 @@ ResolvedScene resolve_scene(const nlohmann::json& base, const nlohmann::json& pa
 }
 
 Scene stored_scene(const nlohmann::json& resolved) {
-  return parse_scene(resolved, SceneLimits{1e300});
+  return parse_scene(resolved, SceneLimits::unlimited());
 }
 
 }  // namespace shelter
