@@ -1,5 +1,5 @@
 #pragma once
-/// Fuzzing the scene space (issue 14 part 4): a seeded generator of random valid scenes over
+/// Fuzzing the scene space: a seeded generator of random valid scenes over
 /// the whole space (dp, columns thrown or at rest, still water, obstacles, hull shape, support,
 /// mooring layout and stiffness over four decades, CFL up to its cap), a checker that runs one
 /// in a child process (a crash or a hang cannot take the fuzzer down with it), and a shrinker

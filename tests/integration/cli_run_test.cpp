@@ -19,7 +19,8 @@ struct Result {
 };
 
 Result shelter(const std::string& args) {
-  const std::string log = fs::temp_directory_path() / ("shelter_cli_" + std::to_string(::getpid()) + ".log");
+  const std::string log =
+      fs::temp_directory_path() / ("shelter_cli_" + std::to_string(::getpid()) + ".log");
   const std::string cmd = std::string(SHELTER_BINARY) + " " + args + " > " + log + " 2>&1";
   const int status = std::system(cmd.c_str());
   std::ifstream in(log);
@@ -30,7 +31,8 @@ Result shelter(const std::string& args) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("shelter_" + name + "_" + std::to_string(::getpid()));
+  const fs::path d =
+      fs::temp_directory_path() / ("shelter_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
 }
@@ -73,17 +75,20 @@ std::string read_text(const fs::path& f) {
 
 TEST(CliRun, AMooredRunWritesTensionsAndSnapshotsOfTheLines) {
   const fs::path out = fresh_dir("run_moored");
-  const Result r = shelter("run mooring_hanging_mass --out " + out.string() + " --set /time/end=0.1 --vtk-every 0.05");
+  const Result r = shelter("run mooring_hanging_mass --out " + out.string() +
+                           " --set /time/end=0.1 --vtk-every 0.05");
   ASSERT_EQ(r.code, 0) << r.output;
   const auto summary = nlohmann::json::parse(read_text(out / "summary.json"));
   EXPECT_EQ(summary["particles"]["mooring"], 20);
-  EXPECT_GT(summary["metrics"]["tension_max"].get<double>(), 1.0);  // the mass is falling onto its line
+  EXPECT_GT(summary["metrics"]["tension_max"].get<double>(),
+            1.0);  // the mass is falling onto its line
   std::ifstream series(out / "series.csv");
   std::string header;
   std::getline(series, header);
   EXPECT_NE(header.find(",tension_1,anchor_tension_1"), std::string::npos) << header;
   // Three snapshots (0, 0.05, 0.1 s) of the 20 line elements (in air the hull has no particles).
-  EXPECT_NE(read_text(out / "vtk" / "mooring_00002.vtp").find("NumberOfPoints=\"20\""), std::string::npos);
+  EXPECT_NE(read_text(out / "vtk" / "mooring_00002.vtp").find("NumberOfPoints=\"20\""),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(out / "vtk" / "body_00000.vtp"));
   EXPECT_NE(read_text(out / "mooring.pvd").find("mooring_00002.vtp"), std::string::npos);
   fs::remove_all(out);
@@ -91,7 +96,8 @@ TEST(CliRun, AMooredRunWritesTensionsAndSnapshotsOfTheLines) {
 
 TEST(CliRun, BadInputExitsTwoNamesTheFieldAndWritesNothing) {
   const fs::path out = fresh_dir("run_bad");
-  Result r = shelter("run dambreak_martin_moyce --out " + out.string() + " --set /resolution/cfl=0.9");
+  Result r =
+      shelter("run dambreak_martin_moyce --out " + out.string() + " --set /resolution/cfl=0.9");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("/resolution/cfl"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));

@@ -314,7 +314,8 @@ TEST(Server, TwoHundredConcurrentReadsWhileAStudyRunsAllSucceed) {
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
   const long long id = submit_study(
-      c, tiny_sweep_study("load", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.05));
+      c,
+      tiny_sweep_study("load", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03, 0.04}}}, 0.05));
   ASSERT_GT(id, 0);
   ASSERT_EQ(wait_for_status(c, id, "running", 30)["status"], "running");
   const std::vector<std::string> paths = {"/api/health", "/api/studies",

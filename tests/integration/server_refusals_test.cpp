@@ -127,7 +127,8 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
                 413);
 
   // 422: a trial whose estimated cost (particles x steps) is over the cap.
-  const json costly = tiny_sweep_study("costly", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 1.0);
+  const json costly =
+      tiny_sweep_study("costly", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 1.0);
   r = c.Post("/api/studies", auth, costly.dump(), "application/json");
   store.refused(r, 422, "/grid");
   EXPECT_EQ(body_json(r)["details"].size(), 2u) << r->body;
@@ -136,7 +137,8 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   store.refused(c.Post("/api/studies", auth, fine.dump(), "application/json"), 422, "/grid");
 
   // 429: one study running and one waiting fill a queue of one.
-  const json slow = tiny_sweep_study("slow", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03);
+  const json slow =
+      tiny_sweep_study("slow", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}, 0.03);
   r = c.Post("/api/studies", auth, slow.dump(), "application/json");
   ASSERT_EQ(r->status, 201) << r->body;
   const long long slow_id = body_json(r)["id"].get<long long>();
@@ -293,7 +295,8 @@ TEST(ServerRefusals, PredictedSecondsComeFromTheStoresRunsAndCapTrials) {
   EXPECT_NE(refused["error"].get<std::string>().find("s predicted"), std::string::npos) << r->body;
   EXPECT_EQ(store_fingerprint(db), before) << "a refused study wrote to the store";
 
-  const json shorter = tiny_sweep_study("shorter", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 0.15);
+  const json shorter =
+      tiny_sweep_study("shorter", {{"/fluid/artificial_viscosity", {0.01, 0.02}}}, 0.15);
   r = c.Post("/api/studies", shorter.dump(), "application/json");
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 201) << r->body;
@@ -321,21 +324,21 @@ TEST(ServerRefusals, TheCliAndTheApiPredictTheSameWallTimeForAStudy) {
   ServerProcess server(db, {"--workers", "1", "--threads-per-trial", "1"}, dir / "serve.log");
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();
-  const long long one = submit_study(c, tiny_sweep_study("one", {{"/fluid/artificial_viscosity", {0.01}}}));
+  const long long one =
+      submit_study(c, tiny_sweep_study("one", {{"/fluid/artificial_viscosity", {0.01}}}));
   ASSERT_GT(one, 0);
   ASSERT_EQ(wait_for_status(c, one, "complete", 60)["status"], "complete") << server.log();
 
   const json sweep =
       tiny_sweep_study("three", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}});
-  const json optimize = tiny_optimize_study("bow", {{"/shelter/hull/bow/length",
-                                                     {{"min", 0.0}, {"max", 0.45}}}});
+  const json optimize =
+      tiny_optimize_study("bow", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
   for (const json& study : {sweep, optimize}) {
     const fs::path file = dir / (study["name"].get<std::string>() + ".study.json");
     std::ofstream(file) << study.dump();
-    const std::string how = study["kind"] == "optimize" ? "optimize " + file.string() +
-                                                              " --jobs 1 --threads 1"
-                                                        : "sweep " + file.string() +
-                                                              " --jobs 1 --threads-per-job 1";
+    const std::string how = study["kind"] == "optimize"
+                                ? "optimize " + file.string() + " --jobs 1 --threads 1"
+                                : "sweep " + file.string() + " --jobs 1 --threads-per-job 1";
     const CliResult cli = run_shelter(how + " --db " + db.string() + " --estimate --json", dir);
     ASSERT_EQ(cli.code, 0) << cli.output;
     const json from_cli = json::parse(cli.output, nullptr, false);
@@ -346,7 +349,8 @@ TEST(ServerRefusals, TheCliAndTheApiPredictTheSameWallTimeForAStudy) {
     const json from_api = body_json(r)["estimate"];
     for (const char* key : {"predicted_study_s", "predicted_trial_s", "predicted_basis"})
       EXPECT_EQ(from_cli[key], from_api[key]) << study["name"] << " " << key << "\n"
-                                              << cli.output << "\n" << r->body;
+                                              << cli.output << "\n"
+                                              << r->body;
     EXPECT_GT(from_api["predicted_study_s"].get<double>(), 0) << r->body;
   }
   // The sweep's stored scene costs nothing: two trials to run, at the rate of the store's one

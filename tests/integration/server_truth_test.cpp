@@ -168,7 +168,8 @@ TEST(ServerTruth, BestIsWhatShelterOptimizePrintedAndASweepsBestTrialByItsFirstR
   // A sweep: the best trial by its first recorded metric (front_x_max), lowest by default.
   const auto posted = c.Post(
       "/api/studies",
-      tiny_sweep_study("best_sweep", {{"/fluid/artificial_viscosity", {0.01, 0.05, 0.2}}}, 0.02).dump(),
+      tiny_sweep_study("best_sweep", {{"/fluid/artificial_viscosity", {0.01, 0.05, 0.2}}}, 0.02)
+          .dump(),
       "application/json");
   ASSERT_TRUE(posted);
   ASSERT_EQ(posted->status, 201) << posted->body;
@@ -216,9 +217,10 @@ TEST(ServerTruth, TheSceneTheCostCapJudgedIsTheSceneThatRan) {
   const std::string judged = body_json(opt)["estimate"]["scene_hash"];
   EXPECT_EQ(judged.size(), 64u) << opt->body;
   // A sweep: the costliest of its points (the finest dp) is judged.
-  const auto sweep = c.Post(
-      "/api/studies", tiny_sweep_study("judged_sweep", {{"/resolution/dp", {0.005, 0.0045}}}).dump(),
-      "application/json");
+  const auto sweep =
+      c.Post("/api/studies",
+             tiny_sweep_study("judged_sweep", {{"/resolution/dp", {0.005, 0.0045}}}).dump(),
+             "application/json");
   ASSERT_TRUE(sweep);
   ASSERT_EQ(sweep->status, 201) << sweep->body;
   const long long sid = body_json(sweep)["id"].get<long long>();

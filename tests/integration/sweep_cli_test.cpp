@@ -56,7 +56,8 @@ std::string scalar(const fs::path& db, const std::string& sql) {
 
 /// Starts `shelter sweep STUDY --db DB --jobs 1` in the background, output to `log`.
 pid_t spawn_sweep(const fs::path& study, const fs::path& db, const fs::path& log) {
-  const std::string bin = SHELTER_BINARY, file = study.string(), dbs = db.string(), logs = log.string();
+  const std::string bin = SHELTER_BINARY, file = study.string(), dbs = db.string(),
+                    logs = log.string();
   std::vector<const char*> argv = {bin.c_str(), "sweep", file.c_str(),        "--db", dbs.c_str(),
                                    "--jobs",    "1",     "--threads-per-job", "1",    nullptr};
   posix_spawn_file_actions_t io;
@@ -64,7 +65,8 @@ pid_t spawn_sweep(const fs::path& study, const fs::path& db, const fs::path& log
   posix_spawn_file_actions_addopen(&io, 1, logs.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&io, 1, 2);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, bin.c_str(), &io, nullptr, const_cast<char**>(argv.data()), environ);
+  const int rc =
+      posix_spawn(&pid, bin.c_str(), &io, nullptr, const_cast<char**>(argv.data()), environ);
   posix_spawn_file_actions_destroy(&io);
   return rc == 0 ? pid : -1;
 }
@@ -83,7 +85,7 @@ TEST(Sweep, KilledMidSweepThenRerunCompletesEveryPointExactlyOnce) {
   const fs::path db = dir / "s.db";
   const fs::path study =
       write_study(dir, tiny_sweep_study("kill", {{"/fluid/artificial_viscosity",
-                                            {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
+                                                  {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
   const pid_t pid = spawn_sweep(study, db, dir / "killed.log");
   ASSERT_GT(pid, 0);
   wait_for_complete(db, "2");
@@ -112,9 +114,9 @@ TEST(Sweep, KilledMidSweepThenRerunCompletesEveryPointExactlyOnce) {
 TEST(Sweep, CtrlCStopsCleanlyAndTheSameCommandResumes) {
   const fs::path dir = work_dir("sigint");
   const fs::path db = dir / "s.db";
-  const fs::path study =
-      write_study(dir, tiny_sweep_study("sigint", {{"/fluid/artificial_viscosity",
-                                              {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
+  const fs::path study = write_study(
+      dir, tiny_sweep_study("sigint", {{"/fluid/artificial_viscosity",
+                                        {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
   const pid_t pid = spawn_sweep(study, db, dir / "interrupted.log");
   ASSERT_GT(pid, 0);
   wait_for_complete(db, "2");
@@ -141,8 +143,8 @@ TEST(Sweep, CtrlCStopsCleanlyAndTheSameCommandResumes) {
 TEST(Sweep, RerunningAFinishedSweepComputesNothing) {
   const fs::path dir = work_dir("rerun");
   const fs::path db = dir / "s.db";
-  const fs::path study =
-      write_study(dir, tiny_sweep_study("rerun", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}));
+  const fs::path study = write_study(
+      dir, tiny_sweep_study("rerun", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}));
   Result r = shelter("sweep " + study.string() + " --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("computed 3, cache hits 0"), std::string::npos) << r.output;
@@ -197,12 +199,13 @@ TEST(Sweep, MalformedStudiesAreRefusedByPathAndWriteNothing) {
   cases.push_back({unknown, "error: /colour: unknown key"});
   cases.push_back({tiny_sweep_study("bad", {{"/fluid/no_such_field", {1}}}),
                    "error: /grid/~1fluid~1no_such_field: does not name a field"});
-  cases.push_back({tiny_sweep_study("bad", json::object()), "error: /grid: must be a non-empty object"});
+  cases.push_back(
+      {tiny_sweep_study("bad", json::object()), "error: /grid: must be a non-empty object"});
   cases.push_back({tiny_sweep_study("bad", {{"/fluid/artificial_viscosity",
-                                       {{"from", 0.05}, {"to", 0.01}, {"steps", 3}}}}),
+                                             {{"from", 0.05}, {"to", 0.01}, {"steps", 3}}}}),
                    "error: /grid/~1fluid~1artificial_viscosity/to: must be greater than from"});
   cases.push_back({tiny_sweep_study("bad", {{"/fluid/artificial_viscosity", range},
-                                      {"/fluid/density_diffusion", range}}),
+                                            {"/fluid/density_diffusion", range}}),
                    "error: /grid: has 1000000 points"});
   cases.push_back({tiny_sweep_study("bad", {{"/resolution/cfl", {0.2, 5.0}}}),
                    "error: /grid/~1resolution~1cfl: point 1"});
@@ -224,9 +227,9 @@ TEST(Sweep, MalformedStudiesAreRefusedByPathAndWriteNothing) {
 TEST(Sweep, CsvExportHasOneRowPerTrialWithParametersAndMetrics) {
   const fs::path dir = work_dir("export");
   const fs::path db = dir / "s.db";
-  const fs::path study =
-      write_study(dir, tiny_sweep_study("export", {{"/fluid/artificial_viscosity",
-                                              {{"from", 0.01}, {"to", 0.03}, {"step", 0.01}}}}));
+  const fs::path study = write_study(
+      dir, tiny_sweep_study("export", {{"/fluid/artificial_viscosity",
+                                        {{"from", 0.01}, {"to", 0.03}, {"step", 0.01}}}}));
   ASSERT_EQ(shelter("sweep " + study.string() + " --db " + db.string(), dir).code, 0);
   Result r = shelter("studies export 1 --format csv --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;

@@ -1,4 +1,4 @@
-// Fuzzing the scene space in `make test` (issue 14 part 4): 20 random valid scenes of one fixed
+// Fuzzing the scene space in `make test`: 20 random valid scenes of one fixed
 // stream, each run in a child process, each must end ok or unstable with a reason, finite,
 // with its fluid accounted for and within its budget. `scripts/fuzz` runs more.
 #include <gtest/gtest.h>

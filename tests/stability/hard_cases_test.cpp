@@ -1,4 +1,4 @@
-// The hard cases of issue 14 (part 3): scenes that break naive solvers, each in
+// The hard cases: scenes that break naive solvers, each in
 // studies/hard_cases/, each with the outcome it must reach. Every run is stepped here so that the
 // health invariants are checked at every step from the outside, not only by the solver's own
 // health check: no fluid past a wall face or inside the hull, fluid mass accounted for
@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -478,7 +479,15 @@ TEST(HardCases, ALineThatBreaksMidRunLetsTheShelterDrift) {
   EXPECT_EQ(r.metrics.at("lines_broken"), 1.0);
   EXPECT_GT(t[at], 0.2);  // mid-run: after the bore arrived, not at the start
   EXPECT_LT(t[at], s.time.end - 0.2);
-  EXPECT_LT(tension.back(), 1e-9);    // broken for good: it carries nothing afterwards
+  // Broken for good: what the line carries afterwards is the weight and drag of the piece left
+  // on the hull, a few hundredths of a newton. Which bond breaks, and so how long that piece is,
+  // changes with the last bits of the arithmetic. Were the line still holding, the drift past the
+  // break would stretch it by far more than its breaking strain and load it past 8.9 N.
+  // A sample is the mean over its output interval; the one after `at` may still hold the break.
+  double after = 0;
+  for (std::size_t i = at + 2; i < t.size(); ++i) after = std::max(after, tension[i]);
+  std::printf("line break: at most %.4f N on the line after the break\n", after);
+  EXPECT_LT(after, 0.05 * breaking);
   EXPECT_GT(x.back() - x[at], 0.05);  // and the shelter drifted on
 }
 

@@ -85,7 +85,8 @@ void write_paper_store(const std::filesystem::path& db, const std::vector<std::s
       if (!c) throw std::logic_error(name + " #" + std::to_string(t.number) + " is no seed case");
       const auto o = outcomes(*c);
       if (!o) {
-        store.release(t.id, "paper-fixture", TrialState::Cancelled, "left unfinished by the fixture");
+        store.release(t.id, "paper-fixture", TrialState::Cancelled,
+                      "left unfinished by the fixture");
         continue;
       }
       TrialOutcome out;

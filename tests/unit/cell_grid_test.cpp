@@ -1,11 +1,11 @@
 // The cell grid finds exactly the neighbours that brute force finds.
+#include "core/cell_grid.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 #include <set>
-
-#include "core/cell_grid.h"
 
 namespace shelter {
 namespace {
@@ -22,15 +22,16 @@ Pairs grid_pairs(const GridGeometry& g, std::vector<Eigen::Vector3d> pos, double
   grid.bin_sorted(g, sorted);
   Pairs out;
   for (std::uint32_t i = 0; i < sorted.size(); ++i)
-    grid.for_each_near(sorted[i], radius, sorted, [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
-      EXPECT_NEAR(r.squaredNorm(), r2, 1e-15);
-      if (i != j) out.insert({order[i], order[j]});
-    });
+    grid.for_each_near(sorted[i], radius, sorted,
+                       [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
+                         EXPECT_NEAR(r.squaredNorm(), r2, 1e-15);
+                         if (i != j) out.insert({order[i], order[j]});
+                       });
   return out;
 }
 
-Pairs brute_pairs(const std::vector<Eigen::Vector3d>& pos, double radius, const Eigen::Vector3d& period,
-                  std::array<bool, 3> periodic) {
+Pairs brute_pairs(const std::vector<Eigen::Vector3d>& pos, double radius,
+                  const Eigen::Vector3d& period, std::array<bool, 3> periodic) {
   Pairs out;
   for (std::uint32_t i = 0; i < pos.size(); ++i)
     for (std::uint32_t j = 0; j < pos.size(); ++j) {
@@ -47,7 +48,8 @@ TEST(CellGrid, MatchesBruteForceIncludingCellFacesAndOutsiders) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-0.1, 1.1);  // some particles outside [0, 1]
   const double radius = 0.13;
-  const GridGeometry g = GridGeometry::covering({0, 0, 0}, {1, 1, 1}, radius, {false, false, false});
+  const GridGeometry g =
+      GridGeometry::covering({0, 0, 0}, {1, 1, 1}, radius, {false, false, false});
   std::vector<Eigen::Vector3d> pos;
   for (int i = 0; i < 1500; ++i) pos.emplace_back(u(rng), u(rng), u(rng));
   // Particles exactly on cell faces and corners.
@@ -80,7 +82,8 @@ TEST(CellGrid, PeriodicAxisWrapsNeighbours) {
 
 TEST(CellGrid, SortPutsParticlesInCellOrder) {
   const GridGeometry g = GridGeometry::covering({0, 0, 0}, {1, 1, 1}, 0.25, {false, false, false});
-  std::vector<Eigen::Vector3d> pos = {{0.9, 0.9, 0.9}, {0.1, 0.1, 0.1}, {0.6, 0.1, 0.1}, {0.1, 0.1, 0.12}};
+  std::vector<Eigen::Vector3d> pos = {
+      {0.9, 0.9, 0.9}, {0.1, 0.1, 0.1}, {0.6, 0.1, 0.1}, {0.1, 0.1, 0.12}};
   std::vector<std::uint32_t> order, cells, counts;
   CellGrid::sort_order(g, pos, order, cells, counts);
   ASSERT_EQ(order.size(), 4u);

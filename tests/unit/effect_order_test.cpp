@@ -113,7 +113,7 @@ TEST(EffectOrder, FixedShelterAndDamBreakStagesAreOrdered) {
   expect_ordered(dam);
 }
 
-// Issue 16: the second scheme builds its own pipeline from the same declarations: the Poisson
+// The second scheme builds its own pipeline from the same declarations: the Poisson
 // solve before the hull force that reads its pressure, the kick before the shift that reads the
 // new velocity, and none of WCSPH's equation-of-state, density-diffusion or Adami passes.
 TEST(EffectOrder, IsphPipelineIsOrderedAndHasNoWcsphPasses) {
@@ -133,7 +133,8 @@ TEST(EffectOrder, IsphPipelineIsOrderedAndHasNoWcsphPasses) {
     EXPECT_TRUE(skipped.count(wcsph)) << wcsph << " built under isph";
   bool laminar_in_isph = false;
   for (const auto& e : planned.effects_ran)
-    laminar_in_isph = laminar_in_isph || (e.name == "laminar_viscosity" && e.fused_into == "pressure_isph");
+    laminar_in_isph =
+        laminar_in_isph || (e.name == "laminar_viscosity" && e.fused_into == "pressure_isph");
   EXPECT_TRUE(laminar_in_isph);
   const Built dam(test::load_scene("dambreak_martin_moyce", {"/fluid/scheme=\"isph\""}));
   expect_ordered(dam);

@@ -1,4 +1,4 @@
-// The server's pool of HTTP workers without HTTP (issue 17): a sweep thread reserves a
+// The server's pool of HTTP workers without HTTP: a sweep thread reserves a
 // worker's poll, hands it a trial and waits; heartbeats and results count only with the
 // trial's own lease key; a silent worker's trial is taken back; a cancel ends the wait.
 #include "http_workers.h"

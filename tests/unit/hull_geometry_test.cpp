@@ -1,10 +1,10 @@
 // The parametric hull: closed forms for the box, fine integration for the shaped members,
 // signed distance, and boundary sampling without holes.
+#include "scene/hull_geometry.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "scene/hull_geometry.h"
 
 namespace shelter {
 namespace {
@@ -35,7 +35,8 @@ void integrate(const HullGeometry& g, int n, double mass, double& vol, Eigen::Ve
   for (int k = 0; k < n / 4; ++k)
     for (int j = 0; j < n / 4; ++j)
       for (int i = 0; i < n; ++i) {
-        const Eigen::Vector3d p(-0.5 * h.length + (i + 0.5) * dx, -0.5 * h.breadth + (j + 0.5) * dy, (k + 0.5) * dz);
+        const Eigen::Vector3d p(-0.5 * h.length + (i + 0.5) * dx, -0.5 * h.breadth + (j + 0.5) * dy,
+                                (k + 0.5) * dz);
         if (!g.inside(p)) continue;
         pts.push_back(p);
       }
@@ -67,7 +68,8 @@ TEST(HullGeometry, BoxMatchesClosedForms) {
 }
 
 TEST(HullGeometry, ShapedMembersMatchFineIntegration) {
-  for (const Hull& h : {shaped(0.2, 1.0, 0.2, 1.0), shaped(0.25, 2.0, 0.0, 1.0), shaped(0.3, 3.0, 0.1, 0.7)}) {
+  for (const Hull& h :
+       {shaped(0.2, 1.0, 0.2, 1.0), shaped(0.25, 2.0, 0.0, 1.0), shaped(0.3, 3.0, 0.1, 0.7)}) {
     const HullGeometry g(h);
     double vol;
     Eigen::Vector3d c;
@@ -86,15 +88,17 @@ TEST(HullGeometry, ShapedMembersMatchFineIntegration) {
 TEST(HullGeometry, TrapezoidAndStreamlineVolumesHaveKnownFractions) {
   // A straight 20% bow removes half its rectangle; an elliptic one removes 1 - pi/4 of it.
   const double L = 0.497, B = 0.14, d = 0.049;
-  EXPECT_NEAR(HullGeometry(shaped(0.2, 1.0, 0.0, 1.0)).volume(), B * d * (L - 0.5 * 0.2 * L), 1e-12);
-  EXPECT_NEAR(HullGeometry(shaped(0.2, 2.0, 0.0, 1.0)).volume(), B * d * (L - (1 - M_PI / 4) * 0.2 * L), 1e-9);
+  EXPECT_NEAR(HullGeometry(shaped(0.2, 1.0, 0.0, 1.0)).volume(), B * d * (L - 0.5 * 0.2 * L),
+              1e-12);
+  EXPECT_NEAR(HullGeometry(shaped(0.2, 2.0, 0.0, 1.0)).volume(),
+              B * d * (L - (1 - M_PI / 4) * 0.2 * L), 1e-9);
 }
 
 TEST(HullGeometry, SignedDistanceHasTheRightSignAndSize) {
   const HullGeometry g(shaped(0.2, 1.0, 0.0, 1.0));
-  EXPECT_NEAR(g.signed_distance({0, 0, 0.0245}), -0.0245, 1e-6);   // centre: half the height
-  EXPECT_NEAR(g.signed_distance({0, 0, 0.06}), 0.011, 1e-6);       // above the deck
-  EXPECT_NEAR(g.signed_distance({0, 0.1, 0.02}), 0.03, 1e-6);      // beside the hull
+  EXPECT_NEAR(g.signed_distance({0, 0, 0.0245}), -0.0245, 1e-6);       // centre: half the height
+  EXPECT_NEAR(g.signed_distance({0, 0, 0.06}), 0.011, 1e-6);           // above the deck
+  EXPECT_NEAR(g.signed_distance({0, 0.1, 0.02}), 0.03, 1e-6);          // beside the hull
   EXPECT_NEAR(g.signed_distance({0.3, 0, 0.02}), 0.3 - 0.2485, 1e-6);  // behind the stern
   // On the sloped bow face, the distance is measured along its normal.
   const double z = 0.0245, x = g.bow_x(z);
@@ -106,7 +110,8 @@ TEST(HullGeometry, SignedDistanceHasTheRightSignAndSize) {
 
 TEST(HullGeometry, BoundaryParticlesLeaveNoHoles) {
   const double dp = 0.005;
-  for (const Hull& h : {box(0.497, 0.14, 0.049), shaped(0.2, 1.0, 0.2, 1.0), shaped(0.25, 2.0, 0.0, 1.0)}) {
+  for (const Hull& h :
+       {box(0.497, 0.14, 0.049), shaped(0.2, 1.0, 0.2, 1.0), shaped(0.25, 2.0, 0.0, 1.0)}) {
     const HullGeometry g(h);
     const auto pts = g.boundary_points(dp, 3 * dp);
     ASSERT_GT(pts.size(), 100u);
@@ -120,10 +125,12 @@ TEST(HullGeometry, BoundaryParticlesLeaveNoHoles) {
       for (int k = 0; k <= 20; ++k) {
         const double z = h.height * k / 20.0;
         const double x = g.bow_x(z) + (g.stern_x(z) - g.bow_x(z)) * i / 60.0;
-        const double x_top = g.bow_x(h.height) + (g.stern_x(h.height) - g.bow_x(h.height)) * i / 60.0;
-        for (const Eigen::Vector3d& s : {Eigen::Vector3d(x, 0.5 * h.breadth, z), Eigen::Vector3d(x_top, 0.0, h.height),
-                                         Eigen::Vector3d(g.bow_x(z), 0.3 * h.breadth, z),
-                                         Eigen::Vector3d(g.stern_x(z), -0.2 * h.breadth, z)}) {
+        const double x_top =
+            g.bow_x(h.height) + (g.stern_x(h.height) - g.bow_x(h.height)) * i / 60.0;
+        for (const Eigen::Vector3d& s :
+             {Eigen::Vector3d(x, 0.5 * h.breadth, z), Eigen::Vector3d(x_top, 0.0, h.height),
+              Eigen::Vector3d(g.bow_x(z), 0.3 * h.breadth, z),
+              Eigen::Vector3d(g.stern_x(z), -0.2 * h.breadth, z)}) {
           double best = 1e9;
           for (const auto& p : pts) best = std::min(best, (p - s).norm());
           worst = std::max(worst, best);

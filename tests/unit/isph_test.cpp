@@ -1,4 +1,4 @@
-// Issue 16: the pieces of the incompressible scheme on small cases (fast enough for the
+// The pieces of the incompressible scheme on small cases (fast enough for the
 // sanitizer build): the parallel row assembly and BiCGSTAB against a known solution, the
 // free-surface flags of a block of water, and a few steps of a small tank.
 #include <gtest/gtest.h>
@@ -50,9 +50,10 @@ TEST(SparseRows, AssembledOnTwoThreadsSolvesThePoissonProblemExactly) {
 // spacing, the top layer is the free surface and the layers below it are not, and the solve
 // reports its iterations.
 TEST(Isph, SmallTankHasHydrostaticPressureAndOneSurfaceLayer) {
-  const Scene s = test::load_scene("hydrostatic", {"/fluid/scheme=\"isph\"", "/resolution/dp=0.01", "/time/end=0.05",
-                                                   "/time/output_every=0.01", "/domain/max/1=0.08",
-                                                   "/fluid/columns/0/max/1=0.08"});
+  const Scene s =
+      test::load_scene("hydrostatic", {"/fluid/scheme=\"isph\"", "/resolution/dp=0.01",
+                                       "/time/end=0.05", "/time/output_every=0.01",
+                                       "/domain/max/1=0.08", "/fluid/columns/0/max/1=0.08"});
   RunOptions opt;
   opt.threads = 2;
   Simulation sim(s, opt);

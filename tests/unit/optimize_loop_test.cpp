@@ -2,8 +2,6 @@
 // that stands in for the solver: known optima under a constraint (COBYLA, DIRECT-L, BOBYQA in
 // AUGLAG), design constraints checked before a "simulation", penalised failures, forced stop,
 // determinism for a seed; and optimisation specs refused by JSON path.
-#include "search/nlopt_search.h"
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -17,6 +15,7 @@
 
 #include "scene/scene_json.h"
 #include "search/design_score.h"
+#include "search/nlopt_search.h"
 #include "study/optimize_resolution.h"
 #include "study/optimize_spec.h"
 #include "support/cli_store_support.h"
@@ -26,9 +25,9 @@ namespace {
 
 using nlohmann::json;
 using shelter::Evaluation;
+using shelter::EvaluationRequest;
 using shelter::StudyState;
 using shelter::TrialState;
-using shelter::EvaluationRequest;
 
 /// Test double standing in for the solver: f = (x - 0.7)^2 + (y - 0.6)^2, g = x + y, and a
 /// design metric capacity_m3 = 2 - x known without "simulation". Designs with x > 1.8 come
@@ -288,7 +287,7 @@ TEST(OptimizeSpec, ConstraintsReadBothDirections) {
 
 namespace {
 
-// One resolution path (issue 12): the design the loop asks for first is initial_design(), and
+// One resolution path: the design the loop asks for first is initial_design(), and
 // the scene the server's cost cap judges (ResolvedOptimizeStudy::initial_scenes) is the one
 // design_scene() makes of it for the run, byte for byte (by hash), at both fidelities.
 TEST(OptimizeLoop, TheFirstDesignAskedForIsTheInitialDesignWhoseSceneTheCostCapJudges) {
@@ -322,7 +321,7 @@ TEST(OptimizeLoop, TheFirstDesignAskedForIsTheInitialDesignWhoseSceneTheCostCapJ
 
 namespace {
 
-// A study may constrain every motion the solver reports (issue 13): the list of metrics a study
+// A study may constrain every motion the solver reports: the list of metrics a study
 // may name once lacked sway, heave and the mean angles, so the occupant bounds could not be set.
 // A real run of a free shelter on dry ground reports them; each must be accepted by name.
 TEST(OptimizeSpec, EveryMotionMetricAFreeShelterReportsMayBeConstrained) {

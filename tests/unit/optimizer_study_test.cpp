@@ -125,7 +125,7 @@ TEST(StudySpec, RefusesAMillionPointsBeforeExpandingThem) {
   EXPECT_NE(ps.back().message.find("1000000 points"), std::string::npos) << ps.back().message;
 }
 
-// Variants (issue 14): named cases, each with its own base scene and overrides, times the grid.
+// Variants: named cases, each with its own base scene and overrides, times the grid.
 json variant_spec() {
   return {{"kind", "sweep"},
           {"name", "v"},
@@ -202,7 +202,7 @@ TEST(SeriesBlob, RoundTripsEveryBitAndRefusesAWrongSize) {
 
 }  // namespace
 
-// The study files shipped in studies/ (issue 5) resolve into valid scenes, point by point.
+// The study files shipped in studies/ resolve into valid scenes, point by point.
 namespace {
 
 shelter::ResolvedStudy resolve_shipped(const std::string& file) {

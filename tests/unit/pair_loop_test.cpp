@@ -1,4 +1,4 @@
-// The WCSPH pair loop itself (issue 11): every compiled build (double, single portable, single
+// The WCSPH pair loop itself: every compiled build (double, single portable, single
 // AVX-512 where the CPU has it) against a brute-force double evaluation of the same sums over
 // every pair, for every combination of optional terms, with and without a periodic axis; and
 // each build gives bit-identical results on 1 and 2 threads.

@@ -25,10 +25,17 @@ std::string skip_reason(const RunResult& r, const std::string& name) {
 
 TEST(Pipeline, DamBreakAssemblesExactlyTheFluidEffects) {
   const RunResult r = plan_scene(test::load_scene("dambreak_martin_moyce"));
-  const std::vector<std::string> want = {
-      "time_integration_verlet", "wall_contact", "neighbour_grid", "pressure_wcsph", "wall_boundary_adami",
-      "density_diffusion", "artificial_viscosity", "laminar_viscosity", "front_tracking", "probes",
-      "health_check"};
+  const std::vector<std::string> want = {"time_integration_verlet",
+                                         "wall_contact",
+                                         "neighbour_grid",
+                                         "pressure_wcsph",
+                                         "wall_boundary_adami",
+                                         "density_diffusion",
+                                         "artificial_viscosity",
+                                         "laminar_viscosity",
+                                         "front_tracking",
+                                         "probes",
+                                         "health_check"};
   EXPECT_EQ(ran(r), want);
   EXPECT_EQ(skip_reason(r, "outflow"), "no face is an outflow");
   EXPECT_EQ(skip_reason(r, "vtk_output"), "output.vtk_every is 0");
@@ -94,7 +101,8 @@ TEST(Simulation, TinyDamBreakStepsCleanly) {
   ASSERT_EQ(r.status, RunStatus::Ok) << r.reason;
   EXPECT_GT(r.steps, 10);
   EXPECT_EQ(r.particles.fluid_final, r.particles.fluid);
-  const std::vector<std::string> cols = {"t", "front_x", "residual", "p_bottom", "u_mid_u", "u_mid_v", "u_mid_w"};
+  const std::vector<std::string> cols = {"t",       "front_x", "residual", "p_bottom",
+                                         "u_mid_u", "u_mid_v", "u_mid_w"};
   EXPECT_EQ(r.series_names, cols);
   for (const auto& row : r.series) {
     ASSERT_EQ(row.size(), cols.size());
@@ -114,13 +122,15 @@ namespace {
 TEST(Pipeline, FixedShelterAssemblesHullEffectsAndNoMotion) {
   const RunResult r = plan_scene(test::load_scene("paper_rect_fixed_quick"));
   const auto names = ran(r);
-  for (const char* e : {"shelter_hull", "body_boundary_adami", "fluid_body_force", "body_output", "outflow"})
+  for (const char* e :
+       {"shelter_hull", "body_boundary_adami", "fluid_body_force", "body_output", "outflow"})
     EXPECT_NE(std::find(names.begin(), names.end(), e), names.end()) << e;
   EXPECT_EQ(skip_reason(r, "rigid_body_6dof"), "shelter support is fixed");
   EXPECT_EQ(skip_reason(r, "body_ground_contact"), "shelter support is fixed");
   // A free shelter in air runs only the body: no SPH at all.
   const RunResult air = plan_scene(test::load_scene("shelter_on_ground"));
-  const std::vector<std::string> body_only = {"rigid_body_6dof", "body_ground_contact", "body_output", "health_check"};
+  const std::vector<std::string> body_only = {"rigid_body_6dof", "body_ground_contact",
+                                              "body_output", "health_check"};
   EXPECT_EQ(ran(air), body_only);
   // The dam break has no shelter: its hull effects are skipped, saying why.
   const RunResult d = plan_scene(test::load_scene("dambreak_martin_moyce"));
@@ -135,15 +145,18 @@ TEST(Pipeline, FixedShelterAssemblesHullEffectsAndNoMotion) {
 TEST(Pipeline, AMooredSceneAssemblesTheMooringAndOnlyWhatItNeeds) {
   const RunResult wet = plan_scene(test::load_scene("paper_stream_moored4_quick"));
   const auto names = ran(wet);
-  for (const char* e : {"rigid_body_6dof", "body_ground_contact", "keel_uplift", "mooring_edem", "mooring_hydrodynamics"})
+  for (const char* e : {"rigid_body_6dof", "body_ground_contact", "keel_uplift", "mooring_edem",
+                        "mooring_hydrodynamics"})
     EXPECT_NE(std::find(names.begin(), names.end(), e), names.end()) << e;
   EXPECT_EQ(skip_reason(wet, "bond_breaking"), "mooring breaking_strain is not set");
-  EXPECT_EQ(plan_scene(test::load_scene("paper_stream_moored4_quick", {"/mooring/breaking_strain=0.5"}))
-                .effects_ran.size(),
-            wet.effects_ran.size() + 1);
+  EXPECT_EQ(
+      plan_scene(test::load_scene("paper_stream_moored4_quick", {"/mooring/breaking_strain=0.5"}))
+          .effects_ran.size(),
+      wet.effects_ran.size() + 1);
   // Lines in air: no SPH, no line hydrodynamics, no floor contact without a floor.
   const RunResult air = plan_scene(test::load_scene("mooring_hanging_mass"));
-  const std::vector<std::string> lines_only = {"rigid_body_6dof", "body_output", "mooring_edem", "health_check"};
+  const std::vector<std::string> lines_only = {"rigid_body_6dof", "body_output", "mooring_edem",
+                                               "health_check"};
   EXPECT_EQ(ran(air), lines_only);
   EXPECT_EQ(skip_reason(air, "mooring_hydrodynamics"), "scene has no fluid");
   EXPECT_EQ(air.particles.mooring, 20u);

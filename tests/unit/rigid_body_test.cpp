@@ -1,10 +1,10 @@
 // Newton-Euler with a quaternion: torque-free motion, passage through 90 degrees of pitch,
 // unit norm, free fall.
+#include "core/rigid_body.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "core/rigid_body.h"
 
 namespace shelter {
 namespace {
@@ -27,7 +27,8 @@ TEST(RigidBody, TorqueFreeTumbleConservesMomentumEnergyAndNorm) {
     b.step(1e-3, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
     tumble = std::max(tumble, std::abs((b.rotation().transpose() * b.angular_momentum).x()));
     worst_norm = std::max(worst_norm, std::abs(b.q.norm() - 1.0));
-    worst_energy = std::max(worst_energy, std::abs(0.5 * b.angular_momentum.dot(b.omega()) / e0 - 1.0));
+    worst_energy =
+        std::max(worst_energy, std::abs(0.5 * b.angular_momentum.dot(b.omega()) / e0 - 1.0));
   }
   EXPECT_LT((b.angular_momentum - l0).norm() / l0.norm(), 1e-6);
   EXPECT_LT(worst_norm, 1e-12);
@@ -49,7 +50,8 @@ TEST(RigidBody, PassesThroughNinetyDegreesOfPitchWithoutSingularity) {
     ASSERT_TRUE(std::isfinite(b.q.w() + b.q.vec().squaredNorm()));
   }
   EXPECT_GT(max_pitch, 89.9);
-  // After 1.5 s the body has turned 135 degrees about y: its x axis points at (-cos 45, 0, sin 45)...
+  // After 1.5 s the body has turned 135 degrees about y: its x axis points at (-cos 45, 0, sin
+  // 45)...
   const Eigen::Vector3d ex = b.rotation().col(0);
   EXPECT_NEAR(ex.x(), std::cos(1.5 * rate), 1e-6);
   EXPECT_NEAR(ex.z(), -std::sin(1.5 * rate), 1e-6);
@@ -59,7 +61,8 @@ TEST(RigidBody, PassesThroughNinetyDegreesOfPitchWithoutSingularity) {
 TEST(RigidBody, FreeFallFollowsGravity) {
   RigidBody b = asymmetric_body();
   const double dt = 1e-4, g = 9.81;
-  for (int i = 0; i < 10000; ++i) b.step(dt, Eigen::Vector3d(0, 0, -g * b.mass), Eigen::Vector3d::Zero());
+  for (int i = 0; i < 10000; ++i)
+    b.step(dt, Eigen::Vector3d(0, 0, -g * b.mass), Eigen::Vector3d::Zero());
   EXPECT_NEAR(b.v.z(), -g * 1.0, 1e-9);
   EXPECT_NEAR(b.x.z(), -0.5 * g * 1.0, 1e-3 * 0.5 * g);  // symplectic Euler: O(dt) in position
   EXPECT_NEAR(b.acceleration.z(), -g, 1e-12);

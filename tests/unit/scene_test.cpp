@@ -29,7 +29,8 @@ std::vector<InputProblem> problems_of(const json& doc, SceneLimits limits = {}) 
   return {};
 }
 
-bool has_problem(const std::vector<InputProblem>& ps, const std::string& path, const std::string& words) {
+bool has_problem(const std::vector<InputProblem>& ps, const std::string& path,
+                 const std::string& words) {
   for (const auto& p : ps)
     if (p.path == path && p.message.find(words) != std::string::npos) return true;
   return false;
@@ -163,7 +164,7 @@ TEST(Scene, RefusesIsphInSinglePrecisionAndUnknownSchemes) {
   EXPECT_TRUE(has_problem(problems_of(b), "/fluid/shifting", "must be true or false"));
 }
 
-// Issue 16: with the hull's velocity an unknown of the Poisson solve, isph takes every support.
+// With the hull's velocity an unknown of the Poisson solve, isph takes every support.
 TEST(Scene, IsphTakesFreeAndMooredShelters) {
   for (const char* support : {"free", "moored"}) {
     json m = minimal_scene();
@@ -218,7 +219,8 @@ namespace {
 
 nlohmann::json with_shelter() {
   nlohmann::json d = minimal_scene();
-  d["shelter"] = nlohmann::json::parse(R"({ "hull": { "length": 0.1, "breadth": 0.04, "height": 0.02,
+  d["shelter"] =
+      nlohmann::json::parse(R"({ "hull": { "length": 0.1, "breadth": 0.04, "height": 0.02,
       "bow": { "length": 0.2, "exponent": 2 } }, "position": [0.25, 0.05], "mass": 0.1 })");
   return d;
 }
@@ -259,7 +261,8 @@ TEST(SceneShelter, RejectsBadHullsAndPlacements) {
 nlohmann::json moored() {
   nlohmann::json d = with_shelter();
   d["shelter"]["support"] = "moored";
-  d["mooring"] = {{"layout", "corners4"}, {"line_length", 0.04}, {"stiffness", 298}, {"elements_per_line", 8}};
+  d["mooring"] = {
+      {"layout", "corners4"}, {"line_length", 0.04}, {"stiffness", 298}, {"elements_per_line", 8}};
   return d;
 }
 
@@ -285,7 +288,8 @@ TEST(SceneMooring, ParsesTheLayoutAndRoundTrips) {
 TEST(SceneMooring, RejectsBadMooringsByPath) {
   nlohmann::json d = moored();
   d.erase("mooring");
-  EXPECT_TRUE(has_problem(problems_of(d), "/mooring", "required when /shelter/support is \"moored\""));
+  EXPECT_TRUE(
+      has_problem(problems_of(d), "/mooring", "required when /shelter/support is \"moored\""));
   d = minimal_scene();
   d["mooring"] = moored()["mooring"];
   EXPECT_TRUE(has_problem(problems_of(d), "/mooring", "needs a shelter"));
@@ -315,7 +319,8 @@ TEST(SceneMooring, RejectsBadMooringsByPath) {
   EXPECT_TRUE(has_problem(problems_of(d), "/mooring/lines", "only with"));
   d = moored();
   d["mooring"]["layout"] = "explicit";
-  d["mooring"]["lines"] = {{{"fairlead", {0, 0, 0.02}}, {"anchor", {0.1, 0.05, 5.0}}}, {{"anchor", {0.1, 0.05, 0}}}};
+  d["mooring"]["lines"] = {{{"fairlead", {0, 0, 0.02}}, {"anchor", {0.1, 0.05, 5.0}}},
+                           {{"anchor", {0.1, 0.05, 0}}}};
   const auto ps = problems_of(d);
   EXPECT_TRUE(has_problem(ps, "/mooring/lines/1/fairlead", "is required"));
   d["mooring"]["lines"].erase(1);

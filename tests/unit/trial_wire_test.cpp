@@ -1,4 +1,4 @@
-// The wire form shared by MPI ranks and HTTP workers (issue 17): a trial and an outcome come
+// The wire form shared by MPI ranks and HTTP workers: a trial and an outcome come
 // back as they went, NaN as null; a malformed outcome is refused naming its field.
 #include "execution/trial_wire.h"
 

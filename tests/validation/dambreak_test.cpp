@@ -31,14 +31,17 @@ struct DamBreakErrors {
 
 /// Runs the scene at spacing dp (a slab 8 dp thick) with the given fluid scheme and extra
 /// overrides, and compares with the reference files.
-DamBreakErrors run_and_compare(double dp, const std::string& csv_out, const std::string& scheme = "wcsph",
+DamBreakErrors run_and_compare(double dp, const std::string& csv_out,
+                               const std::string& scheme = "wcsph",
                                const std::vector<std::string>& extra = {}) {
   char thick[32];
   std::snprintf(thick, sizeof(thick), "%.6g", 8 * dp);
-  std::vector<std::string> overrides = {
-      "/resolution/dp=" + std::to_string(dp), std::string("/domain/max/1=") + thick,
-      std::string("/fluid/columns/0/max/1=") + thick, std::string("/probes/0/at/1=") + std::to_string(4 * dp),
-      std::string("/probes/1/at/1=") + std::to_string(4 * dp), "/fluid/scheme=\"" + scheme + "\""};
+  std::vector<std::string> overrides = {"/resolution/dp=" + std::to_string(dp),
+                                        std::string("/domain/max/1=") + thick,
+                                        std::string("/fluid/columns/0/max/1=") + thick,
+                                        std::string("/probes/0/at/1=") + std::to_string(4 * dp),
+                                        std::string("/probes/1/at/1=") + std::to_string(4 * dp),
+                                        "/fluid/scheme=\"" + scheme + "\""};
   overrides.insert(overrides.end(), extra.begin(), extra.end());
   const Scene s = test::load_scene("dambreak_martin_moyce", overrides);
   RunOptions opt;
@@ -87,8 +90,8 @@ DamBreakErrors run_and_compare(double dp, const std::string& csv_out, const std:
       "martin_moyce %s dp = %.4f m (a/dp = %.1f): front RMS error %.2f%% (worst lag %.2f%%, "
       "worst lead over Ritter %.2f%%), residual max error %.2f%%, %zu particles, %ld steps, "
       "%.1f s wall\n",
-      scheme.c_str(), dp, kA / dp, 100 * e.front_rms, 100 * e.below_experiment, 100 * e.above_ritter,
-      100 * e.residual_max, e.particles, e.steps, e.wall_s);
+      scheme.c_str(), dp, kA / dp, 100 * e.front_rms, 100 * e.below_experiment,
+      100 * e.above_ritter, 100 * e.residual_max, e.particles, e.steps, e.wall_s);
   return e;
 }
 
@@ -114,18 +117,21 @@ TEST(MartinMoyce, FrontBetweenExperimentAndRitterResidualConverges) {
   EXPECT_LT(medium.residual_max, coarse.residual_max);
 }
 
-// Issue 16: the seed's incompressible scheme on the same case with the same tolerances, at the
+// The seed's incompressible scheme on the same case with the same tolerances, at the
 // two finer resolutions. Its residual column does not improve from a/dp = 16 to 23 (2.2% and
 // 5.2%, both within the 10% tolerance; docs/validation.md), so that WCSPH convergence check is
 // not made here: both resolutions must meet the tolerance instead.
 TEST(MartinMoyce, IsphFrontBetweenExperimentAndRitterResidualWithinTenPercent) {
   const std::string dir = std::string(SHELTER_BINARY_DIR) + "/validation";
-  const DamBreakErrors medium = run_and_compare(0.0035, dir + "/martin_moyce_isph_dp0.0035.csv", "isph");
-  const DamBreakErrors fine = run_and_compare(0.0025, dir + "/martin_moyce_isph_dp0.0025.csv", "isph");
+  const DamBreakErrors medium =
+      run_and_compare(0.0035, dir + "/martin_moyce_isph_dp0.0035.csv", "isph");
+  const DamBreakErrors fine =
+      run_and_compare(0.0025, dir + "/martin_moyce_isph_dp0.0025.csv", "isph");
   EXPECT_LE(fine.below_experiment, 0.05) << "front behind the experiment";
   EXPECT_LE(fine.front_rms, 0.15) << "front far ahead of the experiment";
   for (const DamBreakErrors* e : {&medium, &fine}) {
-    EXPECT_LE(e->above_ritter, 0.0) << "dp = " << e->dp << ": front faster than shallow-water theory";
+    EXPECT_LE(e->above_ritter, 0.0)
+        << "dp = " << e->dp << ": front faster than shallow-water theory";
     EXPECT_LE(e->residual_max, 0.10) << "dp = " << e->dp;
   }
 }

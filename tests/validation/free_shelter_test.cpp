@@ -1,5 +1,5 @@
-// The free shelter: at rest on dry ground, dropped onto it, and floating (validation 2 of
-// issue 3: a box of density 500 kg/m^3 settles to the Archimedes draft and its heave decays).
+// The free shelter: at rest on dry ground, dropped onto it, and floating (validation 2: a box of
+// density 500 kg/m^3 settles to the Archimedes draft and its heave decays).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,7 +57,7 @@ TEST(FreeShelter, DroppedFromOneCentimetreSettles) {
   EXPECT_GT(drop.metrics.at("az_max_g"), 0.9);  // it fell (1 g) and was stopped by the ground
 }
 
-// Issue 13: the landing a motion sensor reads (through the 10 Hz low-pass) is set by the
+// The landing a motion sensor reads (through the 10 Hz low-pass) is set by the
 // momentum the ground takes, not by the contact law: halving or doubling the pad's stiffness
 // moves the peak deceleration of a hull dropped 1 cm by under 10%. The raw peak, set by the
 // contact's frequency, moves by about sqrt(2) and is printed for contrast.
@@ -156,7 +156,7 @@ TEST(FreeShelter, FloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
   EXPECT_LT(b.swing_last, 0.9 * b.swing_first);
 }
 
-// Issue 16: under isph the box's velocity is an unknown of the Poisson solve (monolithic
+// Under isph the box's velocity is an unknown of the Poisson solve (monolithic
 // coupling); the explicit coupling it replaced ended unstable at step 12. The box settles at
 // the Archimedes draft within WCSPH's 5%, measured from the keel's position against the level
 // that volume conservation leaves: the isph level gauge reads the surface 0.3 mm (0.04 dp)

@@ -1,4 +1,4 @@
-// The EDEM line elements on their own (issue 4, validations 2-4): Hertz impact of two elements,
+// The EDEM line elements on their own (validations 2-4): Hertz impact of two elements,
 // restitution against the damping ratio, bond breaking at its threshold, a broken line coming
 // to rest on the ground, and the energy of an undamped swinging line. Reference formulas: Hertz
 // contact after Johnson (1985), Contact Mechanics, Ch. 4 (closed form, no data file).

@@ -1,4 +1,4 @@
-// The moored shelter (issue 4, validations 1, 3, 5, 6 and 7), run through scenes as a user runs
+// The moored shelter (validations 1, 3, 5, 6 and 7), run through scenes as a user runs
 // them: a mass hanging from a line, the shelter pulled sideways on four and six lines, a line
 // 100 times stiffer, a line that breaks, and the moored shelter in the bore against the fixed one.
 #include <gtest/gtest.h>
@@ -168,7 +168,7 @@ TEST(Mooring, TheMooredShelterLiftsOffDriftsAndCarriesLessToTheGroundThanTheFixe
   EXPECT_LT(moored.metrics.at("support_max"), fixed.metrics.at("support_max"));
 }
 
-// Issue 16: the moored quick rectangle under isph, its velocity an unknown of the Poisson solve.
+// The moored quick rectangle under isph, its velocity an unknown of the Poisson solve.
 // With the explicit coupling it pitched to 33 degrees; so did the monolithic one until the keel
 // uplift stopped sampling the floor's Neumann pressure (keel_uplift.h), the cause of both. Against
 // WCSPH at the same resolution (figures of Mooring.TheMooredShelterLiftsOff... at this commit:

@@ -1,4 +1,4 @@
-// Single precision against double (issue 11): the float pair loop must not change the answers.
+// Single precision against double: the float pair loop must not change the answers.
 // The other validation tests run in single precision (the default) against their references;
 // these run the same scene in both and compare them with each other.
 #include <gtest/gtest.h>

@@ -115,7 +115,7 @@ TEST(FixedShelter, QuickPresetsStreamlineBelowRectangularAndRefinement) {
     EXPECT_GT(s->h2, 0.03);  // a bore reached the shelter
     EXPECT_LT(s->u2, 2.0);   // the seed's range: u2 below 2 m/s
     EXPECT_GE(s->fx_max, s->fx_mean);
-    EXPECT_NEAR(s->toe_ritter, 1.0, 0.06);  // Ritter's 4/9 H0 at the toe (issue 13)
+    EXPECT_NEAR(s->toe_ritter, 1.0, 0.06);  // Ritter's 4/9 H0 at the toe
     // H2 is the incident bore: the hull's shape, 0.95 m downstream, does not change it.
     EXPECT_NEAR(s->h2, rect.h2, 0.03 * rect.h2);
   }
@@ -158,7 +158,7 @@ double force_scatter(const RunResult& r) {
   return n > 0 && sum > 0 ? std::sqrt(sum2 / n) / (sum / n) : 0.0;
 }
 
-// Issue 16: the fixed rectangle under both schemes at the quick resolution. The bore that
+// The fixed rectangle under both schemes at the quick resolution. The bore that
 // reaches the hull must be Ritter's (it is the water column's, not the scheme's); the
 // incompressible force is the smoother one, its raw peak nearer its 10 ms filtered peak. The
 // forces themselves are printed: ISPH's peak and mean lie well below WCSPH's at this spacing
@@ -168,17 +168,20 @@ TEST(FixedShelter, IsphSameBoreSmootherForceThanWcsph) {
   const RunResult i = test::run_preset("paper_rect_fixed_quick", {"/fluid/scheme=\"isph\""});
   const double hf_w = force_scatter(w), hf_i = force_scatter(i);
   for (const auto* r : {&w, &i})
-    std::printf("rect quick %s: fx_max %.2f N (raw %.2f N), fx_mean %.2f N, h2 %.4f m, u2 %.3f m/s, "
-                "high-frequency scatter %.2f of the mean, %ld steps, %.1f s wall\n",
-                r == &w ? "wcsph" : "isph", r->metrics.at("fx_max"), r->metrics.at("fx_max_raw"),
-                r->metrics.at("fx_mean"), r->metrics.at("h2"), r->metrics.at("u2"), r == &w ? hf_w : hf_i,
-                r->steps, r->wall_s);
-  // The bore is Ritter's under both schemes (the WCSPH shape test's bound, issue 13).
+    std::printf(
+        "rect quick %s: fx_max %.2f N (raw %.2f N), fx_mean %.2f N, h2 %.4f m, u2 %.3f m/s, "
+        "high-frequency scatter %.2f of the mean, %ld steps, %.1f s wall\n",
+        r == &w ? "wcsph" : "isph", r->metrics.at("fx_max"), r->metrics.at("fx_max_raw"),
+        r->metrics.at("fx_mean"), r->metrics.at("h2"), r->metrics.at("u2"), r == &w ? hf_w : hf_i,
+        r->steps, r->wall_s);
+  // The bore is Ritter's under both schemes (the WCSPH shape test's bound).
   const Scene scene = test::load_scene("paper_rect_fixed_quick");
-  for (const auto* r : {&w, &i}) EXPECT_NEAR(toe_over_ritter(scene, *r), 1.0, 0.06) << (r == &w ? "wcsph" : "isph");
+  for (const auto* r : {&w, &i})
+    EXPECT_NEAR(toe_over_ritter(scene, *r), 1.0, 0.06) << (r == &w ? "wcsph" : "isph");
   EXPECT_GT(i.metrics.at("fx_mean"), 0.0);
   EXPECT_GE(i.metrics.at("fx_max"), i.metrics.at("fx_mean"));
-  EXPECT_LT(i.metrics.at("fx_max_raw") / i.metrics.at("fx_max"), w.metrics.at("fx_max_raw") / w.metrics.at("fx_max"));
+  EXPECT_LT(i.metrics.at("fx_max_raw") / i.metrics.at("fx_max"),
+            w.metrics.at("fx_max_raw") / w.metrics.at("fx_max"));
   EXPECT_LT(hf_i, hf_w);
 }
 

@@ -1,4 +1,4 @@
-// Validation 9 (issue 16): pressure sensors on a wall struck by a dam-break surge
+// Validation 9: pressure sensors on a wall struck by a dam-break surge
 // (studies/scenes/dambreak_wall_impact.json: a Martin & Moyce column released 3 a from the wall,
 // sensors 1 and 3 cm above the bed), under both schemes at two resolutions. What is asserted:
 // - both schemes run through the impact and the run-up to 0.3 s;
