@@ -89,11 +89,10 @@ int optimize(const OptimizeArgs& a, MpiJob& mpi) {
       a.threads > 0 ? a.threads : std::max(1, resolve_threads(0) / std::max(1, a.jobs));
   const int at_once = mpi.worker_ranks() > 0 ? mpi.worker_ranks() : a.jobs;
   if (a.estimate && a.json) {
-    std::printf(
-        "%s\n",
-        prediction_json(predict_optimize_time(study, cost_model_for(a.db), threads, at_once))
-            .dump(2)
-            .c_str());
+    std::printf("%s\n", prediction_json(
+                            predict_optimize_time(study, cost_model_for(a.db), threads, at_once))
+                            .dump(2)
+                            .c_str());
     return kExitOk;
   }
   if (a.estimate) {
@@ -113,9 +112,9 @@ int optimize(const OptimizeArgs& a, MpiJob& mpi) {
     const bool interactive = ProgressBar::stderr_is_terminal();
     ProgressBar bar(interactive);
     // the model's ETA until the first evaluation has run and its own rate is known
-    bar.set_predicted_s(
-        optimize_estimate(study, cost_model_for(a.db), threads,
-                          mpi.worker_ranks() > 0 ? mpi.worker_ranks() : a.jobs, false));
+    bar.set_predicted_s(optimize_estimate(study, cost_model_for(a.db), threads,
+                                          mpi.worker_ranks() > 0 ? mpi.worker_ranks() : a.jobs,
+                                          false));
     if (!a.quiet)
       bar.update(0.0, 0.0, "starting: the ETA is the cost model's until an evaluation ends");
     OptimizeRunOptions options;
@@ -177,12 +176,9 @@ Runner add_optimize_command(CLI::App& app, MpiJob& mpi) {
       "optimize", "Optimise a design with NLopt, every evaluation a trial in a SQLite store");
   cmd->add_option("study", args->study, "Study file (*.study.json, kind optimize)")->required();
   cmd->add_option("--db", args->db, "SQLite store (created when absent)");
-  cmd->add_flag("--estimate", args->estimate,
-                "Print the predicted wall time and memory (calibrated by the runs in --db when "
-                "given); nothing stored or run");
-  cmd->add_flag("--json", args->json,
-                "With --estimate: the prediction as JSON (the keys of the API's estimate)")
-      ->needs("--estimate");
+  add_estimate_flags(*cmd, args->estimate, args->json,
+                     "Print the predicted wall time and memory (calibrated by the runs in --db "
+                     "when given); nothing stored or run");
   cmd->add_option("--jobs", args->jobs,
                   "Evaluations run at once: the combinations' NLopt runs and the refined designs "
                   "side by side (the answer does not depend on it; under mpirun, the ranks)");

@@ -102,8 +102,8 @@ int sweep(const SweepArgs& a, MpiJob& mpi) {
   if (a.estimate && a.json) {
     std::printf("%s\n", prediction_json(predict_sweep_time(study, model, plan_cost.threads_per_job,
                                                            plan_cost.jobs, plan_cost.stored))
-                             .dump(2)
-                             .c_str());
+                            .dump(2)
+                            .c_str());
     return kExitOk;
   }
   if (a.estimate) {
@@ -144,9 +144,9 @@ int sweep(const SweepArgs& a, MpiJob& mpi) {
     const bool interactive = ProgressBar::stderr_is_terminal();
     ProgressBar bar(interactive);
     // Until a trial is done, the time to go is the prediction.
-    bar.set_predicted_s(
-        predict_sweep_time(study, model, plan_cost.threads_per_job, plan_cost.jobs, plan_cost.stored)
-            .wall_s);
+    bar.set_predicted_s(predict_sweep_time(study, model, plan_cost.threads_per_job, plan_cost.jobs,
+                                           plan_cost.stored)
+                            .wall_s);
     const int already = start.finished();
     opt.on_event = [&](const SweepEvent& e) {
       if (e.kind == SweepEvent::Kind::TrialRequeued) {
@@ -205,12 +205,10 @@ Runner add_sweep_command(CLI::App& app, MpiJob& mpi) {
                   "OpenMP threads per trial (0 = default)");
   cmd->add_option("--lease-s", args->lease.lease_s, "Lease of a running trial in seconds");
   cmd->add_flag("--quiet", args->quiet, "No per-trial lines or progress bar");
-  cmd->add_flag("--estimate", args->estimate,
-                "The plan with each trial's predicted wall time and memory and the study's wall "
-                "time (calibrated by the runs in --db when given); nothing stored or run");
-  cmd->add_flag("--json", args->json,
-                "With --estimate: the prediction as JSON (the keys of the API's estimate)")
-      ->needs("--estimate");
+  add_estimate_flags(
+      *cmd, args->estimate, args->json,
+      "The plan with each trial's predicted wall time and memory and the study's "
+      "wall time (calibrated by the runs in --db when given); nothing stored or run");
   cmd->add_flag("--dry-run", args->dry_run,
                 "List the trials (scene hash, dp, estimated particles and steps, repeated "
                 "scenes) without a store or a run");

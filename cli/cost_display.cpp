@@ -61,4 +61,12 @@ int report_cost_model(const std::string& db) {
   return kExitOk;
 }
 
+void add_estimate_flags(CLI::App& cmd, bool& estimate, bool& json,
+                        const std::string& estimate_help) {
+  cmd.add_flag("--estimate", estimate, estimate_help);
+  cmd.add_flag("--json", json,
+               "With --estimate: the prediction as JSON (the keys of the API's estimate)")
+      ->needs("--estimate");
+}
+
 }  // namespace shelter::cli

@@ -277,30 +277,19 @@ bool parse_metric_constraint(const std::string& text, MetricConstraint& out) {
 
 OptimizeSpec parse_optimize_spec(const json& doc) {
   std::vector<InputProblem> problems;
+  require_study_object(doc, problems,
+                       {"kind",       "name",      "description", "base_scene", "overrides",
+                        "variables",  "objective", "constraints", "algorithm",  "max_evals",
+                        "max_wall_s", "xtol_rel",  "seed",        "initial",    "starts",
+                        "penalty",    "fidelity",  "refine",      "pruning",    "record"});
   OptimizeSpec spec;
   spec.source = doc;
   JsonReader reader(problems);
-  if (!reader.object(
-          doc, "",
-          {"kind", "name", "description", "base_scene", "overrides", "variables", "objective",
-           "constraints", "algorithm", "max_evals", "max_wall_s", "xtol_rel", "seed", "initial",
-           "starts", "penalty", "fidelity", "refine", "pruning", "record"}))
-    throw InputError(problems.empty() ? std::vector<InputProblem>{{"", "must be an object"}}
-                                      : problems);
   std::string kind;
   if (!doc.contains("kind") || !reader.string(doc, "kind", "", kind) || kind != "optimize")
     problems.push_back({"/kind", "must be \"optimize\""});
-  if (!doc.contains("name"))
-    problems.push_back({"/name", "required"});
-  else if (reader.string(doc, "name", "", spec.name) && spec.name.empty())
-    problems.push_back({"/name", "must not be empty"});
-  reader.string(doc, "description", "", spec.description);
-  if (!doc.contains("base_scene"))
-    problems.push_back({"/base_scene", "required"});
-  else if (!doc["base_scene"].is_string() && !doc["base_scene"].is_object())
-    problems.push_back({"/base_scene", "must be a preset name, a scene file or an inline scene"});
-  else
-    spec.base_scene = doc["base_scene"];
+  read_study_name(doc, problems, spec.name, spec.description);
+  read_base_scene(doc, problems, spec.base_scene, "required");
   read_study_overrides(doc, problems, spec.overrides);
   read_variables(doc, problems, spec);
   read_objective(doc, problems, spec);

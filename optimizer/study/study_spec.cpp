@@ -26,6 +26,34 @@ void read_study_overrides(const json& doc, std::vector<InputProblem>& problems,
   }
 }
 
+void require_study_object(const json& doc, std::vector<InputProblem>& problems,
+                          const std::set<std::string>& allowed) {
+  JsonReader reader(problems);
+  if (!reader.object(doc, "", allowed))
+    throw InputError(problems.empty() ? std::vector<InputProblem>{{"", "must be an object"}}
+                                      : problems);
+}
+
+void read_study_name(const json& doc, std::vector<InputProblem>& problems, std::string& name,
+                     std::string& description) {
+  JsonReader reader(problems);
+  if (!doc.contains("name"))
+    problems.push_back({"/name", "required"});
+  else if (reader.string(doc, "name", "", name) && name.empty())
+    problems.push_back({"/name", "must not be empty"});
+  reader.string(doc, "description", "", description);
+}
+
+void read_base_scene(const json& doc, std::vector<InputProblem>& problems, json& base,
+                     const std::string& when_absent) {
+  if (!doc.contains("base_scene")) {
+    if (!when_absent.empty()) problems.push_back({"/base_scene", when_absent});
+  } else if (!doc["base_scene"].is_string() && !doc["base_scene"].is_object())
+    problems.push_back({"/base_scene", "must be a preset name, a scene file or an inline scene"});
+  else
+    base = doc["base_scene"];
+}
+
 namespace {
 
 void read_grid(const json& doc, std::vector<InputProblem>& problems, StudySpec& spec) {
@@ -129,36 +157,25 @@ void read_record(const json& doc, std::vector<InputProblem>& problems, StudySpec
 
 StudySpec parse_study_spec(const json& doc) {
   std::vector<InputProblem> problems;
+  require_study_object(
+      doc, problems,
+      {"kind", "name", "description", "base_scene", "overrides", "grid", "variants", "record"});
   StudySpec spec;
   spec.source = doc;
   JsonReader reader(problems);
-  if (!reader.object(
-          doc, "",
-          {"kind", "name", "description", "base_scene", "overrides", "grid", "variants", "record"}))
-    throw InputError(problems.empty() ? std::vector<InputProblem>{{"", "must be an object"}}
-                                      : problems);
   reader.string(doc, "kind", "", spec.kind);
   if (spec.kind != "sweep")
     problems.push_back({"/kind", spec.kind == "optimize"
                                      ? "is \"optimize\": run it with `shelter optimize`"
                                      : "must be \"sweep\""});
-  if (!doc.contains("name"))
-    problems.push_back({"/name", "required"});
-  else if (reader.string(doc, "name", "", spec.name) && spec.name.empty())
-    problems.push_back({"/name", "must not be empty"});
-  reader.string(doc, "description", "", spec.description);
+  read_study_name(doc, problems, spec.name, spec.description);
   read_variants(doc, problems, spec);
   const bool every_variant_has_base =
       !spec.variants.empty() &&
       std::all_of(spec.variants.begin(), spec.variants.end(),
                   [](const StudyVariant& v) { return !v.base_scene.is_null(); });
-  if (!doc.contains("base_scene")) {
-    if (!every_variant_has_base)
-      problems.push_back({"/base_scene", "required (unless every variant names its own)"});
-  } else if (!doc["base_scene"].is_string() && !doc["base_scene"].is_object())
-    problems.push_back({"/base_scene", "must be a preset name, a scene file or an inline scene"});
-  else
-    spec.base_scene = doc["base_scene"];
+  read_base_scene(doc, problems, spec.base_scene,
+                  every_variant_has_base ? "" : "required (unless every variant names its own)");
   read_study_overrides(doc, problems, spec.overrides);
   read_grid(doc, problems, spec);
   read_record(doc, problems, spec);

@@ -1,6 +1,7 @@
 #pragma once
 /// Study files: the spec of a sweep, read strictly with problems by JSON path.
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,19 @@ struct StudySpec {
 /// Reads the optional `overrides` object of a study document (problems under /overrides).
 void read_study_overrides(const nlohmann::json& doc, std::vector<InputProblem>& problems,
                           std::vector<Override>& overrides);
+
+/// Throws InputError unless `doc` is an object; a key not in `allowed` is a problem.
+void require_study_object(const nlohmann::json& doc, std::vector<InputProblem>& problems,
+                          const std::set<std::string>& allowed);
+
+/// Reads the `name` (required, not empty) and `description` every study kind has.
+void read_study_name(const nlohmann::json& doc, std::vector<InputProblem>& problems,
+                     std::string& name, std::string& description);
+
+/// Reads `base_scene` (a preset name, a file or an inline scene) into `base`; its absence is a
+/// problem saying `when_absent`, or none when that is empty.
+void read_base_scene(const nlohmann::json& doc, std::vector<InputProblem>& problems,
+                     nlohmann::json& base, const std::string& when_absent);
 
 /// Reads a study document; throws InputError listing every problem with its JSON path.
 StudySpec parse_study_spec(const nlohmann::json& doc);

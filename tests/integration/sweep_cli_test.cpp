@@ -46,6 +46,12 @@ fs::path write_study(const fs::path& dir, const json& study) {
   return f;
 }
 
+/// The tiny sweep study `name` over the artificial viscosity's `values` (a list or a range),
+/// written into dir.
+fs::path viscosity_sweep(const fs::path& dir, const std::string& name, const json& values) {
+  return write_study(dir, tiny_sweep_study(name, {{"/fluid/artificial_viscosity", values}}));
+}
+
 std::vector<std::vector<std::string>> query(const fs::path& db, const std::string& sql) {
   return shelter::test::query_rows(db, sql);
 }
@@ -83,9 +89,7 @@ void wait_for_complete(const fs::path& db, const std::string& count) {
 TEST(Sweep, KilledMidSweepThenRerunCompletesEveryPointExactlyOnce) {
   const fs::path dir = work_dir("kill");
   const fs::path db = dir / "s.db";
-  const fs::path study =
-      write_study(dir, tiny_sweep_study("kill", {{"/fluid/artificial_viscosity",
-                                                  {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
+  const fs::path study = viscosity_sweep(dir, "kill", {{"from", 0.01}, {"to", 0.06}, {"steps", 6}});
   const pid_t pid = spawn_sweep(study, db, dir / "killed.log");
   ASSERT_GT(pid, 0);
   wait_for_complete(db, "2");
@@ -114,9 +118,8 @@ TEST(Sweep, KilledMidSweepThenRerunCompletesEveryPointExactlyOnce) {
 TEST(Sweep, CtrlCStopsCleanlyAndTheSameCommandResumes) {
   const fs::path dir = work_dir("sigint");
   const fs::path db = dir / "s.db";
-  const fs::path study = write_study(
-      dir, tiny_sweep_study("sigint", {{"/fluid/artificial_viscosity",
-                                        {{"from", 0.01}, {"to", 0.06}, {"steps", 6}}}}));
+  const fs::path study =
+      viscosity_sweep(dir, "sigint", {{"from", 0.01}, {"to", 0.06}, {"steps", 6}});
   const pid_t pid = spawn_sweep(study, db, dir / "interrupted.log");
   ASSERT_GT(pid, 0);
   wait_for_complete(db, "2");
@@ -143,8 +146,7 @@ TEST(Sweep, CtrlCStopsCleanlyAndTheSameCommandResumes) {
 TEST(Sweep, RerunningAFinishedSweepComputesNothing) {
   const fs::path dir = work_dir("rerun");
   const fs::path db = dir / "s.db";
-  const fs::path study = write_study(
-      dir, tiny_sweep_study("rerun", {{"/fluid/artificial_viscosity", {0.01, 0.02, 0.03}}}));
+  const fs::path study = viscosity_sweep(dir, "rerun", {0.01, 0.02, 0.03});
   Result r = shelter("sweep " + study.string() + " --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("computed 3, cache hits 0"), std::string::npos) << r.output;
@@ -158,8 +160,7 @@ TEST(Sweep, RerunningAFinishedSweepComputesNothing) {
   EXPECT_LT(seconds, 1.0);
   EXPECT_EQ(query(db, "SELECT number, finished_at, attempts FROM trials ORDER BY number"), before);
   // A second study sharing one scene reuses its stored result.
-  const fs::path wider =
-      write_study(dir, tiny_sweep_study("wider", {{"/fluid/artificial_viscosity", {0.03, 0.04}}}));
+  const fs::path wider = viscosity_sweep(dir, "wider", {0.03, 0.04});
   r = shelter("sweep " + wider.string() + " --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("computed 1, cache hits 1"), std::string::npos) << r.output;
@@ -227,9 +228,8 @@ TEST(Sweep, MalformedStudiesAreRefusedByPathAndWriteNothing) {
 TEST(Sweep, CsvExportHasOneRowPerTrialWithParametersAndMetrics) {
   const fs::path dir = work_dir("export");
   const fs::path db = dir / "s.db";
-  const fs::path study = write_study(
-      dir, tiny_sweep_study("export", {{"/fluid/artificial_viscosity",
-                                        {{"from", 0.01}, {"to", 0.03}, {"step", 0.01}}}}));
+  const fs::path study =
+      viscosity_sweep(dir, "export", {{"from", 0.01}, {"to", 0.03}, {"step", 0.01}});
   ASSERT_EQ(shelter("sweep " + study.string() + " --db " + db.string(), dir).code, 0);
   Result r = shelter("studies export 1 --format csv --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;
