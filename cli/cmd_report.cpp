@@ -1,6 +1,7 @@
-// `shelter report paper|accuracy-cost|cost-model --db FILE`: reports over the trials of a store,
-// the seed paper's statements (reports/paper_report.h), what accuracy costs in time
-// (reports/accuracy_cost.h) and the cost model's fit (cost_display.h).
+// `shelter report paper|accuracy-cost|cost-model --db FILE` and `shelter report yeh-petroff RUN...`:
+// the seed paper's statements against a store (reports/paper_report.h), what accuracy costs in time
+// (reports/accuracy_cost.h), the cost model's fit (cost_display.h) and runs against Yeh & Petroff's
+// measured bore on a column (yeh_petroff_report.h).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "store/store_schema.h"
 #include "store/study_export.h"
 #include "store/study_store.h"
+#include "yeh_petroff_report.h"
 
 namespace shelter::cli {
 
@@ -25,8 +27,10 @@ struct ReportArgs {
   double dp = 0.02;                     // paper: the statements' resolution (m)
   double fine_dp = 0.015;               // paper: the convergence checks' resolution (m)
   bool json = false;
-  bool cases = false;  // paper: the seed-case trials as CSV instead of the report
-  bool csv = false;    // accuracy-cost: the errors as CSV instead of the table
+  bool cases = false;             // paper: the seed-case trials as CSV instead of the report
+  bool csv = false;               // accuracy-cost: the errors as CSV instead of the table
+  std::vector<std::string> runs;  // yeh-petroff: run directories
+  std::string data = SHELTER_DEFAULT_REFERENCE_DIR;  // yeh-petroff: the measurement's folder
 };
 
 /// The verdict rules, printed at the head of the paper report (reports/paper_checks.h).
@@ -212,9 +216,18 @@ Runner add_report_command(CLI::App& app) {
   CLI::App* cm = cmd->add_subcommand(
       "cost-model", "The cost model's rates fitted to the stored runs and how far it was off");
   cm->add_option("--db", args->db, "SQLite store (read)")->required();
-  return [args, cmd, paper, ac, cm]() -> int {
+  CLI::App* yp = cmd->add_subcommand(
+      "yeh-petroff",
+      "Runs of the scene yeh_petroff against the measured bore force on a column and its velocity");
+  yp->add_option("runs", args->runs, "Run directories (shelter run --out)")->required();
+  yp->add_option("--data", args->data,
+                 "Folder of yeh_petroff_force.csv and yeh_petroff_velocity.csv (default: the "
+                 "clone's tests/data)");
+  yp->add_flag("--json", args->json, "The comparison as JSON");
+  return [args, cmd, paper, ac, cm, yp]() -> int {
     if (!*cmd) return -1;
     if (*cm) return report_cost_model(args->db);
+    if (*yp) return report_yeh_petroff(args->runs, args->data, args->json);
     return *ac ? report_accuracy_cost(*args) : report(*args);
   };
 }

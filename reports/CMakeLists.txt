@@ -12,6 +12,7 @@ add_library(shelter_reports
   paper_report_json.cpp
   paper_trials.cpp
   richardson.cpp
+  yeh_petroff.cpp
 )
 target_include_directories(shelter_reports PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shelter_reports PUBLIC shelter_optimizer PRIVATE shelter_warnings)

@@ -81,6 +81,7 @@ shelter_optimizer_test(optimizer_unit_tests unit
 shelter_optimizer_test(reports_unit_tests unit
   unit/accuracy_cost_test.cpp
   unit/paper_study_files_test.cpp
+  unit/yeh_petroff_test.cpp
   support/paper_store_fixture.cpp)
 target_link_libraries(reports_unit_tests PRIVATE shelter_reports)
 
