@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -134,3 +135,45 @@ TEST(CliRun, PresetsListsTheScenes) {
 }
 
 }  // namespace
+
+// `shelter report yeh-petroff`: a coarse run of the Yeh & Petroff column compared with the
+// measured force and velocity. At 4 cm the bore still reaches the column and the probe, so every
+// figure is found; what it is worth at real spacings is docs/validation.md's table.
+TEST(CliReport, YehPetroffComparesARunWithTheMeasuredBoreAndNamesWhatIsMissing) {
+  const fs::path out = fresh_dir("yeh_petroff");
+  Result r = shelter(
+      "run yeh_petroff --set /resolution/dp=0.04 --set /resolution/dp_body=0.02 "
+      "--set /time/end=0.75 --threads 2 --quiet --out " +
+      out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = shelter("report yeh-petroff " + out.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = nlohmann::json::parse(r.output);
+  ASSERT_EQ(rows.size(), 1u);
+  const auto& row = rows[0];
+  std::printf(
+      "yeh-petroff at 4 cm: peak raw %.1f / 10 ms %.1f N (measured %.1f), plateau %.2f N "
+      "(measured %.2f), offset %.0f ms, arrival %.3f s, velocity RMS %.0f%%\n",
+      row["peak_raw"].get<double>(), row["peak_10ms"].get<double>(),
+      row["peak_measured"].get<double>(), row["plateau"].get<double>(),
+      row["plateau_measured"].get<double>(), 1000 * row["offset_s"].get<double>(),
+      row["arrival_s"].get<double>(), 100 * row["velocity_rms"].get<double>());
+  EXPECT_NEAR(row["peak_measured"].get<double>(), 33.1, 0.1);
+  EXPECT_NEAR(row["plateau_measured"].get<double>(), 18.25, 0.05);
+  EXPECT_GE(row["peak_raw"].get<double>(), row["peak_10ms"].get<double>());
+  EXPECT_GE(row["peak_10ms"].get<double>(), row["peak_20ms"].get<double>());
+  // The bore of a 0.3 m column reaches the probe at about 2 m/s some 0.2-0.3 s after release.
+  EXPECT_GT(row["arrival_s"].get<double>(), 0.15);
+  EXPECT_LT(row["arrival_s"].get<double>(), 0.35);
+  EXPECT_GT(row["plateau"].get<double>(), 0.0);
+  EXPECT_GT(row["velocity_points"].get<int>(), 50);
+  EXPECT_EQ(row["scheme"], "wcsph");
+  // A folder without a run, and a measurement folder without the data, are named.
+  r = shelter("report yeh-petroff " + (out / "nothing").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("summary.json: cannot be read"), std::string::npos) << r.output;
+  r = shelter("report yeh-petroff " + out.string() + " --data " + (out / "nothing").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--data:"), std::string::npos) << r.output;
+  fs::remove_all(out);
+}
