@@ -11,12 +11,12 @@ namespace shelter {
 GuardedRun run_guarded(const Scene& scene, int threads, const std::atomic<bool>* cancel,
                        std::optional<std::chrono::steady_clock::time_point> deadline,
                        const std::optional<PruneRule>& prune) {
+  GuardedRun out;
+  std::optional<RunningMax> watch;  // made at the first step, when the series has its columns
   RunOptions options;
   options.threads = threads;
   options.cancel = cancel;
   options.deadline = deadline;
-  GuardedRun out;
-  std::optional<RunningMax> watch;
   if (prune)
     options.stop_after_step = [&](const SimState& st) -> std::optional<std::string> {
       if (!watch) watch.emplace(prune->metric, st.series_names);

@@ -319,8 +319,8 @@ TEST(ServerRefusals, PredictedSecondsComeFromTheStoresRunsAndCapTrials) {
 // store, to the last bit, with a scene already stored (it costs nothing) and the rate fitted to
 // the store's run.
 TEST(ServerRefusals, TheCliAndTheApiPredictTheSameWallTimeForAStudy) {
-  const fs::path dir = server_work_dir("same_prediction");
-  const fs::path db = dir / "s.db";
+  const fs::path db = server_work_dir("same_prediction") / "s.db";
+  const fs::path dir = db.parent_path();
   ServerProcess server(db, {"--workers", "1", "--threads-per-trial", "1"}, dir / "serve.log");
   ASSERT_GT(server.port(), 0) << server.log();
   httplib::Client c = server.client();

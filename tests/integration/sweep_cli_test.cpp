@@ -227,9 +227,9 @@ TEST(Sweep, MalformedStudiesAreRefusedByPathAndWriteNothing) {
 
 TEST(Sweep, CsvExportHasOneRowPerTrialWithParametersAndMetrics) {
   const fs::path dir = work_dir("export");
-  const fs::path db = dir / "s.db";
   const fs::path study =
       viscosity_sweep(dir, "export", {{"from", 0.01}, {"to", 0.03}, {"step", 0.01}});
+  const fs::path db = dir / "s.db";
   ASSERT_EQ(shelter("sweep " + study.string() + " --db " + db.string(), dir).code, 0);
   Result r = shelter("studies export 1 --format csv --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;
