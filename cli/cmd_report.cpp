@@ -1,7 +1,7 @@
-// `shelter report paper|accuracy-cost|cost-model --db FILE` and `shelter report yeh-petroff RUN...`:
-// the seed paper's statements against a store (reports/paper_report.h), what accuracy costs in time
-// (reports/accuracy_cost.h), the cost model's fit (cost_display.h) and runs against Yeh & Petroff's
-// measured bore on a column (yeh_petroff_report.h).
+// `shelter report paper|accuracy-cost|cost-model --db FILE` and `shelter report yeh-petroff
+// RUN...`: the seed paper's statements against a store (reports/paper_report.h), what accuracy
+// costs in time (reports/accuracy_cost.h), the cost model's fit (cost_display.h) and runs against
+// Yeh & Petroff's measured bore on a column (yeh_petroff_report.h).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
