@@ -1,6 +1,7 @@
 #include "yeh_petroff_report.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -39,12 +40,21 @@ std::map<std::string, std::vector<double>> read_series(const std::string& file,
     at[n] = i;
   }
   std::map<std::string, std::vector<double>> out;
-  while (std::getline(in, line)) {
+  for (int number = 2; std::getline(in, line); ++number) {
     std::vector<double> row;
     std::istringstream r(line);
-    for (std::string cell; std::getline(r, cell, ',');)
-      row.push_back(std::strtod(cell.c_str(), nullptr));
-    for (const auto& [n, i] : at) out[n].push_back(i < row.size() ? row[i] : 0.0);
+    for (std::string cell; std::getline(r, cell, ',');) {
+      char* end = nullptr;
+      row.push_back(std::strtod(cell.c_str(), &end));
+      if (end == cell.c_str())
+        throw std::runtime_error(file + ":" + std::to_string(number) + ": '" + cell +
+                                 "' is not a number");
+    }
+    if (row.size() != header.size())
+      throw std::runtime_error(file + ":" + std::to_string(number) + ": " +
+                               std::to_string(row.size()) + " values for " +
+                               std::to_string(header.size()) + " columns");
+    for (const auto& [n, i] : at) out[n].push_back(row[i]);
   }
   return out;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "reports/series_lookup.h"
+
 namespace shelter {
 
 namespace {
@@ -21,19 +23,6 @@ constexpr Point kResidual[] = {{0.56, 0.94}, {0.77, 0.89}, {0.93, 0.83}, {1.08, 
                                {1.46, 0.67}, {1.66, 0.61}, {1.84, 0.56}, {2.00, 0.50}, {2.21, 0.44},
                                {2.45, 0.39}, {2.70, 0.33}, {3.06, 0.28}, {3.44, 0.22}, {4.20, 0.17},
                                {5.25, 0.11}, {7.40, 0.06}};
-
-/// Linear interpolation of y(t) at t0; false outside the sampled range.
-bool interpolate(const std::vector<double>& t, const std::vector<double>& y, double t0,
-                 double& out) {
-  for (std::size_t i = 1; i < t.size() && i < y.size(); ++i) {
-    if (t[i] < t0) continue;
-    if (t[i - 1] > t0) return false;
-    const double w = t[i] > t[i - 1] ? (t0 - t[i - 1]) / (t[i] - t[i - 1]) : 0.0;
-    out = y[i - 1] + w * (y[i] - y[i - 1]);
-    return std::isfinite(out);
-  }
-  return false;
-}
 
 }  // namespace
 

@@ -166,7 +166,8 @@ std::vector<ResolutionRow> resolution_rows(const PaperTrials& trials, const Pape
     for (double column : o.columns) {
       std::vector<double> dps;  // every resolution with a complete fixed trial of this case
       for (const auto& t : trials.all())
-        if (t.what.shape == shape && t.what.holding == "fixed" && t.status == TrialState::Complete &&
+        if (t.what.shape == shape && t.what.holding == "fixed" &&
+            t.status == TrialState::Complete &&
             same_case(t.what, {shape, "fixed", "", column, t.what.dp})) {
           bool seen = false;
           for (double d : dps) seen = seen || d == t.what.dp;

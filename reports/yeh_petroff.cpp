@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/series_signal.h"
+#include "reports/series_lookup.h"
 
 namespace shelter {
 
@@ -26,16 +27,6 @@ double first_reaching(const TimedSeries& s, double level) {
   for (std::size_t i = 0; i < s.t.size(); ++i)
     if (s.v[i] >= level && !(s.t[i] >= first)) first = s.t[i];
   return first;
-}
-
-/// Linear interpolation of v(t) at t0 over ascending t; NaN outside.
-double at_time(const std::vector<double>& t, const std::vector<double>& v, double t0) {
-  for (std::size_t i = 1; i < t.size(); ++i)
-    if (t[i] >= t0 && t[i - 1] <= t0) {
-      const double w = t[i] > t[i - 1] ? (t0 - t[i - 1]) / (t[i] - t[i - 1]) : 0.0;
-      return v[i - 1] + w * (v[i] - v[i - 1]);
-    }
-  return std::nan("");
 }
 
 }  // namespace
@@ -106,8 +97,8 @@ YehPetroffComparison compare_with_yeh_petroff(const std::vector<double>& t,
     throw std::invalid_argument("u: the run's probe velocity never reaches 1 m/s");
   double err2 = 0, ref2 = 0;
   for (std::size_t i = 0; i < measured.velocity.t.size(); ++i) {
-    const double run = at_time(t, u, measured.velocity.t[i] + c.arrival_s);
-    if (!std::isfinite(run)) continue;
+    double run = 0;
+    if (!interpolate(t, u, measured.velocity.t[i] + c.arrival_s, run)) continue;
     err2 += (run - measured.velocity.v[i]) * (run - measured.velocity.v[i]);
     ref2 += measured.velocity.v[i] * measured.velocity.v[i];
     ++c.velocity_points;

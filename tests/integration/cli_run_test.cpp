@@ -168,6 +168,11 @@ TEST(CliReport, YehPetroffComparesARunWithTheMeasuredBoreAndNamesWhatIsMissing) 
   EXPECT_GT(row["plateau"].get<double>(), 0.0);
   EXPECT_GT(row["velocity_points"].get<int>(), 50);
   EXPECT_EQ(row["scheme"], "wcsph");
+  // A series row short of its columns is named by its line, not read as zeros.
+  std::ofstream(out / "series.csv", std::ios::app) << "0.9,1\n";
+  r = shelter("report yeh-petroff " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("values for"), std::string::npos) << r.output;
   // A folder without a run, and a measurement folder without the data, are named.
   r = shelter("report yeh-petroff " + (out / "nothing").string());
   EXPECT_EQ(r.code, 2);
