@@ -46,7 +46,8 @@ std::size_t FluidParticles::bytes_per_particle() {
 std::size_t WallParticles::bytes() const {
   return pos.capacity() * sizeof(Eigen::Vector3d) +
          (p.capacity() + rho.capacity()) * sizeof(double) +
-         (vel.capacity() + motion.capacity() + accel.capacity()) * sizeof(Eigen::Vector3d);
+         (vel.capacity() + motion.capacity() + accel.capacity() + ghost.capacity()) *
+             sizeof(Eigen::Vector3d);
 }
 
 std::string describe_fluid_particle(const FluidParticles& f, std::size_t i) {

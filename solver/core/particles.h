@@ -57,7 +57,9 @@ struct WallParticles {
       vel;  ///< no-slip ghost velocity (Adami Eq. 22; empty with free slip)
   std::vector<Eigen::Vector3d> motion;  ///< velocity of a moving boundary (empty: at rest)
   std::vector<Eigen::Vector3d> accel;   ///< acceleration of a moving boundary (empty: at rest)
-  double mass = 0;                      ///< mass used in the fluid equations (rho0 dp^3)
+  /// From each particle to its ghost node across the nearest face, body axes (empty: none)
+  std::vector<Eigen::Vector3d> ghost;
+  double mass = 0;  ///< mass used in the fluid equations (rho0 dp^3)
 
   /// Number of particles.
   std::size_t size() const { return pos.size(); }

@@ -126,7 +126,9 @@ const std::vector<EffectEntry>& effect_registry() {
          return shelter_in_fluid(c);
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
-         return std::make_unique<BodyBoundaryAdami>(c.scene.resolution.precision == "single");
+         return std::make_unique<BodyBoundaryAdami>(
+             c.scene.resolution.precision == "single",
+             c.scene.resolution.hull_boundary == "first_order");
        }},
       {"density_diffusion",
        [](const RunContext& c) {

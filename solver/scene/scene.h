@@ -69,6 +69,9 @@ struct Resolution {
   /// Whether the file named the precision (the isph scheme defaults it to "double"); not part
   /// of the resolved scene.
   bool precision_given = false;
+  /// Pressure of the hull's particles under wcsph: "adami" (the kernel average of Adami et al.
+  /// 2012 Eq. 27, the default) or "first_order" (a linear fit at each particle's ghost node).
+  std::string hull_boundary = "adami";
 };
 
 /// What a probe samples.

@@ -88,6 +88,17 @@ Section<Resolution> resolution_fields() {
                   "must be \"single\" or \"double\" (got \"" + res.precision + "\")");
        },
        [](const Resolution& res, json& out) { out["precision"] = res.precision; }},
+      {"hull_boundary",
+       [](JsonReader& r, const json& j, const std::string& path, Resolution& res) {
+         if (r.string(j, "hull_boundary", path, res.hull_boundary) &&
+             res.hull_boundary != "adami" && res.hull_boundary != "first_order")
+           r.fail(path + "/hull_boundary",
+                  "must be \"adami\" or \"first_order\" (got \"" + res.hull_boundary + "\")");
+       },
+       // Written only when not the default, so scenes without it keep their hashes.
+       [](const Resolution& res, json& out) {
+         if (res.hull_boundary != "adami") out["hull_boundary"] = res.hull_boundary;
+       }},
   };
 }
 

@@ -182,3 +182,41 @@ TEST(CliReport, YehPetroffComparesARunWithTheMeasuredBoreAndNamesWhatIsMissing) 
   EXPECT_NE(r.output.find("--data:"), std::string::npos) << r.output;
   fs::remove_all(out);
 }
+
+// The one load on a structure checked against a measurement: the Yeh & Petroff column under
+// ISPH at 2 cm, the spacing at which its plateau first meets the 10% target (docs/validation.md
+// section 10: +8% there, +16% at 2.5 cm, +3% at 1.5 cm). Run to 0.7 s, just past the plateau
+// window once the fitted offset (about -66 ms) is applied. The impact peak and the probe velocity
+// miss their targets at this spacing and move with the last bits of the arithmetic (10 ms peak
+// 42.7 N on one thread, 59.6 N on two, against 33.1 N; velocity 27% and 20%): printed, not
+// asserted.
+TEST(YehPetroffValidation, IsphAtTwoCentimetresHoldsThePlateauWithinTenPercentOfTheMeasurement) {
+  const fs::path out = fresh_dir("yeh_petroff_isph");
+  Result r = shelter(
+      "run yeh_petroff --set /fluid/scheme=isph --set /resolution/dp=0.02 "
+      "--set /time/end=0.7 --threads 2 --quiet --out " +
+      out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  r = shelter("report yeh-petroff " + out.string() + " --json");
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto row = nlohmann::json::parse(r.output).at(0);
+  const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
+  const double plateau = row["plateau"].get<double>(),
+               measured = row["plateau_measured"].get<double>();
+  const double share = summary["metrics"]["hull_contact_impulse_ratio"].get<double>();
+  std::printf(
+      "yeh-petroff isph 2 cm: plateau %.2f N against %.2f N (%+.1f%%), 10 ms peak %.1f N "
+      "against %.1f N, velocity RMS %.0f%%, offset %.0f ms, safeguard %.1f%% of the impulse\n",
+      plateau, measured, 100 * (plateau / measured - 1), row["peak_10ms"].get<double>(),
+      row["peak_measured"].get<double>(), 100 * row["velocity_rms"].get<double>(),
+      1000 * row["offset_s"].get<double>(), 100 * share);
+  EXPECT_EQ(row["scheme"], "isph");
+  EXPECT_NEAR(plateau / measured, 1.0, 0.10);
+  // The force rises 49-83 ms before the measured one in every run so far; a shift outside
+  // 0-150 ms would mean the bore or the clock has changed.
+  EXPECT_LT(row["offset_s"].get<double>(), 0.0);
+  EXPECT_GT(row["offset_s"].get<double>(), -0.15);
+  // The safeguard carried 8.8% of the impulse here; a boundary that lets more through shows.
+  EXPECT_LT(share, 0.12);
+  fs::remove_all(out);
+}

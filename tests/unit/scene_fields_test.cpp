@@ -24,7 +24,7 @@ json every_field_set() {
                "still_water_depth": 0.01, "gravity": 9.8,
                "columns": [ { "min": [0, 0, 0], "max": [0.5, 0.6, 0.2], "velocity": [0.5, 0, 0] } ] },
     "resolution": { "dp": 0.04, "dp_body": 0.02, "h_over_dp": 1.4, "cfl": 0.25,
-                    "precision": "double", "fixed_dt": 1e-4 },
+                    "precision": "double", "fixed_dt": 1e-4, "hull_boundary": "first_order" },
     "obstacles": [ { "min": [0.6, 0, 0], "max": [0.7, 0.1, 0.05] } ],
     "probes": [ { "name": "p", "kind": "pressure", "at": [0.1, 0.3, 0.05] },
                 { "name": "e", "kind": "elevation", "at": [0.2, 0.3] },

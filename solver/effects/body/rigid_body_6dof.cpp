@@ -157,6 +157,7 @@ void RigidBody6dof::move_particles(SimState& st) {
   permute_field(b.motion, order_);
   permute_field(b.accel, order_);
   permute_field(st.body_local, order_);
+  if (!b.ghost.empty()) permute_field(b.ghost, order_);
   st.body_grid.bin_sorted(st.geometry, b.pos);
 }
 

@@ -1,5 +1,6 @@
 #include "effects/body/shelter_hull.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "effects/fluid/outflow.h"
@@ -17,7 +18,9 @@ std::vector<StageAccess> ShelterHull::access() const {
 }
 
 ShelterHull::ShelterHull(const Scene& s)
-    : geometry_(s.shelter->hull), pose_(initial_hull_pose(s)), spacing_(body_spacing(s)),
+    : geometry_(s.shelter->hull),
+      pose_(initial_hull_pose(s)),
+      spacing_(body_spacing(s)),
       fluid_dp_(s.resolution.dp) {}
 
 void ShelterHull::init(SimState& st) {
@@ -28,6 +31,10 @@ void ShelterHull::init(SimState& st) {
   WallParticles& b = st.body;
   b.pos.clear();
   for (const auto& p : local) b.pos.push_back(pose_.origin + pose_.rotation * p);
+  // The mirror image of each particle across the nearest face (English et al. 2022, Eq. 7).
+  b.ghost.clear();
+  for (const auto& p : local)
+    b.ghost.push_back(2.0 * std::max(-geometry_.signed_distance(p), 0.0) * geometry_.normal(p));
   b.p.assign(b.pos.size(), 0.0);
   b.rho.assign(b.pos.size(), st.eos.rho0());
   b.motion.assign(b.pos.size(), Eigen::Vector3d::Zero());  // at rest until a 6-DOF effect moves it
@@ -43,6 +50,7 @@ void ShelterHull::init(SimState& st) {
   std::vector<std::uint32_t> order, cells, counts;
   CellGrid::sort_order(st.geometry, b.pos, order, cells, counts);
   permute_field(b.pos, order);
+  permute_field(b.ghost, order);
   st.body_grid.bin_sorted(st.geometry, b.pos);
 }
 
