@@ -139,16 +139,21 @@ TEST(CliRun, PresetsListsTheScenes) {
 // `shelter report yeh-petroff`: a coarse run of the Yeh & Petroff column compared with the
 // measured force and velocity. At 4 cm the bore still reaches the column and the probe, so every
 // figure is found; what it is worth at real spacings is docs/validation.md's table.
+/// Runs the Yeh & Petroff scene with the `--set` options `sets` into `out` and returns the rows
+/// of `shelter report yeh-petroff --json` on it (empty when either command failed).
+nlohmann::json yeh_petroff_rows(const fs::path& out, const std::string& sets) {
+  Result r = shelter("run yeh_petroff " + sets + " --threads 2 --quiet --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  if (r.code != 0) return nlohmann::json::array();
+  r = shelter("report yeh-petroff " + out.string() + " --json");
+  EXPECT_EQ(r.code, 0) << r.output;
+  return r.code == 0 ? nlohmann::json::parse(r.output) : nlohmann::json::array();
+}
+
 TEST(CliReport, YehPetroffComparesARunWithTheMeasuredBoreAndNamesWhatIsMissing) {
   const fs::path out = fresh_dir("yeh_petroff");
-  Result r = shelter(
-      "run yeh_petroff --set /resolution/dp=0.04 --set /resolution/dp_body=0.02 "
-      "--set /time/end=0.75 --threads 2 --quiet --out " +
-      out.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = shelter("report yeh-petroff " + out.string() + " --json");
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto rows = nlohmann::json::parse(r.output);
+  const auto rows = yeh_petroff_rows(
+      out, "--set /resolution/dp=0.04 --set /resolution/dp_body=0.02 --set /time/end=0.75");
   ASSERT_EQ(rows.size(), 1u);
   const auto& row = rows[0];
   std::printf(
@@ -170,7 +175,7 @@ TEST(CliReport, YehPetroffComparesARunWithTheMeasuredBoreAndNamesWhatIsMissing) 
   EXPECT_EQ(row["scheme"], "wcsph");
   // A series row short of its columns is named by its line, not read as zeros.
   std::ofstream(out / "series.csv", std::ios::app) << "0.9,1\n";
-  r = shelter("report yeh-petroff " + out.string());
+  Result r = shelter("report yeh-petroff " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("values for"), std::string::npos) << r.output;
   // A folder without a run, and a measurement folder without the data, are named.
@@ -192,14 +197,10 @@ TEST(CliReport, YehPetroffComparesARunWithTheMeasuredBoreAndNamesWhatIsMissing) 
 // asserted.
 TEST(YehPetroffValidation, IsphAtTwoCentimetresHoldsThePlateauWithinTenPercentOfTheMeasurement) {
   const fs::path out = fresh_dir("yeh_petroff_isph");
-  Result r = shelter(
-      "run yeh_petroff --set /fluid/scheme=isph --set /resolution/dp=0.02 "
-      "--set /time/end=0.7 --threads 2 --quiet --out " +
-      out.string());
-  ASSERT_EQ(r.code, 0) << r.output;
-  r = shelter("report yeh-petroff " + out.string() + " --json");
-  ASSERT_EQ(r.code, 0) << r.output;
-  const auto row = nlohmann::json::parse(r.output).at(0);
+  const auto rows = yeh_petroff_rows(
+      out, "--set /fluid/scheme=isph --set /resolution/dp=0.02 --set /time/end=0.7");
+  ASSERT_EQ(rows.size(), 1u);
+  const auto& row = rows[0];
   const auto summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   const double plateau = row["plateau"].get<double>(),
                measured = row["plateau_measured"].get<double>();
