@@ -192,9 +192,9 @@ TEST(CliReport, YehPetroffComparesARunWithTheMeasuredBoreAndNamesWhatIsMissing) 
 // ISPH at 2 cm, the spacing at which its plateau first meets the 10% target (docs/validation.md
 // section 10: +8% there, +16% at 2.5 cm, +3% at 1.5 cm). Run to 0.7 s, just past the plateau
 // window once the fitted offset (about -66 ms) is applied. The impact peak and the probe velocity
-// miss their targets at this spacing and move with the last bits of the arithmetic (10 ms peak
-// 42.7 N on one thread, 59.6 N on two, against 33.1 N; velocity 27% and 20%): printed, not
-// asserted.
+// miss their targets at this spacing and differ between runs that differ only in the thread
+// count and the end time (10 ms peak 42.7 N on one thread to 1.5 s, 59.6 N on two to 0.7 s,
+// against 33.1 N; velocity 27% and 20%): printed, not asserted.
 TEST(YehPetroffValidation, IsphAtTwoCentimetresHoldsThePlateauWithinTenPercentOfTheMeasurement) {
   const fs::path out = fresh_dir("yeh_petroff_isph");
   const auto rows = yeh_petroff_rows(
