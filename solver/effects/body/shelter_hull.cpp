@@ -21,7 +21,8 @@ ShelterHull::ShelterHull(const Scene& s)
     : geometry_(s.shelter->hull),
       pose_(initial_hull_pose(s)),
       spacing_(body_spacing(s)),
-      fluid_dp_(s.resolution.dp) {}
+      fluid_dp_(s.resolution.dp),
+      ghosts_(s.fluid.scheme == "wcsph" && s.resolution.hull_boundary == "first_order") {}
 
 void ShelterHull::init(SimState& st) {
   st.body_origin = pose_.origin;
@@ -31,10 +32,11 @@ void ShelterHull::init(SimState& st) {
   WallParticles& b = st.body;
   b.pos.clear();
   for (const auto& p : local) b.pos.push_back(pose_.origin + pose_.rotation * p);
-  // The mirror image of each particle across the nearest face (English et al. 2022, Eq. 7).
+  // The mirror image of each particle across the nearest face (English et al. 2022, section 2).
   b.ghost.clear();
-  for (const auto& p : local)
-    b.ghost.push_back(2.0 * std::max(-geometry_.signed_distance(p), 0.0) * geometry_.normal(p));
+  if (ghosts_)
+    for (const auto& p : local)
+      b.ghost.push_back(2.0 * std::max(-geometry_.signed_distance(p), 0.0) * geometry_.normal(p));
   b.p.assign(b.pos.size(), 0.0);
   b.rho.assign(b.pos.size(), st.eos.rho0());
   b.motion.assign(b.pos.size(), Eigen::Vector3d::Zero());  // at rest until a 6-DOF effect moves it
@@ -50,7 +52,7 @@ void ShelterHull::init(SimState& st) {
   std::vector<std::uint32_t> order, cells, counts;
   CellGrid::sort_order(st.geometry, b.pos, order, cells, counts);
   permute_field(b.pos, order);
-  permute_field(b.ghost, order);
+  if (!b.ghost.empty()) permute_field(b.ghost, order);
   st.body_grid.bin_sorted(st.geometry, b.pos);
 }
 

@@ -21,6 +21,7 @@ class ShelterHull : public Effect {
   HullGeometry geometry_;
   HullPose pose_;
   double spacing_, fluid_dp_;
+  bool ghosts_;  // lay ghost offsets: only the first-order hull boundary reads them
 };
 
 }  // namespace shelter
