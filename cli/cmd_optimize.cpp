@@ -59,6 +59,11 @@ double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& mo
       spec.combinations(), per_run, predicted_text(t.search_s).c_str(), spec.refine_best,
       predicted_text(t.refine_s).c_str(), predicted_text(t.total_s).c_str(), threads,
       predicted_text(t.wall_s).c_str(), jobs, t.peak_mb, t.basis.c_str());
+  if (!study.verify_scenes.empty())
+    std::printf(
+        "          verify %d design(s) at %zu spacings: %s of it (the search's and the "
+        "refinement's own spacings are cache hits)\n",
+        spec.verify_designs, study.verify_scenes.size(), predicted_text(t.verify_s).c_str());
   if (t.budget_s && *t.budget_s < t.wall_s)
     std::printf("          the study's max_wall_s of %s stops it sooner\n",
                 format_duration(*t.budget_s).c_str());

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "optimize_report.h"
 #include "store/study_export.h"
 #include "store/study_store.h"
 #include "study_table.h"
@@ -53,6 +54,7 @@ int show(StudyStore& store, const StudyRecord& s, bool table) {
   if (s.status)
     std::printf("status    %s%s%s\n", state_name(*s.status), s.status_text.empty() ? "" : ": ",
                 s.status_text.c_str());
+  if (s.kind == "optimize") print_stored_answer(s.result);
   const auto trials = store.trials(s.id, false);
   const auto metrics = export_metric_names(s, trials);
   if (table) {

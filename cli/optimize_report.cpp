@@ -1,9 +1,11 @@
 #include "optimize_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
+#include "search/answer_verification.h"
 #include "search/design_score.h"
 
 namespace shelter::cli {
@@ -57,6 +59,55 @@ void print_design(const char* title, const Evaluation& e, const OptimizeSpec& sp
 
 }  // namespace
 
+void print_verification(const json& v) {
+  if (!v.is_object()) return;
+  std::printf("verification at dp =");
+  for (const auto& h : v.value("spacings", json::array()))
+    if (h.is_number()) std::printf(" %g", h.get<double>());
+  std::printf(" m (grid convergence index, Celik et al. 2008)\n");
+  int rank = 0;
+  for (const auto& d : v.value("designs", json::array())) {
+    std::printf("  %-10s %s\n", rank++ == 0 ? "answer" : "runner-up",
+                params_text(d.value("params", json::object())).c_str());
+    std::printf("    objective by spacing:");
+    for (const auto& x : d.value("values", json::array()))
+      x.is_number() ? std::printf(" %.6g", x.get<double>()) : std::printf(" -");
+    std::printf("  (trials");
+    for (const auto& t : d.value("trials", json::array())) std::printf(" %d", t.get<int>());
+    std::printf(")\n");
+    if (!d.value("ok", false)) {
+      std::printf("    not verified: %s\n", d.value("reason", "").c_str());
+      continue;
+    }
+    const json& o = d["objective"];
+    std::printf("    objective  %s (GCI %.1f%%; %s)", o.value("text", "").c_str(),
+                o["gci"].is_number() ? 100 * o["gci"].get<double>() : INFINITY,
+                o.value("basis", "").c_str());
+    if (o.value("observed_order", false) && o["extrapolated"].is_number())
+      std::printf(", extrapolated %.6g", o["extrapolated"].get<double>());
+    std::printf("\n");
+    const json metrics = d.value("metrics", json::object());
+    for (const auto& [name, m] : metrics.items())
+      std::printf("    %-10s %s\n", name.c_str(), m.value("text", "").c_str());
+  }
+  std::printf("verdict: %s: %s\n", v.value("verdict", "").c_str(), v.value("text", "").c_str());
+}
+
+void print_stored_answer(const json& result) {
+  if (!result.is_object() || !result.contains("answer")) return;
+  const json& a = result["answer"];
+  std::printf("answer    trial %d (%s, dp = %g m): objective %.6g", a.value("trial", -1),
+              a.value("phase", "").c_str(), a.value("fidelity_dp", 0.0), a.value("objective", NAN));
+  if (a.contains("uncertainty") && a["uncertainty"].is_number())
+    std::printf(
+        ", verified %s (%s)",
+        value_with_uncertainty(a.value("verified_objective", NAN), a["uncertainty"].get<double>())
+            .c_str(),
+        a.value("verdict", "").c_str());
+  std::printf("\n          %s\n", params_text(a.value("params", json::object())).c_str());
+  if (result.contains("verification")) print_verification(result["verification"]);
+}
+
 void print_evaluation(const Evaluation& e, const OptimizeSpec& spec) {
   std::printf("trial %-4d %-6s %s -> %s", e.trial, e.phase.c_str(), params_text(e.params).c_str(),
               state_name(e.status));
@@ -98,6 +149,11 @@ void print_report(const OptimizeReport& r, const OptimizeSpec& spec, long long s
   else if (!r.refined.empty())
     std::printf("answer: trial %d (no refined design was feasible: the best search design)\n",
                 r.evaluations[r.best_search].trial);
+  if (r.verification) {
+    print_verification(verification_json(*r.verification, spec));
+  } else if (!spec.verify.empty()) {
+    std::printf("verification: not run (no feasible design, or the study stopped before it)\n");
+  }
 }
 
 }  // namespace shelter::cli

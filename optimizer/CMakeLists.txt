@@ -10,8 +10,10 @@ add_library(shelter_optimizer
   execution/trial_worker.cpp
   execution/trial_wire.cpp
   optimizer_versions.cpp
+  search/answer_verification.cpp
   search/design_score.cpp
   search/evaluation_rounds.cpp
+  search/grid_convergence.cpp
   search/nlopt_names.cpp
   search/nlopt_search.cpp
   search/optimize_runner.cpp

@@ -11,7 +11,6 @@ add_library(shelter_reports
   paper_report.cpp
   paper_report_json.cpp
   paper_trials.cpp
-  richardson.cpp
   yeh_petroff.cpp
 )
 target_include_directories(shelter_reports PUBLIC ${PROJECT_SOURCE_DIR})

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "reports/martin_moyce_reference.h"
-#include "reports/richardson.h"
+#include "search/grid_convergence.h"
 #include "scene/scene_error.h"
 
 namespace shelter {

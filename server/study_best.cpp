@@ -23,6 +23,9 @@ json optimisation_best(const StudyRecord& s, const std::vector<TrialRecord>& tri
   const TrialRecord* t = trial_number(trials, best.value("trial", -1));
   best["trial_id"] = t ? json(t->id) : json(nullptr);
   best["refined"] = s.result.value("refined", json::array());
+  // The answer's numerical uncertainty when the study verified it: the objective's band at the
+  // finest verify spacing, and whether the margin over the runner-up exceeds the bands.
+  if (s.result.contains("verification")) best["verification"] = s.result["verification"];
   best["study_status"] = s.result.value("status", "");
   return best;
 }

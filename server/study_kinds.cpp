@@ -50,7 +50,8 @@ void run_sweep_job(StoreWriter& writer, std::int64_t id, const JobControl& contr
 
 bool sweep_needs_run(StudyStore& store, const StudyRecord& s) {
   const TrialCounts c = store.counts(s.id);
-  return s.status != StudyState::Failed && c.finished() < c.total;  // a failed one waits for a retry
+  return s.status != StudyState::Failed &&
+         c.finished() < c.total;  // a failed one waits for a retry
 }
 
 bool sweep_interrupted(StudyStore& store, const StudyRecord& s) {
@@ -64,11 +65,13 @@ StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
   StudyPlan plan;
   plan.name = study->spec.name;
   // The cost cap judges the very scenes the first evaluations run: the initial design of each
-  // combination at the search fidelity and, when refining, at the refine fidelity.
+  // combination at the search fidelity and, when refining, at the refine fidelity, and the
+  // initial design at each verify spacing.
   plan.points = study->initial_scenes;
+  plan.points.insert(plan.points.end(), study->verify_scenes.begin(), study->verify_scenes.end());
   plan.create = [study](StudyStore& store, bool& created) {
     return SearchTrials(store).open_study(study->spec.name, study->spec.source, study->spec_hash,
-                                           study->parameters, study->spec.record, created);
+                                          study->parameters, study->spec.record, created);
   };
   plan.predict = [study](StudyStore&, const CostModel& model, int threads, int jobs) {
     return predict_optimize_time(*study, model, threads, jobs);
@@ -118,8 +121,8 @@ void run_optimize_job(StoreWriter& writer, std::int64_t id, const JobControl& co
   if (by_drain)
     writer.with([&](StudyStore& s) {
       SearchTrials(s).set_status(id, StudyState::Queued,
-                                  "stopped by a server shutdown; resumes at the next start",
-                                  nlohmann::json::object());
+                                 "stopped by a server shutdown; resumes at the next start",
+                                 nlohmann::json::object());
       return 0;
     });
 }

@@ -82,11 +82,28 @@ StudyTime predict_optimize_time(const ResolvedOptimizeStudy& study, const CostMo
   }
   const int side = std::max(1, std::min(jobs, static_cast<int>(spec.runs())));
   const int refine_side = std::max(1, std::min(jobs, spec.refine_best));
-  t.wall_s = t.search_s / side +
-             refine_each * ((spec.refine_best + refine_side - 1) / refine_side);
+  t.wall_s = t.search_s / side + refine_each * ((spec.refine_best + refine_side - 1) / refine_side);
   t.refine_s = refine_each * spec.refine_best;
-  t.total_s = t.search_s + t.refine_s;
-  t.to_run = per_run * static_cast<int>(spec.combinations()) + spec.refine_best;
+  // The verify stage: each verified design at every verify spacing, side by side up to `jobs`.
+  // A spacing that is the search's or the refinement's own resolution is a cache hit for the
+  // designs that ran there (the verified ones are the refined, then the best searched).
+  auto same = [](const Fidelity& a, const Fidelity& b) {
+    return a.dp == b.dp && a.dp_body == b.dp_body;
+  };
+  std::vector<double> verify_runs;
+  for (const TrialPoint& p : study.verify_scenes) {
+    const Fidelity& f = spec.verify.at(static_cast<std::size_t>(p.number));
+    if (same(f, spec.fidelity) || (spec.refine_best >= spec.verify_designs && same(f, spec.refine)))
+      continue;
+    const CostPrediction c = model.predict(p.parsed, threads);
+    count_trial(t, c);
+    for (int d = 0; d < spec.verify_designs; ++d) verify_runs.push_back(c.seconds);
+  }
+  for (double s : verify_runs) t.verify_s += s;
+  const int verify_count = static_cast<int>(verify_runs.size());
+  t.wall_s += schedule_seconds(std::move(verify_runs), jobs);
+  t.total_s = t.search_s + t.refine_s + t.verify_s;
+  t.to_run = per_run * static_cast<int>(spec.combinations()) + spec.refine_best + verify_count;
   t.budget_s = spec.max_wall_s;
   return t;
 }

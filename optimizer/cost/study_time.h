@@ -8,7 +8,8 @@
 /// when the store holds it complete; its trials go longest first to the freest of `jobs`
 /// slots. An optimisation counts every NLopt run's evaluations at the cost of its
 /// combination's initial design at the search fidelity, then the refined designs at the refine
-/// fidelity; the runs go side by side up to `jobs` at once, and the study's max_wall_s stops it.
+/// fidelity, then the verified designs at each verify spacing; the runs go side by side up to
+/// `jobs` at once, and the study's max_wall_s stops it.
 #include <algorithm>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -24,16 +25,17 @@ namespace shelter {
 
 /// A study's predicted wall time and memory.
 struct StudyTime {
-  double trial_s = 0;   ///< the costliest trial to run (s)
-  std::string basis;    ///< on what the costliest trial's rate rests
-  double total_s = 0;   ///< every trial to run, one after another (s)
-  double wall_s = 0;    ///< with `jobs` at once, to the end (s)
+  double trial_s = 0;              ///< the costliest trial to run (s)
+  std::string basis;               ///< on what the costliest trial's rate rests
+  double total_s = 0;              ///< every trial to run, one after another (s)
+  double wall_s = 0;               ///< with `jobs` at once, to the end (s)
   std::optional<double> budget_s;  ///< the study's own wall budget, when it has one (s)
-  double peak_mb = 0;   ///< memory of the largest trial (MB)
-  int to_run = 0;       ///< trials to run (a sweep: distinct scenes not stored)
-  int stored = 0;       ///< a sweep's distinct scenes complete in the store already
-  double search_s = 0;  ///< an optimisation's search evaluations, one after another (s)
-  double refine_s = 0;  ///< its refined designs, one after another (s)
+  double peak_mb = 0;              ///< memory of the largest trial (MB)
+  int to_run = 0;                  ///< trials to run (a sweep: distinct scenes not stored)
+  int stored = 0;                  ///< a sweep's distinct scenes complete in the store already
+  double search_s = 0;             ///< an optimisation's search evaluations, one after another (s)
+  double refine_s = 0;             ///< its refined designs, one after another (s)
+  double verify_s = 0;  ///< its verified designs at every verify spacing, one after another (s)
 
   /// The wall time the study is expected to take: to its end, or to its budget.
   double expected_wall_s() const { return budget_s ? std::min(wall_s, *budget_s) : wall_s; }

@@ -16,7 +16,8 @@ namespace shelter {
 struct EvaluationRequest {
   int trial = 0;                      ///< trial number in the study, given by the loop's rounds
   nlohmann::json params;              ///< {pointer: value}, continuous and discrete
-  std::string phase = "search";       ///< "search" or "refine" (its fidelity)
+  std::string phase = "search";       ///< "search", "refine" or "verify" (its fidelity)
+  int level = 0;                      ///< the verify spacing's index, coarsest first
   int run = 0;                        ///< discrete combination (NLopt run) it belongs to
   std::optional<double> prune_above;  ///< stop once the objective metric's running max is above
   std::string skip_reason;            ///< not empty: record the design without simulating it
@@ -27,7 +28,8 @@ struct EvaluationRequest {
 struct Evaluation {
   int trial = -1;                         ///< trial number in the study (-1: none stored)
   nlohmann::json params;                  ///< the design
-  std::string phase;                      ///< "search" or "refine"
+  std::string phase;                      ///< "search", "refine" or "verify"
+  int level = 0;                          ///< the verify spacing's index, coarsest first
   int run = 0;                            ///< discrete combination
   double fidelity_dp = 0;                 ///< particle spacing it ran at (m)
   TrialState status = TrialState::Failed;  ///< complete, unstable, failed, pruned or cancelled

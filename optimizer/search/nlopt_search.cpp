@@ -88,7 +88,8 @@ class StudySearch {
   StudySearch(const OptimizeSpec& spec, DesignEvaluator& ev, const OptimizeOptions& options)
       : spec_(spec), ev_(ev), options_(options) {
     const int per_run = spec.variables.empty() ? 1 : spec.max_evals;
-    progress_.planned = static_cast<int>(spec.runs()) * per_run + spec.refine_best;
+    progress_.planned = static_cast<int>(spec.runs()) * per_run + spec.refine_best +
+                        spec.verify_designs * static_cast<int>(spec.verify.size());
   }
 
   /// Runs every combination side by side, then the refinement.
@@ -112,6 +113,7 @@ class StudySearch {
       if (e && !failure_) failure_ = e;
     for (int run = 0; run < combos; ++run) summarise(run);
     if (stop_ == Stop::None && !failure_) refine();
+    if (stop_ == Stop::None && !failure_) verify();
   }
 
   /// Rethrows what an evaluator threw (a store error), after every run has ended.
@@ -202,6 +204,8 @@ class StudySearch {
   /// Scores an evaluation, stores the judgement and appends it to the report.
   Evaluation record(const EvaluationRequest& req, Evaluation e) {
     for (const auto& [k, v] : req.design_metrics) e.metrics.emplace(k, v);
+    e.phase = req.phase;
+    e.level = req.level;
     score(e);
     ev_.judged(e);
     report_.evaluations.push_back(e);
@@ -220,11 +224,12 @@ class StudySearch {
   /// Asks the rounds for one evaluation of run `run`; throws nlopt::forced_stop when the study
   /// must end.
   Evaluation evaluate(EvaluationRounds& rounds, const json& params, const std::string& phase,
-                      int run, int order) {
+                      int run, int order, int level = 0) {
     RoundAsk a;
     a.order = order;
     a.request.params = params;
     a.request.phase = phase;
+    a.request.level = level;
     a.request.run = run;
     rounds.ask(a);
     if (a.stop && a.error) std::rethrow_exception(a.error);  // carried out of NLopt, rethrown
@@ -269,32 +274,19 @@ class StudySearch {
     }
   }
 
-  /// Re-runs the best distinct feasible search designs at the refine fidelity, side by side.
-  void refine() {
-    std::vector<int> order;
-    for (int i = 0; i < static_cast<int>(report_.evaluations.size()); ++i)
-      if (report_.evaluations[i].feasible && report_.evaluations[i].phase == "search")
-        order.push_back(i);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return report_.evaluations[a].objective < report_.evaluations[b].objective;
-    });
-    std::set<std::string> seen;
-    std::vector<int> chosen;
-    for (int i : order)
-      if (static_cast<int>(chosen.size()) < spec_.refine_best &&
-          seen.insert(report_.evaluations[i].params.dump()).second)
-        chosen.push_back(i);
-    if (chosen.empty()) return;
-    std::vector<std::pair<json, int>> designs;  // copied: the report grows meanwhile
-    for (int i : chosen)
-      designs.emplace_back(report_.evaluations[i].params, report_.evaluations[i].run);
-    EvaluationRounds rounds(static_cast<int>(designs.size()), parallel(), ev_, hooks());
+  /// Runs `designs` at every one of `levels` spacings of `phase`, side by side; returns, per
+  /// design, the indices of its evaluations in spacing order (shorter when the study stopped).
+  std::vector<std::vector<int>> run_side_by_side(const std::vector<std::pair<json, int>>& designs,
+                                                 const std::string& phase, int levels) {
+    const int n = static_cast<int>(designs.size()) * levels;
+    EvaluationRounds rounds(n, parallel(), ev_, hooks());
     std::vector<std::thread> threads;
-    std::vector<std::exception_ptr> errors(designs.size());
-    for (int k = 0; k < static_cast<int>(designs.size()); ++k)
-      threads.emplace_back([this, k, &rounds, &designs, &errors] {
+    std::vector<std::exception_ptr> errors(n);
+    for (int k = 0; k < n; ++k)
+      threads.emplace_back([this, k, levels, &rounds, &designs, &errors, &phase] {
         try {
-          evaluate(rounds, designs[k].first, "refine", designs[k].second, k);
+          const auto& [params, run] = designs[k / levels];
+          evaluate(rounds, params, phase, run, k, k % levels);
         } catch (const nlopt::forced_stop&) {
         } catch (...) {
           errors[k] = std::current_exception();
@@ -304,8 +296,66 @@ class StudySearch {
     for (auto& t : threads) t.join();
     for (const auto& e : errors)
       if (e && !failure_) failure_ = e;
+    std::vector<std::vector<int>> out(designs.size());
+    for (int i = 0; i < static_cast<int>(report_.evaluations.size()); ++i) {
+      const Evaluation& e = report_.evaluations[i];
+      if (e.phase != phase) continue;
+      for (std::size_t d = 0; d < designs.size(); ++d)
+        if (e.params == designs[d].first) out[d].push_back(i);
+    }
+    for (auto& indices : out)
+      std::stable_sort(indices.begin(), indices.end(), [&](int a, int b) {
+        return report_.evaluations[a].level < report_.evaluations[b].level;
+      });
+    return out;
+  }
+
+  /// The indices of the report's evaluations of `phase`.
+  std::vector<int> of_phase(const std::string& phase) const {
+    std::vector<int> out;
     for (int i = 0; i < static_cast<int>(report_.evaluations.size()); ++i)
-      if (report_.evaluations[i].phase == "refine") report_.refined.push_back(i);
+      if (report_.evaluations[i].phase == phase) out.push_back(i);
+    return out;
+  }
+
+  /// Appends to `designs` the feasible designs of `pool`, lowest objective first, that `seen`
+  /// does not hold yet, until there are `count` (copied: the report grows meanwhile).
+  void take_best(const std::vector<int>& pool, int count, std::set<std::string>& seen,
+                 std::vector<std::pair<json, int>>& designs) const {
+    std::vector<int> order;
+    for (int i : pool)
+      if (report_.evaluations[i].feasible) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return report_.evaluations[a].objective < report_.evaluations[b].objective;
+    });
+    for (int i : order)
+      if (static_cast<int>(designs.size()) < count &&
+          seen.insert(report_.evaluations[i].params.dump()).second)
+        designs.emplace_back(report_.evaluations[i].params, report_.evaluations[i].run);
+  }
+
+  /// Runs the answer and its runners-up (the best distinct feasible designs: refined ones
+  /// first, then search ones) at every verify spacing, and judges the answer's margin.
+  void verify() {
+    if (spec_.verify_designs <= 0 || spec_.verify.empty()) return;
+    std::vector<std::pair<json, int>> designs;
+    std::set<std::string> seen;
+    take_best(report_.refined, spec_.verify_designs, seen, designs);
+    take_best(of_phase("search"), spec_.verify_designs, seen, designs);
+    if (designs.empty()) return;
+    report_.verified = run_side_by_side(designs, "verify", static_cast<int>(spec_.verify.size()));
+    if (stop_ == Stop::None && !failure_)
+      report_.verification = verify_answer(spec_, report_.evaluations, report_.verified);
+  }
+
+  /// Re-runs the best distinct feasible search designs at the refine fidelity, side by side.
+  void refine() {
+    std::vector<std::pair<json, int>> designs;
+    std::set<std::string> seen;
+    take_best(of_phase("search"), spec_.refine_best, seen, designs);
+    if (designs.empty()) return;
+    run_side_by_side(designs, "refine", 1);
+    report_.refined = of_phase("refine");
   }
 
  public:
@@ -333,6 +383,10 @@ class StudySearch {
     if (spec_.refine_best > 0)
       report_.status_text += "; refined " + std::to_string(report_.refined.size()) + " of " +
                              std::to_string(spec_.refine_best);
+    if (report_.verification)
+      report_.status_text += "; verified " + std::to_string(report_.verified.size()) +
+                             " design(s) at " + std::to_string(spec_.verify.size()) +
+                             " spacings: " + report_.verification->verdict;
     if (report_.best_search < 0) report_.status_text += "; no feasible design found";
     report_.wall_s = elapsed();
     return report_;

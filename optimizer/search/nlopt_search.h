@@ -3,13 +3,15 @@
 /// continuous variables (scaled to [0, 1]), the runs side by side in rounds, design
 /// constraints checked before a simulation, penalised values for designs that did not give a
 /// result, pruning against the best feasible value of the rounds before, then the best designs
-/// re-run at the refine fidelity, side by side.
+/// re-run at the refine fidelity, side by side, then the answer and its runners-up at the
+/// verify spacings, with the objective's grid uncertainty.
 #include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "search/answer_verification.h"
 #include "search/design_evaluator.h"
 #include "study/optimize_spec.h"
 
@@ -18,7 +20,7 @@ namespace shelter {
 /// Progress after an evaluation.
 struct OptimizeProgress {
   int evaluations = 0;                  ///< evaluations so far
-  int planned = 0;                      ///< evaluations at most (max_evals per run + refine)
+  int planned = 0;  ///< evaluations at most (max_evals per run + refine + verify)
   std::optional<double> best_feasible;  ///< best feasible objective of the search so far
   double elapsed_s = 0;                 ///< wall time so far (s)
 };
@@ -49,6 +51,10 @@ struct OptimizeReport {
   int best_search = -1;                 ///< index of the best feasible search evaluation
   std::vector<int> refined;             ///< indices of the refine evaluations
   int answer = -1;                      ///< the study's answer: best refined, else best search
+  /// The verified designs (the answer first): per design, its evaluations' indices per verify
+  /// spacing, coarsest first.
+  std::vector<std::vector<int>> verified;
+  std::optional<AnswerVerification> verification;  ///< when the study verifies and got there
   StudyState status = StudyState::Complete;  ///< complete, cancelled, out of time or failed
   std::string status_text;              ///< the runs' results in words
   double wall_s = 0;                    ///< wall time (s)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "search/design_score.h"
 #include "search/simulation_evaluator.h"
@@ -52,6 +53,18 @@ json optimize_report_json(const OptimizeReport& r, const OptimizeSpec& spec) {
   if (r.best_search >= 0) out["best_search"] = design_json(r.evaluations[r.best_search], spec);
   out["refined"] = json::array();
   for (int i : r.refined) out["refined"].push_back(design_json(r.evaluations[i], spec));
+  if (r.verification) {
+    out["verification"] = verification_json(*r.verification, spec);
+    if (out.contains("answer") && !r.verification->designs.empty() &&
+        r.verification->designs[0].ok &&
+        r.verification->designs[0].params == r.evaluations[r.answer].params) {
+      const GridUncertainty& u = r.verification->designs[0].objective;
+      out["answer"]["uncertainty"] =
+          std::isfinite(u.uncertainty) ? json(u.uncertainty) : json(nullptr);
+      out["answer"]["verified_objective"] = u.value;
+      out["answer"]["verdict"] = r.verification->verdict;
+    }
+  }
   out["runs"] = json::array();
   for (const auto& run : r.runs)
     out["runs"].push_back({{"choice", run.choice},

@@ -140,12 +140,13 @@ Evaluation SimulationEvaluator::evaluate(const EvaluationRequest& req) {
   e.trial = req.trial;
   e.params = req.params;
   e.phase = req.phase;
+  e.level = req.level;
   e.run = req.run;
   NewTrial t{e.trial, req.params, json(), "", 0, req.phase, req.run};
   std::optional<Scene> scene;
   std::string invalid;
   try {
-    ResolvedScene r = design_scene(*config_.study, req.params, req.phase, config_.limits);
+    ResolvedScene r = design_scene(*config_.study, req.params, req.phase, config_.limits, req.level);
     t.scene = std::move(r.resolved);
     t.scene_hash = r.scene.hash;
     t.fidelity_dp = r.scene.resolution.dp;

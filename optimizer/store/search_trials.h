@@ -32,7 +32,7 @@ struct NewTrial {
   nlohmann::json scene;    ///< the resolved scene
   std::string scene_hash;  ///< its hash
   double fidelity_dp = 0;  ///< its particle spacing (m)
-  std::string phase;       ///< "search" or "refine"
+  std::string phase;       ///< "search", "refine" or "verify"
   int run = 0;             ///< NLopt run (discrete combination)
 };
 

@@ -9,9 +9,10 @@ namespace shelter {
 /// Schema version this program writes.
 int store_schema_version();
 
-/// Brings the database to store_schema_version(), one migration per transaction; throws
-/// StoreError when the file is newer than this program.
-void migrate_store(SqliteDb& db);
+/// Brings the database to `target` (store_schema_version() when negative; tests name an older
+/// one to build a store as an older program left it), one migration per transaction, with
+/// foreign keys checked after each; throws StoreError when the file is newer than this program.
+void migrate_store(SqliteDb& db, int target = -1);
 
 /// The schema version of an existing file, read through a read-only connection (nothing is
 /// created or written): 0 when it holds no store; throws StoreError when SQLite cannot read it.

@@ -49,17 +49,22 @@ std::vector<double> initial_from_scene(const OptimizeSpec& spec, const SceneLoad
 
 }  // namespace
 
+const Fidelity& phase_fidelity(const OptimizeSpec& spec, const std::string& phase, int level) {
+  if (phase == "refine") return spec.refine;
+  if (phase == "verify") return spec.verify.at(static_cast<std::size_t>(level));
+  return spec.fidelity;
+}
+
 ResolvedScene design_scene(const ResolvedOptimizeStudy& study, const json& params,
-                           const std::string& phase, const SceneLimits& limits) {
-  return resolve_scene(study.base_scene, params,
-                       phase == "refine" ? study.spec.refine : study.spec.fidelity, limits);
+                           const std::string& phase, const SceneLimits& limits, int level) {
+  return resolve_scene(study.base_scene, params, phase_fidelity(study.spec, phase, level), limits);
 }
 
 ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const SceneLoader& load,
                                              const SceneLimits& limits) {
   const StudyBase base = load_study_base(spec.base_scene, spec.overrides, load, limits);
   std::vector<InputProblem> problems;
-  ResolvedOptimizeStudy study{spec, base.document, {}, "", {}, {}};
+  ResolvedOptimizeStudy study{spec, base.document, {}, "", {}, {}, {}};
   for (const auto& v : spec.variables) {
     study.parameters.push_back(v.pointer);
     if (!study_field_exists(base, v.pointer))
@@ -96,8 +101,8 @@ ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const Sce
       const std::string where =
           phase == "refine" ? "/refine" : (f.dp || f.dp_body ? "/fidelity" : "/variables");
       try {
-        study.initial_scenes.push_back(trial_point(static_cast<int>(n), params,
-                                                   resolve_scene(study.base_scene, params, f, limits)));
+        study.initial_scenes.push_back(trial_point(
+            static_cast<int>(n), params, resolve_scene(study.base_scene, params, f, limits)));
       } catch (const InputError& e) {
         for (const auto& p : e.problems()) {
           std::string path = where;
@@ -108,6 +113,21 @@ ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const Sce
                                         (p.path.empty() ? "/" : p.path) + ": " + p.message});
         }
       }
+    }
+  }
+  // The initial design at each verify spacing: a spacing the scene refuses (below its limits,
+  // too many particles) is refused here, not after the search has run.
+  for (std::size_t l = 0; l < spec.verify.size() && problems.empty(); ++l) {
+    const json params = initial_design(spec, study.initial, 0);
+    try {
+      study.verify_scenes.push_back(
+          trial_point(static_cast<int>(l), params,
+                      resolve_scene(study.base_scene, params, spec.verify[l], limits)));
+    } catch (const InputError& e) {
+      for (const auto& p : e.problems())
+        problems.push_back({"/verify/dp/" + std::to_string(l),
+                            "the initial design at this spacing is not a valid scene: " +
+                                (p.path.empty() ? "/" : p.path) + ": " + p.message});
     }
   }
   if (!problems.empty()) throw InputError(problems);

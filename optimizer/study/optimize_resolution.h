@@ -1,7 +1,7 @@
 #pragma once
 /// An optimisation spec checked against its base scene before anything is stored: every
 /// variable names a field, every metric is known, the initial design and each combination of
-/// choices are valid scenes at both fidelities.
+/// choices are valid scenes at both fidelities, and the initial design at each verify spacing.
 #include <string>
 #include <vector>
 
@@ -21,12 +21,19 @@ struct ResolvedOptimizeStudy {
   /// when the study refines: the scenes validated here and judged by a cost cap, resolved by
   /// the same resolve_scene call as the trials that run (number = combination).
   std::vector<TrialPoint> initial_scenes;
+  /// The first combination's initial design at each verify spacing, coarsest first (number =
+  /// the spacing's index): validated and cost-capped like initial_scenes.
+  std::vector<TrialPoint> verify_scenes;
 };
 
-/// The scene of a design at a phase's fidelity ("search" or "refine"): the one resolution
-/// path of an optimisation (scene_resolution.h); throws InputError.
+/// The resolution of a phase: the search fidelity, the refine fidelity, or verify spacing
+/// `level` (coarsest first).
+const Fidelity& phase_fidelity(const OptimizeSpec& spec, const std::string& phase, int level = 0);
+
+/// The scene of a design at a phase's fidelity ("search", "refine", or "verify" at spacing
+/// `level`): the one resolution path of an optimisation (scene_resolution.h); throws InputError.
 ResolvedScene design_scene(const ResolvedOptimizeStudy& study, const nlohmann::json& params,
-                           const std::string& phase, const SceneLimits& limits = {});
+                           const std::string& phase, const SceneLimits& limits = {}, int level = 0);
 
 /// Resolves and validates; throws InputError with paths into the study file.
 ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const SceneLoader& load,

@@ -171,6 +171,60 @@ void read_fidelity(const json& doc, const std::string& key, std::vector<InputPro
   }
 }
 
+/// `verify`: {"designs": n (default 2), "dp": [coarse ... fine], "dp_body": [...] (optional,
+/// as many)}. Three to six spacings, strictly decreasing: the grid convergence index needs
+/// three, and a refinement ratio near 1 makes it meaningless.
+void read_verify(const json& doc, std::vector<InputProblem>& problems, OptimizeSpec& spec) {
+  if (!doc.contains("verify")) return;
+  const std::string path = "/verify";
+  JsonReader reader(problems);
+  if (!reader.object(doc["verify"], path, {"designs", "dp", "dp_body"})) return;
+  const json& v = doc["verify"];
+  double designs = 2;
+  if (reader.number(v, "designs", path, designs) &&
+      (designs < 1 || designs > 10 || designs != std::floor(designs)))
+    problems.push_back({path + "/designs", "must be an integer in 1..10"});
+  auto spacings = [&](const char* key, bool required) {
+    std::vector<double> out;
+    const std::string at = path + "/" + key;
+    if (!v.contains(key)) {
+      if (required) problems.push_back({at, "required: three or more spacings, coarsest first"});
+      return out;
+    }
+    if (!v[key].is_array() || v[key].size() < 3 || v[key].size() > 6) {
+      problems.push_back({at, "must be an array of 3 to 6 spacings (m), coarsest first"});
+      return out;
+    }
+    for (std::size_t i = 0; i < v[key].size(); ++i) {
+      const std::string item = at + "/" + std::to_string(i);
+      if (!v[key][i].is_number()) {
+        problems.push_back({item, "must be a number"});
+        continue;
+      }
+      const double h = v[key][i].get<double>();
+      if (!(h > 0))
+        problems.push_back({item, "must be > 0"});
+      else if (!out.empty() && !(h < out.back() / 1.05))
+        problems.push_back({item,
+                            "must be at least 5% below the spacing before it (coarsest "
+                            "first, a refinement ratio above 1.05)"});
+      out.push_back(h);
+    }
+    return out;
+  };
+  const std::vector<double> dp = spacings("dp", true), dp_body = spacings("dp_body", false);
+  if (!dp_body.empty() && dp_body.size() != dp.size())
+    problems.push_back({path + "/dp_body", "must have as many spacings as /verify/dp"});
+  spec.verify_designs = static_cast<int>(designs);
+  spec.verify.clear();
+  for (std::size_t i = 0; i < dp.size(); ++i) {
+    Fidelity f;
+    f.dp = dp[i];
+    if (dp_body.size() == dp.size()) f.dp_body = dp_body[i];
+    spec.verify.push_back(f);
+  }
+}
+
 void read_run_controls(const json& doc, std::vector<InputProblem>& problems, OptimizeSpec& spec) {
   JsonReader reader(problems);
   reader.string(doc, "algorithm", "", spec.algorithm);
@@ -277,11 +331,12 @@ bool parse_metric_constraint(const std::string& text, MetricConstraint& out) {
 
 OptimizeSpec parse_optimize_spec(const json& doc) {
   std::vector<InputProblem> problems;
-  require_study_object(doc, problems,
-                       {"kind",       "name",      "description", "base_scene", "overrides",
-                        "variables",  "objective", "constraints", "algorithm",  "max_evals",
-                        "max_wall_s", "xtol_rel",  "seed",        "initial",    "starts",
-                        "penalty",    "fidelity",  "refine",      "pruning",    "record"});
+  require_study_object(
+      doc, problems,
+      {"kind",      "name",        "description", "base_scene", "overrides",  "variables",
+       "objective", "constraints", "algorithm",   "max_evals",  "max_wall_s", "xtol_rel",
+       "seed",      "initial",     "starts",      "penalty",    "fidelity",   "refine",
+       "verify",    "pruning",     "record"});
   OptimizeSpec spec;
   spec.source = doc;
   JsonReader reader(problems);
@@ -299,6 +354,7 @@ OptimizeSpec parse_optimize_spec(const json& doc) {
   read_fidelity(doc, "refine", problems, spec.refine, &spec.refine_best);
   if (doc.contains("refine") && doc["refine"].is_object() && !doc["refine"].contains("best"))
     problems.push_back({"/refine/best", "required: how many of the best designs to re-run"});
+  read_verify(doc, problems, spec);
   read_record(doc, problems, spec);
   if (!problems.empty()) throw InputError(problems);
   return spec;

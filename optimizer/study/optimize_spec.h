@@ -1,6 +1,6 @@
 #pragma once
 /// Optimisation study files: variables, objective, constraints, algorithm,
-/// stopping rules, fidelity, refinement and pruning, read strictly with problems by JSON path.
+/// stopping rules, fidelity, refinement, verification and pruning, read strictly with problems by JSON path.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -66,6 +66,8 @@ struct OptimizeSpec {
   Fidelity fidelity;                          ///< resolution of the search
   int refine_best = 0;                        ///< designs re-run at the refine fidelity
   Fidelity refine;                            ///< resolution of the refinement
+  int verify_designs = 0;  ///< designs run at the verify spacings: the answer, the runner-up...
+  std::vector<Fidelity> verify;  ///< the verify spacings, coarsest first (three or more)
   std::optional<double> prune_factor;         ///< prune when the running max > factor * best
   std::vector<std::string> record;            ///< metrics shown per trial (empty = all)
   nlohmann::json source;                      ///< the document as read

@@ -49,6 +49,7 @@ run(['optimize', study('opt.json', {
   },
   variables: { '/shelter/hull/bow/length': { min: 0.0, max: 0.45 } },
   objective: 'fx_max', max_evals: 4,
+  verify: { designs: 2, dp: [0.04, 0.035, 0.03] },
 }), '--db', db, '--threads', '1', '--quiet']);
 run(['sweep', study('unstable.json', {
   kind: 'sweep', name: 'too_large_a_step', base_scene: 'dambreak_martin_moyce',
@@ -131,6 +132,14 @@ try {
   const optTraces = await page.evaluate(() => (document.getElementById('study-plot').data || [])
     .reduce((n, t) => n + (t.y || []).length, 0));
   check(optTraces >= 4, `the optimisation's plot has its evaluations (${optTraces} points)`);
+  const optBest = (await api(`/api/studies/${idOf('tiny_bow')}`)).best;
+  const shownBand = await page.locator('.verification .verified-value').first().textContent();
+  check(optBest.verification && shownBand === optBest.verification.designs[0].objective.text
+    && shownBand.includes(' +- '),
+  `the answer is shown with its grid uncertainty as the API gives it (${shownBand})`);
+  const shownVerdict = await page.locator('.verification .verdict').textContent();
+  check(shownVerdict === optBest.verification.verdict,
+    `the verdict on the answer's margin is shown (${shownVerdict})`);
   await page.screenshot({ path: path.join(artifacts, 'study_optimize.png'), fullPage: true });
 
   const trial = (await api(`/api/studies/${idOf('tiny_stiffness')}/trials`)).trials[0];

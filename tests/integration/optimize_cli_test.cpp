@@ -247,6 +247,55 @@ TEST(Optimize, SideBySideEvaluationsStoreTheSameTrialsAndAnswerAsOneAtATime) {
   fs::remove_all(dir);
 }
 
+// The verify stage on real simulations: the two designs at three spacings (the finest the
+// search's own, so those two are cache hits), the answer's band in the store, the verdict
+// consistent with the stored values, and both the CLI's report and `studies show` saying it.
+TEST(Optimize, AVerifiedAnswerCarriesItsGridUncertaintyInTheStoreAndTheCli) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "verify");
+  const fs::path db = dir / "v.db";
+  json doc = tiny_study("verified", {{kBow, {{"choices", {0.45, 0.1}}}}});
+  doc["verify"] = {{"designs", 2}, {"dp", {0.04, 0.035, 0.03}}};
+  const fs::path study = write_study(dir, doc);
+  const auto r = optimize(study, db, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE phase = 'verify'"), "6");
+  EXPECT_EQ(query_scalar(db,
+                         "SELECT count(*) FROM trials WHERE phase = 'verify' AND "
+                         "fidelity_dp = 0.03 AND cache_hit = 1"),
+            "2");
+  // The finest verify value of each design is its fx_max at dp 0.03 m, the answer the lower.
+  const auto fine = query_rows(db,
+                               "SELECT json_extract(t.params_json, '$./shelter/hull/bow/length'), "
+                               "m.value FROM trials t JOIN metrics m ON m.trial_id = t.id AND "
+                               "m.name = 'fx_max' WHERE t.phase = 'verify' AND t.fidelity_dp = "
+                               "0.03 ORDER BY m.value");
+  ASSERT_EQ(fine.size(), 2u);
+  const json result = json::parse(query_scalar(db, "SELECT result_json FROM studies"));
+  const json& v = result["verification"];
+  ASSERT_EQ(v["designs"].size(), 2u) << v.dump(2);
+  for (int d = 0; d < 2; ++d) {
+    const json& design = v["designs"][d];
+    ASSERT_TRUE(design["ok"].get<bool>()) << design.dump();
+    EXPECT_NEAR(design["objective"]["value"].get<double>(), std::stod(fine[d][1]), 1e-9);
+    EXPECT_EQ(design["params"][kBow].dump(), fine[d][0]);
+    EXPECT_GE(design["objective"]["uncertainty"].get<double>(), 0.0);
+  }
+  const double margin = v["margin"].get<double>(), combined = v["combined"].get<double>();
+  EXPECT_NEAR(margin, std::stod(fine[1][1]) - std::stod(fine[0][1]), 1e-9);
+  EXPECT_EQ(v["verdict"], margin > combined ? "distinguishable" : "within the grid error");
+  EXPECT_EQ(result["answer"]["uncertainty"], v["designs"][0]["objective"]["uncertainty"]);
+  EXPECT_EQ(result["answer"]["verdict"], v["verdict"]);
+  EXPECT_NE(r.output.find("verdict: " + v["verdict"].get<std::string>()), std::string::npos)
+      << r.output;
+  const std::string band = v["designs"][0]["objective"]["text"].get<std::string>();
+  EXPECT_NE(band.find(" +- "), std::string::npos) << band;
+  const auto shown = shelter::test::run_shelter("studies show 1 --db " + db.string(), dir);
+  ASSERT_EQ(shown.code, 0) << shown.output;
+  EXPECT_NE(shown.output.find("verified " + band), std::string::npos) << shown.output;
+  EXPECT_NE(shown.output.find("verdict: "), std::string::npos) << shown.output;
+  fs::remove_all(dir);
+}
+
 TEST(Optimize, MaxWallIsAForcedStopReportedInTheStudyStatus) {
   const fs::path dir = shelter::test::fresh_dir("shelter_opt", "wall");
   const fs::path db = dir / "o.db";

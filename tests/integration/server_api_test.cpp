@@ -179,6 +179,8 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
   json spec =
       tiny_optimize_study("served", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
   spec["max_evals"] = 4;
+  // The answer and the runner-up at three spacings, the finest the search's own (cache hits).
+  spec["verify"] = {{"designs", 2}, {"dp", {0.04, 0.035, 0.03}}};
   const long long id = submit_study(c, spec);
   ASSERT_GT(id, 0) << server.log();
   const json study = wait_for_status(c, id, "complete", 240);
@@ -188,9 +190,20 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
   ASSERT_EQ(trials->status, 200);
   const json list = body_json(trials);
   const json& rows = list.is_array() ? list : list["trials"];
-  EXPECT_GE(rows.size(), 2u);
-  EXPECT_LE(rows.size(), 4u);
+  int verify = 0;
+  for (const auto& t : rows) verify += t["phase"] == "verify";
+  EXPECT_EQ(verify, 6);
+  EXPECT_GE(rows.size(), 2u + 6u);
+  EXPECT_LE(rows.size(), 4u + 6u);
   for (const auto& t : rows) EXPECT_EQ(t["status"], "complete") << t.dump();
+  // The answer as the API gives it carries its band and the verdict on its margin.
+  const json& v = study["best"]["verification"];
+  ASSERT_EQ(v["designs"].size(), 2u) << study["best"].dump(2);
+  EXPECT_EQ(v["verdict"], v["margin"].get<double>() > v["combined"].get<double>()
+                              ? "distinguishable"
+                              : "within the grid error");
+  EXPECT_EQ(study["best"]["uncertainty"], v["designs"][0]["objective"]["uncertainty"]);
+  EXPECT_EQ(study["best"]["verified_objective"], v["designs"][0]["objective"]["value"]);
   // The same numbers as the CLI's export of the same file.
   const json exported = json::parse(
       run_cli("studies export " + std::to_string(id) + " --format json --db " + db.string(),

@@ -46,6 +46,51 @@ TEST(StudyStore, MigratesToTheCurrentSchemaAndReopensAStudyBySpecHash) {
   EXPECT_EQ(mode.text(0), "wal");
 }
 
+// Version 4 rebuilt the trials table to admit the verify phase: a store an older program left
+// keeps its trials, metrics and series, and its references still cascade.
+TEST(StudyStore, TheVerifyPhaseMigrationKeepsEveryTrialMetricAndSeriesRow) {
+  const fs::path db = fresh_db("store_v3");
+  auto count = [](shelter::SqliteDb& d, const std::string& sql) {
+    shelter::SqliteStmt q(d, sql);
+    EXPECT_TRUE(q.step());
+    return q.integer(0);
+  };
+  const std::string insert_trial =
+      "INSERT INTO trials (study_id, number, params_json, scene_json, scene_hash, fidelity_dp, "
+      "status, queued_at, phase, objective) VALUES (1, ?1, '{}', '{}', 'h', 0.02, 'complete', 1, "
+      "?2, 3.5)";
+  {
+    shelter::SqliteDb raw(db.string());
+    shelter::migrate_store(raw, 3);
+    ASSERT_EQ(count(raw, "PRAGMA user_version"), 3);
+    raw.exec(
+        "INSERT INTO studies (name, kind, spec_json, spec_hash, parameters_json, record_json, "
+        "created_at) VALUES ('old', 'optimize', '{}', 'x', '[]', '[]', 1)");
+    shelter::SqliteStmt t(raw, insert_trial);
+    t.bind(1, static_cast<std::int64_t>(0)).bind(2, std::string("refine"));
+    t.step();
+    raw.exec("INSERT INTO metrics VALUES (1, 'fx_max', 12.5)");
+    raw.exec("INSERT INTO series VALUES (1, '[]', 0, x'00')");
+    shelter::SqliteStmt bad(raw, insert_trial);
+    bad.bind(1, static_cast<std::int64_t>(1)).bind(2, std::string("verify"));
+    EXPECT_THROW(bad.step(), shelter::StoreError);  // version 3 refuses the phase
+  }
+  { StudyStore store(db.string()); }  // migrates to the current version
+  shelter::SqliteDb raw(db.string());
+  EXPECT_EQ(count(raw, "PRAGMA user_version"), shelter::store_schema_version());
+  EXPECT_EQ(count(raw, "SELECT count(*) FROM metrics WHERE trial_id = 1 AND value = 12.5"), 1);
+  EXPECT_EQ(count(raw, "SELECT count(*) FROM series WHERE trial_id = 1"), 1);
+  EXPECT_EQ(count(raw, "SELECT count(*) FROM trials WHERE phase = 'refine' AND objective = 3.5"),
+            1);
+  shelter::SqliteStmt ok(raw, insert_trial);
+  ok.bind(1, static_cast<std::int64_t>(1)).bind(2, std::string("verify"));
+  EXPECT_NO_THROW(ok.step());
+  EXPECT_EQ(count(raw, "SELECT count(*) FROM sqlite_master WHERE name = 'trials_by_hash'"), 1);
+  raw.exec("DELETE FROM trials WHERE id = 1");  // the references still cascade
+  EXPECT_EQ(count(raw, "SELECT count(*) FROM metrics"), 0);
+  EXPECT_EQ(count(raw, "SELECT count(*) FROM series"), 0);
+}
+
 TEST(StudyStore, ClaimsAreExclusiveAcrossConnectionsAndExpiredLeasesGoBackToTheQueue) {
   const fs::path db = fresh_db("store_claim");
   StudyStore a(db.string()), b(db.string());

@@ -7,7 +7,7 @@
 
 #include "cost/cost_model.h"
 #include "reports/martin_moyce_reference.h"
-#include "reports/richardson.h"
+#include "search/grid_convergence.h"
 
 namespace {
 

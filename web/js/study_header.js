@@ -3,6 +3,25 @@ import { h } from './dom.js';
 import { num, duration, dateTime, paramName, valueLabel } from './format.js';
 import { badge, progressBar, kvTable } from './widgets.js';
 
+// The verify stage (the answer and runners-up at three or more spacings): each design's
+// objective as value +- its grid convergence index, and whether the answer's margin over the
+// runner-up exceeds the two bands.
+function verificationView(v) {
+  if (!v) return null;
+  const spacings = (v.spacings || []).map((d) => num(d)).join(', ');
+  const rows = (v.designs || []).map((d, i) => h('li', { class: d.ok ? '' : 'bad' },
+    `${i === 0 ? 'answer' : 'runner-up'}: `,
+    d.ok ? h('strong', { class: 'verified-value' }, (d.objective || {}).text || '') : `not verified (${d.reason || ''})`,
+    d.ok ? ` (GCI ${num(100 * d.objective.gci)}%; ${d.objective.basis || ''})` : '',
+    h('span', { class: 'muted small' }, ` — by spacing ${(d.values || []).map((x) => (x === null ? '–' : num(x))).join(', ')}`)));
+  const cls = v.verdict === 'distinguishable' ? 'ok' : 'bad';
+  return h('div', { class: 'verification' },
+    h('p', { class: 'small' }, h('strong', null, 'Verified '), `at dp ${spacings} m: `,
+      h('span', { class: `verdict ${cls}` }, v.verdict)),
+    h('ul', { class: 'small' }, rows),
+    h('p', { class: 'muted small' }, v.text || ''));
+}
+
 function bestView(study) {
   const b = study.best;
   if (!b) return h('p', { class: 'muted' }, study.kind === 'optimize' ? 'No best design yet.' : 'No best trial yet (no record metric value).');
@@ -17,7 +36,8 @@ function bestView(study) {
       h('p', { class: 'muted small' }, params),
       cons.length ? h('ul', { class: 'constraints' }, cons) : null,
       (b.refined && b.refined.length) ? h('p', { class: 'small' }, 'Refined: ',
-        b.refined.map((r, i) => [i ? '; ' : '', `trial ${r.trial}: ${num(r.objective)}${r.feasible === false ? ' (infeasible)' : ''}`])) : null);
+        b.refined.map((r, i) => [i ? '; ' : '', `trial ${r.trial}: ${num(r.objective)}${r.feasible === false ? ' (infeasible)' : ''}`])) : null,
+      verificationView(b.verification));
   }
   return h('div', { class: 'best' },
     h('p', null, h('strong', null, `Best by ${b.by} (${b.direction}): `),

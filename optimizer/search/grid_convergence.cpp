@@ -1,5 +1,6 @@
-#include "reports/richardson.h"
+#include "search/grid_convergence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -59,6 +60,43 @@ RichardsonEstimate richardson_extrapolate(double h1, double f1, double h2, doubl
   r.ok = std::isfinite(r.value);
   if (!r.ok) r.reason = "extrapolated value not finite";
   return r;
+}
+
+}  // namespace shelter
+
+namespace shelter {
+
+GridUncertainty grid_uncertainty(double h1, double f1, double h2, double f2, double h3, double f3) {
+  GridUncertainty u;
+  u.value = f3;
+  u.extrapolated = f3;
+  u.order = 1;
+  const auto relative = [&] { u.gci = f3 != 0 ? u.uncertainty / std::fabs(f3) : INFINITY; };
+  if (!(h1 > h2 && h2 > h3 && h3 > 0) || !std::isfinite(f1) || !std::isfinite(f2) ||
+      !std::isfinite(f3)) {
+    u.uncertainty = INFINITY;
+    u.gci = INFINITY;
+    u.basis = !(h1 > h2 && h2 > h3 && h3 > 0) ? "spacings not strictly decreasing"
+                                              : "a value is not finite";
+    return u;
+  }
+  const double r = h2 / h3;
+  const RichardsonEstimate e = richardson_extrapolate(h1, f1, h2, f2, h3, f3);
+  if (e.ok) {
+    u.observed = true;
+    u.order = e.order;
+    u.extrapolated = e.value;
+    u.uncertainty = kGciSafetyObserved * std::fabs(f2 - f3) / (std::pow(r, e.order) - 1);
+    char buf[96];
+    std::snprintf(buf, sizeof(buf), "observed order %.2f, Fs = 1.25", e.order);
+    u.basis = buf;
+  } else {
+    const double spread = std::max({f1, f2, f3}) - std::min({f1, f2, f3});
+    u.uncertainty = std::max(kGciSafetyAssumed * std::fabs(f2 - f3) / (r - 1), spread);
+    u.basis = e.reason + ": Fs = 3 at order 1, at least the three values' spread";
+  }
+  relative();
+  return u;
 }
 
 }  // namespace shelter
