@@ -1,5 +1,7 @@
 #include "accuracy_cost_report.h"
 
+#include "search/answer_verification.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -103,6 +105,9 @@ void print_accuracy_cost(const AccuracyCostReport& r, const std::string& db) {
     std::printf("  %-14s %-9s finest %.4g (dp %g m)", f.case_name.c_str(), f.measure.c_str(),
                 f.finest, f.finest_dp);
     if (f.extrapolated) std::printf(", extrapolated %.4g", *f.extrapolated);
+    if (std::isfinite(f.uncertainty))
+      std::printf(", GCI %.1f%% (%s)", 100 * f.gci,
+                  value_with_uncertainty(f.finest, f.uncertainty).c_str());
     std::printf(": %s\n", f.method.c_str());
   }
   std::printf(

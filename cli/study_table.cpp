@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "study/metric_grade.h"
+
 namespace shelter::cli {
 
 std::string short_name(const std::string& pointer) {
@@ -31,12 +33,18 @@ std::string trial_table(const StudyRecord& s, const std::vector<TrialRecord>& tr
   for (const auto& p : s.parameters) header.push_back(short_name(p));
   for (const auto& m : metrics) header.push_back(m);
   std::vector<std::vector<std::string>> rows;
+  bool screening = false;
   for (const auto& t : trials) {
     std::vector<std::string> row = {std::to_string(t.number), state_name(t.status)};
     for (const auto& p : s.parameters) row.push_back(t.params.contains(p) ? cell(t.params[p]) : "");
+    const std::vector<std::string> coarse = screening_grade_metrics(t.metrics);
     for (const auto& m : metrics) {
       const auto it = t.metrics.find(m);
-      row.push_back(it != t.metrics.end() && std::isfinite(it->second) ? cell(it->second) : "-");
+      const bool mark = std::find(coarse.begin(), coarse.end(), m) != coarse.end();
+      screening = screening || mark;
+      row.push_back(it != t.metrics.end() && std::isfinite(it->second)
+                        ? cell(it->second) + (mark ? "~" : "")
+                        : "-");
     }
     rows.push_back(std::move(row));
   }
@@ -63,6 +71,9 @@ std::string trial_table(const StudyRecord& s, const std::vector<TrialRecord>& tr
   for (auto w : width) total += w + 2;
   out += std::string(total - 2, '-') + "\n";
   for (const auto& r : rows) out += line(r);
+  if (screening)
+    out += "~ screening-grade: computed at a dp / L outside the metric's converged range in the "
+           "accuracy-cost study (docs/accuracy-cost.md); good for ranking, not for sizing\n";
   return out;
 }
 

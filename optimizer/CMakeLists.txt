@@ -29,6 +29,7 @@ add_library(shelter_optimizer
   store/study_store.cpp
   study/grid_axis.cpp
   study/optimize_resolution.cpp
+  study/metric_grade.cpp
   study/optimize_spec.cpp
   study/scene_presets.cpp
   study/scene_resolution.cpp

@@ -17,8 +17,10 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const char* const kDamBreakMeasures[] = {"residual_rms", "front_rms"};
-const char* const kShelterMeasures[] = {"fx_max",   "fx_mean",  "h2",
-                                        "ax_max_g", "ay_max_g", "az_max_g"};
+const char* const kShelterMeasures[] = {
+    "fx_max",           "fx_mean",       "h2",           "ax_max_g",         "ay_max_g",
+    "az_max_g",         "support_max",   "fx_max_star",  "fx_mean_star",     "support_max_star",
+    "fx_impulse_ns"};
 
 std::vector<double> column(const TrialRecord& t, const std::string& name) {
   std::vector<double> out;
@@ -96,6 +98,10 @@ std::optional<AccuracyReference> shelter_reference(const std::vector<AccuracyCos
   const auto* b = line[line.size() - 2];
   const RichardsonEstimate e = richardson_extrapolate(a->dp, a->values.at(measure), b->dp,
                                                       b->values.at(measure), fine.dp, r.finest);
+  const GridUncertainty band = grid_uncertainty(a->dp, a->values.at(measure), b->dp,
+                                                b->values.at(measure), fine.dp, r.finest);
+  r.uncertainty = band.uncertainty;
+  r.gci = band.gci;
   if (e.ok) {
     r.extrapolated = e.value;
     r.order = e.order;
@@ -285,6 +291,8 @@ json accuracy_cost_json(const AccuracyCostReport& r) {
                     {"finest_trial", f.finest_number},
                     {"extrapolated", f.extrapolated ? json(*f.extrapolated) : json()},
                     {"order", f.extrapolated ? json(f.order) : json()},
+                    {"uncertainty", std::isfinite(f.uncertainty) ? json(f.uncertainty) : json()},
+                    {"gci", std::isfinite(f.gci) ? json(f.gci) : json()},
                     {"method", f.method}});
   json choices = json::array();
   for (const auto& c : r.choices)

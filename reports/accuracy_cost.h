@@ -5,6 +5,7 @@
 /// experiment for a dam break, against the finest run and a Richardson extrapolation for a
 /// shelter's metrics; the Pareto front of error against wall time and the cheapest setting
 /// that reaches each tolerance.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -47,6 +48,11 @@ struct AccuracyReference {
   std::optional<double> extrapolated;  ///< Richardson's f0, when the three finest converge
   double order = 0;                    ///< observed order, when extrapolated
   std::string method;                  ///< how the reference was had, in words
+  /// The finest value's grid convergence index from the three finest spacings (Celik et al.
+  /// 2008, grid_convergence.h): the band a designer reads beside the number; infinite with
+  /// fewer than three spacings.
+  double uncertainty = INFINITY;
+  double gci = INFINITY;  ///< the same, relative to the finest value
 };
 
 /// The cheapest trial of a case whose error in a measure is within a tolerance (a spacing only

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "study/metric_grade.h"
+
 namespace shelter {
 
 using nlohmann::json;
@@ -121,7 +123,8 @@ json export_json(const StudyRecord& study, const std::vector<TrialRecord>& trial
                 {"cache_hit", t.cache_hit},
                 {"attempts", t.attempts},
                 {"wall_s", metric_value(t.wall_s)},
-                {"metrics", metrics}};
+                {"metrics", metrics},
+                {"screening", screening_grade_metrics(t.metrics)}};
     if (study.kind == "optimize") {
       row["phase"] = t.phase;
       row["objective"] = metric_value(t.objective);

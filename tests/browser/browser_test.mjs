@@ -125,6 +125,13 @@ try {
     `the sweep's plot has one trace per layout with its 2 stiffness points: ${JSON.stringify(traces)}`);
   const trialRows = await page.locator('#trials tr[data-trial-id]').count();
   check(trialRows === 4, `the sweep's trials table has its 4 trials (${trialRows})`);
+  // Values outside their metric's converged range (the peaks, at dp 0.04 m) are marked.
+  const sweepTrials = (await api(`/api/studies/${idOf('tiny_stiffness')}/trials`)).trials;
+  const expectMarked = sweepTrials.reduce((n, t) => n + ['support_max', 'fx_max', 'tension_max']
+    .filter((m) => (t.screening || []).includes(m)).length, 0);
+  const marked = await page.locator('#trials .screening').count();
+  check(expectMarked === 12 && marked === expectMarked,
+    `the sweep's screening-grade values are marked in its table (${marked} of ${expectMarked})`);
   await page.screenshot({ path: path.join(artifacts, 'study_sweep.png'), fullPage: true });
 
   await page.goto(`${base}/#/study/${idOf('tiny_bow')}`);

@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -266,6 +268,42 @@ TEST(Sweep, CsvExportHasOneRowPerTrialWithParametersAndMetrics) {
   EXPECT_GE(doc["trials"][0]["series"]["rows"].size(), 5u);
   EXPECT_EQ(doc["trials"][0]["series"]["names"][0], "t");
   EXPECT_EQ(shelter("studies show 7 --db " + db.string(), dir).code, 2);
+  fs::remove_all(dir);
+}
+
+// A shelter sweep's table and export mark the values computed at a dp / L outside their
+// metric's converged range in the accuracy-cost study: at dp 0.03 m on the 0.56 m streamline
+// (dp / L 0.054) the peaks and the mean force are screening-grade, the bore height is not.
+TEST(Sweep, ValuesOutsideTheirConvergedRangeAreMarkedScreeningGrade) {
+  const fs::path dir = work_dir("screening");
+  json doc = shelter::test::tiny_optimize_study("grade", json::object());
+  doc = {{"kind", "sweep"},
+         {"name", "grade"},
+         {"base_scene", doc["base_scene"]},
+         {"overrides", doc["overrides"]},
+         {"grid", {{"/fluid/artificial_viscosity", {0.02}}}},
+         {"record", {"fx_max", "fx_mean", "h2"}}};
+  const fs::path db = dir / "g.db";
+  ASSERT_EQ(shelter("sweep " + write_study(dir, doc).string() + " --db " + db.string(), dir).code,
+            0);
+  const json exported =
+      json::parse(shelter("studies export 1 --format json --db " + db.string(), dir).output);
+  const json& trial = exported["trials"][0];
+  EXPECT_NEAR(trial["metrics"]["dp_over_length"].get<double>(), 0.03 / 0.56, 1e-12);
+  const auto marked = trial["screening"].get<std::vector<std::string>>();
+  for (const char* m : {"fx_max", "fx_mean", "support_max", "fx_max_star"})
+    EXPECT_NE(std::find(marked.begin(), marked.end(), m), marked.end()) << m;
+  for (const char* m : {"h2", "u2", "capacity_m3", "hull_contact_impulse_ratio"})
+    EXPECT_EQ(std::find(marked.begin(), marked.end(), m), marked.end()) << m;
+  const Result table = shelter("studies show 1 --table --db " + db.string(), dir);
+  ASSERT_EQ(table.code, 0) << table.output;
+  char h2[32];
+  std::snprintf(h2, sizeof(h2), "%.4g", trial["metrics"]["h2"].get<double>());
+  char fx[32];
+  std::snprintf(fx, sizeof(fx), "%.4g~", trial["metrics"]["fx_max"].get<double>());
+  EXPECT_NE(table.output.find(fx), std::string::npos) << table.output;
+  EXPECT_EQ(table.output.find(std::string(h2) + "~"), std::string::npos) << table.output;
+  EXPECT_NE(table.output.find("~ screening-grade"), std::string::npos) << table.output;
   fs::remove_all(dir);
 }
 

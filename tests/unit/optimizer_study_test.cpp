@@ -7,6 +7,7 @@
 #include <set>
 
 #include "store/series_blob.h"
+#include "study/metric_grade.h"
 #include "study/grid_axis.h"
 #include "study/study_resolution.h"
 #include "study/study_spec.h"
@@ -267,6 +268,26 @@ TEST(ShippedStudies, AccuracyCostStudySpansEveryKnobAndSharesThePaperScenes) {
   int shared = 0;
   for (const auto& p : study.points) shared += paper_hashes.count(p.scene_hash) ? 1 : 0;
   EXPECT_EQ(shared, 4);  // rectangle and streamline at dp 0.02 and 0.015 m
+}
+
+// The converged ranges of docs/accuracy-cost.md: the bore from dp / L 0.08, the means from
+// 0.03, the peaks at none; metrics that are not graded and stores without dp_over_length are
+// never marked.
+TEST(MetricGrade, MarksEachMetricOutsideItsConvergedRange) {
+  std::map<std::string, double> m = {{"dp_over_length", 0.04}, {"fx_max", 20}, {"fx_mean", 8},
+                                     {"h2", 0.1},               {"ax_max_g", 0.3},
+                                     {"capacity_m3", 0.003},    {"fx_impulse_ns", 1}};
+  EXPECT_EQ(shelter::screening_grade_metrics(m),
+            (std::vector<std::string>{"ax_max_g", "fx_max", "fx_mean"}));
+  m["dp_over_length"] = 0.025;
+  EXPECT_EQ(shelter::screening_grade_metrics(m), (std::vector<std::string>{"ax_max_g", "fx_max"}));
+  m["dp_over_length"] = 0.09;
+  EXPECT_EQ(shelter::screening_grade_metrics(m),
+            (std::vector<std::string>{"ax_max_g", "fx_max", "fx_mean", "h2"}));
+  m.erase("dp_over_length");
+  EXPECT_TRUE(shelter::screening_grade_metrics(m).empty());
+  EXPECT_FALSE(shelter::converged_dp_over_length("capacity_m3"));
+  EXPECT_EQ(*shelter::converged_dp_over_length("support_max_star"), 0.0);
 }
 
 }  // namespace

@@ -38,7 +38,11 @@ export function trialColumns(study, trials) {
   for (const m of tableMetrics(study, trials)) {
     const u = unitOf(m);
     cols.push({ key: `m:${m}`, label: m + (u ? ` (${u})` : ''), numeric: true,
-                value: (t) => (t.metrics ? t.metrics[m] : null), render: (t) => num(t.metrics ? t.metrics[m] : null) });
+                value: (t) => (t.metrics ? t.metrics[m] : null),
+                render: (t) => ((t.screening || []).includes(m)
+                  ? h('span', { class: 'screening', title: 'screening-grade: computed at a dp / L outside this metric\'s converged range in the accuracy-cost study; good for ranking, not for sizing' },
+                    num(t.metrics ? t.metrics[m] : null), '~')
+                  : num(t.metrics ? t.metrics[m] : null)) });
   }
   cols.push(
     { key: 'fidelity_dp', label: 'dp (m)', numeric: true, render: (t) => num(t.fidelity_dp) },

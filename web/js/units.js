@@ -32,6 +32,7 @@ export function unitOf(name) {
   const last = (parts.length ? parts[parts.length - 1] : String(name)).toLowerCase();
   const key = /^\d+$/.test(last) && parts.length > 1 ? parts[parts.length - 2].toLowerCase() : last;
   if (/^(bow|stern)$/.test(parts[parts.length - 2] || '') && last === 'length') return 'fraction of L';
+  if (/_over_/.test(key)) return '';  // a ratio (dp_over_length)
   for (const [re, unit] of RULES) if (re.test(key)) return unit;
   return '';
 }

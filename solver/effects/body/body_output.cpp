@@ -22,6 +22,7 @@ BodyOutput::BodyOutput(const Scene& s)
     : geometry_(s.shelter->hull),
       heading_rad_(s.shelter->heading_deg * M_PI / 180.0),
       rho_g_(s.fluid.density * s.fluid.gravity),
+      dp_(s.resolution.dp),
       dry_depth_(2.0 * s.resolution.dp),
       fixed_(s.shelter->support == Support::Fixed),
       fluid_(has_fluid(s)) {}
@@ -62,6 +63,8 @@ void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& 
   const auto depth = series_column(st, "front"), u = series_column(st, "front_u");
   const auto toe = series_column(st, "toe"), toe_u = series_column(st, "toe_u");
   metrics["capacity_m3"] = geometry_.volume();
+  // Where the trial sits on the accuracy-cost study's axis (docs/accuracy-cost.md).
+  metrics["dp_over_length"] = dp_ / geometry_.hull().length;
   if (t.empty()) return;
   // Peaks are read from the force as a dynamometer of kFilterS response would see it: a
   // centred moving average of the interval-mean samples (fx_max_raw: their unfiltered peak).

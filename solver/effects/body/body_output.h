@@ -35,7 +35,7 @@ class BodyOutput : public Effect {
   Eigen::Vector3d moment_impulse_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d support_impulse_ = Eigen::Vector3d::Zero();
   double elapsed_ = 0;
-  double heading_rad_, rho_g_, dry_depth_;
+  double heading_rad_, rho_g_, dp_, dry_depth_;
   bool fixed_, fluid_;
 };
 
