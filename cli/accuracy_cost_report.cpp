@@ -102,7 +102,7 @@ void print_accuracy_cost(const AccuracyCostReport& r, const std::string& db) {
   }
   if (!r.references.empty()) std::printf("\nReferences of the shelter measures:\n");
   for (const auto& f : r.references) {
-    std::printf("  %-14s %-9s finest %.4g (dp %g m)", f.case_name.c_str(), f.measure.c_str(),
+    std::printf("  %-14s %-16s finest %.4g (dp %g m)", f.case_name.c_str(), f.measure.c_str(),
                 f.finest, f.finest_dp);
     if (f.extrapolated) std::printf(", extrapolated %.4g", *f.extrapolated);
     if (std::isfinite(f.uncertainty))

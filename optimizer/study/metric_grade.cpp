@@ -6,18 +6,20 @@ namespace shelter {
 
 namespace {
 
-/// dp / L bounds from docs/accuracy-cost.md. The bore (h2, u2) is within 1-8% at every spacing
-/// run, dp / L 0.08 to 0.025. The means: the rectangle's fx_mean is 6.5% off its Richardson
-/// limit at dp / L 0.03 and has a GCI of 4.6% at 0.025 (order 2.8), while at 0.04 it is 14% off.
-/// The peaks converged at no spacing run (GCI above 100% at dp / L 0.025).
+/// dp / L bounds from docs/accuracy-cost.md, "Grid convergence of the design metrics". The
+/// normalised means (fx_mean_star) converge monotonically on the rectangle and the streamline
+/// with a GCI of 1-2% at dp / L 0.04. The raw means oscillate with the bore there (37-39% GCI)
+/// and are within 6.5% of their limit only from dp / L 0.03 on. The bore (h2, u2) is within 7%
+/// between dp / L 0.07 and 0.04. The peaks converged at no spacing run (GCI above 25% at dp / L
+/// 0.04 raw or normalised, still falling by 20% a step at 0.025).
 struct GradeRow {
   const char* metric;
   double max_dp_over_length;
 };
 constexpr GradeRow kGrades[] = {
-    {"h2", 0.08},          {"u2", 0.08},
-    {"fx_mean", 0.03},     {"fx_mean_star", 0.03},
-    {"support_mean", 0.03}, {"support_mean_star", 0.03},
+    {"h2", 0.04},          {"u2", 0.04},
+    {"fx_mean", 0.03},     {"fx_mean_star", 0.04},
+    {"support_mean", 0.03}, {"support_mean_star", 0.04},
     {"fx_max", 0},         {"fx_max_star", 0},
     {"fx_max_raw", 0},     {"support_max", 0},
     {"support_max_star", 0}, {"tension_max", 0},

@@ -273,7 +273,8 @@ TEST(Sweep, CsvExportHasOneRowPerTrialWithParametersAndMetrics) {
 
 // A shelter sweep's table and export mark the values computed at a dp / L outside their
 // metric's converged range in the accuracy-cost study: at dp 0.03 m on the 0.56 m streamline
-// (dp / L 0.054) the peaks and the mean force are screening-grade, the bore height is not.
+// (dp / L 0.054) the peaks, the means and the bore are screening-grade; the geometry and the
+// safeguard's share are not graded.
 TEST(Sweep, ValuesOutsideTheirConvergedRangeAreMarkedScreeningGrade) {
   const fs::path dir = work_dir("screening");
   json doc = shelter::test::tiny_optimize_study("grade", json::object());
@@ -282,7 +283,7 @@ TEST(Sweep, ValuesOutsideTheirConvergedRangeAreMarkedScreeningGrade) {
          {"base_scene", doc["base_scene"]},
          {"overrides", doc["overrides"]},
          {"grid", {{"/fluid/artificial_viscosity", {0.02}}}},
-         {"record", {"fx_max", "fx_mean", "h2"}}};
+         {"record", {"fx_max", "fx_mean", "capacity_m3"}}};
   const fs::path db = dir / "g.db";
   ASSERT_EQ(shelter("sweep " + write_study(dir, doc).string() + " --db " + db.string(), dir).code,
             0);
@@ -291,18 +292,19 @@ TEST(Sweep, ValuesOutsideTheirConvergedRangeAreMarkedScreeningGrade) {
   const json& trial = exported["trials"][0];
   EXPECT_NEAR(trial["metrics"]["dp_over_length"].get<double>(), 0.03 / 0.56, 1e-12);
   const auto marked = trial["screening"].get<std::vector<std::string>>();
-  for (const char* m : {"fx_max", "fx_mean", "support_max", "fx_max_star"})
+  for (const char* m : {"fx_max", "fx_mean", "support_max", "fx_max_star", "fx_mean_star", "h2"})
     EXPECT_NE(std::find(marked.begin(), marked.end(), m), marked.end()) << m;
-  for (const char* m : {"h2", "u2", "capacity_m3", "hull_contact_impulse_ratio"})
+  for (const char* m : {"capacity_m3", "a_front_m2", "hull_contact_impulse_ratio"})
     EXPECT_EQ(std::find(marked.begin(), marked.end(), m), marked.end()) << m;
   const Result table = shelter("studies show 1 --table --db " + db.string(), dir);
   ASSERT_EQ(table.code, 0) << table.output;
-  char h2[32];
-  std::snprintf(h2, sizeof(h2), "%.4g", trial["metrics"]["h2"].get<double>());
+  char capacity[32];
+  std::snprintf(capacity, sizeof(capacity), "%.4g", trial["metrics"]["capacity_m3"].get<double>());
   char fx[32];
   std::snprintf(fx, sizeof(fx), "%.4g~", trial["metrics"]["fx_max"].get<double>());
   EXPECT_NE(table.output.find(fx), std::string::npos) << table.output;
-  EXPECT_EQ(table.output.find(std::string(h2) + "~"), std::string::npos) << table.output;
+  EXPECT_NE(table.output.find(capacity), std::string::npos) << table.output;
+  EXPECT_EQ(table.output.find(std::string(capacity) + "~"), std::string::npos) << table.output;
   EXPECT_NE(table.output.find("~ screening-grade"), std::string::npos) << table.output;
   fs::remove_all(dir);
 }

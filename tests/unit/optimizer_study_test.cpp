@@ -270,20 +270,21 @@ TEST(ShippedStudies, AccuracyCostStudySpansEveryKnobAndSharesThePaperScenes) {
   EXPECT_EQ(shared, 4);  // rectangle and streamline at dp 0.02 and 0.015 m
 }
 
-// The converged ranges of docs/accuracy-cost.md: the bore from dp / L 0.08, the means from
-// 0.03, the peaks at none; metrics that are not graded and stores without dp_over_length are
+// The converged ranges of docs/accuracy-cost.md: the bore and the normalised means from dp / L
+// 0.04, the raw means from 0.03, the peaks at none; metrics that are not graded and stores without dp_over_length are
 // never marked.
 TEST(MetricGrade, MarksEachMetricOutsideItsConvergedRange) {
   std::map<std::string, double> m = {{"dp_over_length", 0.04}, {"fx_max", 20}, {"fx_mean", 8},
-                                     {"h2", 0.1},               {"ax_max_g", 0.3},
-                                     {"capacity_m3", 0.003},    {"fx_impulse_ns", 1}};
+                                     {"fx_mean_star", 1.4},     {"h2", 0.1},
+                                     {"ax_max_g", 0.3},         {"capacity_m3", 0.003},
+                                     {"fx_impulse_ns", 1}};
   EXPECT_EQ(shelter::screening_grade_metrics(m),
             (std::vector<std::string>{"ax_max_g", "fx_max", "fx_mean"}));
   m["dp_over_length"] = 0.025;
   EXPECT_EQ(shelter::screening_grade_metrics(m), (std::vector<std::string>{"ax_max_g", "fx_max"}));
-  m["dp_over_length"] = 0.09;
+  m["dp_over_length"] = 0.05;
   EXPECT_EQ(shelter::screening_grade_metrics(m),
-            (std::vector<std::string>{"ax_max_g", "fx_max", "fx_mean", "h2"}));
+            (std::vector<std::string>{"ax_max_g", "fx_max", "fx_mean", "fx_mean_star", "h2"}));
   m.erase("dp_over_length");
   EXPECT_TRUE(shelter::screening_grade_metrics(m).empty());
   EXPECT_FALSE(shelter::converged_dp_over_length("capacity_m3"));
