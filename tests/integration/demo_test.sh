@@ -49,10 +49,15 @@ assert [r[:4] for r in rows] == [["0", "complete", "corners4", "298"],
                                  ["1", "complete", "corners4+sides2", "298"]], rows
 for r in rows:
     m = dict(zip(cols, r))
+    # Peaks are screening-grade at every spacing (docs/accuracy-cost.md): marked with a "~".
+    for k in ("support_max", "fx_max", "tension_max", "ax_max_g"):
+        assert m[k].endswith("~"), (k, m)
+    v = {k: float(x.rstrip("~")) for k, x in m.items() if k not in ("status", "layout")}
     # The bore reaches the hull within 0.55 s: a fluid force of newtons, lines under tension.
-    assert 1 < float(m["fx_max"]) < 1000, m
-    assert 0.1 < float(m["support_max"]) < 1000, m
-    assert 0 < float(m["tension_max"]) < 1000, m
+    assert 1 < v["fx_max"] < 1000, m
+    assert 0.1 < v["support_max"] < 1000, m
+    assert 0 < v["tension_max"] < 1000, m
+assert any(l.startswith("~ screening-grade") for l in lines[head + 4:head + 6]), lines[head + 4:]
 print("table rows:", rows)
 EOF
 grep -q "^CSV: .* studies export 1 --db $db --format csv" "$work/first.log" || fail "no CSV hint for study 1"
