@@ -71,13 +71,11 @@ GridUncertainty grid_uncertainty(double h1, double f1, double h2, double f2, dou
   u.value = f3;
   u.extrapolated = f3;
   u.order = 1;
-  const auto relative = [&] { u.gci = f3 != 0 ? u.uncertainty / std::fabs(f3) : INFINITY; };
-  if (!(h1 > h2 && h2 > h3 && h3 > 0) || !std::isfinite(f1) || !std::isfinite(f2) ||
-      !std::isfinite(f3)) {
+  const bool decreasing = h1 > h2 && h2 > h3 && h3 > 0;
+  if (!decreasing || !std::isfinite(f1) || !std::isfinite(f2) || !std::isfinite(f3)) {
     u.uncertainty = INFINITY;
     u.gci = INFINITY;
-    u.basis = !(h1 > h2 && h2 > h3 && h3 > 0) ? "spacings not strictly decreasing"
-                                              : "a value is not finite";
+    u.basis = decreasing ? "a value is not finite" : "spacings not strictly decreasing";
     return u;
   }
   const double r = h2 / h3;
@@ -95,7 +93,7 @@ GridUncertainty grid_uncertainty(double h1, double f1, double h2, double f2, dou
     u.uncertainty = std::max(kGciSafetyAssumed * std::fabs(f2 - f3) / (r - 1), spread);
     u.basis = e.reason + ": Fs = 3 at order 1, at least the three values' spread";
   }
-  relative();
+  u.gci = f3 != 0 ? u.uncertainty / std::fabs(f3) : INFINITY;
   return u;
 }
 
