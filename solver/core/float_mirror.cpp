@@ -12,7 +12,7 @@ std::size_t bytes_of(const V&... v) {
 }  // namespace
 
 std::size_t FloatFluid::bytes() const {
-  return bytes_of(x, y, z, packed, cell, near);
+  return bytes_of(x, y, z, packed, cell, near, grad_x, grad_y, grad_z);
 }
 
 std::size_t FloatBoundary::bytes() const {

@@ -18,6 +18,7 @@ struct FloatFluid {
   std::vector<float> packed;       ///< x, y, z, p (Pa), vx, vy, vz (m/s), rho - rho0, per particle
   std::vector<std::int32_t> cell;  ///< cell coordinates of the double grid, 3 per particle
   std::vector<std::uint8_t> near;  ///< per grid cell: 1 when fluid lies within the search reach
+  std::vector<float> grad_x, grad_y, grad_z;  ///< renormalised density gradient (when diffused so)
   /// Bytes held.
   std::size_t bytes() const;
 };

@@ -213,14 +213,38 @@ void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& 
   load_boundary_state_f32(st, w, out, no_slip);
 }
 
+void density_gradient_f32(SimState& st, FloatBuild b) {
+  const PairConstants c = constants(st, PairTerms{});
+  FloatFluid& o = st.fluid_f32;
+  resize_all(st.fluid.size(), o.grad_x, o.grad_y, o.grad_z);
+  DensityGradientArgs g{};
+  g.fluid = fluid_view(st);
+  g.c = c;
+  g.gx = o.grad_x.data();
+  g.gy = o.grad_y.data();
+  g.gz = o.grad_z.data();
+  g.threads = st.threads;
+  if (b == FloatBuild::Avx512)
+    density_gradient_avx512(g);
+  else
+    density_gradient_portable(g);
+}
+
 void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b) {
   PairLoopArgs a{};
   a.fluid = fluid_view(st);
   a.wall = boundary_view(st.wall_f32, st.wall_grid, st.wall.mass);
   if (terms.body) a.body = boundary_view(st.body_f32, st.body_grid, st.body.mass);
   a.c = constants(st, terms);
-  a.flags = PairFlags{terms.delta > 0, terms.alpha > 0, terms.nu > 0, terms.no_slip, terms.body};
+  a.flags = PairFlags{terms.delta > 0, terms.renormalised, terms.alpha > 0, terms.nu > 0,
+                      terms.no_slip, terms.body};
   if (st.fluid.size() == 0) return;
+  if (a.flags.diffusion && a.flags.renormalised) {
+    density_gradient_f32(st, b);
+    a.fluid.grad_x = st.fluid_f32.grad_x.data();
+    a.fluid.grad_y = st.fluid_f32.grad_y.data();
+    a.fluid.grad_z = st.fluid_f32.grad_z.data();
+  }
   a.acc = st.fluid.acc.front().data();
   a.drho = st.fluid.drho.data();
   a.threads = st.threads;

@@ -28,6 +28,9 @@ void load_boundary_state_f32(const SimState& st, WallParticles& w, FloatBoundary
 /// w.p, w.rho, with no slip w.vel, and the copy's state.
 void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& out, bool no_slip,
                                  FloatBuild b);
+/// The renormalised density gradient of every fluid particle (Antuono et al. 2010, Eq. 6) into
+/// st.fluid_f32.grad_* (the fluid's copy loaded).
+void density_gradient_f32(SimState& st, FloatBuild b);
 /// The fluid pair loop in float: sets st.fluid.acc and st.fluid.drho.
 void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b);
 

@@ -7,7 +7,8 @@
 /// F v.r and momentum -F (p_a + p_b) / (rho_a rho_b) r (Monaghan 2005, Rep. Prog. Phys. 68, Eqs.
 /// 2.13 and 4.1), artificial viscosity (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, Eq.
 /// 4.1), laminar viscosity (Lo & Shao 2002, Appl. Ocean Res. 24, Eq. 8), density diffusion of
-/// the dynamic density (Fourtakas et al. 2019, Comput. Fluids 190, Eq. 14), and the boundary
+/// the dynamic density (Fourtakas et al. 2019, Comput. Fluids 190, Eq. 14) or with the
+/// renormalised gradient correction (Antuono et al. 2010, Comput. Phys. Commun. 181, Eq. 5), and the boundary
 /// particles of Adami et al. (2012, J. Comput. Phys. 231). Sums leave out the uniform masses.
 /// Everything here has internal linkage, so each build keeps its own copy for its instruction set.
 #include <cmath>
@@ -47,11 +48,12 @@ struct LaneOne {
 template <class L>
 struct LaneConstants {
   using F = typename L::F;
-  F zero, one, half_inv_h, grad_factor, eta2, alpha_ch2, rho0, two_rho0, hydro;
+  F zero, one, half, half_inv_h, grad_factor, eta2, alpha_ch2, rho0, two_rho0, hydro;
   float r2max;
   explicit LaneConstants(const PairConstants& c)
       : zero(L::set(0.f)),
         one(L::set(1.f)),
+        half(L::set(0.5f)),
         half_inv_h(L::set(0.5f * c.inv_h)),
         grad_factor(L::set(c.grad_factor)),
         eta2(L::set(c.eta2)),
@@ -65,6 +67,7 @@ struct LaneConstants {
   LaneConstants(double h, double grad_factor, double alpha, double c0, double rho0, double g)
       : zero(L::set(0.0)),
         one(L::set(1.0)),
+        half(L::set(0.5)),
         half_inv_h(L::set(0.5 * (1.0 / h))),
         grad_factor(L::set(grad_factor)),
         eta2(L::set(0.01 * h * h)),
@@ -80,6 +83,7 @@ template <class L>
 struct Self {
   using F = typename L::F;
   F x, y, z, vx, vy, vz, p, p_wall, rel, inv_rho;
+  F gx, gy, gz;  ///< renormalised density gradient (used by the renormalised diffusion only)
 };
 
 /// Running sums of one particle against one kind of neighbour.
@@ -101,7 +105,9 @@ inline typename L::F kernel_f(const LaneConstants<L>& c, typename L::F r2, typen
 /// Fluid neighbours: pressure, continuity, and the optional viscosity and diffusion terms.
 /// `f.packed` holds each neighbour's kPackedFields values (positions relative to the one `me`
 /// was set from, density as rho - rho0), read a lane at a time by L::load_packed.
-template <class L, bool kDiff, bool kArt, bool kLam, class FluidView>
+/// With kRenorm the diffusion subtracts the mean of the two particles' renormalised density
+/// gradients along r (f.grad_*, me.g*) instead of the hydrostatic gradient.
+template <class L, bool kDiff, bool kArt, bool kLam, bool kRenorm = false, class FluidView>
 inline void fluid_hits(const FluidView& f, const std::uint32_t* idx, int n, const Self<L>& me,
                        const LaneConstants<L>& c, Sums<L>& s) {
   using F = typename L::F;
@@ -132,8 +138,16 @@ inline void fluid_hits(const FluidView& f, const std::uint32_t* idx, int n, cons
           s.vz = s.vz + w * vz;
         }
       }
-      if constexpr (kDiff)
+      if constexpr (kDiff && kRenorm) {
+        // Antuono et al. (2010) Eq. 5: psi = (rho_a - rho_b) - (<grad rho>_a + <grad rho>_b) . r / 2
+        const auto j = L::index(idx + k, m);
+        const F gx = me.gx + L::gather(f.grad_x, j, m), gy = me.gy + L::gather(f.grad_y, j, m),
+                gz = me.gz + L::gather(f.grad_z, j, m);
+        const F lin = c.half * (gx * rx + gy * ry + gz * rz);
+        s.diff = s.diff + ((me.rel - relj) - lin) * fr * r2 * inv_r2eta * inv_rhoj;
+      } else if constexpr (kDiff) {
         s.diff = s.diff + ((me.rel - relj) + c.hydro * rz) * fr * r2 * inv_r2eta * inv_rhoj;
+      }
     }
     const F fs = fr * sc;
     s.ax = s.ax - fs * rx;

@@ -18,6 +18,8 @@ struct FluidPairView {
   const std::int32_t* cell;    ///< cell coordinates x, y, z per particle (3 per particle)
   const std::uint32_t* start;  ///< cell start offsets (cells + 1)
   long n;                      ///< particle count
+  /// Renormalised density gradient, one array per axis (null unless the diffusion uses it).
+  const float *grad_x = nullptr, *grad_y = nullptr, *grad_z = nullptr;
 };
 
 /// Boundary particles (walls or the hull) as float structure-of-arrays.
@@ -34,7 +36,8 @@ struct BoundaryPairView {
 
 /// Which optional terms the loop evaluates (each compiled in or out).
 struct PairFlags {
-  bool diffusion = false;   ///< Fourtakas delta-SPH
+  bool diffusion = false;   ///< delta-SPH density diffusion
+  bool renormalised = false;  ///< diffusion corrected by the renormalised gradient (Antuono 2010)
   bool artificial = false;  ///< Monaghan artificial viscosity
   bool laminar = false;     ///< Lo & Shao laminar viscosity
   bool no_slip = false;     ///< viscous terms against walls
@@ -81,6 +84,15 @@ struct AdamiArgs {
   int threads;               ///< OpenMP threads
 };
 
+/// The renormalised density gradient of every fluid particle from its fluid neighbours
+/// (Antuono et al. 2010, Comput. Phys. Commun. 181, Eq. 6).
+struct DensityGradientArgs {
+  FluidPairView fluid;  ///< fluid particles
+  PairConstants c;      ///< constants (kernel, grid, rho0 and the hydrostatic gradient)
+  float *gx, *gy, *gz;  ///< out: grad rho per particle (kg/m^4)
+  int threads;          ///< OpenMP threads
+};
+
 /// The portable build of the loop (any x86-64 or other CPU).
 void pair_loop_portable(const PairLoopArgs& a);
 /// The AVX-512 build of the loop; call only when cpu_has_avx512().
@@ -89,6 +101,10 @@ void pair_loop_avx512(const PairLoopArgs& a);
 void adami_pass_portable(const AdamiArgs& a);
 /// The AVX-512 build of the boundary pass; call only when cpu_has_avx512().
 void adami_pass_avx512(const AdamiArgs& a);
+/// The portable build of the density gradient pass.
+void density_gradient_portable(const DensityGradientArgs& a);
+/// The AVX-512 build of the density gradient pass; call only when cpu_has_avx512().
+void density_gradient_avx512(const DensityGradientArgs& a);
 /// True when this CPU runs the AVX-512 build (F, BW, DQ, VL).
 bool cpu_has_avx512();
 

@@ -184,6 +184,10 @@ void adami_pass_avx512(const AdamiArgs& a) {
   run_adami_pass<LaneAvx512>(a);
 }
 
+void density_gradient_avx512(const DensityGradientArgs& a) {
+  density_gradient_impl<LaneAvx512>(a);
+}
+
 }  // namespace shelter
 
 #else
@@ -196,6 +200,9 @@ void pair_loop_avx512(const PairLoopArgs&) {
   std::abort();
 }
 void adami_pass_avx512(const AdamiArgs&) {
+  std::abort();
+}
+void density_gradient_avx512(const DensityGradientArgs&) {
   std::abort();
 }
 }  // namespace shelter

@@ -43,6 +43,10 @@ void adami_pass_portable(const AdamiArgs& a) {
   run_adami_pass<LaneScalar>(a);
 }
 
+void density_gradient_portable(const DensityGradientArgs& a) {
+  density_gradient_impl<LaneScalar>(a);
+}
+
 bool cpu_has_avx512() {
 #if defined(__x86_64__) && defined(__GNUC__)
   __builtin_cpu_init();

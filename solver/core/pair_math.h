@@ -152,7 +152,7 @@ inline void collect_hits(const RowList& rows, const std::uint32_t* start, const 
 }
 
 /// The whole pass over the fluid with the optional terms chosen at compile time.
-template <class L, bool kDiff, bool kArt, bool kLam, bool kNoSlip, bool kBody>
+template <class L, bool kRenorm, bool kDiff, bool kArt, bool kLam, bool kNoSlip, bool kBody>
 void pair_pass(const PairLoopArgs& a) {
   const PairConstants& pc = a.c;
   const FluidPairView& f = a.fluid;
@@ -176,6 +176,11 @@ void pair_pass(const PairLoopArgs& a) {
       me.p_wall = L::set(pi > 0.f ? pi : 0.f);
       me.rel = L::set(qi[kPrel]);
       me.inv_rho = L::set(1.f / (pc.rho0 + qi[kPrel]));
+      if constexpr (kRenorm) {
+        me.gx = L::set(f.grad_x[i]);
+        me.gy = L::set(f.grad_y[i]);
+        me.gz = L::set(f.grad_z[i]);
+      }
       RowList rows;
       search_rows<L>(pc, f.cell + 3 * i, xi, yi, zi, rows);
       Sums<L> sf(c.zero), sw(c.zero), sb(c.zero);
@@ -187,7 +192,7 @@ void pair_pass(const PairLoopArgs& a) {
                       static_cast<std::uint32_t>(i), buf,
                       [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
                         shifted(sx, sy);
-                        fluid_hits<L, kDiff, kArt, kLam>(f, idx, cnt, me, c, sf);
+                        fluid_hits<L, kDiff, kArt, kLam, kRenorm>(f, idx, cnt, me, c, sf);
                       });
       const BoundaryPairView& w = a.wall;
       if (w.start)
@@ -328,25 +333,99 @@ void run_adami_pass(const AdamiArgs& a) {
 }
 
 /// Runs the pass compiled for the given flags, one flag at a time.
-template <class L, bool... kFlags>
+template <class L, bool kRenorm, bool... kFlags>
 void dispatch_pass(const PairLoopArgs& a, const bool* flags) {
   if constexpr (sizeof...(kFlags) == 5) {
     (void)flags;
-    pair_pass<L, kFlags...>(a);
+    pair_pass<L, kRenorm, kFlags...>(a);
   } else {
     if (flags[0])
-      dispatch_pass<L, kFlags..., true>(a, flags + 1);
+      dispatch_pass<L, kRenorm, kFlags..., true>(a, flags + 1);
     else
-      dispatch_pass<L, kFlags..., false>(a, flags + 1);
+      dispatch_pass<L, kRenorm, kFlags..., false>(a, flags + 1);
   }
 }
 
-/// Entry of one build: the pass for the flags of `a`.
+/// Entry of one build: the pass for the flags of `a` (the renormalised form only with diffusion).
 template <class L>
 void run_pair_loop(const PairLoopArgs& a) {
   const bool flags[5] = {a.flags.diffusion, a.flags.artificial, a.flags.laminar, a.flags.no_slip,
                          a.flags.body};
-  dispatch_pass<L>(a, flags);
+  if (a.flags.diffusion && a.flags.renormalised)
+    dispatch_pass<L, true, true>(a, flags + 1);
+  else
+    dispatch_pass<L, false>(a, flags);
+}
+
+/// Antuono et al. (2010) Eq. 6: <grad rho>_a = L_a sum_b (rho_b - rho_a) grad_a W_ab V_b, with
+/// L_a = [sum_b (x_b - x_a) (x) grad_a W_ab V_b]^-1 over the fluid neighbours, exact for a linear
+/// field however truncated the support. Where L_a is near singular (det below 0.01 of the full
+/// support's 1: a splash, a corner of the free surface; a face's is 1/8, an edge's about 1/32) the hydrostatic gradient -rho0 g / c0^2
+/// stands in, so the diffusion there is that of Fourtakas et al. (2019).
+template <class L>
+void density_gradient_impl(const DensityGradientArgs& a) {
+  using F = typename L::F;
+  const PairConstants& pc = a.c;
+  const FluidPairView& f = a.fluid;
+  const LaneConstants<L> c(pc);
+  const long n = f.n;
+#pragma omp parallel num_threads(a.threads)
+  {
+    alignas(64) std::uint32_t buf[kHitCapacity + 16];
+#pragma omp for schedule(dynamic, 64)
+    for (long i = 0; i < n; ++i) {
+      const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+      const F rel = L::set(f.packed[kPackedFields * i + kPrel]), z = L::set(zi);
+      F mxx = c.zero, mxy = c.zero, mxz = c.zero, myy = c.zero, myz = c.zero, mzz = c.zero,
+        bx = c.zero, by = c.zero, bz = c.zero;
+      RowList rows;
+      search_rows<L>(pc, f.cell + 3 * i, xi, yi, zi, rows);
+      collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max,
+                      static_cast<std::uint32_t>(i), buf,
+                      [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
+                        const F x = L::set(xi - sx), y = L::set(yi - sy);
+                        for (int k = 0; k < cnt; k += L::kWidth) {
+                          const auto m = L::tail(cnt - k);
+                          F q[kPackedFields];
+                          L::load_packed(f.packed, idx + k, q);
+                          const F rx = x - q[kPx], ry = y - q[kPy], rz = z - q[kPz];
+                          const F r2 = rx * rx + ry * ry + rz * rz;
+                          // w = F(r) V_b / m (the uniform mass cancels in L_a times the sum)
+                          const F w = kernel_f(c, r2, m) * L::rcp(c.rho0 + q[kPrel]);
+                          const F wx = w * rx, wy = w * ry, wz = w * rz;
+                          mxx = mxx - wx * rx;
+                          mxy = mxy - wx * ry;
+                          mxz = mxz - wx * rz;
+                          myy = myy - wy * ry;
+                          myz = myz - wy * rz;
+                          mzz = mzz - wz * rz;
+                          const F d = q[kPrel] - rel;
+                          bx = bx + d * wx;
+                          by = by + d * wy;
+                          bz = bz + d * wz;
+                        }
+                      });
+      const double m = pc.mass;
+      const double axx = m * L::sum(mxx), axy = m * L::sum(mxy), axz = m * L::sum(mxz),
+                   ayy = m * L::sum(myy), ayz = m * L::sum(myz), azz = m * L::sum(mzz);
+      const double cxx = ayy * azz - ayz * ayz, cxy = axz * ayz - axy * azz,
+                   cxz = axy * ayz - axz * ayy;
+      const double det = axx * cxx + axy * cxy + axz * cxz;
+      if (!(det > 0.01)) {
+        a.gx[i] = 0.f;
+        a.gy[i] = 0.f;
+        a.gz[i] = -pc.hydro;
+        continue;
+      }
+      const double cyy = axx * azz - axz * axz, cyz = axy * axz - axx * ayz,
+                   czz = axx * ayy - axy * axy;
+      const double b0 = m * L::sum(bx), b1 = m * L::sum(by), b2 = m * L::sum(bz);
+      const double inv = 1.0 / det;
+      a.gx[i] = static_cast<float>(inv * (cxx * b0 + cxy * b1 + cxz * b2));
+      a.gy[i] = static_cast<float>(inv * (cxy * b0 + cyy * b1 + cyz * b2));
+      a.gz[i] = static_cast<float>(inv * (cxz * b0 + cyz * b1 + czz * b2));
+    }
+  }
 }
 
 }  // namespace

@@ -137,7 +137,8 @@ const std::vector<EffectEntry>& effect_registry() {
                                                     : no("density_diffusion is 0");
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
-         return std::make_unique<DensityDiffusion>(c.scene.fluid.density_diffusion);
+         return std::make_unique<DensityDiffusion>(
+             c.scene.fluid.density_diffusion, c.scene.fluid.diffusion_gradient == "renormalised");
        }},
       {"artificial_viscosity",
        [](const RunContext& c) {

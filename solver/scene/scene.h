@@ -49,6 +49,9 @@ struct Fluid {
   bool shifting = false;
   double artificial_viscosity = 0.02;       ///< Monaghan alpha; 0 = off
   double density_diffusion = 0.1;           ///< delta-SPH coefficient; 0 = off
+  /// The gradient the diffusion leaves alone: "hydrostatic" (Fourtakas et al. 2019) or
+  /// "renormalised" (every linear field, Antuono et al. 2010)
+  std::string diffusion_gradient = "hydrostatic";
   std::optional<double> sound_speed;        ///< c0 (m/s); unset = 10 x sqrt(2 g H_max)
   std::vector<WaterColumn> columns;         ///< initial water columns
   std::optional<double> still_water_depth;  ///< optional layer over the whole floor (m)

@@ -65,6 +65,17 @@ Section<Fluid> fluid_fields() {
        }},
       number("artificial_viscosity", &Fluid::artificial_viscosity, in_range(0.0, 1.0)),
       number("density_diffusion", &Fluid::density_diffusion, in_range(0.0, 1.0)),
+      {"diffusion_gradient",
+       [](JsonReader& r, const json& j, const std::string& path, Fluid& f) {
+         if (r.string(j, "diffusion_gradient", path, f.diffusion_gradient) &&
+             f.diffusion_gradient != "hydrostatic" && f.diffusion_gradient != "renormalised")
+           r.fail(path + "/diffusion_gradient", "must be \"hydrostatic\" or \"renormalised\" (got \"" +
+                                                    f.diffusion_gradient + "\")");
+       },
+       // Written only when not the default, so scenes without it keep their hashes.
+       [](const Fluid& f, json& out) {
+         if (f.diffusion_gradient != "hydrostatic") out["diffusion_gradient"] = f.diffusion_gradient;
+       }},
       nullable("sound_speed", &Fluid::sound_speed, positive()),
       nullable("still_water_depth", &Fluid::still_water_depth, positive()),
       number("gravity", &Fluid::gravity, non_negative()),
@@ -260,6 +271,12 @@ Section<Scene> make_scene_fields() {
       {"fluid",
        [fluid = fluid_fields()](JsonReader& r, const json& j, const std::string&, Scene& s) {
          if (j.contains("fluid")) read_section(r, fluid, j["fluid"], "/fluid", s.fluid);
+         // The renormalised gradient pass is built in the single-precision loop only.
+         if (s.fluid.scheme == "wcsph" && s.fluid.diffusion_gradient == "renormalised" &&
+             s.resolution.precision == "double")
+           r.fail("/fluid/diffusion_gradient",
+                  "\"renormalised\" runs in the single-precision pair loop; set "
+                  "resolution.precision to \"single\" or use \"hydrostatic\"");
          if (s.fluid.scheme != "isph") return;
          // The Poisson solve runs in double; single precision is the wcsph pair loop's option.
          if (s.resolution.precision_given && s.resolution.precision == "single")

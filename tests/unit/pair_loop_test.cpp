@@ -86,8 +86,10 @@ SimState random_state(bool periodic_y, unsigned seed) {
   return st;
 }
 
-/// Brute force over every pair, in double, straight from the equations of PressureWcsph.
-Rates brute_force(SimState st, const PairTerms& t, bool periodic_y) {
+/// Brute force over every pair, in double, straight from the equations of PressureWcsph; with
+/// `grad`, the renormalised diffusion (Antuono et al. 2010) with those density gradients.
+Rates brute_force(SimState st, const PairTerms& t, bool periodic_y,
+                  const std::vector<Eigen::Vector3d>* grad = nullptr) {
   const KernelWendland& k = st.kernel;
   const FluidParticles& f = st.fluid;
   const double r2max = k.support() * k.support(), eta2 = 0.01 * kH * kH, m = f.mass;
@@ -112,7 +114,10 @@ Rates brute_force(SimState st, const PairTerms& t, bool periodic_y) {
       double s = (pi + f.p[j]) / (rhoi * f.rho[j]);
       if (t.alpha > 0 && vr < 0) s -= 2 * t.alpha * kC0 * kH * vr / (r2 + eta2) / (rhoi + f.rho[j]);
       if (t.nu > 0) visc += fr * r2 / (r2 + eta2) / (rhoi + f.rho[j]) * vij;
-      if (t.delta > 0)
+      if (t.delta > 0 && grad)
+        diff += ((rhoi - f.rho[j]) - 0.5 * ((*grad)[i] + (*grad)[j]).dot(r)) * fr * r2 /
+                (r2 + eta2) / f.rho[j];
+      else if (t.delta > 0)
         diff += ((rhoi - f.rho[j]) + kRho0 * kG * r.z() / (kC0 * kC0)) * fr * r2 / (r2 + eta2) /
                 f.rho[j];
       acc -= m * fr * s * r;
@@ -227,6 +232,47 @@ TEST_P(PairLoop, EveryBuildMatchesBruteForceAndIsThreadCountIndependent) {
   EXPECT_LT(vea, kFloatTolerance) << "AVX-512 single, acc";
   EXPECT_LT(ved, kFloatTolerance) << "AVX-512 single, drho";
   EXPECT_TRUE(identical(v1, v2));
+}
+
+TEST(PairLoop, TheRenormalisedDiffusionMatchesBruteForceInEveryBuild) {
+  for (bool periodic : {false, true}) {
+    PairTerms t;
+    t.delta = 0.1;
+    t.renormalised = true;
+    t.alpha = 0.05;
+    t.body = true;
+    SimState st = random_state(periodic, 41u + periodic);
+    for (std::size_t i = 0; i < st.fluid.size(); ++i)
+      st.fluid.p[i] = st.eos.pressure(st.fluid.rho[i]);
+    load_fluid_f32(st);
+    density_gradient_f32(st, FloatBuild::Portable);
+    std::vector<Eigen::Vector3d> grad(st.fluid.size());
+    double largest = 0;
+    for (std::size_t i = 0; i < grad.size(); ++i) {
+      grad[i] = Eigen::Vector3d(st.fluid_f32.grad_x[i], st.fluid_f32.grad_y[i],
+                                st.fluid_f32.grad_z[i]);
+      largest = std::max(largest, grad[i].norm());
+    }
+    // The random densities have gradients of ~1e3 kg/m^4, far above the hydrostatic 25: the
+    // correction is large enough to show if it were dropped or misplaced.
+    ASSERT_GT(largest, 100.0);
+    const Rates ref = brute_force(st, t, periodic, &grad);
+    PairTerms hydrostatic = t;
+    hydrostatic.renormalised = false;
+    const auto [hea, hed] = relative_error(brute_force(st, hydrostatic, periodic), ref);
+    EXPECT_GT(hed, 1e-3) << "the renormalised and hydrostatic forms must differ on this field";
+    (void)hea;
+    const Rates p1 = run_single(st, t, 1, FloatBuild::Portable),
+                p2 = run_single(st, t, 2, FloatBuild::Portable);
+    const auto [pea, ped] = relative_error(p1, ref);
+    EXPECT_LT(pea, kFloatTolerance) << "portable single, acc";
+    EXPECT_LT(ped, kFloatTolerance) << "portable single, drho";
+    EXPECT_TRUE(identical(p1, p2));
+    if (!cpu_has_avx512()) continue;
+    const auto [vea, ved] = relative_error(run_single(st, t, 1, FloatBuild::Avx512), ref);
+    EXPECT_LT(vea, kFloatTolerance) << "AVX-512 single, acc";
+    EXPECT_LT(ved, kFloatTolerance) << "AVX-512 single, drho";
+  }
 }
 
 /// Boundary pressure and ghost velocity of every wall and hull particle, by one build.
