@@ -43,7 +43,9 @@ struct WaterColumn : Box {
 struct Fluid {
   double density = 1000.0;       ///< rho0 (kg/m^3)
   double viscosity = 1.0e-6;     ///< kinematic viscosity nu (m^2/s); 0 = inviscid
-  std::string scheme = "wcsph";  ///< pressure scheme: "wcsph" or "isph"
+  /// Pressure scheme: "wcsph" or "isph"; unset in a file = "isph" when the scene has a shelter,
+  /// else "wcsph" (the reader resolves it)
+  std::string scheme = "wcsph";
   /// Particle shifting (Lind et al. 2012) after each step; unset in a file = on for isph, off
   /// for wcsph (the reader resolves it)
   bool shifting = false;

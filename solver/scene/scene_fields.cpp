@@ -270,6 +270,12 @@ Section<Scene> make_scene_fields() {
       nested("resolution", &Scene::resolution, resolution_fields()),
       {"fluid",
        [fluid = fluid_fields()](JsonReader& r, const json& j, const std::string&, Scene& s) {
+         // A scene with a shelter runs the incompressible scheme unless it names one: it is
+         // the one the measured bore force supports (docs/solver.md, "Which scheme a shelter
+         // runs").
+         const bool shelter_default = j.contains("shelter") && !j["shelter"].is_null() &&
+                                      !(j.contains("fluid") && j["fluid"].contains("scheme"));
+         if (shelter_default) s.fluid.scheme = "isph";
          if (j.contains("fluid")) read_section(r, fluid, j["fluid"], "/fluid", s.fluid);
          // The renormalised gradient pass is built in the single-precision loop only.
          if (s.fluid.scheme == "wcsph" && s.fluid.diffusion_gradient == "renormalised" &&
@@ -281,8 +287,11 @@ Section<Scene> make_scene_fields() {
          // The Poisson solve runs in double; single precision is the wcsph pair loop's option.
          if (s.resolution.precision_given && s.resolution.precision == "single")
            r.fail("/resolution/precision",
-                  "the isph scheme runs in double (its Poisson solve needs it); set \"double\" or "
-                  "leave it out");
+                  std::string("the isph scheme runs in double (its Poisson solve needs it); set "
+                              "\"double\" or leave it out") +
+                      (shelter_default ? " (a scene with a shelter runs isph unless "
+                                         "fluid.scheme is \"wcsph\")"
+                                       : ""));
          s.resolution.precision = "double";
        },
        [fluid = fluid_fields()](const Scene& s, json& out) {

@@ -143,6 +143,9 @@ json random_scene(Rng& r, int index) {
   if ((kIsphMovingHulls || !moving) && r.chance(kIsphShare)) {
     scene["fluid"]["scheme"] = "isph";
     scene["resolution"]["precision"] = "double";
+  } else {
+    // Named, since a scene with a shelter that names none runs isph.
+    scene["fluid"]["scheme"] = "wcsph";
   }
   return scene;
 }

@@ -42,6 +42,7 @@ json tiny_shelter_variant(double dp) {
   json o = shelter::test::tiny_optimize_study("x", json::array())["overrides"];
   o["/resolution/dp"] = dp;
   o["/shelter/support"] = "fixed";
+  o["/fluid/scheme"] = "wcsph";  // as the shipped study's shelter cases name it
   return {{"name", "tiny shelter dp " + std::to_string(dp)},
           {"base_scene", "paper_stream_fixed_quick"},
           {"overrides", o},

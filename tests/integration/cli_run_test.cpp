@@ -172,7 +172,7 @@ TEST(CliReport, YehPetroffComparesARunWithTheMeasuredBoreAndNamesWhatIsMissing) 
   EXPECT_LT(row["arrival_s"].get<double>(), 0.35);
   EXPECT_GT(row["plateau"].get<double>(), 0.0);
   EXPECT_GT(row["velocity_points"].get<int>(), 50);
-  EXPECT_EQ(row["scheme"], "wcsph");
+  EXPECT_EQ(row["scheme"], "isph");  // the default of a scene with a shelter
   // A series row short of its columns is named by its line, not read as zeros.
   std::ofstream(out / "series.csv", std::ios::app) << "0.9,1\n";
   Result r = shelter("report yeh-petroff " + out.string());

@@ -164,6 +164,7 @@ TEST(Optimize, AnUnstableTrialIsStoredWithItsReasonPenalisedAndTheStudyGoesOn) {
   json doc = tiny_study("unstable",
                         {{"/fluid/sound_speed", {{"min", 1.0}, {"max", 30.0}, {"initial", 1.0}}}});
   doc["max_evals"] = 4;
+  doc["overrides"]["/fluid/scheme"] = "wcsph";  // isph has no sound speed to take too low
   // Above every valid fx_max of this scene (18 N at 8.25 m/s): with the default penalty of 10
   // the unstable start looked better than the valid designs and the search went back to it.
   doc["penalty"] = 100.0;

@@ -55,7 +55,7 @@ TEST(PaperReport, KnownStoreGivesEachStatementItsVerdictAndNumbers) {
   const CliResult r = shelter::test::run_shelter("report paper --db " + db.string(), dir);
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string& out = r.output;
-  EXPECT_NE(out.find("24 seed-case trials"), std::string::npos) << out;
+  EXPECT_NE(out.find("25 seed-case trials"), std::string::npos) << out;
   EXPECT_NE(out.find("Statements: 3 agree, 1 disagree, 1 inconclusive"), std::string::npos) << out;
 
   // 1: elastic 10 N and chain 11 N below the wire's 15 N; the anchors 6 and 7 N below 12 N.
@@ -233,7 +233,8 @@ TEST(PaperStudy, DryRunListsTheTrialsOnceAndMarksARepeatedScene) {
   EXPECT_NE(r.output.find("study paper_2017_moored: 12 trials, 12 distinct scenes to run"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("dp 0.02 m  ~122813 particles  ~6286 steps"), std::string::npos)
+  // A shelter scene runs isph unless it names a scheme: about a tenth of WCSPH's 6286 steps.
+  EXPECT_NE(r.output.find("dp 0.02 m  ~122813 particles  ~572 steps"), std::string::npos)
       << r.output;
   EXPECT_EQ(r.output.find("same scene"), std::string::npos) << r.output;
 

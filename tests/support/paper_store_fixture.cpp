@@ -27,12 +27,13 @@ std::optional<FixtureOutcome> known_paper_outcome(const PaperCase& c) {
   auto& m = o.metrics;
   const bool fine = c.dp < 0.019;
   // Fixed: rectangular 20 / 8 N (peak / mean), trapezoid 16 / 6.4 N, streamline 8 / 3.2 N;
-  // at dp 0.015 the rectangular 19 / 7.8 N and the streamline 8.4 / 3.0 N.
+  // at dp 0.015 the rectangular 19 / 7.8 N, the trapezoid 15.5 / 6.2 N and the streamline
+  // 8.4 / 3.0 N.
   double fx_max = c.shape == "rectangular" ? 20 : c.shape == "trapezoid" ? 16 : 8;
   double fx_mean = c.shape == "rectangular" ? 8 : c.shape == "trapezoid" ? 6.4 : 3.2;
   if (fine) {
-    fx_max = c.shape == "rectangular" ? 19 : 8.4;
-    fx_mean = c.shape == "rectangular" ? 7.8 : 3.0;
+    fx_max = c.shape == "rectangular" ? 19 : c.shape == "trapezoid" ? 15.5 : 8.4;
+    fx_mean = c.shape == "rectangular" ? 7.8 : c.shape == "trapezoid" ? 6.2 : 3.0;
   }
   if (c.holding != "fixed") {
     fx_max *= 0.5;    // four elastic lines: the peak 50% lower (agrees with about 50%)

@@ -78,7 +78,8 @@ void expect_ordered(const Built& b) {
 TEST(EffectOrder, MooredShelterStagesRunWritersThenAddersThenReaders) {
   for (const char* precision : {"\"single\"", "\"double\""}) {
     const Built b(test::load_scene("paper_stream_moored4_quick",
-                                   {std::string("/resolution/precision=") + precision}));
+                                   {"/fluid/scheme=\"wcsph\"",
+                                    std::string("/resolution/precision=") + precision}));
     expect_ordered(b);
     const auto force = b.pipeline.order(kStageForce);
     EXPECT_LT(at(force, "pressure_wcsph"), at(force, "fluid_body_force"));
@@ -99,7 +100,7 @@ TEST(EffectOrder, MooredShelterStagesRunWritersThenAddersThenReaders) {
 }
 
 TEST(EffectOrder, FixedShelterAndDamBreakStagesAreOrdered) {
-  const Built fixed(test::load_scene("paper_rect_fixed_quick"));
+  const Built fixed(test::load_scene("paper_rect_fixed_quick", {"/fluid/scheme=\"wcsph\""}));
   expect_ordered(fixed);
   // The one change from registry row order: outflow reads the positions wall_contact corrects.
   const std::vector<std::string> pre = {"wall_contact",        "outflow",
@@ -146,10 +147,13 @@ TEST(EffectOrder, EveryPresetPlansAndDeclaresOnlyKnownFields) {
     if (file.path().extension() != ".json") continue;
     const std::string name = file.path().stem().string();
     SCOPED_TRACE(name);
-    for (const char* precision : {"\"single\"", "\"double\""}) {
+    // Each precision under wcsph, and the scene as it stands (a shelter's default is isph).
+    for (const char* precision : {"\"single\"", "\"double\"", ""}) {
+      std::vector<std::string> overrides;
+      if (*precision)
+        overrides = {"/fluid/scheme=\"wcsph\"", std::string("/resolution/precision=") + precision};
       std::unique_ptr<Built> b;
-      ASSERT_NO_THROW(b = std::make_unique<Built>(test::load_scene(
-                          name, {std::string("/resolution/precision=") + precision})));
+      ASSERT_NO_THROW(b = std::make_unique<Built>(test::load_scene(name, overrides)));
       for (const auto& [effect, e] : b->effects)
         for (const StageAccess& a : e->access())
           for (const auto* list : {&a.reads, &a.writes, &a.adds})
@@ -190,7 +194,7 @@ TEST(EffectOrder, StagesAreTheStagesAccessNames) {
   opt.output_dir = "/tmp/unused";
   const Scene s = test::load_scene(
       "paper_stream_moored4_quick",
-      {"/mooring/breaking_strain=0.5", "/output/vtk_every=0.1",
+      {"/fluid/scheme=\"wcsph\"", "/mooring/breaking_strain=0.5", "/output/vtk_every=0.1",
        "/probes=[{\"name\": \"p\", \"kind\": \"pressure\", \"at\": [1, 0.1, 0.05]}]"});
   const RunContext c{s, opt};
   std::size_t seen = 0;

@@ -247,8 +247,9 @@ TEST(ShippedStudies, ShapeSweepRunsTheThreeShapesFixedAndMoored) {
 }
 
 // The accuracy-cost study: five or more spacings per case, each knob at least twice, and its
-// points at dp 0.02 and 0.015 m are the paper_2017 studies' scenes (a store holding them reuses
-// them).
+// incompressible rectangle at dp 0.02 and 0.015 m is the paper_2017 studies' scenes (a store
+// holding them reuses them): those run the default scheme of shelter scenes, isph, while the
+// study's other shelter cases name wcsph and keep the hashes they were stored under.
 TEST(ShippedStudies, AccuracyCostStudySpansEveryKnobAndSharesThePaperScenes) {
   const auto study = resolve_shipped("accuracy_cost.study.json");
   std::map<std::string, std::set<std::string>> knob_values;  // "case/knob" -> values
@@ -267,7 +268,11 @@ TEST(ShippedStudies, AccuracyCostStudySpansEveryKnobAndSharesThePaperScenes) {
     for (const auto& p : resolve_shipped(f).points) paper_hashes.insert(p.scene_hash);
   int shared = 0;
   for (const auto& p : study.points) shared += paper_hashes.count(p.scene_hash) ? 1 : 0;
-  EXPECT_EQ(shared, 4);  // rectangle and streamline at dp 0.02 and 0.015 m
+  EXPECT_EQ(shared, 2);  // the isph rectangle at dp 0.02 and 0.015 m
+  for (const auto& p : study.points) {
+    const bool isph = p.params["case"].get<std::string>().find("isph") != std::string::npos;
+    EXPECT_EQ(p.parsed.fluid.scheme, isph ? "isph" : "wcsph") << p.params.dump();
+  }
 }
 
 // The converged ranges of docs/accuracy-cost.md: the bore and the normalised means from dp / L

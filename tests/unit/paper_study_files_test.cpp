@@ -46,11 +46,12 @@ TEST(PaperStudyFiles, EachFileMakesItsSeedCasesOnce) {
   EXPECT_EQ(count(by.at("paper_2017_mooring_type"), "4-point", "wire", 0.02), 2);
   EXPECT_EQ(count(by.at("paper_2017_mooring_type"), "4-point", "chain", 0.02), 2);
   for (const auto& c : by.at("paper_2017_mooring_type")) EXPECT_EQ(c.shape, "rectangular");
-  // The rectangular and streamline shelters fixed at dp 0.015 m, the taller bore.
-  ASSERT_EQ(by.at("paper_2017_fine").size(), 2u);
-  EXPECT_EQ(count(by.at("paper_2017_fine"), "fixed", "", 0.015), 2);
+  // The three shapes fixed at dp 0.015 m, the taller bore.
+  ASSERT_EQ(by.at("paper_2017_fine").size(), 3u);
+  EXPECT_EQ(count(by.at("paper_2017_fine"), "fixed", "", 0.015), 3);
   EXPECT_EQ(by.at("paper_2017_fine")[0].shape, "rectangular");
-  EXPECT_EQ(by.at("paper_2017_fine")[1].shape, "streamline");
+  EXPECT_EQ(by.at("paper_2017_fine")[1].shape, "trapezoid");
+  EXPECT_EQ(by.at("paper_2017_fine")[2].shape, "streamline");
   std::set<double> columns;
   for (const auto& [name, cs] : by)
     for (const auto& c : cs) columns.insert(c.column);
@@ -71,7 +72,7 @@ TEST(PaperStudyFiles, NoSceneIsMadeTwiceAndFixedSheltersCarryNoMooring) {
       else
         EXPECT_TRUE(p.scene.contains("mooring")) << here;
     }
-  EXPECT_EQ(trials, 24);
+  EXPECT_EQ(trials, 25);  // 6 fixed, 12 moored, 4 mooring types, 3 fine
 }
 
 TEST(PaperStudyFiles, MooringTypesAreTheOnesTheStudyDescribes) {

@@ -120,11 +120,21 @@ namespace shelter {
 namespace {
 
 TEST(Pipeline, FixedShelterAssemblesHullEffectsAndNoMotion) {
-  const RunResult r = plan_scene(test::load_scene("paper_rect_fixed_quick"));
+  const RunResult r =
+      plan_scene(test::load_scene("paper_rect_fixed_quick", {"/fluid/scheme=\"wcsph\""}));
   const auto names = ran(r);
   for (const char* e :
        {"shelter_hull", "body_boundary_adami", "fluid_body_force", "body_output", "outflow"})
     EXPECT_NE(std::find(names.begin(), names.end(), e), names.end()) << e;
+  // Left to its default, a scene with a shelter runs the incompressible scheme; one without
+  // a shelter, and one that names its scheme, keep theirs.
+  const RunResult isph = plan_scene(test::load_scene("paper_rect_fixed_quick"));
+  const auto isph_names = ran(isph);
+  EXPECT_NE(std::find(isph_names.begin(), isph_names.end(), "pressure_isph"), isph_names.end());
+  EXPECT_EQ(skip_reason(isph, "pressure_wcsph"), "fluid scheme is not wcsph");
+  EXPECT_EQ(test::load_scene("paper_rect_fixed_quick").fluid.scheme, "isph");
+  EXPECT_EQ(test::load_scene("paper_rect_fixed_quick").resolution.precision, "double");
+  EXPECT_EQ(test::load_scene("dambreak_martin_moyce").fluid.scheme, "wcsph");
   EXPECT_EQ(skip_reason(r, "rigid_body_6dof"), "shelter support is fixed");
   EXPECT_EQ(skip_reason(r, "body_ground_contact"), "shelter support is fixed");
   // A free shelter in air runs only the body: no SPH at all.

@@ -21,11 +21,12 @@
 namespace shelter {
 namespace {
 
-/// The quick fixed rectangle, coarse and short, turned 30 degrees so that its load has a y
+/// The quick fixed rectangle under WCSPH, coarse and short, turned 30 degrees so that its load has a y
 /// part too: the bore strikes the hull at about 0.43 s and its force peaks soon after.
 Scene quick_fixed_rectangle() {
   return test::load_scene("paper_rect_fixed_quick",
-                          {"/resolution/dp=0.04", "/time/end=0.47", "/shelter/heading_deg=30"});
+                          {"/fluid/scheme=\"wcsph\"", "/resolution/dp=0.04", "/time/end=0.47",
+                           "/shelter/heading_deg=30"});
 }
 
 /// One unpruned run of the quick rectangle, with RunningMax fed its series after every step.

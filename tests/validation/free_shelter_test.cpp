@@ -151,7 +151,7 @@ Settling settle_floating_box(const std::vector<std::string>& overrides, const ch
 }
 
 TEST(FreeShelter, FloatingBoxSettlesToTheArchimedesDraftAndItsHeaveDecays) {
-  const Settling b = settle_floating_box({}, "wcsph");
+  const Settling b = settle_floating_box({"/fluid/scheme=\"wcsph\""}, "wcsph");
   EXPECT_NEAR(b.mean_last, b.draft_archimedes, 0.05 * b.draft_archimedes);
   EXPECT_LT(b.swing_last, 0.9 * b.swing_first);
 }

@@ -171,7 +171,8 @@ TEST(Mooring, TheMooredShelterLiftsOffDriftsAndCarriesLessToTheGroundThanTheFixe
 // The moored quick rectangle under isph, its velocity an unknown of the Poisson solve.
 // With the explicit coupling it pitched to 33 degrees; so did the monolithic one until the keel
 // uplift stopped sampling the floor's Neumann pressure (keel_uplift.h), the cause of both. Against
-// WCSPH at the same resolution (figures of Mooring.TheMooredShelterLiftsOff... at this commit:
+// WCSPH at the same resolution (figures of Mooring.TheMooredShelterLiftsOff... when it ran WCSPH,
+// before shelter scenes defaulted to isph:
 // pitch_max 5.87 deg, surge 0.053 m, tension_max 12.2 N, lift 0.031 m; measured isph 7.07 deg,
 // 0.040 m, 9.59 N), pitch, surge and tension stay within 40% of WCSPH's. The WCSPH run is not
 // repeated here (its 70 s would double this test's time).

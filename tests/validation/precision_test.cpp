@@ -14,6 +14,8 @@ namespace {
 
 RunResult run_in(const std::string& scene, const char* precision,
                  std::vector<std::string> overrides = {}) {
+  // Precision is a choice of the WCSPH loop (isph runs in double), named for shelter scenes too.
+  overrides.push_back("/fluid/scheme=\"wcsph\"");
   overrides.push_back(std::string("/resolution/precision=\"") + precision + "\"");
   const RunResult r = test::run_preset(scene, overrides);
   EXPECT_EQ(r.particles.leaked, 0u) << scene << " " << precision;

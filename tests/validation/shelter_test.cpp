@@ -164,7 +164,7 @@ double force_scatter(const RunResult& r) {
 // forces themselves are printed: ISPH's peak and mean lie well below WCSPH's at this spacing
 // and near WCSPH's finest (docs/validation.md §9), so no band around WCSPH's is asserted.
 TEST(FixedShelter, IsphSameBoreSmootherForceThanWcsph) {
-  const RunResult w = test::run_preset("paper_rect_fixed_quick");
+  const RunResult w = test::run_preset("paper_rect_fixed_quick", {"/fluid/scheme=\"wcsph\""});
   const RunResult i = test::run_preset("paper_rect_fixed_quick", {"/fluid/scheme=\"isph\""});
   const double hf_w = force_scatter(w), hf_i = force_scatter(i);
   for (const auto* r : {&w, &i})
