@@ -151,95 +151,100 @@ inline void collect_hits(const RowList& rows, const std::uint32_t* start, const 
   if (count) flush();
 }
 
+/// body(i, buf) for every particle i < n on `threads` OpenMP threads, each thread with its own
+/// hit buffer `buf`, the particles handed out dynamically in blocks of 64.
+template <class Body>
+inline void for_each_particle(long n, int threads, Body&& body) {
+#pragma omp parallel num_threads(threads)
+  {
+    alignas(64) std::uint32_t buf[kHitCapacity + 16];
+#pragma omp for schedule(dynamic, 64)
+    for (long i = 0; i < n; ++i) body(i, buf);
+  }
+}
+
 /// The whole pass over the fluid with the optional terms chosen at compile time.
 template <class L, bool kRenorm, bool kDiff, bool kArt, bool kLam, bool kNoSlip, bool kBody>
 void pair_pass(const PairLoopArgs& a) {
   const PairConstants& pc = a.c;
   const FluidPairView& f = a.fluid;
   const LaneConstants<L> c(pc);
-  const long n = f.n;
-#pragma omp parallel num_threads(a.threads)
-  {
-    alignas(64) std::uint32_t buf[kHitCapacity + 16];
-#pragma omp for schedule(dynamic, 64)
-    for (long i = 0; i < n; ++i) {
-      const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
-      const float* qi = f.packed + kPackedFields * i;
-      const float pi = qi[kPp];
-      Self<L> me;
-      me.z = L::set(zi);
-      me.vx = L::set(qi[kPvx]);
-      me.vy = L::set(qi[kPvy]);
-      me.vz = L::set(qi[kPvz]);
-      me.p = L::set(pi);
-      // A boundary cannot pull on the water: tension in the fluid does not draw it into a wall.
-      me.p_wall = L::set(pi > 0.f ? pi : 0.f);
-      me.rel = L::set(qi[kPrel]);
-      me.inv_rho = L::set(1.f / (pc.rho0 + qi[kPrel]));
-      if constexpr (kRenorm) {
-        me.gx = L::set(f.grad_x[i]);
-        me.gy = L::set(f.grad_y[i]);
-        me.gz = L::set(f.grad_z[i]);
-      }
-      RowList rows;
-      search_rows<L>(pc, f.cell + 3 * i, xi, yi, zi, rows);
-      Sums<L> sf(c.zero), sw(c.zero), sb(c.zero);
-      auto shifted = [&](float sx, float sy) {
-        me.x = L::set(xi - sx);
-        me.y = L::set(yi - sy);
-      };
-      collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max,
-                      static_cast<std::uint32_t>(i), buf,
+  for_each_particle(f.n, a.threads, [&](long i, std::uint32_t* buf) {
+    const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+    const float* qi = f.packed + kPackedFields * i;
+    const float pi = qi[kPp];
+    Self<L> me;
+    me.z = L::set(zi);
+    me.vx = L::set(qi[kPvx]);
+    me.vy = L::set(qi[kPvy]);
+    me.vz = L::set(qi[kPvz]);
+    me.p = L::set(pi);
+    // A boundary cannot pull on the water: tension in the fluid does not draw it into a wall.
+    me.p_wall = L::set(pi > 0.f ? pi : 0.f);
+    me.rel = L::set(qi[kPrel]);
+    me.inv_rho = L::set(1.f / (pc.rho0 + qi[kPrel]));
+    if constexpr (kRenorm) {
+      me.gx = L::set(f.grad_x[i]);
+      me.gy = L::set(f.grad_y[i]);
+      me.gz = L::set(f.grad_z[i]);
+    }
+    RowList rows;
+    search_rows<L>(pc, f.cell + 3 * i, xi, yi, zi, rows);
+    Sums<L> sf(c.zero), sw(c.zero), sb(c.zero);
+    auto shifted = [&](float sx, float sy) {
+      me.x = L::set(xi - sx);
+      me.y = L::set(yi - sy);
+    };
+    collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max,
+                    static_cast<std::uint32_t>(i), buf,
+                    [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
+                      shifted(sx, sy);
+                      fluid_hits<L, kDiff, kArt, kLam, kRenorm>(f, idx, cnt, me, c, sf);
+                    });
+    const BoundaryPairView& w = a.wall;
+    if (w.start)
+      collect_hits<L>(rows, w.start, w.x, w.y, w.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
                       [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
                         shifted(sx, sy);
-                        fluid_hits<L, kDiff, kArt, kLam, kRenorm>(f, idx, cnt, me, c, sf);
+                        boundary_hits<L, kNoSlip, kArt, kLam, false>(w, idx, cnt, me, c, sw);
                       });
-      const BoundaryPairView& w = a.wall;
-      if (w.start)
-        collect_hits<L>(rows, w.start, w.x, w.y, w.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
-                        [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
-                          shifted(sx, sy);
-                          boundary_hits<L, kNoSlip, kArt, kLam, false>(w, idx, cnt, me, c, sw);
-                        });
-      if constexpr (kBody) {  // the hull: free slip, moving
-        const BoundaryPairView& b = a.body;
-        collect_hits<L>(rows, b.start, b.x, b.y, b.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
-                        [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
-                          shifted(sx, sy);
-                          boundary_hits<L, false, kArt, kLam, true>(b, idx, cnt, me, c, sb);
-                        });
-      }
-      const double m = pc.mass, mw = w.mass;
-      double ax = m * L::sum(sf.ax) + mw * L::sum(sw.ax),
-             ay = m * L::sum(sf.ay) + mw * L::sum(sw.ay),
-             az = m * L::sum(sf.az) + mw * L::sum(sw.az);
-      double dr = m * L::sum(sf.drho) + mw * L::sum(sw.drho);
-      if constexpr (kLam) {
-        const double mv = m * pc.visc4;
-        ax += mv * L::sum(sf.vx);
-        ay += mv * L::sum(sf.vy);
-        az += mv * L::sum(sf.vz);
-      }
-      if constexpr (kNoSlip && kLam) {
-        const double mv = mw * pc.visc4;
-        ax += mv * L::sum(sw.vx);
-        ay += mv * L::sum(sw.vy);
-        az += mv * L::sum(sw.vz);
-      }
-      if constexpr (kDiff) dr += static_cast<double>(pc.diff_coef) * m * L::sum(sf.diff);
-      if constexpr (kBody) {
-        const double mb = a.body.mass;
-        ax += mb * L::sum(sb.ax);
-        ay += mb * L::sum(sb.ay);
-        az += mb * L::sum(sb.az);
-        dr += mb * L::sum(sb.drho);
-      }
-      a.acc[3 * i] = ax + pc.gx;
-      a.acc[3 * i + 1] = ay + pc.gy;
-      a.acc[3 * i + 2] = az + pc.gz;
-      a.drho[i] = dr;
+    if constexpr (kBody) {  // the hull: free slip, moving
+      const BoundaryPairView& b = a.body;
+      collect_hits<L>(rows, b.start, b.x, b.y, b.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
+                      [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
+                        shifted(sx, sy);
+                        boundary_hits<L, false, kArt, kLam, true>(b, idx, cnt, me, c, sb);
+                      });
     }
-  }
+    const double m = pc.mass, mw = w.mass;
+    double ax = m * L::sum(sf.ax) + mw * L::sum(sw.ax), ay = m * L::sum(sf.ay) + mw * L::sum(sw.ay),
+           az = m * L::sum(sf.az) + mw * L::sum(sw.az);
+    double dr = m * L::sum(sf.drho) + mw * L::sum(sw.drho);
+    if constexpr (kLam) {
+      const double mv = m * pc.visc4;
+      ax += mv * L::sum(sf.vx);
+      ay += mv * L::sum(sf.vy);
+      az += mv * L::sum(sf.vz);
+    }
+    if constexpr (kNoSlip && kLam) {
+      const double mv = mw * pc.visc4;
+      ax += mv * L::sum(sw.vx);
+      ay += mv * L::sum(sw.vy);
+      az += mv * L::sum(sw.vz);
+    }
+    if constexpr (kDiff) dr += static_cast<double>(pc.diff_coef) * m * L::sum(sf.diff);
+    if constexpr (kBody) {
+      const double mb = a.body.mass;
+      ax += mb * L::sum(sb.ax);
+      ay += mb * L::sum(sb.ay);
+      az += mb * L::sum(sb.az);
+      dr += mb * L::sum(sb.drho);
+    }
+    a.acc[3 * i] = ax + pc.gx;
+    a.acc[3 * i + 1] = ay + pc.gy;
+    a.acc[3 * i + 2] = az + pc.gz;
+    a.drho[i] = dr;
+  });
 }
 
 /// Adami et al. (2012) Eq. 27 for every boundary particle: kernel-weighted sums of the fluid
@@ -360,72 +365,67 @@ void run_pair_loop(const PairLoopArgs& a) {
 /// Antuono et al. (2010) Eq. 6: <grad rho>_a = L_a sum_b (rho_b - rho_a) grad_a W_ab V_b, with
 /// L_a = [sum_b (x_b - x_a) (x) grad_a W_ab V_b]^-1 over the fluid neighbours, exact for a linear
 /// field however truncated the support. Where L_a is near singular (det below 0.01 of the full
-/// support's 1: a splash, a corner of the free surface; a face's is 1/8, an edge's about 1/32) the hydrostatic gradient -rho0 g / c0^2
-/// stands in, so the diffusion there is that of Fourtakas et al. (2019).
+/// support's 1: a splash, a corner of the free surface; a face's is 1/8, an edge's about 1/32) the
+/// hydrostatic gradient -rho0 g / c0^2 stands in, so the diffusion there is that of Fourtakas et
+/// al. (2019).
 template <class L>
 void density_gradient_impl(const DensityGradientArgs& a) {
   using F = typename L::F;
   const PairConstants& pc = a.c;
   const FluidPairView& f = a.fluid;
   const LaneConstants<L> c(pc);
-  const long n = f.n;
-#pragma omp parallel num_threads(a.threads)
-  {
-    alignas(64) std::uint32_t buf[kHitCapacity + 16];
-#pragma omp for schedule(dynamic, 64)
-    for (long i = 0; i < n; ++i) {
-      const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
-      const F rel = L::set(f.packed[kPackedFields * i + kPrel]), z = L::set(zi);
-      F mxx = c.zero, mxy = c.zero, mxz = c.zero, myy = c.zero, myz = c.zero, mzz = c.zero,
-        bx = c.zero, by = c.zero, bz = c.zero;
-      RowList rows;
-      search_rows<L>(pc, f.cell + 3 * i, xi, yi, zi, rows);
-      collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max,
-                      static_cast<std::uint32_t>(i), buf,
-                      [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
-                        const F x = L::set(xi - sx), y = L::set(yi - sy);
-                        for (int k = 0; k < cnt; k += L::kWidth) {
-                          const auto m = L::tail(cnt - k);
-                          F q[kPackedFields];
-                          L::load_packed(f.packed, idx + k, q);
-                          const F rx = x - q[kPx], ry = y - q[kPy], rz = z - q[kPz];
-                          const F r2 = rx * rx + ry * ry + rz * rz;
-                          // w = F(r) V_b / m (the uniform mass cancels in L_a times the sum)
-                          const F w = kernel_f(c, r2, m) * L::rcp(c.rho0 + q[kPrel]);
-                          const F wx = w * rx, wy = w * ry, wz = w * rz;
-                          mxx = mxx - wx * rx;
-                          mxy = mxy - wx * ry;
-                          mxz = mxz - wx * rz;
-                          myy = myy - wy * ry;
-                          myz = myz - wy * rz;
-                          mzz = mzz - wz * rz;
-                          const F d = q[kPrel] - rel;
-                          bx = bx + d * wx;
-                          by = by + d * wy;
-                          bz = bz + d * wz;
-                        }
-                      });
-      const double m = pc.mass;
-      const double axx = m * L::sum(mxx), axy = m * L::sum(mxy), axz = m * L::sum(mxz),
-                   ayy = m * L::sum(myy), ayz = m * L::sum(myz), azz = m * L::sum(mzz);
-      const double cxx = ayy * azz - ayz * ayz, cxy = axz * ayz - axy * azz,
-                   cxz = axy * ayz - axz * ayy;
-      const double det = axx * cxx + axy * cxy + axz * cxz;
-      if (!(det > 0.01)) {
-        a.gx[i] = 0.f;
-        a.gy[i] = 0.f;
-        a.gz[i] = -pc.hydro;
-        continue;
-      }
-      const double cyy = axx * azz - axz * axz, cyz = axy * axz - axx * ayz,
-                   czz = axx * ayy - axy * axy;
-      const double b0 = m * L::sum(bx), b1 = m * L::sum(by), b2 = m * L::sum(bz);
-      const double inv = 1.0 / det;
-      a.gx[i] = static_cast<float>(inv * (cxx * b0 + cxy * b1 + cxz * b2));
-      a.gy[i] = static_cast<float>(inv * (cxy * b0 + cyy * b1 + cyz * b2));
-      a.gz[i] = static_cast<float>(inv * (cxz * b0 + cyz * b1 + czz * b2));
+  for_each_particle(f.n, a.threads, [&](long i, std::uint32_t* buf) {
+    const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
+    const F rel = L::set(f.packed[kPackedFields * i + kPrel]), z = L::set(zi);
+    F mxx = c.zero, mxy = c.zero, mxz = c.zero, myy = c.zero, myz = c.zero, mzz = c.zero,
+      bx = c.zero, by = c.zero, bz = c.zero;
+    RowList rows;
+    search_rows<L>(pc, f.cell + 3 * i, xi, yi, zi, rows);
+    collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max,
+                    static_cast<std::uint32_t>(i), buf,
+                    [&](const std::uint32_t* idx, int cnt, float sx, float sy) {
+                      const F x = L::set(xi - sx), y = L::set(yi - sy);
+                      for (int k = 0; k < cnt; k += L::kWidth) {
+                        const auto m = L::tail(cnt - k);
+                        F q[kPackedFields];
+                        L::load_packed(f.packed, idx + k, q);
+                        const F rx = x - q[kPx], ry = y - q[kPy], rz = z - q[kPz];
+                        const F r2 = rx * rx + ry * ry + rz * rz;
+                        // w = F(r) V_b / m (the uniform mass cancels in L_a times the sum)
+                        const F w = kernel_f(c, r2, m) * L::rcp(c.rho0 + q[kPrel]);
+                        const F wx = w * rx, wy = w * ry, wz = w * rz;
+                        mxx = mxx - wx * rx;
+                        mxy = mxy - wx * ry;
+                        mxz = mxz - wx * rz;
+                        myy = myy - wy * ry;
+                        myz = myz - wy * rz;
+                        mzz = mzz - wz * rz;
+                        const F d = q[kPrel] - rel;
+                        bx = bx + d * wx;
+                        by = by + d * wy;
+                        bz = bz + d * wz;
+                      }
+                    });
+    const double m = pc.mass;
+    const double axx = m * L::sum(mxx), axy = m * L::sum(mxy), axz = m * L::sum(mxz),
+                 ayy = m * L::sum(myy), ayz = m * L::sum(myz), azz = m * L::sum(mzz);
+    const double cxx = ayy * azz - ayz * ayz, cxy = axz * ayz - axy * azz,
+                 cxz = axy * ayz - axz * ayy;
+    const double det = axx * cxx + axy * cxy + axz * cxz;
+    if (!(det > 0.01)) {
+      a.gx[i] = 0.f;
+      a.gy[i] = 0.f;
+      a.gz[i] = -pc.hydro;
+      return;
     }
-  }
+    const double cyy = axx * azz - axz * axz, cyz = axy * axz - axx * ayz,
+                 czz = axx * ayy - axy * axy;
+    const double b0 = m * L::sum(bx), b1 = m * L::sum(by), b2 = m * L::sum(bz);
+    const double inv = 1.0 / det;
+    a.gx[i] = static_cast<float>(inv * (cxx * b0 + cxy * b1 + cxz * b2));
+    a.gy[i] = static_cast<float>(inv * (cxy * b0 + cyy * b1 + cyz * b2));
+    a.gz[i] = static_cast<float>(inv * (cxz * b0 + cyz * b1 + czz * b2));
+  });
 }
 
 }  // namespace
