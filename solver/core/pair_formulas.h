@@ -8,9 +8,10 @@
 /// 2.13 and 4.1), artificial viscosity (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, Eq.
 /// 4.1), laminar viscosity (Lo & Shao 2002, Appl. Ocean Res. 24, Eq. 8), density diffusion of
 /// the dynamic density (Fourtakas et al. 2019, Comput. Fluids 190, Eq. 14) or with the
-/// renormalised gradient correction (Antuono et al. 2010, Comput. Phys. Commun. 181, Eq. 5), and the boundary
-/// particles of Adami et al. (2012, J. Comput. Phys. 231). Sums leave out the uniform masses.
-/// Everything here has internal linkage, so each build keeps its own copy for its instruction set.
+/// renormalised gradient correction (Antuono et al. 2010, Comput. Phys. Commun. 181, Eq. 5),
+/// and the boundary particles of Adami et al. (2012, J. Comput. Phys. 231). Sums leave out the
+/// uniform masses. Everything here has internal linkage, so each build keeps its own copy for its
+/// instruction set.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -139,7 +140,8 @@ inline void fluid_hits(const FluidView& f, const std::uint32_t* idx, int n, cons
         }
       }
       if constexpr (kDiff && kRenorm) {
-        // Antuono et al. (2010) Eq. 5: psi = (rho_a - rho_b) - (<grad rho>_a + <grad rho>_b) . r / 2
+        // Antuono et al. (2010) Eq. 5: psi = (rho_a - rho_b) - (<grad rho>_a + <grad rho>_b) . r /
+        // 2
         const auto j = L::index(idx + k, m);
         const F gx = me.gx + L::gather(f.grad_x, j, m), gy = me.gy + L::gather(f.grad_y, j, m),
                 gz = me.gz + L::gather(f.grad_z, j, m);

@@ -258,69 +258,64 @@ void adami_pass_impl(const AdamiArgs& a) {
   const LaneConstants<L> c(pc);
   const F alpha = L::set(pc.alpha), two = L::set(2.f), half = L::set(0.5f),
           inv_h = L::set(pc.inv_h), rho0 = L::set(pc.rho0);
-#pragma omp parallel num_threads(a.threads)
-  {
-    alignas(64) std::uint32_t buf[kHitCapacity + 16];
-#pragma omp for schedule(dynamic, 64)
-    for (long i = 0; i < a.n; ++i) {
-      const float xi = a.x[i], yi = a.y[i], zi = a.z[i];
-      F sw = c.zero, sp = c.zero, srx = c.zero, sry = c.zero, srz = c.zero, svx = c.zero,
-        svy = c.zero, svz = c.zero;
-      const int* ci = a.cell + 3 * i;
-      if (!a.near[ci[0] + pc.nx * (ci[1] + pc.ny * ci[2])]) {  // dry: no fluid within reach
-        a.p[i] = 0.0;
-        if constexpr (kGhost)
-          a.ghost_velocity[3 * i] = a.ghost_velocity[3 * i + 1] = a.ghost_velocity[3 * i + 2] = 0.0;
-        continue;
-      }
-      const F z = L::set(zi);
-      RowList rows;
-      search_rows<L>(pc, a.cell + 3 * i, xi, yi, zi, rows);
-      collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
-                      [&](const std::uint32_t* idx, int n, float sx, float sy) {
-                        const F x = L::set(xi - sx), y = L::set(yi - sy);
-                        for (int k = 0; k < n; k += L::kWidth) {
-                          const auto m = L::tail(n - k);
-                          F fj[kPackedFields];
-                          L::load_packed(f.packed, idx + k, fj);
-                          const F rx = x - fj[kPx], ry = y - fj[kPy], rz = z - fj[kPz];
-                          const F q = L::sqrt(rx * rx + ry * ry + rz * rz) * inv_h;
-                          const F t = c.one - half * q;
-                          const F t2 = t * t;
-                          const F w = L::zero_unless(m, alpha * t2 * t2 * (two * q + c.one));
-                          sw = sw + w;
-                          sp = sp + w * fj[kPp];
-                          const F wr = w * (rho0 + fj[kPrel]);
-                          srx = srx + wr * rx;
-                          sry = sry + wr * ry;
-                          srz = srz + wr * rz;
-                          if constexpr (kGhost) {
-                            svx = svx + w * fj[kPvx];
-                            svy = svy + w * fj[kPvy];
-                            svz = svz + w * fj[kPvz];
-                          }
-                        }
-                      });
-      const double sum_w = L::sum(sw);
-      double gx = pc.gx, gy = pc.gy, gz = pc.gz;
-      if constexpr (kMoving) {  // a moving boundary feels g - a_w
-        gx -= a.accel[3 * i];
-        gy -= a.accel[3 * i + 1];
-        gz -= a.accel[3 * i + 2];
-      }
-      double p = 0;
-      if (sum_w > 0)
-        p = (L::sum(sp) + gx * L::sum(srx) + gy * L::sum(sry) + gz * L::sum(srz)) / sum_w;
-      // A wall does not pull on the fluid: negative extrapolated pressure is clipped.
-      a.p[i] = p > 0 ? p : 0.0;
-      if constexpr (kGhost) {
-        const double s = sum_w > 0 ? -1.0 / sum_w : 0.0;
-        a.ghost_velocity[3 * i] = s * L::sum(svx);
-        a.ghost_velocity[3 * i + 1] = s * L::sum(svy);
-        a.ghost_velocity[3 * i + 2] = s * L::sum(svz);
-      }
+  for_each_particle(a.n, a.threads, [&](long i, std::uint32_t* buf) {
+    const float xi = a.x[i], yi = a.y[i], zi = a.z[i];
+    F sw = c.zero, sp = c.zero, srx = c.zero, sry = c.zero, srz = c.zero, svx = c.zero,
+      svy = c.zero, svz = c.zero;
+    const int* ci = a.cell + 3 * i;
+    if (!a.near[ci[0] + pc.nx * (ci[1] + pc.ny * ci[2])]) {  // dry: no fluid within reach
+      a.p[i] = 0.0;
+      if constexpr (kGhost)
+        a.ghost_velocity[3 * i] = a.ghost_velocity[3 * i + 1] = a.ghost_velocity[3 * i + 2] = 0.0;
+      return;
     }
-  }
+    const F z = L::set(zi);
+    RowList rows;
+    search_rows<L>(pc, a.cell + 3 * i, xi, yi, zi, rows);
+    collect_hits<L>(rows, f.start, f.x, f.y, f.z, xi, yi, zi, c.r2max, 0xFFFFFFFFu, buf,
+                    [&](const std::uint32_t* idx, int n, float sx, float sy) {
+                      const F x = L::set(xi - sx), y = L::set(yi - sy);
+                      for (int k = 0; k < n; k += L::kWidth) {
+                        const auto m = L::tail(n - k);
+                        F fj[kPackedFields];
+                        L::load_packed(f.packed, idx + k, fj);
+                        const F rx = x - fj[kPx], ry = y - fj[kPy], rz = z - fj[kPz];
+                        const F q = L::sqrt(rx * rx + ry * ry + rz * rz) * inv_h;
+                        const F t = c.one - half * q;
+                        const F t2 = t * t;
+                        const F w = L::zero_unless(m, alpha * t2 * t2 * (two * q + c.one));
+                        sw = sw + w;
+                        sp = sp + w * fj[kPp];
+                        const F wr = w * (rho0 + fj[kPrel]);
+                        srx = srx + wr * rx;
+                        sry = sry + wr * ry;
+                        srz = srz + wr * rz;
+                        if constexpr (kGhost) {
+                          svx = svx + w * fj[kPvx];
+                          svy = svy + w * fj[kPvy];
+                          svz = svz + w * fj[kPvz];
+                        }
+                      }
+                    });
+    const double sum_w = L::sum(sw);
+    double gx = pc.gx, gy = pc.gy, gz = pc.gz;
+    if constexpr (kMoving) {  // a moving boundary feels g - a_w
+      gx -= a.accel[3 * i];
+      gy -= a.accel[3 * i + 1];
+      gz -= a.accel[3 * i + 2];
+    }
+    double p = 0;
+    if (sum_w > 0)
+      p = (L::sum(sp) + gx * L::sum(srx) + gy * L::sum(sry) + gz * L::sum(srz)) / sum_w;
+    // A wall does not pull on the fluid: negative extrapolated pressure is clipped.
+    a.p[i] = p > 0 ? p : 0.0;
+    if constexpr (kGhost) {
+      const double s = sum_w > 0 ? -1.0 / sum_w : 0.0;
+      a.ghost_velocity[3 * i] = s * L::sum(svx);
+      a.ghost_velocity[3 * i + 1] = s * L::sum(svy);
+      a.ghost_velocity[3 * i + 2] = s * L::sum(svz);
+    }
+  });
 }
 
 /// Entry of one build: the boundary pass for the outputs `a` asks for.

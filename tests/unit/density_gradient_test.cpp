@@ -1,8 +1,8 @@
 // The renormalised density gradient (Antuono et al. 2010, Eq. 6) that the renormalised density
 // diffusion subtracts: exact for a linear field in the bulk, at a free face and along an edge of a
 // block of fluid (where the support is truncated), the hydrostatic gradient where the
-// renormalisation matrix is near singular (a corner, a lone particle), the same on 1 and 2 threads, and AVX-512 equal to
-// the portable build where the CPU has it.
+// renormalisation matrix is near singular (a corner, a lone particle), the same on 1 and 2 threads,
+// and AVX-512 equal to the portable build where the CPU has it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,21 +107,25 @@ TEST(DensityGradient, IsThreadCountIndependentAndTheSameInEveryBuild) {
   if (!cpu_has_avx512()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable build runs";
   density_gradient_f32(st, FloatBuild::Avx512);
   for (std::size_t i = 0; i < st.fluid.size(); ++i)
-    EXPECT_LT((gradient(st, i) - Eigen::Vector3d(one.grad_x[i], one.grad_y[i], one.grad_z[i])).norm(),
-              1e-3 * kSlope.norm());
+    EXPECT_LT(
+        (gradient(st, i) - Eigen::Vector3d(one.grad_x[i], one.grad_y[i], one.grad_z[i])).norm(),
+        1e-3 * kSlope.norm());
 }
 
 TEST(DensityGradient, ASceneNamesTheDiffusionGradientOrIsRefusedByField) {
   const std::string head = R"({"domain": {"min": [0,0,0], "max": [1,0.5,0.3]},
     "fluid": {"columns": [{"min": [0,0,0], "max": [0.3,0.5,0.2]}], "diffusion_gradient": )";
-  const Scene renorm = parse_scene(nlohmann::json::parse(head + R"("renormalised"}, "resolution": {"dp": 0.05}})"));
+  const Scene renorm =
+      parse_scene(nlohmann::json::parse(head + R"("renormalised"}, "resolution": {"dp": 0.05}})"));
   EXPECT_EQ(renorm.fluid.diffusion_gradient, "renormalised");
   const Scene plain = parse_scene(nlohmann::json::parse(
       R"({"domain": {"min": [0,0,0], "max": [1,0.5,0.3]}, "fluid": {"columns": [{"min": [0,0,0], "max": [0.3,0.5,0.2]}]}, "resolution": {"dp": 0.05}})"));
   EXPECT_EQ(plain.fluid.diffusion_gradient, "hydrostatic");
   // The default is not written, so scenes that leave it out keep their hashes.
-  EXPECT_EQ(parse_scene(nlohmann::json::parse(head + R"("hydrostatic"}, "resolution": {"dp": 0.05}})")).hash,
-            plain.hash);
+  EXPECT_EQ(
+      parse_scene(nlohmann::json::parse(head + R"("hydrostatic"}, "resolution": {"dp": 0.05}})"))
+          .hash,
+      plain.hash);
   EXPECT_NE(renorm.hash, plain.hash);
   auto refused = [&](const std::string& tail, const std::string& field, const std::string& word) {
     try {
