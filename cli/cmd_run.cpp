@@ -32,6 +32,8 @@ struct RunArgs {
   bool quiet = false;
   bool estimate = false;  // predict the cost and stop
   std::string db;         // store whose runs calibrate the estimate
+  bool isph_grid_search = false;  // the ISPH passes without neighbour lists (to measure against)
+  bool isph_eigen_solve = false;  // the ISPH solve by Eigen's BiCGSTAB in double (the same)
 };
 
 void print_problems(const InputError& e) {
@@ -93,6 +95,8 @@ int run(const RunArgs& a) {
   opt.threads = a.threads;
   opt.output_dir = a.out;
   opt.cancel = &g_interrupted;
+  opt.isph_pair_lists = !a.isph_grid_search;
+  opt.isph_float_operator = !a.isph_eigen_solve;
   ProgressBar bar(ProgressBar::stderr_is_terminal());
   opt.progress_every_s = ProgressBar::stderr_is_terminal() ? 0.25 : 5.0;
   if (!a.quiet)
@@ -139,6 +143,12 @@ Runner add_run_command(CLI::App& app) {
   cmd->add_option("--max-particles", args->max_particles,
                   "Refuse scenes estimated above this many particles");
   cmd->add_flag("--quiet", args->quiet, "No progress output");
+  cmd->add_flag("--isph-grid-search", args->isph_grid_search,
+                "ISPH: every pass searches the cell grids instead of the step's neighbour lists "
+                "(the older, slower path with the same results; for speed comparisons)");
+  cmd->add_flag("--isph-eigen-solve", args->isph_eigen_solve,
+                "ISPH: the Poisson solve by Eigen's BiCGSTAB in double instead of the "
+                "single-precision matrix on the run's threads (the older path; for speed comparisons)");
   cmd->add_flag("--estimate", args->estimate,
                 "Print the predicted particles, steps, memory and wall time; do not simulate");
   cmd->add_option("--db", args->db,

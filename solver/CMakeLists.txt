@@ -12,12 +12,14 @@ add_library(shelter_solver
   scene/scene_read.cpp
   scene/scene_write.cpp
   scene/sha256.cpp
+  core/bicgstab_float.cpp
   core/cell_grid.cpp
   core/float_mirror.cpp
   core/float_passes.cpp
   core/free_surface.cpp
   core/line_system.cpp
   core/pair_loop_avx512.cpp
+  core/pair_list.cpp
   core/pair_loop_portable.cpp
   core/particles.cpp
   core/rigid_body.cpp

@@ -6,6 +6,7 @@
 /// free-surface particle.
 #include <vector>
 
+#include "core/pair_list.h"
 #include "core/sim_state.h"
 
 namespace shelter {
@@ -14,9 +15,11 @@ namespace shelter {
 constexpr double kFreeSurfaceDivergence = 2.4;
 
 /// div r of every fluid particle (this step's order), over fluid, walls and hull; with `gradient`,
-/// also sum_b V_b grad_a W_ab, which points into the fluid at a free surface.
+/// also sum_b V_b grad_a W_ab, which points into the fluid at a free surface. The sets with a
+/// list in `lists` are read from it, the others searched in their grids.
 void position_divergence(const SimState& st, std::vector<double>& div_r,
-                         std::vector<Eigen::Vector3d>* gradient = nullptr);
+                         std::vector<Eigen::Vector3d>* gradient = nullptr,
+                         const FluidPairLists& lists = {});
 
 /// Flags (1) the fluid particles whose div r is below kFreeSurfaceDivergence.
 void flag_free_surface(const std::vector<double>& div_r, std::vector<unsigned char>& free_surface);

@@ -43,6 +43,27 @@ struct LinearSolve {
 LinearSolve solve_bicgstab(const SparseRowMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                            double tolerance, int max_iterations);
 
+/// What solve_bicgstab_float keeps from one solve to the next, so that a step allocates
+/// nothing: the rounded coefficients, the Krylov vectors and the partial sums.
+struct BicgstabWorkspace {
+  std::vector<float> values;                                ///< A's coefficients in float
+  Eigen::VectorXd inv_diag, r, r0, p, v, y, s, z, t;        ///< the iteration's vectors
+  std::vector<double> part;                                 ///< partial sums of each block
+  std::vector<long> first_block;                            ///< each thread's first block
+};
+
+/// The same BiCGSTAB (van der Vorst 1992, Algorithm "Bi-CGSTAB", with the diagonal as right
+/// preconditioner and Eigen's restart when r0 . r vanishes) on A's coefficients rounded to
+/// single precision, with the vectors and every sum in double: the matrix streams at 8 bytes a
+/// coefficient instead of 12. The products and the element-wise updates run on `threads`
+/// threads; each dot product is summed by fixed blocks of rows in a fixed order, so the
+/// iterates do not depend on the thread count. The rounded matrix is the system solved: the
+/// residual reported is |A_f x - b| / |b|. Each thread takes a contiguous run of row blocks
+/// with about the same number of coefficients.
+LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                                 double tolerance, int max_iterations, int threads,
+                                 BicgstabWorkspace& workspace);
+
 template <class RowFn>
 void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b) {
   b.resize(n);

@@ -32,6 +32,12 @@ struct RunOptions {
   /// Past this instant the run ends cancelled, as if the cancel flag were set.
   std::optional<std::chrono::steady_clock::time_point> deadline;
   StopHook stop_after_step;  ///< optional: asked after the budget checks of each step
+  /// ISPH: the passes of a step read neighbour lists found once (false: each pass searches the
+  /// cell grids, the path before the lists, kept to measure against; the results are the same)
+  bool isph_pair_lists = true;
+  /// ISPH: the Poisson solve streams its matrix in single precision on the run's threads
+  /// (false: Eigen's BiCGSTAB in double, the path before it, kept to measure against)
+  bool isph_float_operator = true;
 };
 
 /// What the effect registry may look at when deciding and building effects.

@@ -27,14 +27,18 @@ void ParticleShifting::run(Stage, SimState& st) {
   if (n == 0) return;
   // The Poisson solve flagged the surface at these same positions (the kick moved nothing).
   const std::vector<unsigned char>* surface = nullptr;
+  // Its neighbour lists too: nothing has moved the fluid or the hull since.
+  FluidPairLists lists;
+  if (isph_) lists = isph_->pair_lists();
+  if (lists.fluid && lists.fluid->points() != f.size()) lists = {};
   if (isph_ && isph_->free_surface().size() == f.size()) {
     surface = &isph_->free_surface();
   } else {
-    position_divergence(st, div_r_);
+    position_divergence(st, div_r_, nullptr, lists);
     flag_free_surface(div_r_, free_surface_);
     surface = &free_surface_;
   }
-  const double radius = k.support(), rho0 = st.eos.rho0(), h = k.h();
+  const double rho0 = st.eos.rho0(), h = k.h();
   const double vf = f.mass / rho0, vw = st.wall.mass / rho0, vb = st.body.mass / rho0;
   const double w_dp = k.value(dp_), cap = 0.1 * h;
   const bool body = !st.body.pos.empty();
@@ -45,16 +49,15 @@ void ParticleShifting::run(Stage, SimState& st) {
     const Eigen::Vector3d xi = f.pos[i];
     Eigen::Vector3d grad = Eigen::Vector3d::Zero();
     auto add = [&](double volume) {
-      return [&, volume](std::uint32_t, const Eigen::Vector3d& r, double r2) {
+      return [&, volume](std::uint32_t, const Eigen::Vector3d& r, double r2, double fr) {
         if (r2 <= 0) return;  // the particle itself
-        const double d = std::sqrt(r2);
-        const double q = k.value(d) / w_dp, q2 = q * q;
-        grad += (volume * (1.0 + kR * q2 * q2) * k.gradient_over_r(d)) * r;
+        const double q = k.value(std::sqrt(r2)) / w_dp, q2 = q * q;
+        grad += (volume * (1.0 + kR * q2 * q2) * fr) * r;
       };
     };
-    st.fluid_grid.for_each_near(xi, radius, f.pos, add(vf));
-    if (!st.wall.pos.empty()) st.wall_grid.for_each_near(xi, radius, st.wall.pos, add(vw));
-    if (body) st.body_grid.for_each_near(xi, radius, st.body.pos, add(vb));
+    for_each_neighbour(lists.fluid, st.fluid_grid, k, i, xi, f.pos, add(vf));
+    if (!st.wall.pos.empty()) for_each_neighbour(lists.wall, st.wall_grid, k, i, xi, st.wall.pos, add(vw));
+    if (body) for_each_neighbour(lists.body, st.body_grid, k, i, xi, st.body.pos, add(vb));
     Eigen::Vector3d dr = -(kA * h * f.vel[i].norm() * st.dt) * grad;
     if ((*surface)[i] && grad.squaredNorm() > 0) {
       const Eigen::Vector3d nrm = grad.normalized();

@@ -20,6 +20,8 @@ struct BoundarySet {
   const CellGrid* grid;
   const std::vector<int>* rows;
   double volume;
+  const PairList* near_fluid;  // fluid particle -> these boundary particles (null: the grid)
+  const PairList* fluid_near;  // boundary particle -> fluid particles (null: the grid)
 };
 
 }  // namespace
@@ -44,12 +46,43 @@ std::vector<StageAccess> PressureIsph::access() const {
           {kStagePostStep, {kClock}, {}, {kSeriesRow}}};
 }
 
-PressureIsph::PressureIsph(const Scene& s)
+PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator)
     : cfl_(s.resolution.cfl),
       dp_(s.resolution.dp),
       no_slip_(s.domain.no_slip),
       body_(s.shelter.has_value()),
-      moving_(s.shelter.has_value() && s.shelter->support != Support::Fixed) {}
+      moving_(s.shelter.has_value() && s.shelter->support != Support::Fixed),
+      use_lists_(pair_lists),
+      float_operator_(float_operator) {}
+
+FluidPairLists PressureIsph::pair_lists() const {
+  if (!lists_built_) return {};
+  return {&fluid_fluid_, &fluid_wall_, body_ ? &fluid_body_ : nullptr};
+}
+
+void PressureIsph::build_pair_lists(SimState& st) {
+  lists_built_ = false;
+  if (!use_lists_) return;
+  const auto start = std::chrono::steady_clock::now();
+  const FluidParticles& f = st.fluid;
+  const KernelWendland& k = st.kernel;
+  fluid_fluid_.build(f.pos, st.fluid_grid, f.pos, k, st.threads);
+  // The boundary particles' fluid neighbours are the fluid's boundary neighbours turned
+  // round (the fluid is sorted by cell); a periodic domain searches them.
+  fluid_wall_.build(f.pos, st.wall_grid, st.wall.pos, k, st.threads);
+  if (!wall_fluid_.build_transposed(fluid_wall_, st.wall.size()))
+    wall_fluid_.build(st.wall.pos, st.fluid_grid, f.pos, k, st.threads);
+  if (!st.body.pos.empty()) {
+    fluid_body_.build(f.pos, st.body_grid, st.body.pos, k, st.threads);
+    if (!body_fluid_.build_transposed(fluid_body_, st.body.size()))
+      body_fluid_.build(st.body.pos, st.fluid_grid, f.pos, k, st.threads);
+  }
+  lists_built_ = true;
+  lists_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::size_t bytes = fluid_fluid_.bytes() + fluid_wall_.bytes() + wall_fluid_.bytes();
+  if (!st.body.pos.empty()) bytes += fluid_body_.bytes() + body_fluid_.bytes();
+  list_bytes_max_ = std::max(list_bytes_max_, bytes);
+}
 
 void PressureIsph::connect(const std::vector<Effect*>& all) {
   for (Effect* e : all)
@@ -80,7 +113,8 @@ void PressureIsph::force(SimState& st) {
   // The forces at t = 0 come before the integrator has chosen a step: the rest pressure does
   // not depend on dt (v* - v = g dt in the source and 1/dt in front of it), so any step serves.
   const double dt = st.dt > 0 ? st.dt : cfl_ * std::sqrt(st.kernel.h() / std::max(st.g.norm(), 1e-9));
-  position_divergence(st, div_r_, &surface_normal_);
+  build_pair_lists(st);
+  position_divergence(st, div_r_, &surface_normal_, pair_lists());
   flag_free_surface(div_r_, free_surface_);
   surface_pressure(st);
   predict(st, dt, st.dt <= 0);
@@ -101,7 +135,8 @@ void PressureIsph::force(SimState& st) {
     const auto [kind, i] = rows_[k];
     x_[k] = kind == kFluidRow ? f.p[i] : kind == kWallRow ? st.wall.p[i] : st.body.p[i];
   }
-  last_ = solve_bicgstab(A_, b_, x_, kTolerance, kMaxIterations);
+  last_ = float_operator_ ? solve_bicgstab_float(A_, b_, x_, kTolerance, kMaxIterations, st.threads, workspace_)
+                          : solve_bicgstab(A_, b_, x_, kTolerance, kMaxIterations);
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   nonzeros_max_ = std::max<long>(nonzeros_max_, static_cast<long>(A_.nonZeros()));
   ++solves_;
@@ -140,7 +175,8 @@ void PressureIsph::predict(SimState& st, double dt, bool at_rest) {
   const FluidParticles& f = st.fluid;
   const KernelWendland& k = st.kernel;
   const long n = static_cast<long>(f.size());
-  const double radius = k.support(), eta2 = 0.01 * k.h() * k.h(), rho0 = st.eos.rho0();
+  const double eta2 = 0.01 * k.h() * k.h(), rho0 = st.eos.rho0();
+  const FluidPairLists lists = pair_lists();
   // Morris et al. (1997), J. Comput. Phys. 136, Eq. 8, with rho_a = rho_b = rho0:
   // nu lap v_a = sum_b 2 nu V_b r_ab . grad_a W_ab / (r^2 + eta^2) v_ab.
   const double nu = terms_.nu;
@@ -153,15 +189,17 @@ void PressureIsph::predict(SimState& st, double dt, bool at_rest) {
     Eigen::Vector3d visc = Eigen::Vector3d::Zero();
     if (nu > 0) {
       Eigen::Vector3d sf = Eigen::Vector3d::Zero(), sw = Eigen::Vector3d::Zero();
-      st.fluid_grid.for_each_near(xi, radius, f.pos, [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
-        if (j == static_cast<std::uint32_t>(i)) return;
-        sf += (k.gradient_over_r(std::sqrt(r2)) * r2 / (r2 + eta2)) * (vi - f.vel[j]);
-      });
+      for_each_neighbour(lists.fluid, st.fluid_grid, k, i, xi, f.pos,
+                         [&](std::uint32_t j, const Eigen::Vector3d&, double r2, double fr) {
+                           if (j == static_cast<std::uint32_t>(i)) return;
+                           sf += (fr * r2 / (r2 + eta2)) * (vi - f.vel[j]);
+                         });
       // No slip: the walls are at rest (the hull stays free slip, as in WCSPH).
       if (no_slip_ && !st.wall.pos.empty())
-        st.wall_grid.for_each_near(xi, radius, st.wall.pos, [&](std::uint32_t, const Eigen::Vector3d&, double r2) {
-          sw += (k.gradient_over_r(std::sqrt(r2)) * r2 / (r2 + eta2)) * vi;
-        });
+        for_each_neighbour(lists.wall, st.wall_grid, k, i, xi, st.wall.pos,
+                           [&](std::uint32_t, const Eigen::Vector3d&, double r2, double fr) {
+                             sw += (fr * r2 / (r2 + eta2)) * vi;
+                           });
       visc = cf * sf + cw * sw;
     }
     visc_[i] = visc;
@@ -174,6 +212,7 @@ void PressureIsph::predict(SimState& st, double dt, bool at_rest) {
 int PressureIsph::number_unknowns(SimState& st) {
   const FluidParticles& f = st.fluid;
   const double radius = st.kernel.support();
+  const bool lists = lists_built_;
   rows_.clear();
   row_fluid_.assign(f.size(), -1);
   for (std::size_t i = 0; i < f.size(); ++i)
@@ -182,13 +221,16 @@ int PressureIsph::number_unknowns(SimState& st) {
       rows_.push_back({kFluidRow, static_cast<int>(i)});
     }
   // A boundary particle is an unknown when fluid lies within its kernel support.
-  auto boundary_rows = [&](const WallParticles& w, std::vector<int>& row, int kind) {
+  auto boundary_rows = [&](const WallParticles& w, const PairList& near_fluid, std::vector<int>& row, int kind) {
     const long n = static_cast<long>(w.size());
     std::vector<unsigned char> near(w.size(), 0);
 #pragma omp parallel for schedule(static) num_threads(st.threads)
     for (long i = 0; i < n; ++i) {
       bool any = false;
-      st.fluid_grid.for_each_near(w.pos[i], radius, f.pos, [&](std::uint32_t, const Eigen::Vector3d&, double) { any = true; });
+      if (lists)
+        any = near_fluid.count(static_cast<std::size_t>(i)) > 0;
+      else
+        st.fluid_grid.for_each_near(w.pos[i], radius, f.pos, [&](std::uint32_t, const Eigen::Vector3d&, double) { any = true; });
       near[i] = any ? 1 : 0;
     }
     row.assign(w.size(), -1);
@@ -198,20 +240,23 @@ int PressureIsph::number_unknowns(SimState& st) {
         rows_.push_back({kind, static_cast<int>(i)});
       }
   };
-  boundary_rows(st.wall, row_wall_, kWallRow);
+  boundary_rows(st.wall, wall_fluid_, row_wall_, kWallRow);
   row_body_.clear();
-  if (!st.body.pos.empty()) boundary_rows(st.body, row_body_, kBodyRow);
+  if (!st.body.pos.empty()) boundary_rows(st.body, body_fluid_, row_body_, kBodyRow);
   return static_cast<int>(rows_.size());
 }
 
 void PressureIsph::assemble(SimState& st, double dt) {
   const FluidParticles& f = st.fluid;
   const KernelWendland& k = st.kernel;
-  const double radius = k.support(), eta2 = 0.01 * k.h() * k.h(), rho0 = st.eos.rho0();
+  const double eta2 = 0.01 * k.h() * k.h(), rho0 = st.eos.rho0();
   const double vf = f.mass / rho0;
   const bool body = !st.body.pos.empty();
-  const BoundarySet sets[2] = {{&st.wall, &st.wall_grid, &row_wall_, st.wall.mass / rho0},
-                               {&st.body, &st.body_grid, &row_body_, body ? st.body.mass / rho0 : 0.0}};
+  const FluidPairLists lists = pair_lists();
+  const BoundarySet sets[2] = {
+      {&st.wall, &st.wall_grid, &row_wall_, st.wall.mass / rho0, lists.wall, lists_built_ ? &wall_fluid_ : nullptr},
+      {&st.body, &st.body_grid, &row_body_, body ? st.body.mass / rho0 : 0.0, lists.body,
+       lists_built_ ? &body_fluid_ : nullptr}};
   const int nsets = body ? 2 : (st.wall.pos.empty() ? 0 : 1);
   const int particles = particle_rows_;
   auto row = [&](int k_row, RowEntries& e, double& rhs) {
@@ -222,9 +267,9 @@ void PressureIsph::assemble(SimState& st, double dt) {
       const Eigen::Vector3d xi = f.pos[i], vi = vstar_[i];
       double diag = 0, div = 0, known = 0;
       e.add(k_row, 0.0);  // the diagonal, filled below
-      st.fluid_grid.for_each_near(xi, radius, f.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
+      for_each_neighbour(lists.fluid, st.fluid_grid, k, i, xi, f.pos,
+                         [&](std::uint32_t j, const Eigen::Vector3d& r, double r2, double fr) {
         if (j == static_cast<std::uint32_t>(i)) return;
-        const double fr = k.gradient_over_r(std::sqrt(r2));
         const double c = -2.0 * vf * fr * r2 / (r2 + eta2);
         diag += c;
         if (row_fluid_[j] >= 0)
@@ -237,8 +282,9 @@ void PressureIsph::assemble(SimState& st, double dt) {
       // not the divergence: their impermeability is their rows' Neumann condition.
       for (int s = 0; s < nsets; ++s) {
         const BoundarySet& B = sets[s];
-        B.grid->for_each_near(xi, radius, B.particles->pos, [&](std::uint32_t j, const Eigen::Vector3d&, double r2) {
-          const double c = -2.0 * B.volume * k.gradient_over_r(std::sqrt(r2)) * r2 / (r2 + eta2);
+        for_each_neighbour(B.near_fluid, *B.grid, k, i, xi, B.particles->pos,
+                           [&](std::uint32_t j, const Eigen::Vector3d&, double r2, double fr) {
+          const double c = -2.0 * B.volume * fr * r2 / (r2 + eta2);
           diag += c;
           e.add((*B.rows)[j], -c);
         });
@@ -252,12 +298,14 @@ void PressureIsph::assemble(SimState& st, double dt) {
     // (v*_f - v_w) / dt, in place of Adami's g - a_w (the two agree for fluid at rest):
     // p_w sum_f W_wf - sum_f p_f W_wf = rho0 sum_f W_wf (v*_f - v_w) / dt . r_wf.
     const WallParticles& w = kind == kWallRow ? st.wall : st.body;
+    const PairList* fluid_near = kind == kWallRow ? sets[0].fluid_near : sets[1].fluid_near;
     const Eigen::Vector3d xw = w.pos[i];
     const Eigen::Vector3d vw = w.motion.empty() ? Eigen::Vector3d::Zero() : w.motion[i];
     double sum_w = 0, source = 0, known = 0;
     Eigen::Vector3d s = Eigen::Vector3d::Zero();  // sum_f W_wf r_wf
     e.add(k_row, 0.0);
-    st.fluid_grid.for_each_near(xw, radius, f.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
+    for_each_neighbour(fluid_near, st.fluid_grid, k, i, xw, f.pos,
+                       [&](std::uint32_t j, const Eigen::Vector3d& r, double r2, double) {
       const double wk = k.value(std::sqrt(r2));
       sum_w += wk;
       s += wk * r;
@@ -289,26 +337,30 @@ void PressureIsph::scatter(SimState& st) {
 void PressureIsph::pressure_acceleration(SimState& st) {
   FluidParticles& f = st.fluid;
   const KernelWendland& k = st.kernel;
-  const double radius = k.support(), rho0 = st.eos.rho0(), inv_rho2 = 1.0 / (rho0 * rho0);
+  const double rho0 = st.eos.rho0(), inv_rho2 = 1.0 / (rho0 * rho0);
   const bool body = !st.body.pos.empty();
   const long n = static_cast<long>(f.size());
+  const FluidPairLists lists = pair_lists();
 #pragma omp parallel for schedule(static) num_threads(st.threads)
   for (long i = 0; i < n; ++i) {
     const Eigen::Vector3d xi = f.pos[i];
     const double pi = f.p[i], pi_wall = std::max(pi, 0.0);
     Eigen::Vector3d af = Eigen::Vector3d::Zero(), aw = Eigen::Vector3d::Zero(), ab = Eigen::Vector3d::Zero();
-    st.fluid_grid.for_each_near(xi, radius, f.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
-      if (j == static_cast<std::uint32_t>(i)) return;
-      af -= (k.gradient_over_r(std::sqrt(r2)) * (pi + f.p[j])) * r;
-    });
+    for_each_neighbour(lists.fluid, st.fluid_grid, k, i, xi, f.pos,
+                       [&](std::uint32_t j, const Eigen::Vector3d& r, double, double fr) {
+                         if (j == static_cast<std::uint32_t>(i)) return;
+                         af -= (fr * (pi + f.p[j])) * r;
+                       });
     if (!st.wall.pos.empty())
-      st.wall_grid.for_each_near(xi, radius, st.wall.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
-        aw -= (k.gradient_over_r(std::sqrt(r2)) * (pi_wall + st.wall.p[j])) * r;
-      });
+      for_each_neighbour(lists.wall, st.wall_grid, k, i, xi, st.wall.pos,
+                         [&](std::uint32_t j, const Eigen::Vector3d& r, double, double fr) {
+                           aw -= (fr * (pi_wall + st.wall.p[j])) * r;
+                         });
     if (body)
-      st.body_grid.for_each_near(xi, radius, st.body.pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double r2) {
-        ab -= (k.gradient_over_r(std::sqrt(r2)) * (pi_wall + st.body.p[j])) * r;
-      });
+      for_each_neighbour(lists.body, st.body_grid, k, i, xi, st.body.pos,
+                         [&](std::uint32_t j, const Eigen::Vector3d& r, double, double fr) {
+                           ab -= (fr * (pi_wall + st.body.p[j])) * r;
+                         });
     f.acc[i] = st.g + visc_[i] + inv_rho2 * (f.mass * af + st.wall.mass * aw + st.body.mass * ab);
   }
 }
@@ -327,6 +379,10 @@ void PressureIsph::finish(SimState& st) {
   st.numerics["ppe_assembly_s"] = assemble_s_;
   st.numerics["ppe_solve_s"] = solve_s_;
   st.numerics["ppe_solve_s_mean"] = solve_s_ / static_cast<double>(solves_);
+  if (use_lists_) {
+    st.numerics["isph_pair_lists_s"] = lists_s_;
+    st.numerics["isph_pair_list_bytes_max"] = static_cast<double>(list_bytes_max_);
+  }
 }
 
 }  // namespace shelter

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "core/pair_list.h"
 #include "core/sparse_rows.h"
 #include "effects/effect.h"
 #include "effects/isph/coupled_body.h"
@@ -21,8 +22,11 @@ namespace shelter {
 /// A free or moored hull's velocity joins the unknowns (isph_body_rows.h).
 class PressureIsph : public Effect {
  public:
-  /// Reads CFL, viscosity flags and the wall condition from the scene.
-  explicit PressureIsph(const Scene& scene);
+  /// Reads CFL, viscosity flags and the wall condition from the scene; with `pair_lists` the
+  /// passes of a step read neighbour lists found once (else each searches the grids); with
+  /// `float_operator` the solve streams the matrix in single precision on the run's threads
+  /// (solve_bicgstab_float; else Eigen's BiCGSTAB in double).
+  explicit PressureIsph(const Scene& scene, bool pair_lists = true, bool float_operator = true);
   std::string name() const override { return "pressure_isph"; }
   std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
@@ -33,6 +37,9 @@ class PressureIsph : public Effect {
 
   /// Free-surface flags of this step's Force stage (fluid order of that stage).
   const std::vector<unsigned char>& free_surface() const { return free_surface_; }
+  /// The neighbour lists of this step's Force stage (null lists when the passes search the
+  /// grids), valid while the fluid and the hull stay where they were then.
+  FluidPairLists pair_lists() const;
 
   /// Relative residual the Poisson solve must reach.
   static constexpr double kTolerance = 1e-6;
@@ -47,9 +54,15 @@ class PressureIsph : public Effect {
   void assemble(SimState& st, double dt);
   void scatter(SimState& st);
   void pressure_acceleration(SimState& st);
+  void build_pair_lists(SimState& st);
 
   double cfl_, dp_;
-  bool no_slip_, body_, moving_;
+  bool no_slip_, body_, moving_, use_lists_, float_operator_;
+  BicgstabWorkspace workspace_;  // the single-precision solve's vectors, kept between steps
+  // This step's neighbours: of each fluid particle among fluid, walls and hull, and of each
+  // wall and hull particle among the fluid (their Poisson rows).
+  PairList fluid_fluid_, fluid_wall_, fluid_body_, wall_fluid_, body_fluid_;
+  bool lists_built_ = false;
   const CoupledBody* coupled_ = nullptr;  // the moving hull (rigid_body_6dof), if any
   bool coupled_now_ = false;              // this step's system carries the body's unknowns
   int particle_rows_ = 0;                 // unknowns before the body's
@@ -70,6 +83,8 @@ class PressureIsph : public Effect {
   int iterations_max_ = 0;
   long unknowns_max_ = 0, nonzeros_max_ = 0;
   double assemble_s_ = 0, solve_s_ = 0;  // wall time in the assembly and in BiCGSTAB
+  double lists_s_ = 0;                    // wall time finding the neighbour lists
+  std::size_t list_bytes_max_ = 0;
 };
 
 }  // namespace shelter

@@ -1,0 +1,116 @@
+#include "core/pair_list.h"
+
+#include <algorithm>
+#include <cmath>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace shelter {
+
+namespace {
+
+/// The whole periods, -1, 0 or 1, by which the grid shifted a point along one axis.
+int image_of(double unshifted, double shifted, double period) {
+  if (period <= 0) return 0;
+  return static_cast<int>(std::lround((unshifted - shifted) / period));
+}
+
+}  // namespace
+
+void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid& grid,
+                     const std::vector<Eigen::Vector3d>& pos, const KernelWendland& kernel,
+                     int threads) {
+  const GridGeometry& g = grid.geometry();
+  periodic_ = g.periodic[0] || g.periodic[1];
+  period_ =
+      Eigen::Vector3d(g.periodic[0] ? g.period.x() : 0.0, g.periodic[1] ? g.period.y() : 0.0, 0.0);
+  points_ = points.size();
+  const long n = static_cast<long>(points.size());
+  const double radius = kernel.support();
+  // Each thread finds the neighbours of a contiguous run of points into its own block; which
+  // block holds a point does not change what a pass over the list sees.
+  const int T = threads > 0 ? threads : 1;
+  if (blocks_.size() < static_cast<std::size_t>(T)) blocks_.resize(static_cast<std::size_t>(T));
+  blocks_used_ = static_cast<std::size_t>(T);
+#pragma omp parallel num_threads(T)
+  {
+#ifdef _OPENMP
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+    const int t = 0, nt = 1;
+#endif
+    const long lo = n * t / nt, hi = n * (t + 1) / nt;
+    Block& B = blocks_[static_cast<std::size_t>(t)];
+    B.first = static_cast<std::size_t>(lo);
+    B.start.assign(static_cast<std::size_t>(hi - lo) + 1, 0);
+    B.index.clear();
+    B.r2.clear();
+    B.fr.clear();
+    B.image.clear();
+    for (long i = lo; i < hi; ++i) {
+      const Eigen::Vector3d p = points[static_cast<std::size_t>(i)];
+      grid.for_each_near(p, radius, pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double d2) {
+        B.index.push_back(j);
+        B.r2.push_back(d2);
+        B.fr.push_back(kernel.gradient_over_r(std::sqrt(d2)));
+        if (periodic_) {
+          const int sx = image_of(p.x() - pos[j].x(), r.x(), period_.x());
+          const int sy = image_of(p.y() - pos[j].y(), r.y(), period_.y());
+          B.image.push_back(static_cast<std::uint8_t>((sx + 1) + 3 * (sy + 1)));
+        }
+      });
+      B.start[static_cast<std::size_t>(i - lo) + 1] = B.index.size();
+    }
+  }
+}
+
+bool PairList::build_transposed(const PairList& list, std::size_t points) {
+  if (list.periodic_) return false;
+  periodic_ = false;
+  period_ = Eigen::Vector3d::Zero();
+  points_ = points;
+  if (blocks_.empty()) blocks_.resize(1);
+  blocks_used_ = 1;
+  Block& B = blocks_[0];
+  B.first = 0;
+  B.image.clear();
+  B.start.assign(points + 1, 0);
+  for (std::size_t t = 0; t < list.blocks_used_; ++t)
+    for (std::uint32_t j : list.blocks_[t].index) ++B.start[j + 1];
+  for (std::size_t j = 0; j < points; ++j) B.start[j + 1] += B.start[j];
+  const std::size_t total = B.start[points];
+  B.index.resize(total);
+  B.r2.resize(total);
+  B.fr.resize(total);
+  // A counting sort by the neighbour, visiting the points in increasing order: each row comes
+  // out sorted by point.
+  fill_.assign(B.start.begin(), B.start.end() - 1);
+  for (std::size_t t = 0; t < list.blocks_used_; ++t) {
+    const Block& L = list.blocks_[t];
+    for (std::size_t k = 0; k + 1 < L.start.size(); ++k)
+      for (std::size_t m = L.start[k]; m < L.start[k + 1]; ++m) {
+        const std::size_t at = fill_[L.index[m]]++;
+        B.index[at] = static_cast<std::uint32_t>(L.first + k);
+        B.r2[at] = L.r2[m];
+        B.fr[at] = L.fr[m];
+      }
+  }
+  return true;
+}
+
+std::size_t PairList::pairs() const {
+  std::size_t total = 0;
+  for (std::size_t t = 0; t < blocks_used_; ++t) total += blocks_[t].index.size();
+  return total;
+}
+
+std::size_t PairList::bytes() const {
+  std::size_t total = fill_.capacity() * sizeof(std::size_t);
+  for (const Block& b : blocks_)
+    total += b.start.capacity() * sizeof(std::size_t) + b.index.capacity() * sizeof(std::uint32_t) +
+             (b.r2.capacity() + b.fr.capacity()) * sizeof(double) + b.image.capacity();
+  return total;
+}
+
+}  // namespace shelter
