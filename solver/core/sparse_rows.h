@@ -95,11 +95,17 @@ void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::V
   A.resize(n, n);
   A.resizeNonZeros(length[n]);
   std::copy(length.begin(), length.end(), A.outerIndexPtr());
-  int* inner = A.innerIndexPtr();
-  double* value = A.valuePtr();
-  for (int t = 0; t < T; ++t) {
-    inner = std::copy(cols[t].begin(), cols[t].end(), inner);
-    value = std::copy(vals[t].begin(), vals[t].end(), value);
+  // Each thread copies its own block to where its rows start.
+#pragma omp parallel num_threads(T)
+  {
+#ifdef _OPENMP
+    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+    const int t = 0, nt = 1;
+#endif
+    const long lo = static_cast<long>(n) * t / nt;
+    std::copy(cols[t].begin(), cols[t].end(), A.innerIndexPtr() + length[lo]);
+    std::copy(vals[t].begin(), vals[t].end(), A.valuePtr() + length[lo]);
   }
 }
 
