@@ -53,7 +53,6 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
       grid.for_each_near(p, radius, pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double d2) {
         B.index.push_back(j);
         B.r2.push_back(d2);
-        B.fr.push_back(kernel.gradient_over_r(std::sqrt(d2)));
         if (periodic_) {
           const int sx = image_of(p.x() - pos[j].x(), r.x(), period_.x());
           const int sy = image_of(p.y() - pos[j].y(), r.y(), period_.y());
@@ -62,6 +61,13 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
       });
       B.start[static_cast<std::size_t>(i - lo) + 1] = B.index.size();
     }
+    // F(r) of the whole block in one loop, which vectorises (the square root and the kernel
+    // are a long chain when taken one hit at a time inside the search).
+    const std::size_t m = B.r2.size();
+    B.fr.resize(m);
+    const double* r2 = B.r2.data();
+    double* fr = B.fr.data();
+    for (std::size_t k = 0; k < m; ++k) fr[k] = kernel.gradient_over_r(std::sqrt(r2[k]));
   }
 }
 

@@ -32,6 +32,14 @@ struct RowEntries {
 template <class RowFn>
 void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b);
 
+/// One pressure Poisson system as the incompressible scheme solves it: A x = b from the guess.
+struct PressureSystem {
+  const SparseRowMatrix& A;      ///< the matrix, row-major
+  const Eigen::VectorXd& b;      ///< the right-hand side
+  const Eigen::VectorXd& guess;  ///< the warm start (the last pressure of each unknown)
+  double tolerance;              ///< the relative residual the solve must reach
+};
+
 /// Outcome of one solve.
 struct LinearSolve {
   int iterations = 0;      ///< BiCGSTAB iterations

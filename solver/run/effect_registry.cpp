@@ -111,7 +111,11 @@ const std::vector<EffectEntry>& effect_registry() {
          return std::make_unique<PressureWcsph>(c.scene.resolution.precision);
        }},
       {"pressure_isph", isph_needed,
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<PressureIsph>(c.scene, c.options.isph_pair_lists, c.options.isph_float_operator); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         const RunOptions& o = c.options;
+         return std::make_unique<PressureIsph>(c.scene, o.isph_pair_lists, o.isph_float_operator,
+                                               o.on_pressure_system);
+       }},
       {"wall_boundary_adami",
        [](const RunContext& c) {
          if (isph_needed(c).needed) return no("the isph Poisson solve sets the boundary pressure");

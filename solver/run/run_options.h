@@ -17,6 +17,7 @@ struct Progress {
 };
 
 struct SimState;
+struct PressureSystem;
 
 /// Asked after every step with the state reached: a reason to end the run there (status
 /// cancelled, with that reason), or nothing to go on.
@@ -38,6 +39,9 @@ struct RunOptions {
   /// ISPH: the Poisson solve streams its matrix in single precision on the run's threads
   /// (false: Eigen's BiCGSTAB in double, the path before it, kept to measure against)
   bool isph_float_operator = true;
+  /// ISPH: called with each step's Poisson system before it is solved (for benchmarks that time
+  /// solvers on the same systems, and for analysis); none by default
+  std::function<void(const PressureSystem&)> on_pressure_system;
 };
 
 /// What the effect registry may look at when deciding and building effects.

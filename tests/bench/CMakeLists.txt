@@ -9,3 +9,8 @@ target_link_libraries(bench_mooring_substep PRIVATE shelter_solver benchmark::be
 # The coordinator's work per trial: a result off the wire, claim + finish in SQLite.
 add_executable(bench_store_trial bench_store_trial.cpp)
 target_link_libraries(bench_store_trial PRIVATE shelter_optimizer benchmark::benchmark shelter_warnings)
+
+# The ISPH Poisson solve, the single-precision BiCGSTAB against Eigen's, on the same systems.
+add_executable(bench_ppe_solve bench_ppe_solve.cpp)
+target_link_libraries(bench_ppe_solve PRIVATE shelter_solver shelter_warnings)
+target_compile_definitions(bench_ppe_solve PRIVATE SHELTER_SCENES_DIR="${SHELTER_SCENES_DIR}")

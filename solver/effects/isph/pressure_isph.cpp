@@ -4,6 +4,7 @@
 #include <cmath>
 #include <chrono>
 #include <sstream>
+#include <utility>
 
 #include "core/free_surface.h"
 #include "effects/state_fields.h"
@@ -46,14 +47,16 @@ std::vector<StageAccess> PressureIsph::access() const {
           {kStagePostStep, {kClock}, {}, {kSeriesRow}}};
 }
 
-PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator)
+PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator,
+                           std::function<void(const PressureSystem&)> on_system)
     : cfl_(s.resolution.cfl),
       dp_(s.resolution.dp),
       no_slip_(s.domain.no_slip),
       body_(s.shelter.has_value()),
       moving_(s.shelter.has_value() && s.shelter->support != Support::Fixed),
       use_lists_(pair_lists),
-      float_operator_(float_operator) {}
+      float_operator_(float_operator),
+      on_system_(std::move(on_system)) {}
 
 FluidPairLists PressureIsph::pair_lists() const {
   if (!lists_built_) return {};
@@ -135,6 +138,7 @@ void PressureIsph::force(SimState& st) {
     const auto [kind, i] = rows_[k];
     x_[k] = kind == kFluidRow ? f.p[i] : kind == kWallRow ? st.wall.p[i] : st.body.p[i];
   }
+  if (on_system_) on_system_(PressureSystem{A_, b_, x_, kTolerance});
   last_ = float_operator_ ? solve_bicgstab_float(A_, b_, x_, kTolerance, kMaxIterations, st.threads, workspace_)
                           : solve_bicgstab(A_, b_, x_, kTolerance, kMaxIterations);
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();

@@ -3,6 +3,7 @@
 /// integrator has just drifted to, solved as a sparse system (BiCGSTAB, diagonal
 /// preconditioner, warm-started). The derivation of its rows: docs/solver.md, "Derivations".
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "core/pair_list.h"
@@ -26,7 +27,8 @@ class PressureIsph : public Effect {
   /// passes of a step read neighbour lists found once (else each searches the grids); with
   /// `float_operator` the solve streams the matrix in single precision on the run's threads
   /// (solve_bicgstab_float; else Eigen's BiCGSTAB in double).
-  explicit PressureIsph(const Scene& scene, bool pair_lists = true, bool float_operator = true);
+  explicit PressureIsph(const Scene& scene, bool pair_lists = true, bool float_operator = true,
+                        std::function<void(const PressureSystem&)> on_system = {});
   std::string name() const override { return "pressure_isph"; }
   std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
@@ -58,7 +60,8 @@ class PressureIsph : public Effect {
 
   double cfl_, dp_;
   bool no_slip_, body_, moving_, use_lists_, float_operator_;
-  BicgstabWorkspace workspace_;  // the single-precision solve's vectors, kept between steps
+  BicgstabWorkspace workspace_;
+  std::function<void(const PressureSystem&)> on_system_;  // RunOptions::on_pressure_system  // the single-precision solve's vectors, kept between steps
   // This step's neighbours: of each fluid particle among fluid, walls and hull, and of each
   // wall and hull particle among the fluid (their Poisson rows).
   PairList fluid_fluid_, fluid_wall_, fluid_body_, wall_fluid_, body_fluid_;

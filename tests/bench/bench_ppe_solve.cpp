@@ -1,0 +1,95 @@
+// The pressure Poisson solve of the incompressible scheme, today's against the one it replaced,
+// on the same systems: the seed's fixed rectangle (`paper_rect_fixed`, ISPH) is run to the bore's
+// impact, every tenth step's system (matrix, right-hand side, warm start) is kept, and each
+// solver then solves every kept system from its warm start. Reported per solver: iterations and
+// milliseconds per solve (the fastest of three passes over the systems), and the largest
+// difference between the two answers relative to the pressure's norm.
+//
+// Usage: bench_ppe_solve [DP [END_S [THREADS]]]   (defaults 0.02 m, 0.6 s, 2 threads)
+#include <Eigen/Core>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/sparse_rows.h"
+#include "run/simulation.h"
+#include "scene/scene_json.h"
+
+namespace {
+
+using namespace shelter;
+
+struct Kept {
+  SparseRowMatrix A;
+  Eigen::VectorXd b, guess;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double dp = argc > 1 ? std::atof(argv[1]) : 0.02;
+  const double end = argc > 2 ? std::atof(argv[2]) : 0.6;
+  const int threads = argc > 3 ? std::atoi(argv[3]) : 2;
+  std::ifstream in(std::string(SHELTER_SCENES_DIR) + "/paper_rect_fixed.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["resolution"]["dp"] = dp;
+  j["time"]["end"] = end;
+  j["fluid"]["scheme"] = "isph";
+  const Scene scene = parse_scene(j);
+  std::vector<Kept> kept;
+  long seen = 0;
+  RunOptions opt;
+  opt.threads = threads;
+  opt.on_pressure_system = [&](const PressureSystem& s) {
+    if (seen++ % 10 == 0) kept.push_back({s.A, s.b, s.guess});
+  };
+  const RunResult r = run_scene(scene, opt);
+  std::printf("paper_rect_fixed ISPH dp %.4f m to %.2f s on %d threads: %s, %ld steps, %zu systems kept\n",
+              dp, end, threads, r.status == RunStatus::Ok ? "ok" : "not ok", static_cast<long>(r.steps),
+              kept.size());
+  if (kept.empty()) return 1;
+  long unknowns = 0, nonzeros = 0;
+  for (const Kept& k : kept) {
+    unknowns = std::max<long>(unknowns, k.A.rows());
+    nonzeros = std::max<long>(nonzeros, k.A.nonZeros());
+  }
+  std::printf("largest system: %ld unknowns, %ld nonzeros\n", unknowns, nonzeros);
+  Eigen::setNbThreads(threads);
+  BicgstabWorkspace w;
+  std::vector<Eigen::VectorXd> answer_eigen(kept.size()), answer_float(kept.size());
+  auto pass = [&](bool use_float, long& iterations) {
+    iterations = 0;
+    const auto t = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      Eigen::VectorXd x = kept[k].guess;
+      const LinearSolve s = use_float ? solve_bicgstab_float(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, w)
+                                      : solve_bicgstab(kept[k].A, kept[k].b, x, 1e-6, 2000);
+      iterations += s.iterations;
+      (use_float ? answer_float : answer_eigen)[k] = x;
+    }
+    return seconds_since(t);
+  };
+  double best[2] = {1e300, 1e300};
+  long iterations[2] = {0, 0};
+  for (int round = 0; round < 3; ++round)
+    for (int f = 0; f < 2; ++f) best[f] = std::min(best[f], pass(f == 1, iterations[f]));
+  double worst = 0;
+  for (std::size_t k = 0; k < kept.size(); ++k)
+    worst = std::max(worst, (answer_float[k] - answer_eigen[k]).norm() / std::max(answer_eigen[k].norm(), 1e-300));
+  const double n = static_cast<double>(kept.size());
+  std::printf("%-44s %10s %12s\n", "solver", "iter/solve", "ms/solve");
+  std::printf("%-44s %10.1f %12.2f\n", "Eigen BiCGSTAB, Jacobi, double (old)", iterations[0] / n, 1e3 * best[0] / n);
+  std::printf("%-44s %10.1f %12.2f\n", "solve_bicgstab_float (new)", iterations[1] / n, 1e3 * best[1] / n);
+  std::printf("speed-up %.2fx; largest |x_new - x_old| / |x_old| = %.2e\n", best[0] / best[1], worst);
+  return 0;
+}
