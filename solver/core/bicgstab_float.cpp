@@ -58,8 +58,8 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
   const int* inner = A.innerIndexPtr();
   const double* av = A.valuePtr();
   w.values.resize(static_cast<std::size_t>(A.nonZeros()));
-  for (Eigen::VectorXd* v : {&w.inv_diag, &w.r, &w.r0, &w.p, &w.v, &w.y, &w.s, &w.z, &w.t})
-    v->resize(n);
+  for (std::vector<double>* v : {&w.inv_diag, &w.r, &w.r0, &w.p, &w.v, &w.y, &w.s, &w.z, &w.t})
+    v->resize(static_cast<std::size_t>(n));
   const FloatRows M{outer, inner, w.values.data()};
   const long blocks = (n + kBlock - 1) / kBlock;
   w.part.resize(static_cast<std::size_t>(2 * blocks));

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+
+#include "core/thread_share.h"
 
 namespace shelter {
 
@@ -35,12 +34,7 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
   blocks_used_ = static_cast<std::size_t>(T);
 #pragma omp parallel num_threads(T)
   {
-#ifdef _OPENMP
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-#else
-    const int t = 0, nt = 1;
-#endif
-    const long lo = n * t / nt, hi = n * (t + 1) / nt;
+    const auto [t, lo, hi] = thread_share(n);
     Block& B = blocks_[static_cast<std::size_t>(t)];
     B.first = static_cast<std::size_t>(lo);
     B.start.assign(static_cast<std::size_t>(hi - lo) + 1, 0);

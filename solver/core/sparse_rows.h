@@ -7,9 +7,8 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <vector>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+
+#include "core/thread_share.h"
 
 namespace shelter {
 
@@ -27,10 +26,26 @@ struct RowEntries {
   }
 };
 
+/// Each thread's rows while they are assembled, kept from one assembly to the next so that a
+/// step allocates (and first touches) nothing: at dp 0.0125 m a system is 150 MB.
+struct RowScratch {
+  std::vector<std::vector<int>> cols;       ///< each thread's column indices
+  std::vector<std::vector<double>> values;  ///< each thread's values
+  std::vector<int> length;                  ///< row lengths, then row starts
+};
+
 /// Fills rows 0..n-1 by calling row(k, entries, rhs_k) on `threads` threads (entries arrive
-/// cleared) into A (n x n) and b.
+/// cleared) into A (n x n) and b, using `scratch` for the threads' rows.
 template <class RowFn>
-void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b);
+void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b,
+                   RowScratch& scratch);
+
+/// The same with scratch of its own.
+template <class RowFn>
+void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b) {
+  RowScratch scratch;
+  assemble_rows(n, threads, row, A, b, scratch);
+}
 
 /// One pressure Poisson system as the incompressible scheme solves it: A x = b from the guess.
 struct PressureSystem {
@@ -55,7 +70,8 @@ LinearSolve solve_bicgstab(const SparseRowMatrix& A, const Eigen::VectorXd& b, E
 /// nothing: the rounded coefficients, the Krylov vectors and the partial sums.
 struct BicgstabWorkspace {
   std::vector<float> values;                                ///< A's coefficients in float
-  Eigen::VectorXd inv_diag, r, r0, p, v, y, s, z, t;        ///< the iteration's vectors
+  /// The iteration's vectors (std::vector: a resize within the capacity allocates nothing)
+  std::vector<double> inv_diag, r, r0, p, v, y, s, z, t;
   std::vector<double> part;                                 ///< partial sums of each block
   std::vector<long> first_block;                            ///< each thread's first block
 };
@@ -73,20 +89,25 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
                                  BicgstabWorkspace& workspace);
 
 template <class RowFn>
-void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b) {
+void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b,
+                   RowScratch& scratch) {
   b.resize(n);
   const int T = threads > 0 ? threads : 1;
-  std::vector<std::vector<int>> cols(T);
-  std::vector<std::vector<double>> vals(T);
-  std::vector<int> length(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<std::vector<int>>& cols = scratch.cols;
+  std::vector<std::vector<double>>& vals = scratch.values;
+  if (cols.size() < static_cast<std::size_t>(T)) {
+    cols.resize(static_cast<std::size_t>(T));
+    vals.resize(static_cast<std::size_t>(T));
+  }
+  for (int t = 0; t < T; ++t) {
+    cols[static_cast<std::size_t>(t)].clear();
+    vals[static_cast<std::size_t>(t)].clear();
+  }
+  std::vector<int>& length = scratch.length;
+  length.assign(static_cast<std::size_t>(n) + 1, 0);
 #pragma omp parallel num_threads(T)
   {
-#ifdef _OPENMP
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-#else
-    const int t = 0, nt = 1;
-#endif
-    const long lo = static_cast<long>(n) * t / nt, hi = static_cast<long>(n) * (t + 1) / nt;
+    const auto [t, lo, hi] = thread_share(n);
     RowEntries e;
     for (long k = lo; k < hi; ++k) {
       e.cols.clear();
@@ -101,17 +122,16 @@ void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::V
   }
   for (int k = 0; k < n; ++k) length[k + 1] += length[k];
   A.resize(n, n);
+  // Room for an eighth more, so that a system a little larger than the last one does not
+  // allocate again (resize keeps the storage; it only forgets the entries).
+  A.reserve(length[n] + length[n] / 8);
   A.resizeNonZeros(length[n]);
   std::copy(length.begin(), length.end(), A.outerIndexPtr());
   // Each thread copies its own block to where its rows start.
 #pragma omp parallel num_threads(T)
   {
-#ifdef _OPENMP
-    const int t = omp_get_thread_num(), nt = omp_get_num_threads();
-#else
-    const int t = 0, nt = 1;
-#endif
-    const long lo = static_cast<long>(n) * t / nt;
+    const auto [t, lo, hi] = thread_share(n);
+    (void)hi;
     std::copy(cols[t].begin(), cols[t].end(), A.innerIndexPtr() + length[lo]);
     std::copy(vals[t].begin(), vals[t].end(), A.valuePtr() + length[lo]);
   }

@@ -1,11 +1,12 @@
 // The pressure Poisson solve of the incompressible scheme, today's against the one it replaced,
 // on the same systems: the seed's fixed rectangle (`paper_rect_fixed`, ISPH) is run to the bore's
-// impact, every tenth step's system (matrix, right-hand side, warm start) is kept, and each
-// solver then solves every kept system from its warm start. Reported per solver: iterations and
-// milliseconds per solve (the fastest of three passes over the systems), and the largest
-// difference between the two answers relative to the pressure's norm.
+// impact, every tenth step's system (or every KEEP_EVERY-th) (matrix, right-hand side, warm start)
+// is kept, and each solver then solves every kept system from its warm start. Reported per solver:
+// iterations and milliseconds per solve (the fastest of three passes over the systems), and the
+// largest difference between the two answers relative to the pressure's norm.
 //
-// Usage: bench_ppe_solve [DP [END_S [THREADS]]]   (defaults 0.02 m, 0.6 s, 2 threads)
+// Usage: bench_ppe_solve [DP [END_S [THREADS [KEEP_EVERY]]]]   (defaults 0.02 m, 0.6 s, 2 threads,
+// every 10th system)
 #include <Eigen/Core>
 #include <algorithm>
 #include <chrono>
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   const double dp = argc > 1 ? std::atof(argv[1]) : 0.02;
   const double end = argc > 2 ? std::atof(argv[2]) : 0.6;
   const int threads = argc > 3 ? std::atoi(argv[3]) : 2;
+  const long keep_every = argc > 4 ? std::max(1L, std::atol(argv[4])) : 10;
   std::ifstream in(std::string(SHELTER_SCENES_DIR) + "/paper_rect_fixed.json");
   nlohmann::json j = nlohmann::json::parse(in);
   j["resolution"]["dp"] = dp;
@@ -51,12 +53,13 @@ int main(int argc, char** argv) {
   RunOptions opt;
   opt.threads = threads;
   opt.on_pressure_system = [&](const PressureSystem& s) {
-    if (seen++ % 10 == 0) kept.push_back({s.A, s.b, s.guess});
+    if (seen++ % keep_every == 0) kept.push_back({s.A, s.b, s.guess});
   };
   const RunResult r = run_scene(scene, opt);
-  std::printf("paper_rect_fixed ISPH dp %.4f m to %.2f s on %d threads: %s, %ld steps, %zu systems kept\n",
-              dp, end, threads, r.status == RunStatus::Ok ? "ok" : "not ok", static_cast<long>(r.steps),
-              kept.size());
+  std::printf(
+      "paper_rect_fixed ISPH dp %.4f m to %.2f s on %d threads: %s, %ld steps, %zu systems kept\n",
+      dp, end, threads, r.status == RunStatus::Ok ? "ok" : "not ok", static_cast<long>(r.steps),
+      kept.size());
   if (kept.empty()) return 1;
   long unknowns = 0, nonzeros = 0;
   for (const Kept& k : kept) {
@@ -72,8 +75,9 @@ int main(int argc, char** argv) {
     const auto t = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < kept.size(); ++k) {
       Eigen::VectorXd x = kept[k].guess;
-      const LinearSolve s = use_float ? solve_bicgstab_float(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, w)
-                                      : solve_bicgstab(kept[k].A, kept[k].b, x, 1e-6, 2000);
+      const LinearSolve s =
+          use_float ? solve_bicgstab_float(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, w)
+                    : solve_bicgstab(kept[k].A, kept[k].b, x, 1e-6, 2000);
       iterations += s.iterations;
       (use_float ? answer_float : answer_eigen)[k] = x;
     }
@@ -85,11 +89,15 @@ int main(int argc, char** argv) {
     for (int f = 0; f < 2; ++f) best[f] = std::min(best[f], pass(f == 1, iterations[f]));
   double worst = 0;
   for (std::size_t k = 0; k < kept.size(); ++k)
-    worst = std::max(worst, (answer_float[k] - answer_eigen[k]).norm() / std::max(answer_eigen[k].norm(), 1e-300));
+    worst = std::max(worst, (answer_float[k] - answer_eigen[k]).norm() /
+                                std::max(answer_eigen[k].norm(), 1e-300));
   const double n = static_cast<double>(kept.size());
   std::printf("%-44s %10s %12s\n", "solver", "iter/solve", "ms/solve");
-  std::printf("%-44s %10.1f %12.2f\n", "Eigen BiCGSTAB, Jacobi, double (old)", iterations[0] / n, 1e3 * best[0] / n);
-  std::printf("%-44s %10.1f %12.2f\n", "solve_bicgstab_float (new)", iterations[1] / n, 1e3 * best[1] / n);
-  std::printf("speed-up %.2fx; largest |x_new - x_old| / |x_old| = %.2e\n", best[0] / best[1], worst);
+  std::printf("%-44s %10.1f %12.2f\n", "Eigen BiCGSTAB, Jacobi, double (old)", iterations[0] / n,
+              1e3 * best[0] / n);
+  std::printf("%-44s %10.1f %12.2f\n", "solve_bicgstab_float (new)", iterations[1] / n,
+              1e3 * best[1] / n);
+  std::printf("speed-up %.2fx; largest |x_new - x_old| / |x_old| = %.2e\n", best[0] / best[1],
+              worst);
   return 0;
 }

@@ -325,7 +325,7 @@ void PressureIsph::assemble(SimState& st, double dt) {
     if (kind == kBodyRow && coupled_now_)
       body_rows_.add_hull_columns(xw - st.body_cog, s, rho0 / dt, e);
   };
-  assemble_rows(particles + (coupled_now_ ? IsphBodyRows::kUnknowns : 0), st.threads, row, A_, b_);
+  assemble_rows(particles + (coupled_now_ ? IsphBodyRows::kUnknowns : 0), st.threads, row, A_, b_, row_scratch_);
 }
 
 void PressureIsph::scatter(SimState& st) {

@@ -79,6 +79,7 @@ class PressureIsph : public Effect {
   std::vector<int> row_fluid_, row_wall_, row_body_;  // unknown of each particle, -1 = none
   std::vector<std::pair<int, int>> rows_;             // (kind 0 fluid / 1 wall / 2 body, index)
   SparseRowMatrix A_;
+  RowScratch row_scratch_;  // the threads' rows during assembly, kept between steps
   Eigen::VectorXd b_, x_;
   LinearSolve last_;
   long solves_ = 0;
