@@ -109,9 +109,13 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
     each_block([&](long blk, long lo, long hi) {
       for (long i = lo; i < hi; ++i) {
         double d = 0;
+        bool seen = false;  // the row's first diagonal entry, as Eigen's preconditioner takes it
         for (int k = outer[i]; k < outer[i + 1]; ++k) {
           w.values[static_cast<std::size_t>(k)] = static_cast<float>(av[k]);
-          if (inner[k] == i) d += static_cast<double>(w.values[static_cast<std::size_t>(k)]);
+          if (!seen && inner[k] == i) {
+            d = static_cast<double>(w.values[static_cast<std::size_t>(k)]);
+            seen = true;
+          }
         }
         inv_diag[i] = d != 0 ? 1.0 / d : 1.0;
       }

@@ -301,7 +301,10 @@ TEST(Optimize, MaxWallIsAForcedStopReportedInTheStudyStatus) {
   const fs::path dir = shelter::test::fresh_dir("shelter_opt", "wall");
   const fs::path db = dir / "o.db";
   json doc = tiny_study("wall", {{kBow, {{"min", 0.0}, {"max", 0.45}}}});
-  doc["max_wall_s"] = 0.5;  // less than one trial
+  // Less than one trial: the tiny study's 0.35 s ran in about 0.5 s before ISPH's fast path and
+  // in less since, so its trial simulates 3 s here (the budget cancels it long before).
+  doc["overrides"]["/time/end"] = 3.0;
+  doc["max_wall_s"] = 0.5;
   const auto r = optimize(write_study(dir, doc), db, dir);
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_EQ(query_scalar(db, "SELECT status FROM studies"), "out of time");
