@@ -129,8 +129,6 @@ void PressureIsph::force(SimState& st) {
   const int n = particle_rows_ + (coupled_now_ ? IsphBodyRows::kUnknowns : 0);
   const auto assembly_start = std::chrono::steady_clock::now();
   assemble(st, dt);
-  const auto solve_start = std::chrono::steady_clock::now();
-  assemble_s_ += std::chrono::duration<double>(solve_start - assembly_start).count();
   // Warm start from the pressure each unknown had after the last solve (the body's from 0).
   x_.resize(n);
   for (int k = particle_rows_; k < n; ++k) x_[k] = 0;
@@ -138,7 +136,10 @@ void PressureIsph::force(SimState& st) {
     const auto [kind, i] = rows_[k];
     x_[k] = kind == kFluidRow ? f.p[i] : kind == kWallRow ? st.wall.p[i] : st.body.p[i];
   }
+  assemble_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - assembly_start).count();
+  // The observer (a benchmark keeping systems) is timed in neither the assembly nor the solve.
   if (on_system_) on_system_(PressureSystem{A_, b_, x_, kTolerance});
+  const auto solve_start = std::chrono::steady_clock::now();
   last_ = float_operator_ ? solve_bicgstab_float(A_, b_, x_, kTolerance, kMaxIterations, st.threads, workspace_)
                           : solve_bicgstab(A_, b_, x_, kTolerance, kMaxIterations);
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
