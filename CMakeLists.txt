@@ -37,6 +37,7 @@ find_package(NLopt 2.7 REQUIRED CONFIG
 find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 find_package(CLI11 2.1 REQUIRED CONFIG)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "core/float_passes.h"
 #include "cost_display.h"
 #include "io/run_output.h"
 #include "progress_bar.h"
@@ -30,10 +31,11 @@ struct RunArgs {
   double vtk_every = -1;
   double max_particles = 5.0e6;
   bool quiet = false;
-  bool estimate = false;  // predict the cost and stop
-  std::string db;         // store whose runs calibrate the estimate
+  bool estimate = false;          // predict the cost and stop
+  std::string db;                 // store whose runs calibrate the estimate
   bool isph_grid_search = false;  // the ISPH passes without neighbour lists (to measure against)
   bool isph_eigen_solve = false;  // the ISPH solve by Eigen's BiCGSTAB in double (the same)
+  std::string float_build;        // the build of the float passes ("" = the fastest)
 };
 
 void print_problems(const InputError& e) {
@@ -89,6 +91,11 @@ int run(const RunArgs& a) {
     std::fprintf(stderr, "error: --out: required (an output directory), or --estimate\n");
     return kExitBadInput;
   }
+  if (!a.float_build.empty() && !float_build_named(a.float_build)) {
+    std::fprintf(stderr, "error: --float-build: '%s' is not a build this CPU runs (%s)\n",
+                 a.float_build.c_str(), float_build_names().c_str());
+    return kExitBadInput;
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   RunOptions opt;
@@ -97,6 +104,7 @@ int run(const RunArgs& a) {
   opt.cancel = &g_interrupted;
   opt.isph_pair_lists = !a.isph_grid_search;
   opt.isph_float_operator = !a.isph_eigen_solve;
+  opt.float_build = a.float_build;
   ProgressBar bar(ProgressBar::stderr_is_terminal());
   opt.progress_every_s = ProgressBar::stderr_is_terminal() ? 0.25 : 5.0;
   if (!a.quiet)
@@ -146,9 +154,14 @@ Runner add_run_command(CLI::App& app) {
   cmd->add_flag("--isph-grid-search", args->isph_grid_search,
                 "ISPH: every pass searches the cell grids instead of the step's neighbour lists "
                 "(the older, slower path with the same results; for speed comparisons)");
-  cmd->add_flag("--isph-eigen-solve", args->isph_eigen_solve,
-                "ISPH: the Poisson solve by Eigen's BiCGSTAB in double instead of the "
-                "single-precision matrix on the run's threads (the older path; for speed comparisons)");
+  cmd->add_flag(
+      "--isph-eigen-solve", args->isph_eigen_solve,
+      "ISPH: the Poisson solve by Eigen's BiCGSTAB in double instead of the "
+      "single-precision matrix on the run's threads (the older path; for speed comparisons)");
+  cmd->add_option("--float-build", args->float_build,
+                  "Single precision: the build of the float passes (avx512, avx2, neon, portable, "
+                  "avx512-intrinsics: the older hand-written one), to compare them; default the "
+                  "fastest this CPU runs");
   cmd->add_flag("--estimate", args->estimate,
                 "Print the predicted particles, steps, memory and wall time; do not simulate");
   cmd->add_option("--db", args->db,

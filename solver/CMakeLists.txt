@@ -21,6 +21,7 @@ add_library(shelter_solver
   core/pair_loop_avx512.cpp
   core/pair_list.cpp
   core/pair_loop_portable.cpp
+  core/pair_loop_simd.cpp
   core/particles.cpp
   core/rigid_body.cpp
   core/series_signal.cpp
@@ -64,7 +65,7 @@ add_library(shelter_solver
 )
 target_include_directories(shelter_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(shelter_solver PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX
-                      PRIVATE shelter_warnings)
+                      PRIVATE shelter_warnings PkgConfig::HWY)
 
 # The AVX-512 build of the pair loop gets the instruction set whatever -march says; it runs only
 # where cpu_has_avx512() (core/pair_kernel.h).
@@ -73,8 +74,16 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mfma;-mbmi2")
 endif()
 
+# The one SIMD source (Google Highway) is compiled from the plain x86-64 baseline, not -march=native:
+# each of its copies (AVX-512, AVX2) then gets exactly its own instruction set, so the AVX2 copy
+# is the one an AVX2-only CPU runs, and both can be measured on one machine.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(core/pair_loop_simd.cpp PROPERTIES
+    COMPILE_OPTIONS "-march=x86-64;-mtune=native")
+endif()
+
 # GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 packet code that the sparse
 # solver instantiates (avx512fintrin.h, '__Y'); the project's own code there is checked by the
 # other warnings and by the sanitizer build.
-set_source_files_properties(core/sparse_rows.cpp effects/isph/pressure_isph.cpp PROPERTIES
+set_source_files_properties(core/sparse_rows.cpp core/bicgstab_float.cpp effects/isph/pressure_isph.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized")

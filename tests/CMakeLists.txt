@@ -36,6 +36,10 @@ shelter_test(unit_tests unit
   unit/hull_boundary_test.cpp
   unit/series_signal_test.cpp
   unit/sustained_peak_test.cpp)
+# GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 packet code (avx512fintrin.h,
+# '__Y') where a test takes a norm of a dynamic vector, on machines with AVX-512 only.
+set_source_files_properties(unit/isph_fast_path_test.cpp PROPERTIES
+  COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 shelter_test(validation_tests validation
   validation/hydrostatic_test.cpp

@@ -108,19 +108,50 @@ void mark_fluid_near(const SimState& st, std::vector<std::uint8_t>& near) {
 
 }  // namespace
 
-FloatBuild best_float_build() {
-  return cpu_has_avx512() ? FloatBuild::Avx512 : FloatBuild::Portable;
+std::vector<FloatBuild> float_builds() {
+  std::vector<FloatBuild> out;
+  // On an AVX-512 CPU the hand-written build stays first: the Highway copy matches it at 41k
+  // fluid particles but is 1.5x slower at 163k on AMD Zen 4 (docs/performance.md, issue 27).
+  FloatKernels old;
+  if (avx512_intrinsics_kernels(&old)) out.push_back(old);
+  FloatKernels simd[8];
+  const int n = simd_kernels(simd, 8);
+  out.insert(out.end(), simd, simd + n);
+  out.push_back(portable_kernels());
+  return out;
 }
 
-const char* float_build_name(FloatBuild b) {
-  return b == FloatBuild::Avx512 ? "single-avx512" : "single-portable";
+FloatBuild best_float_build() {
+  return float_builds().front();
+}
+
+FloatBuild portable_float_build() {
+  return portable_kernels();
+}
+
+std::optional<FloatBuild> float_build_named(std::string_view name) {
+  for (const FloatBuild& b : float_builds()) {
+    const std::string_view full = b.name;
+    if (name == full || (full.substr(0, 7) == "single-" && name == full.substr(7))) return b;
+  }
+  return std::nullopt;
+}
+
+std::string float_build_names() {
+  std::string out;
+  for (const FloatBuild& b : float_builds()) out += (out.empty() ? "" : ", ") + std::string(b.name + 7);
+  return out;
+}
+
+const char* float_build_name(const FloatBuild& b) {
+  return b.name;
 }
 
 void load_fluid_f32(SimState& st) {
   const FluidParticles& f = st.fluid;
   FloatFluid& o = st.fluid_f32;
   const std::size_t n = f.size();
-  resize_all(n, o.x, o.y, o.z);
+  resize_all(n + kPositionPad, o.x, o.y, o.z);  // readable past the end (pair_kernel.h)
   o.packed.resize(kPackedFields * n);
   o.cell.resize(3 * n);
   const GridGeometry& g = st.geometry;
@@ -147,7 +178,7 @@ void load_fluid_f32(SimState& st) {
 void load_boundary_geometry_f32(const SimState& st, const WallParticles& w, FloatBoundary& out) {
   const std::size_t n = w.size();
   const bool moving = !w.motion.empty();
-  resize_all(n, out.x, out.y, out.z);
+  resize_all(n + kPositionPad, out.x, out.y, out.z);  // readable past the end (pair_kernel.h)
   out.cell.resize(3 * n);
   if (moving) resize_all(n, out.mx, out.my, out.mz);
   const GridGeometry& g = st.geometry;
@@ -204,12 +235,7 @@ void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& 
   a.p = w.p.data();
   a.ghost_velocity = no_slip && !w.vel.empty() ? w.vel.front().data() : nullptr;
   a.threads = st.threads;
-  if (a.n > 0 && a.fluid.start) {
-    if (b == FloatBuild::Avx512)
-      adami_pass_avx512(a);
-    else
-      adami_pass_portable(a);
-  }
+  if (a.n > 0 && a.fluid.start) b.adami_pass(a);
   load_boundary_state_f32(st, w, out, no_slip);
 }
 
@@ -224,10 +250,7 @@ void density_gradient_f32(SimState& st, FloatBuild b) {
   g.gy = o.grad_y.data();
   g.gz = o.grad_z.data();
   g.threads = st.threads;
-  if (b == FloatBuild::Avx512)
-    density_gradient_avx512(g);
-  else
-    density_gradient_portable(g);
+  b.density_gradient(g);
 }
 
 void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b) {
@@ -236,8 +259,8 @@ void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b) {
   a.wall = boundary_view(st.wall_f32, st.wall_grid, st.wall.mass);
   if (terms.body) a.body = boundary_view(st.body_f32, st.body_grid, st.body.mass);
   a.c = constants(st, terms);
-  a.flags = PairFlags{terms.delta > 0, terms.renormalised, terms.alpha > 0, terms.nu > 0,
-                      terms.no_slip, terms.body};
+  a.flags = PairFlags{terms.delta > 0, terms.renormalised, terms.alpha > 0,
+                      terms.nu > 0,    terms.no_slip,      terms.body};
   if (st.fluid.size() == 0) return;
   if (a.flags.diffusion && a.flags.renormalised) {
     density_gradient_f32(st, b);
@@ -249,10 +272,7 @@ void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b) {
   a.drho = st.fluid.drho.data();
   a.threads = st.threads;
   st.pair_loop = float_build_name(b);
-  if (b == FloatBuild::Avx512)
-    pair_loop_avx512(a);
-  else
-    pair_loop_portable(a);
+  b.pair_loop(a);
 }
 
 }  // namespace shelter

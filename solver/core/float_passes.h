@@ -2,19 +2,34 @@
 /// The single-precision passes over the float copies of core/float_mirror.h: the
 /// copies are refreshed from the double state, the neighbour sums run in float (pair_kernel.h),
 /// and their results go back into the double state.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
 #include "core/pair_kernel.h"
 #include "core/pair_terms.h"
 #include "core/sim_state.h"
 
 namespace shelter {
 
-/// Which build of the float loops runs.
-enum class FloatBuild { Portable, Avx512 };
+/// Which build of the float loops runs (core/pair_kernel.h).
+using FloatBuild = FloatKernels;
 
-/// The fastest build this CPU runs.
+/// Every build this CPU runs, fastest first: on AVX-512 the hand-written build, then the SIMD
+/// copies widest first, then the portable one.
+std::vector<FloatBuild> float_builds();
+/// The fastest build this CPU runs (float_builds().front()).
 FloatBuild best_float_build();
-/// "single-portable" or "single-avx512", as summary.json reports it.
-const char* float_build_name(FloatBuild b);
+/// The portable build ("single-portable").
+FloatBuild portable_float_build();
+/// The build of that name ("single-avx2" or "avx2", "single-portable" or "portable", ... and the
+/// old hand-written "avx512-intrinsics"), if this CPU runs it.
+std::optional<FloatBuild> float_build_named(std::string_view name);
+/// The names float_build_named accepts on this CPU, comma-separated, for error messages.
+std::string float_build_names();
+/// "single-avx512", "single-avx2", "single-portable", ... as summary.json reports it.
+const char* float_build_name(const FloatBuild& b);
 
 /// Refreshes st.fluid_f32 from the fluid (after the sort, with this step's pressure).
 void load_fluid_f32(SimState& st);

@@ -1,8 +1,15 @@
-#pragma once
+// Included once per SIMD target by core/pair_loop_simd.cpp (Highway's foreach_target), so the
+// guard toggles with HWY_TARGET_TOGGLE there and acts as a plain include guard elsewhere.
+#if defined(SHELTER_CORE_PAIR_FORMULAS_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SHELTER_CORE_PAIR_FORMULAS_H_
+#undef SHELTER_CORE_PAIR_FORMULAS_H_
+#else
+#define SHELTER_CORE_PAIR_FORMULAS_H_
+#endif
 /// The WCSPH pair terms, written once over a "lane" type L (F a value, M the lanes in use, I
 /// neighbour indices, and set, tail, index, gather, load_packed, sqrt, rcp, less, select,
-/// zero_unless): 16 floats of an AVX-512 register or one float in the two builds of the
-/// single-precision loop (core/pair_math.h), one double in the double-precision loop of
+/// zero_unless): a SIMD vector of floats or one float in the builds of the single-precision loop
+/// (core/pair_math.h, core/pair_loop_simd.cpp), one double in the double-precision loop of
 /// PressureWcsph. Per pair, with r = x_a - x_b, v = v_a - v_b and grad_a W = F(r) r: continuity
 /// F v.r and momentum -F (p_a + p_b) / (rho_a rho_b) r (Monaghan 2005, Rep. Prog. Phys. 68, Eqs.
 /// 2.13 and 4.1), artificial viscosity (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, Eq.
@@ -19,7 +26,11 @@
 #include "core/pair_kernel.h"
 
 namespace shelter {
+#ifdef HWY_NAMESPACE
+namespace HWY_NAMESPACE {  // one copy per target, compiled for its instruction set
+#else
 namespace {
+#endif
 
 /// A lane of one value of type T: the portable single-precision build (float) and the
 /// double-precision loop (double) evaluate the pair terms one pair at a time through it.
@@ -85,6 +96,11 @@ struct Self {
   using F = typename L::F;
   F x, y, z, vx, vy, vz, p, p_wall, rel, inv_rho;
   F gx, gy, gz;  ///< renormalised density gradient (used by the renormalised diffusion only)
+  /// Every field `zero`. (A constructor of its own, not the implicit one, so that a SIMD
+  /// target's copy is compiled for that target: GCC gives implicit members no target.)
+  explicit Self(F zero)
+      : x(zero), y(zero), z(zero), vx(zero), vy(zero), vz(zero), p(zero), p_wall(zero),
+        rel(zero), inv_rho(zero), gx(zero), gy(zero), gz(zero) {}
 };
 
 /// Running sums of one particle against one kind of neighbour.
@@ -205,3 +221,5 @@ inline void boundary_hits(const BoundaryView& w, const std::uint32_t* idx, int n
 
 }  // namespace
 }  // namespace shelter
+
+#endif  // SHELTER_CORE_PAIR_FORMULAS_H_

@@ -1,8 +1,9 @@
 #pragma once
 /// The single-precision WCSPH pair loop: plain arrays in, accelerations and density rates out.
-/// Two builds of one loop (pair_math.h, its pair terms from pair_formulas.h): a portable one and an
-/// AVX-512 one chosen at run time when the CPU has it. This header holds no Eigen or std templates
-/// so that the AVX-512 translation unit shares no inline code with the rest of the program.
+/// Builds of one loop (pair_math.h, its pair terms from pair_formulas.h): a portable one, and one
+/// per instruction set from one SIMD source (pair_loop_simd.cpp, Google Highway), the widest this
+/// CPU runs chosen at run time. This header holds no Eigen or std templates so that the SIMD
+/// translation unit shares no inline code with the rest of the program.
 #include <cstdint>
 
 namespace shelter {
@@ -10,10 +11,15 @@ namespace shelter {
 /// Fields of a fluid particle in the packed array (FluidPairView::packed), in this order.
 enum PackedField { kPx, kPy, kPz, kPp, kPvx, kPvy, kPvz, kPrel, kPackedFields };
 
+/// Floats that may be read past the last particle of the x, y, z arrays below (a full vector of
+/// the widest SIMD build, so a scan loads whole vectors up to its row's end); whatever they hold,
+/// the scan masks them out.
+constexpr int kPositionPad = 16;
+
 /// Fluid particles as float structure-of-arrays, positions relative to the grid origin and
 /// density as rho - rho0 (a float keeps about seven digits of the difference, not three).
 struct FluidPairView {
-  const float *x, *y, *z;  ///< position - grid origin (m)
+  const float *x, *y, *z;  ///< position - grid origin (m), kPositionPad readable past the end
   const float* packed;     ///< 8 per particle: x, y, z, p, vx, vy, vz, rho - rho0 (float_mirror.h)
   const std::int32_t* cell;    ///< cell coordinates x, y, z per particle (3 per particle)
   const std::uint32_t* start;  ///< cell start offsets (cells + 1)
@@ -24,7 +30,7 @@ struct FluidPairView {
 
 /// Boundary particles (walls or the hull) as float structure-of-arrays.
 struct BoundaryPairView {
-  const float *x, *y, *z;      ///< position - grid origin (m)
+  const float *x, *y, *z;      ///< position - grid origin (m), kPositionPad readable past the end
   const float* p;              ///< extrapolated pressure (Pa)
   const float* rel;            ///< rho - rho0 of the extrapolated pressure
   const float* inv_rho;        ///< 1 / rho
@@ -36,12 +42,12 @@ struct BoundaryPairView {
 
 /// Which optional terms the loop evaluates (each compiled in or out).
 struct PairFlags {
-  bool diffusion = false;   ///< delta-SPH density diffusion
+  bool diffusion = false;     ///< delta-SPH density diffusion
   bool renormalised = false;  ///< diffusion corrected by the renormalised gradient (Antuono 2010)
-  bool artificial = false;  ///< Monaghan artificial viscosity
-  bool laminar = false;     ///< Lo & Shao laminar viscosity
-  bool no_slip = false;     ///< viscous terms against walls
-  bool body = false;        ///< a hull takes part
+  bool artificial = false;    ///< Monaghan artificial viscosity
+  bool laminar = false;       ///< Lo & Shao laminar viscosity
+  bool no_slip = false;       ///< viscous terms against walls
+  bool body = false;          ///< a hull takes part
 };
 
 /// Constants of one force pass and the grid they are evaluated on.
@@ -93,19 +99,29 @@ struct DensityGradientArgs {
   int threads;          ///< OpenMP threads
 };
 
-/// The portable build of the loop (any x86-64 or other CPU).
+/// The portable build of the loop (any CPU): one pair at a time.
 void pair_loop_portable(const PairLoopArgs& a);
-/// The AVX-512 build of the loop; call only when cpu_has_avx512().
-void pair_loop_avx512(const PairLoopArgs& a);
 /// The portable build of the boundary pass.
 void adami_pass_portable(const AdamiArgs& a);
-/// The AVX-512 build of the boundary pass; call only when cpu_has_avx512().
-void adami_pass_avx512(const AdamiArgs& a);
 /// The portable build of the density gradient pass.
 void density_gradient_portable(const DensityGradientArgs& a);
-/// The AVX-512 build of the density gradient pass; call only when cpu_has_avx512().
-void density_gradient_avx512(const DensityGradientArgs& a);
-/// True when this CPU runs the AVX-512 build (F, BW, DQ, VL).
-bool cpu_has_avx512();
+
+/// One build of the three float passes: its name and its entry points.
+struct FloatKernels {
+  const char* name;                                      ///< "single-avx512", "single-avx2", ...
+  void (*pair_loop)(const PairLoopArgs&);                ///< the fluid pair loop
+  void (*adami_pass)(const AdamiArgs&);                  ///< the boundary pass
+  void (*density_gradient)(const DensityGradientArgs&);  ///< the density gradient pass
+};
+
+/// The portable build ("single-portable").
+FloatKernels portable_kernels();
+/// The SIMD builds of core/pair_loop_simd.cpp (one per instruction set compiled in) that this
+/// CPU runs, widest first: writes at most `capacity` into out and returns how many.
+int simd_kernels(FloatKernels* out, int capacity);
+/// The hand-written AVX-512 build of before the SIMD source ("single-avx512-intrinsics"): still
+/// the default on AVX-512 CPUs, where it is faster on large scenes (docs/performance.md); false
+/// where this CPU or compiler has no AVX-512.
+bool avx512_intrinsics_kernels(FloatKernels* out);
 
 }  // namespace shelter

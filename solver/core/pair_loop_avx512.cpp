@@ -1,7 +1,11 @@
-/// The AVX-512 build of the single-precision pair loop: 16 candidates scanned and compacted per
+/// The hand-written AVX-512 build of the single-precision pair loop, from before the one SIMD
+/// source (pair_loop_simd.cpp): still the default on AVX-512 CPUs, since the Highway copy matches
+/// it at 41k fluid particles but is 1.5x slower at 163k on AMD Zen 4 (docs/performance.md), and
+/// the old path that source is measured against ("single-avx512-intrinsics",
+/// RunOptions::float_build). 16 candidates scanned and compacted per
 /// instruction (a masked compare and a register compress), 16 hits evaluated at a time with
-/// gathers. Compiled with AVX-512 flags whatever the build's -march; called only when
-/// cpu_has_avx512(). Uses no inline code from outside this file (see pair_kernel.h).
+/// gathers. Compiled with AVX-512 flags whatever the build's -march; offered only when the CPU has
+/// AVX-512 F/BW/DQ/VL. Uses no inline code from outside this file (see pair_kernel.h).
 #include "core/pair_kernel.h"
 
 #if defined(__x86_64__) && defined(__AVX512F__) && defined(__AVX512BW__) && \
@@ -174,8 +178,6 @@ struct LaneAvx512 {
   }
 };
 
-}  // namespace
-
 void pair_loop_avx512(const PairLoopArgs& a) {
   run_pair_loop<LaneAvx512>(a);
 }
@@ -188,22 +190,26 @@ void density_gradient_avx512(const DensityGradientArgs& a) {
   density_gradient_impl<LaneAvx512>(a);
 }
 
+}  // namespace
+
+bool avx512_intrinsics_kernels(FloatKernels* out) {
+  __builtin_cpu_init();
+  if (!(__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+        __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl")))
+    return false;
+  *out = FloatKernels{"single-avx512-intrinsics", pair_loop_avx512, adami_pass_avx512,
+                      density_gradient_avx512};
+  return true;
+}
+
 }  // namespace shelter
 
 #else
 
-#include <cstdlib>
-
 namespace shelter {
-// Built without AVX-512 support in the compiler: cpu_has_avx512() callers never reach here.
-void pair_loop_avx512(const PairLoopArgs&) {
-  std::abort();
-}
-void adami_pass_avx512(const AdamiArgs&) {
-  std::abort();
-}
-void density_gradient_avx512(const DensityGradientArgs&) {
-  std::abort();
+// Built without AVX-512 support in the compiler (or not on x86-64): no such build.
+bool avx512_intrinsics_kernels(FloatKernels*) {
+  return false;
 }
 }  // namespace shelter
 

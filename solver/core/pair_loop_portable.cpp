@@ -47,14 +47,9 @@ void density_gradient_portable(const DensityGradientArgs& a) {
   density_gradient_impl<LaneScalar>(a);
 }
 
-bool cpu_has_avx512() {
-#if defined(__x86_64__) && defined(__GNUC__)
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-         __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
-#else
-  return false;
-#endif
+FloatKernels portable_kernels() {
+  return FloatKernels{"single-portable", pair_loop_portable, adami_pass_portable,
+                      density_gradient_portable};
 }
 
 }  // namespace shelter

@@ -1,8 +1,16 @@
-#pragma once
+// Included once per SIMD target by core/pair_loop_simd.cpp (Highway's foreach_target), so the
+// guard toggles with HWY_TARGET_TOGGLE there and acts as a plain include guard elsewhere.
+#if defined(SHELTER_CORE_PAIR_MATH_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef SHELTER_CORE_PAIR_MATH_H_
+#undef SHELTER_CORE_PAIR_MATH_H_
+#else
+#define SHELTER_CORE_PAIR_MATH_H_
+#endif
 /// The single-precision WCSPH loop, written once over a "lane" type: a plain float (portable
-/// build) or 16 floats of an AVX-512 register; the pair terms it evaluates for each hit are those
-/// of core/pair_formulas.h, shared with the double-precision loop. Included only by the two
-/// pair_loop_*.cpp files; everything here has internal linkage, so each build keeps its own copy
+/// build) or a full SIMD vector of floats (pair_loop_simd.cpp, one copy per instruction set); the
+/// pair terms it evaluates for each hit are those of core/pair_formulas.h, shared with the
+/// double-precision loop. Included only by the pair_loop_*.cpp files; everything here has
+/// internal linkage or lives in the SIMD target's namespace, so each build keeps its own copy
 /// compiled for its own instruction set. A fluid particle's candidates are scanned one row of
 /// cells at a time (distances only, the hits compacted into a small index buffer), then the hits
 /// are evaluated a full lane at a time. Each particle's sums are its own (a gather loop), in a
@@ -14,7 +22,11 @@
 #include "core/pair_kernel.h"
 
 namespace shelter {
+#ifdef HWY_NAMESPACE
+namespace HWY_NAMESPACE {  // one copy per target, compiled for its instruction set
+#else
 namespace {
+#endif
 
 /// Room for the hits of one particle before they are evaluated (and the buffer reused).
 constexpr int kHitCapacity = 2048;
@@ -173,7 +185,7 @@ void pair_pass(const PairLoopArgs& a) {
     const float xi = f.x[i], yi = f.y[i], zi = f.z[i];
     const float* qi = f.packed + kPackedFields * i;
     const float pi = qi[kPp];
-    Self<L> me;
+    Self<L> me(c.zero);
     me.z = L::set(zi);
     me.vx = L::set(qi[kPvx]);
     me.vy = L::set(qi[kPvy]);
@@ -425,3 +437,5 @@ void density_gradient_impl(const DensityGradientArgs& a) {
 
 }  // namespace
 }  // namespace shelter
+
+#endif  // SHELTER_CORE_PAIR_MATH_H_

@@ -1,5 +1,8 @@
 #include "run/effect_registry.h"
 
+#include <optional>
+#include <stdexcept>
+
 #include "effects/body/body_boundary_adami.h"
 #include "effects/body/body_ground_contact.h"
 #include "effects/body/body_output.h"
@@ -32,8 +35,22 @@ namespace shelter {
 
 namespace {
 
-Need yes(const char* why) { return {true, why}; }
-Need no(const char* why) { return {false, why}; }
+Need yes(const char* why) {
+  return {true, why};
+}
+
+/// The build of the float passes the options name (the fastest when they name none).
+FloatBuild float_build_of(const RunOptions& o) {
+  if (o.float_build.empty()) return best_float_build();
+  const std::optional<FloatBuild> b = float_build_named(o.float_build);
+  if (!b)
+    throw std::invalid_argument("float_build: '" + o.float_build +
+                                "' is not a build this CPU runs (" + float_build_names() + ")");
+  return *b;
+}
+Need no(const char* why) {
+  return {false, why};
+}
 
 Need fluid_needed(const RunContext& c) {
   return has_fluid(c.scene) ? yes("scene has fluid") : no("scene has no fluid");
@@ -47,7 +64,8 @@ Need wcsph_needed(const RunContext& c) {
 
 Need isph_needed(const RunContext& c) {
   if (!has_fluid(c.scene)) return no("scene has no fluid");
-  return c.scene.fluid.scheme == "isph" ? yes("fluid scheme is isph") : no("fluid scheme is not isph");
+  return c.scene.fluid.scheme == "isph" ? yes("fluid scheme is isph")
+                                        : no("fluid scheme is not isph");
 }
 
 Need walls_needed(const RunContext& c) {
@@ -80,9 +98,13 @@ const std::vector<EffectEntry>& effect_registry() {
          return c.scene.domain.outflow.empty() ? no("no face is an outflow")
                                                : yes("a domain face is an outflow");
        },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<Outflow>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<Outflow>(c.scene);
+       }},
       {"shelter_hull", shelter_in_fluid,
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<ShelterHull>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<ShelterHull>(c.scene);
+       }},
       {"rigid_body_6dof",
        [](const RunContext& c) {
          if (!c.scene.shelter) return no("scene has no shelter");
@@ -90,7 +112,9 @@ const std::vector<EffectEntry>& effect_registry() {
          return c.scene.shelter->support == Support::Free ? yes("shelter support is free")
                                                           : yes("shelter support is moored");
        },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<RigidBody6dof>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<RigidBody6dof>(c.scene);
+       }},
       {"body_ground_contact",
        [](const RunContext& c) {
          if (!c.scene.shelter) return no("scene has no shelter");
@@ -99,16 +123,21 @@ const std::vector<EffectEntry>& effect_registry() {
            if (f.axis == 2 && !f.upper) return yes("a free shelter can touch the floor");
          return no("no floor (z- is not a wall)");
        },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<BodyGroundContact>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<BodyGroundContact>(c.scene);
+       }},
       {"wall_contact", walls_needed,
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<WallContact>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<WallContact>(c.scene);
+       }},
       {"neighbour_grid", fluid_needed,
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<NeighbourGrid>(c.scene);
        }},
       {"pressure_wcsph", wcsph_needed,
        [](const RunContext& c) -> std::unique_ptr<Effect> {
-         return std::make_unique<PressureWcsph>(c.scene.resolution.precision);
+         return std::make_unique<PressureWcsph>(c.scene.resolution.precision,
+                                                float_build_of(c.options));
        }},
       {"pressure_isph", isph_needed,
        [](const RunContext& c) -> std::unique_ptr<Effect> {
@@ -122,7 +151,9 @@ const std::vector<EffectEntry>& effect_registry() {
          return walls_needed(c);
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
-         return std::make_unique<WallBoundaryAdami>(c.scene.domain.no_slip, c.scene.resolution.precision == "single");
+         return std::make_unique<WallBoundaryAdami>(c.scene.domain.no_slip,
+                                                    c.scene.resolution.precision == "single",
+                                                    float_build_of(c.options));
        }},
       {"body_boundary_adami",
        [](const RunContext& c) {
@@ -132,7 +163,7 @@ const std::vector<EffectEntry>& effect_registry() {
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<BodyBoundaryAdami>(
              c.scene.resolution.precision == "single",
-             c.scene.resolution.hull_boundary == "first_order");
+             c.scene.resolution.hull_boundary == "first_order", float_build_of(c.options));
        }},
       {"density_diffusion",
        [](const RunContext& c) {
@@ -147,7 +178,8 @@ const std::vector<EffectEntry>& effect_registry() {
       {"artificial_viscosity",
        [](const RunContext& c) {
          if (!has_fluid(c.scene)) return no("scene has no fluid");
-         if (isph_needed(c).needed) return no("artificial viscosity is a wcsph term (it scales with the sound speed)");
+         if (isph_needed(c).needed)
+           return no("artificial viscosity is a wcsph term (it scales with the sound speed)");
          return c.scene.fluid.artificial_viscosity > 0 ? yes("artificial_viscosity > 0")
                                                        : no("artificial_viscosity is 0");
        },
@@ -163,42 +195,62 @@ const std::vector<EffectEntry>& effect_registry() {
          return std::make_unique<LaminarViscosity>(c.scene.fluid.viscosity);
        }},
       {"fluid_body_force", shelter_in_fluid,
-       [](const RunContext&) -> std::unique_ptr<Effect> { return std::make_unique<FluidBodyForce>(); }},
+       [](const RunContext&) -> std::unique_ptr<Effect> {
+         return std::make_unique<FluidBodyForce>();
+       }},
       {"keel_uplift",
        [](const RunContext& c) {
          if (!shelter_in_fluid(c).needed) return shelter_in_fluid(c);
          if (c.scene.shelter->support == Support::Fixed) return no("shelter support is fixed");
          for (const auto& f : c.scene.domain.walls)
-           if (f.axis == 2 && !f.upper) return yes("a free or moored shelter can rest on the floor in water");
+           if (f.axis == 2 && !f.upper)
+             return yes("a free or moored shelter can rest on the floor in water");
          return no("no floor (z- is not a wall)");
        },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<KeelUplift>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<KeelUplift>(c.scene);
+       }},
       {"particle_shifting",
        [](const RunContext& c) {
          if (!has_fluid(c.scene)) return no("scene has no fluid");
          if (!c.scene.fluid.shifting)
-           return no(c.scene.fluid.scheme == "isph" ? "fluid.shifting is false" : "fluid.shifting is off (the wcsph default)");
-         return c.scene.fluid.scheme == "isph" ? yes("fluid.shifting is on (the isph default)") : yes("fluid.shifting is true");
+           return no(c.scene.fluid.scheme == "isph" ? "fluid.shifting is false"
+                                                    : "fluid.shifting is off (the wcsph default)");
+         return c.scene.fluid.scheme == "isph" ? yes("fluid.shifting is on (the isph default)")
+                                               : yes("fluid.shifting is true");
        },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<ParticleShifting>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<ParticleShifting>(c.scene);
+       }},
       {"front_tracking", fluid_needed,
-       [](const RunContext&) -> std::unique_ptr<Effect> { return std::make_unique<FrontTracking>(); }},
+       [](const RunContext&) -> std::unique_ptr<Effect> {
+         return std::make_unique<FrontTracking>();
+       }},
       {"probes",
        [](const RunContext& c) {
          if (!has_fluid(c.scene)) return no("scene has no fluid");
          return c.scene.probes.empty() ? no("scene has no probes") : yes("scene lists probes");
        },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<Probes>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<Probes>(c.scene);
+       }},
       {"body_output",
-       [](const RunContext& c) { return c.scene.shelter ? yes("scene has a shelter") : no("scene has no shelter"); },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<BodyOutput>(c.scene); }},
+       [](const RunContext& c) {
+         return c.scene.shelter ? yes("scene has a shelter") : no("scene has no shelter");
+       },
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<BodyOutput>(c.scene);
+       }},
       {"mooring_edem",
        [](const RunContext& c) {
          if (c.scene.shelter && c.scene.shelter->support != Support::Moored)
-           return no(c.scene.shelter->support == Support::Fixed ? "shelter support is fixed" : "shelter support is free");
+           return no(c.scene.shelter->support == Support::Fixed ? "shelter support is fixed"
+                                                                : "shelter support is free");
          return c.scene.mooring ? yes("shelter support is moored") : no("scene has no mooring");
        },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<MooringEdem>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<MooringEdem>(c.scene);
+       }},
       {"bond_breaking",
        [](const RunContext& c) {
          if (!c.scene.mooring) return no("scene has no mooring");
@@ -213,7 +265,9 @@ const std::vector<EffectEntry>& effect_registry() {
          if (!c.scene.mooring) return no("scene has no mooring");
          return has_fluid(c.scene) ? yes("moored lines in fluid") : no("scene has no fluid");
        },
-       [](const RunContext& c) -> std::unique_ptr<Effect> { return std::make_unique<MooringHydrodynamics>(c.scene); }},
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<MooringHydrodynamics>(c.scene);
+       }},
       {"health_check", [](const RunContext&) { return yes("always"); },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<HealthCheck>(c.scene);

@@ -39,6 +39,9 @@ struct RunOptions {
   /// ISPH: the Poisson solve streams its matrix in single precision on the run's threads
   /// (false: Eigen's BiCGSTAB in double, the path before it, kept to measure against)
   bool isph_float_operator = true;
+  /// Single precision: the build of the float passes to run, by name ("avx2", "avx512",
+  /// "portable", ...: float_build_named in core/float_passes.h); empty = the fastest this CPU runs
+  std::string float_build;
   /// ISPH: called with each step's Poisson system before it is solved (for benchmarks that time
   /// solvers on the same systems, and for analysis); none by default
   std::function<void(const PressureSystem&)> on_pressure_system;

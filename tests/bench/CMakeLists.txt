@@ -14,3 +14,5 @@ target_link_libraries(bench_store_trial PRIVATE shelter_optimizer benchmark::ben
 add_executable(bench_ppe_solve bench_ppe_solve.cpp)
 target_link_libraries(bench_ppe_solve PRIVATE shelter_solver shelter_warnings)
 target_compile_definitions(bench_ppe_solve PRIVATE SHELTER_SCENES_DIR="${SHELTER_SCENES_DIR}")
+# GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 packet code (avx512fintrin.h).
+target_compile_options(bench_ppe_solve PRIVATE -Wno-maybe-uninitialized)

@@ -106,6 +106,11 @@ TEST(CliRun, BadInputExitsTwoNamesTheFieldAndWritesNothing) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("/fluid/colour: unknown key"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
+  r = shelter("run dambreak_martin_moyce --out " + out.string() + " --float-build avx1024");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("--float-build: 'avx1024'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("portable"), std::string::npos) << "the builds it does run" << r.output;
+  EXPECT_FALSE(fs::exists(out));
   r = shelter("run no_such_scene --out " + out.string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("cannot open"), std::string::npos) << r.output;

@@ -56,38 +56,43 @@ Eigen::Vector3d gradient(const SimState& st, std::size_t i) {
 }
 
 TEST(DensityGradient, IsExactForALinearFieldInTheBulkAtAFaceAndAlongAnEdge) {
-  SimState st = linear_block(7);
-  density_gradient_f32(st, FloatBuild::Portable);
-  const FluidParticles& f = st.fluid;
-  const Eigen::Vector3d hydrostatic(0, 0, -kRho0 * kG / (kC0 * kC0));
-  int bulk = 0, face = 0, edge_exact = 0, edge_fallback = 0;
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const Eigen::Vector3d x = f.pos[i];
-    if (x.x() > 0.25) continue;  // the splash is checked below
-    const int faces = (x.x() < 0.053) + (x.x() > 0.137) + (x.y() < 0.053) + (x.y() > 0.117) +
-                      (x.z() < 0.053) + (x.z() > 0.127);
-    // Float sums of differences of ~1 kg/m^3 over ~50 neighbours: a few 1e-4 of the slope.
-    const bool exact = (gradient(st, i) - kSlope).norm() < 2e-3 * kSlope.norm();
-    if (faces <= 1) {
-      EXPECT_TRUE(exact) << "particle at " << x.transpose() << ": " << gradient(st, i).transpose();
-      (faces == 0 ? bulk : face)++;
-    } else if (exact) {
-      ++edge_exact;
-    } else {
-      // A corner's matrix is near singular: the hydrostatic gradient stands in.
-      EXPECT_LT((gradient(st, i) - hydrostatic).norm(), 1e-6 * hydrostatic.norm()) << x.transpose();
-      ++edge_fallback;
+  for (const FloatBuild& b : float_builds()) {
+    SCOPED_TRACE(b.name);
+    SimState st = linear_block(7);
+    density_gradient_f32(st, b);
+    const FluidParticles& f = st.fluid;
+    const Eigen::Vector3d hydrostatic(0, 0, -kRho0 * kG / (kC0 * kC0));
+    int bulk = 0, face = 0, edge_exact = 0, edge_fallback = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const Eigen::Vector3d x = f.pos[i];
+      if (x.x() > 0.25) continue;  // the splash is checked below
+      const int faces = (x.x() < 0.053) + (x.x() > 0.137) + (x.y() < 0.053) + (x.y() > 0.117) +
+                        (x.z() < 0.053) + (x.z() > 0.127);
+      // Float sums of differences of ~1 kg/m^3 over ~50 neighbours: a few 1e-4 of the slope.
+      const bool exact = (gradient(st, i) - kSlope).norm() < 2e-3 * kSlope.norm();
+      if (faces <= 1) {
+        EXPECT_TRUE(exact) << "particle at " << x.transpose() << ": "
+                           << gradient(st, i).transpose();
+        (faces == 0 ? bulk : face)++;
+      } else if (exact) {
+        ++edge_exact;
+      } else {
+        // A corner's matrix is near singular: the hydrostatic gradient stands in.
+        EXPECT_LT((gradient(st, i) - hydrostatic).norm(), 1e-6 * hydrostatic.norm())
+            << x.transpose();
+        ++edge_fallback;
+      }
     }
+    EXPECT_GT(bulk, 100);
+    EXPECT_GT(face, 100);
+    EXPECT_GT(edge_exact, 20);  // edges (a quarter of the support) are still renormalised
+    EXPECT_GT(edge_fallback, 0);
   }
-  EXPECT_GT(bulk, 100);
-  EXPECT_GT(face, 100);
-  EXPECT_GT(edge_exact, 20);  // edges (a quarter of the support) are still renormalised
-  EXPECT_GT(edge_fallback, 0);
 }
 
 TEST(DensityGradient, FallsBackToTheHydrostaticGradientForALoneParticle) {
   SimState st = linear_block(11);
-  density_gradient_f32(st, FloatBuild::Portable);
+  density_gradient_f32(st, best_float_build());
   std::size_t lone = 0;
   for (std::size_t i = 0; i < st.fluid.size(); ++i)
     if (st.fluid.pos[i].x() > 0.25) lone = i;
@@ -98,18 +103,22 @@ TEST(DensityGradient, FallsBackToTheHydrostaticGradientForALoneParticle) {
 TEST(DensityGradient, IsThreadCountIndependentAndTheSameInEveryBuild) {
   SimState st = linear_block(3);
   st.threads = 1;
-  density_gradient_f32(st, FloatBuild::Portable);
+  density_gradient_f32(st, portable_float_build());
   const FloatFluid one = st.fluid_f32;
-  st.threads = 2;
-  density_gradient_f32(st, FloatBuild::Portable);
-  EXPECT_EQ(one.grad_x, st.fluid_f32.grad_x);
-  EXPECT_EQ(one.grad_z, st.fluid_f32.grad_z);
-  if (!cpu_has_avx512()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable build runs";
-  density_gradient_f32(st, FloatBuild::Avx512);
-  for (std::size_t i = 0; i < st.fluid.size(); ++i)
-    EXPECT_LT(
-        (gradient(st, i) - Eigen::Vector3d(one.grad_x[i], one.grad_y[i], one.grad_z[i])).norm(),
-        1e-3 * kSlope.norm());
+  for (const FloatBuild& b : float_builds()) {
+    st.threads = 1;
+    density_gradient_f32(st, b);
+    const FloatFluid first = st.fluid_f32;
+    st.threads = 2;
+    density_gradient_f32(st, b);
+    EXPECT_EQ(first.grad_x, st.fluid_f32.grad_x) << b.name;
+    EXPECT_EQ(first.grad_z, st.fluid_f32.grad_z) << b.name;
+    for (std::size_t i = 0; i < st.fluid.size(); ++i)
+      EXPECT_LT(
+          (gradient(st, i) - Eigen::Vector3d(one.grad_x[i], one.grad_y[i], one.grad_z[i])).norm(),
+          1e-3 * kSlope.norm())
+          << b.name;
+  }
 }
 
 TEST(DensityGradient, ASceneNamesTheDiffusionGradientOrIsRefusedByField) {

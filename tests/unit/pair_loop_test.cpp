@@ -6,11 +6,15 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "core/float_passes.h"
 #include "core/pair_kernel.h"
 #include "effects/walls/wall_boundary_adami.h"
 #include "effects/wcsph/pressure_wcsph.h"
+#include "run/simulation.h"
+#include "support/test_support.h"
 
 namespace shelter {
 namespace {
@@ -196,6 +200,12 @@ bool identical(const Rates& a, const Rates& b) {
   return a.acc == b.acc && a.drho == b.drho;
 }
 
+/// Every build of the float passes this CPU runs: the SIMD copies, the portable one, and the
+/// hand-written AVX-512 one of before the SIMD source where the CPU has AVX-512.
+std::vector<FloatBuild> every_build() {
+  return float_builds();
+}
+
 class PairLoop : public ::testing::TestWithParam<std::tuple<int, bool>> {};
 
 TEST_P(PairLoop, EveryBuildMatchesBruteForceAndIsThreadCountIndependent) {
@@ -217,21 +227,14 @@ TEST_P(PairLoop, EveryBuildMatchesBruteForceAndIsThreadCountIndependent) {
   EXPECT_LT(ded, 1e-12);
   EXPECT_TRUE(identical(d1, d2));
 
-  const Rates p1 = run_single(st, t, 1, FloatBuild::Portable),
-              p2 = run_single(st, t, 2, FloatBuild::Portable);
-  const auto [pea, ped] = relative_error(p1, ref);
-  EXPECT_LT(pea, kFloatTolerance) << "portable single, acc";
-  EXPECT_LT(ped, kFloatTolerance) << "portable single, drho";
-  EXPECT_GT(pea + ped, 0.0) << "float sums that equal double to the bit are not float sums";
-  EXPECT_TRUE(identical(p1, p2));
-
-  if (!cpu_has_avx512()) GTEST_SKIP() << "this CPU has no AVX-512: only the portable build runs";
-  const Rates v1 = run_single(st, t, 1, FloatBuild::Avx512),
-              v2 = run_single(st, t, 2, FloatBuild::Avx512);
-  const auto [vea, ved] = relative_error(v1, ref);
-  EXPECT_LT(vea, kFloatTolerance) << "AVX-512 single, acc";
-  EXPECT_LT(ved, kFloatTolerance) << "AVX-512 single, drho";
-  EXPECT_TRUE(identical(v1, v2));
+  for (const FloatBuild& b : every_build()) {
+    const Rates p1 = run_single(st, t, 1, b), p2 = run_single(st, t, 2, b);
+    const auto [pea, ped] = relative_error(p1, ref);
+    EXPECT_LT(pea, kFloatTolerance) << b.name << ", acc";
+    EXPECT_LT(ped, kFloatTolerance) << b.name << ", drho";
+    EXPECT_GT(pea + ped, 0.0) << "float sums that equal double to the bit are not float sums";
+    EXPECT_TRUE(identical(p1, p2)) << b.name;
+  }
 }
 
 TEST(PairLoop, TheRenormalisedDiffusionMatchesBruteForceInEveryBuild) {
@@ -245,12 +248,12 @@ TEST(PairLoop, TheRenormalisedDiffusionMatchesBruteForceInEveryBuild) {
     for (std::size_t i = 0; i < st.fluid.size(); ++i)
       st.fluid.p[i] = st.eos.pressure(st.fluid.rho[i]);
     load_fluid_f32(st);
-    density_gradient_f32(st, FloatBuild::Portable);
+    density_gradient_f32(st, portable_float_build());
     std::vector<Eigen::Vector3d> grad(st.fluid.size());
     double largest = 0;
     for (std::size_t i = 0; i < grad.size(); ++i) {
-      grad[i] = Eigen::Vector3d(st.fluid_f32.grad_x[i], st.fluid_f32.grad_y[i],
-                                st.fluid_f32.grad_z[i]);
+      grad[i] =
+          Eigen::Vector3d(st.fluid_f32.grad_x[i], st.fluid_f32.grad_y[i], st.fluid_f32.grad_z[i]);
       largest = std::max(largest, grad[i].norm());
     }
     // The random densities have gradients of ~1e3 kg/m^4, far above the hydrostatic 25: the
@@ -262,16 +265,13 @@ TEST(PairLoop, TheRenormalisedDiffusionMatchesBruteForceInEveryBuild) {
     const auto [hea, hed] = relative_error(brute_force(st, hydrostatic, periodic), ref);
     EXPECT_GT(hed, 1e-3) << "the renormalised and hydrostatic forms must differ on this field";
     (void)hea;
-    const Rates p1 = run_single(st, t, 1, FloatBuild::Portable),
-                p2 = run_single(st, t, 2, FloatBuild::Portable);
-    const auto [pea, ped] = relative_error(p1, ref);
-    EXPECT_LT(pea, kFloatTolerance) << "portable single, acc";
-    EXPECT_LT(ped, kFloatTolerance) << "portable single, drho";
-    EXPECT_TRUE(identical(p1, p2));
-    if (!cpu_has_avx512()) continue;
-    const auto [vea, ved] = relative_error(run_single(st, t, 1, FloatBuild::Avx512), ref);
-    EXPECT_LT(vea, kFloatTolerance) << "AVX-512 single, acc";
-    EXPECT_LT(ved, kFloatTolerance) << "AVX-512 single, drho";
+    for (const FloatBuild& b : every_build()) {
+      const Rates p1 = run_single(st, t, 1, b), p2 = run_single(st, t, 2, b);
+      const auto [pea, ped] = relative_error(p1, ref);
+      EXPECT_LT(pea, kFloatTolerance) << b.name << ", acc";
+      EXPECT_LT(ped, kFloatTolerance) << b.name << ", drho";
+      EXPECT_TRUE(identical(p1, p2)) << b.name;
+    }
   }
 }
 
@@ -305,7 +305,7 @@ TEST(AdamiPass, FloatBuildsMatchTheDoublePassOnWallsAndAMovingHull) {
   for (bool periodic : {false, true})
     for (bool hull : {false, true}) {
       const SimState st = random_state(periodic, 3u);
-      const BoundaryState ref = adami(st, false, FloatBuild::Portable, hull, 1);
+      const BoundaryState ref = adami(st, false, portable_float_build(), hull, 1);
       double pmax = 0, vmax = 0;
       int wet = 0;
       for (std::size_t i = 0; i < ref.p.size(); ++i) {
@@ -315,9 +315,7 @@ TEST(AdamiPass, FloatBuildsMatchTheDoublePassOnWallsAndAMovingHull) {
       }
       ASSERT_GT(pmax, 100.0);
       ASSERT_GT(wet, 50);
-      std::vector<FloatBuild> builds{FloatBuild::Portable};
-      if (cpu_has_avx512()) builds.push_back(FloatBuild::Avx512);
-      for (FloatBuild b : builds) {
+      for (const FloatBuild& b : every_build()) {
         const BoundaryState one = adami(st, true, b, hull, 1), two = adami(st, true, b, hull, 2);
         double ep = 0, ev = 0;
         for (std::size_t i = 0; i < ref.p.size(); ++i) {
@@ -337,6 +335,79 @@ TEST(AdamiPass, FloatBuildsMatchTheDoublePassOnWallsAndAMovingHull) {
 
 INSTANTIATE_TEST_SUITE_P(AllTerms, PairLoop,
                          ::testing::Combine(::testing::Range(0, 32), ::testing::Bool()));
+
+TEST(FloatBuilds, TheWidestCopyThisCpuRunsIsChosenAndEveryOneIsNamed) {
+  const std::vector<FloatBuild> all = float_builds();
+  ASSERT_FALSE(all.empty());
+  EXPECT_STREQ(all.back().name, "single-portable");
+  EXPECT_STREQ(best_float_build().name, all.front().name);
+#if defined(__x86_64__) && defined(__GNUC__)
+  __builtin_cpu_init();
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                      __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+  auto has = [&](const char* name) {
+    for (const FloatBuild& b : all)
+      if (std::string(b.name) == name) return true;
+    return false;
+  };
+  EXPECT_EQ(has("single-avx2"), avx2);
+  EXPECT_EQ(has("single-avx512"), avx512);
+  const char* widest =
+      avx512 ? "single-avx512-intrinsics" : avx2 ? "single-avx2" : "single-portable";
+  EXPECT_EQ(has("single-avx512-intrinsics"), avx512);
+  EXPECT_STREQ(all.front().name, widest);
+#endif
+  for (const FloatBuild& b : all) {
+    const std::string full = b.name, short_name = full.substr(7);
+    ASSERT_TRUE(float_build_named(full).has_value()) << full;
+    ASSERT_TRUE(float_build_named(short_name).has_value()) << short_name;
+    EXPECT_EQ(float_build_named(short_name)->pair_loop, b.pair_loop) << short_name;
+    EXPECT_NE(float_build_names().find(short_name), std::string::npos) << short_name;
+  }
+  EXPECT_FALSE(float_build_named("avx1024").has_value());
+  EXPECT_FALSE(float_build_named("").has_value());
+}
+
+TEST(FloatBuilds, EveryBuildRunsTheFloatingBoxToTheSameLoadAndAnUnknownOneIsRefusedByName) {
+  const Scene s = test::load_scene(
+      "floating_box",
+      {"/fluid/scheme=\"wcsph\"", "/resolution/precision=\"single\"", "/time/end=0.015"});
+  struct Box {
+    Eigen::Vector3d force;
+    long steps;
+    std::string pair_loop;
+  };
+  auto run = [&](const std::string& build) {
+    RunOptions opt;
+    opt.threads = 2;
+    opt.float_build = build;
+    Simulation sim(s, opt);
+    while (!sim.done()) sim.step();
+    EXPECT_FALSE(sim.state().unstable) << build;
+    return Box{sim.state().body_force, sim.state().step, sim.state().pair_loop};
+  };
+  const Box ref = run("portable");
+  ASSERT_EQ(ref.pair_loop, "single-portable");
+  ASSERT_GT(ref.steps, 50);
+  ASSERT_GT(ref.force.norm(), 0.5);
+  for (const FloatBuild& b : every_build()) {
+    const Box other = run(b.name);
+    EXPECT_EQ(other.pair_loop, b.name);
+    // Float round-off of a different summation order, carried through the steps.
+    EXPECT_LT((other.force - ref.force).norm(), 1e-4 * ref.force.norm())
+        << b.name << ": " << other.force.transpose() << " against " << ref.force.transpose();
+  }
+  RunOptions bad;
+  bad.float_build = "avx1024";
+  try {
+    Simulation sim(s, bad);
+    FAIL() << "an unknown build was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("float_build"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("avx1024"), std::string::npos) << e.what();
+  }
+}
 
 }  // namespace
 }  // namespace shelter

@@ -27,9 +27,10 @@ namespace shelter {
 /// Sets the pressure of the body particles each step.
 class BodyBoundaryAdami : public Effect {
  public:
-  /// single: float pair loop; first_order: the ghost-node fit instead of Adami's average.
-  BodyBoundaryAdami(bool single, bool first_order)
-      : single_(single), first_order_(first_order), build_(best_float_build()) {}
+  /// single: float pair loop (in the given build); first_order: the ghost-node fit instead of
+  /// Adami's average.
+  BodyBoundaryAdami(bool single, bool first_order, FloatBuild build = best_float_build())
+      : single_(single), first_order_(first_order), build_(build) {}
   std::string name() const override { return "body_boundary_adami"; }
   std::vector<StageAccess> access() const override;
   void add_pair_terms(PairTerms& t) const override { t.body = true; }

@@ -20,9 +20,10 @@ void adami_boundary_pressure(SimState& st, WallParticles& boundary, bool no_slip
 /// Sets the pressure and density of every boundary particle near the fluid.
 class WallBoundaryAdami : public Effect {
  public:
-  /// no_slip: extrapolate the ghost velocity for viscous wall terms; single: float sums.
-  WallBoundaryAdami(bool no_slip, bool single)
-      : no_slip_(no_slip), single_(single), build_(best_float_build()) {}
+  /// no_slip: extrapolate the ghost velocity for viscous wall terms; single: float sums, in
+  /// the given build of the float passes.
+  WallBoundaryAdami(bool no_slip, bool single, FloatBuild build = best_float_build())
+      : no_slip_(no_slip), single_(single), build_(build) {}
   void add_pair_terms(PairTerms& t) const override { t.no_slip = no_slip_; }
   std::string name() const override { return "wall_boundary_adami"; }
   std::vector<StageAccess> access() const override;

@@ -69,7 +69,7 @@ constexpr std::uint32_t kFirst = 0;  // the one pair of a PackedPair or Boundary
 /// A fluid particle as the pair terms see it: at the origin of the separations, which the
 /// neighbours carry as -r (so that r = 0 - (-r) exactly).
 Self<LaneDouble> self_of(const Eigen::Vector3d& vi, double pi, double rel, double inv_rhoi) {
-  Self<LaneDouble> me{};
+  Self<LaneDouble> me(0.0);
   me.vx = vi.x();
   me.vy = vi.y();
   me.vz = vi.z();
@@ -183,8 +183,8 @@ void inverse(const std::vector<double>& rho, std::vector<double>& out, int threa
 
 }  // namespace
 
-PressureWcsph::PressureWcsph(const std::string& precision)
-    : single_(precision == "single"), build_(best_float_build()) {}
+PressureWcsph::PressureWcsph(const std::string& precision, FloatBuild build)
+    : single_(precision == "single"), build_(build) {}
 
 void PressureWcsph::bind_pair_terms(const PairTerms& terms) {
   terms_ = terms;

@@ -4,7 +4,7 @@
 /// optional ones compiled in or out once, so an absent term costs nothing). The pair terms are
 /// those of core/pair_formulas.h, in the arithmetic `resolution.precision` names: "double" over
 /// the Eigen state, "single" over float structure-of-arrays copies (core/float_passes.h) in the
-/// AVX-512 build of the loop when the CPU has it and the portable build otherwise. Integration,
+/// widest SIMD build of the loop the CPU runs (AVX-512, AVX2, NEON) or the portable one. Integration,
 /// the hull force and the gauges stay in double. In single precision this effect's PreForce
 /// stage refreshes the fluid's float copy, which the Adami boundary effects after it read.
 #include "core/float_passes.h"
@@ -18,8 +18,9 @@ namespace shelter {
 /// Rep. Prog. Phys. 68, Eqs. 2.13 and 4.1), over fluid and boundary neighbours.
 class PressureWcsph : public Effect {
  public:
-  /// precision: "single" or "double" (validated by the scene reader).
-  explicit PressureWcsph(const std::string& precision);
+  /// precision: "single" or "double" (validated by the scene reader); build: the build of the
+  /// float loop that single precision runs.
+  explicit PressureWcsph(const std::string& precision, FloatBuild build = best_float_build());
   std::string name() const override { return "pressure_wcsph"; }
   std::vector<StageAccess> access() const override;
   void bind_pair_terms(const PairTerms& terms) override;
@@ -32,7 +33,7 @@ class PressureWcsph : public Effect {
 
  private:
   bool single_ = false;
-  FloatBuild build_ = FloatBuild::Portable;
+  FloatBuild build_;
   PairTerms terms_;
   std::vector<double> inv_rho_, inv_rho_wall_, inv_rho_body_;  // 1 / rho of this step
   PairLoop loop_ = nullptr;
