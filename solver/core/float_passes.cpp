@@ -109,14 +109,13 @@ void mark_fluid_near(const SimState& st, std::vector<std::uint8_t>& near) {
 }  // namespace
 
 std::vector<FloatBuild> float_builds() {
-  std::vector<FloatBuild> out;
-  // On an AVX-512 CPU the hand-written build stays first: the Highway copy matches it at 41k
-  // fluid particles but is 1.5x slower at 163k on AMD Zen 4 (docs/performance.md, issue 27).
-  FloatKernels old;
-  if (avx512_intrinsics_kernels(&old)) out.push_back(old);
   FloatKernels simd[8];
   const int n = simd_kernels(simd, 8);
-  out.insert(out.end(), simd, simd + n);
+  std::vector<FloatBuild> out(simd, simd + n);
+  // The hand-written AVX-512 build of before, as fast as Highway's AVX-512 copy when the two
+  // alternate (docs/performance.md, issue 27): kept to measure against, never the default.
+  FloatKernels old;
+  if (avx512_intrinsics_kernels(&old)) out.push_back(old);
   out.push_back(portable_kernels());
   return out;
 }

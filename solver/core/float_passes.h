@@ -16,8 +16,8 @@ namespace shelter {
 /// Which build of the float loops runs (core/pair_kernel.h).
 using FloatBuild = FloatKernels;
 
-/// Every build this CPU runs, fastest first: on AVX-512 the hand-written build, then the SIMD
-/// copies widest first, then the portable one.
+/// Every build this CPU runs: the SIMD copies widest first, the old hand-written AVX-512 one where
+/// the CPU has AVX-512, then the portable one.
 std::vector<FloatBuild> float_builds();
 /// The fastest build this CPU runs (float_builds().front()).
 FloatBuild best_float_build();

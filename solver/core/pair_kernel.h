@@ -119,9 +119,8 @@ FloatKernels portable_kernels();
 /// The SIMD builds of core/pair_loop_simd.cpp (one per instruction set compiled in) that this
 /// CPU runs, widest first: writes at most `capacity` into out and returns how many.
 int simd_kernels(FloatKernels* out, int capacity);
-/// The hand-written AVX-512 build of before the SIMD source ("single-avx512-intrinsics"): still
-/// the default on AVX-512 CPUs, where it is faster on large scenes (docs/performance.md); false
-/// where this CPU or compiler has no AVX-512.
+/// The hand-written AVX-512 build of before the SIMD source ("single-avx512-intrinsics"), kept
+/// to measure against; false where this CPU or compiler has no AVX-512.
 bool avx512_intrinsics_kernels(FloatKernels* out);
 
 }  // namespace shelter

@@ -1,8 +1,6 @@
 /// The hand-written AVX-512 build of the single-precision pair loop, from before the one SIMD
-/// source (pair_loop_simd.cpp): still the default on AVX-512 CPUs, since the Highway copy matches
-/// it at 41k fluid particles but is 1.5x slower at 163k on AMD Zen 4 (docs/performance.md), and
-/// the old path that source is measured against ("single-avx512-intrinsics",
-/// RunOptions::float_build). 16 candidates scanned and compacted per
+/// source (pair_loop_simd.cpp): kept only as the old path to measure that source against
+/// ("single-avx512-intrinsics", RunOptions::float_build); never the default. 16 candidates scanned and compacted per
 /// instruction (a masked compare and a register compress), 16 hits evaluated at a time with
 /// gathers. Compiled with AVX-512 flags whatever the build's -march; offered only when the CPU has
 /// AVX-512 F/BW/DQ/VL. Uses no inline code from outside this file (see pair_kernel.h).

@@ -4,7 +4,9 @@
 // hand-written AVX-512 one of before them): particle-steps/s, particle-neighbour interactions/s
 // and bytes per particle. All run back to back in the same process, and the ratios of each size
 // and thread count are printed at the end: measured in one run, since the machine is shared and
-// noisy.
+// noisy. A build run later in the same process can come out faster on the large size (1.5x seen
+// on 2026-12-22, docs/performance.md): to compare two builds closely, run them in separate
+// processes that alternate (--benchmark_filter='size:200/threads:2/build:N/').
 #include <benchmark/benchmark.h>
 
 #include <algorithm>

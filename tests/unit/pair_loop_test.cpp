@@ -353,8 +353,7 @@ TEST(FloatBuilds, TheWidestCopyThisCpuRunsIsChosenAndEveryOneIsNamed) {
   };
   EXPECT_EQ(has("single-avx2"), avx2);
   EXPECT_EQ(has("single-avx512"), avx512);
-  const char* widest =
-      avx512 ? "single-avx512-intrinsics" : avx2 ? "single-avx2" : "single-portable";
+  const char* widest = avx512 ? "single-avx512" : avx2 ? "single-avx2" : "single-portable";
   EXPECT_EQ(has("single-avx512-intrinsics"), avx512);
   EXPECT_STREQ(all.front().name, widest);
 #endif
