@@ -112,8 +112,8 @@ std::vector<FloatBuild> float_builds() {
   FloatKernels simd[8];
   const int n = simd_kernels(simd, 8);
   std::vector<FloatBuild> out(simd, simd + n);
-  // The hand-written AVX-512 build of before, as fast as Highway's AVX-512 copy when the two
-  // alternate (docs/performance.md, issue 27): kept to measure against, never the default.
+  // The hand-written AVX-512 build of before: as fast as Highway's AVX-512 copy and giving the
+  // same bits, so never the default; listed so that a run can time one against the other.
   FloatKernels old;
   if (avx512_intrinsics_kernels(&old)) out.push_back(old);
   out.push_back(portable_kernels());
@@ -138,7 +138,8 @@ std::optional<FloatBuild> float_build_named(std::string_view name) {
 
 std::string float_build_names() {
   std::string out;
-  for (const FloatBuild& b : float_builds()) out += (out.empty() ? "" : ", ") + std::string(b.name + 7);
+  for (const FloatBuild& b : float_builds())
+    out += (out.empty() ? "" : ", ") + std::string(b.name + 7);
   return out;
 }
 

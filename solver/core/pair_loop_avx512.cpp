@@ -1,9 +1,9 @@
 /// The hand-written AVX-512 build of the single-precision pair loop, from before the one SIMD
 /// source (pair_loop_simd.cpp): kept only as the old path to measure that source against
-/// ("single-avx512-intrinsics", RunOptions::float_build); never the default. 16 candidates scanned and compacted per
-/// instruction (a masked compare and a register compress), 16 hits evaluated at a time with
-/// gathers. Compiled with AVX-512 flags whatever the build's -march; offered only when the CPU has
-/// AVX-512 F/BW/DQ/VL. Uses no inline code from outside this file (see pair_kernel.h).
+/// ("single-avx512-intrinsics", RunOptions::float_build); never the default. 16 candidates scanned
+/// and compacted per instruction (a masked compare and a register compress), 16 hits evaluated at a
+/// time with gathers. Compiled with AVX-512 flags whatever the build's -march; offered only when
+/// the CPU has AVX-512 F/BW/DQ/VL. Uses no inline code from outside this file (see pair_kernel.h).
 #include "core/pair_kernel.h"
 
 #if defined(__x86_64__) && defined(__AVX512F__) && defined(__AVX512BW__) && \

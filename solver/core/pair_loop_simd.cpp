@@ -100,7 +100,7 @@ struct LaneSimd {
     constexpr int kBlocks = static_cast<int>(hn::MaxLanes(dv)) / 4;
     static_assert(kBlocks >= 1, "vectors of whole 128-bit blocks");
 #if HWY_TARGET == HWY_AVX3 || HWY_TARGET == HWY_AVX3_DL
-    if constexpr (kBlocks == 4) {
+    if constexpr (kBlocks == 4) {  // the only 512-bit targets
       // AVX-512's own order, with half the loads: t[k] = (neighbour k | neighbour k + 4) and
       // t[k + 4] = (k + 8 | k + 12), whole records of 256 bits. After the transpose inside
       // blocks, s[f] holds field f of 0-3, f + 4 of 0-3, f of 4-7, f + 4 of 4-7 (and s[f + 4]
@@ -121,10 +121,10 @@ struct LaneSimd {
         out[f + 4] =
             hn::Vec<DV>{_mm512_shuffle_f32x4(q[f].raw, q[f + 4].raw, _MM_SHUFFLE(3, 1, 3, 1))};
       }
-      return;
-    }
+    } else  // the other widths: the generic transpose below
 #endif
     {
+      static_assert(kBlocks <= 2, "512-bit vectors take the AVX-512 branch above");
       const hn::FixedTag<T, 4> d4;
       auto block = [&](int neighbour, int half) {
         return hn::LoadU(
@@ -133,17 +133,10 @@ struct LaneSimd {
       hn::Vec<DV> t[8];
       for (int k = 0; k < 4; ++k)
         for (int half = 0; half < 2; ++half) {
-          if constexpr (kBlocks == 1) {
+          if constexpr (kBlocks == 1)
             t[k + 4 * half] = block(k, half);
-          } else if constexpr (kBlocks == 2) {
+          else
             t[k + 4 * half] = hn::Combine(dv, block(4 + k, half), block(k, half));
-          } else {
-            static_assert(kBlocks == 4, "128, 256 or 512-bit vectors");
-            const hn::Half<DV> dh;
-            t[k + 4 * half] =
-                hn::Combine(dv, hn::Combine(dh, block(12 + k, half), block(8 + k, half)),
-                            hn::Combine(dh, block(4 + k, half), block(k, half)));
-          }
         }
       transpose_blocks(dv, t, out);
       transpose_blocks(dv, t + 4, out + 4);

@@ -116,7 +116,8 @@ class RatioReporter : public benchmark::ConsoleReporter {
     ConsoleReporter::ReportRuns(runs);
   }
   /// Prints, for every size and thread count measured in this run, each build's step time and
-  /// its speed-up over double, and the ratios between the float builds that the issues name.
+  /// its speed-up over double, and the ratios between float builds: AVX2 against AVX-512, the
+  /// hand-written AVX-512 against Highway's, the portable against AVX2.
   void print_ratios() const {
     std::printf("\nbuilds of one step, same run (speed-up over double):\n");
     for (const auto& [key, t] : seconds_) {
