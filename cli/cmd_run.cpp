@@ -35,6 +35,7 @@ struct RunArgs {
   std::string db;                 // store whose runs calibrate the estimate
   bool isph_grid_search = false;  // the ISPH passes without neighbour lists (to measure against)
   bool isph_eigen_solve = false;  // the ISPH solve by Eigen's BiCGSTAB in double (the same)
+  bool isph_sweep_solve = false;  // the ISPH solve with the Gauss-Seidel sweep (to measure)
   std::string float_build;        // the build of the float passes ("" = the fastest)
 };
 
@@ -104,6 +105,7 @@ int run(const RunArgs& a) {
   opt.cancel = &g_interrupted;
   opt.isph_pair_lists = !a.isph_grid_search;
   opt.isph_float_operator = !a.isph_eigen_solve;
+  opt.isph_sweep = a.isph_sweep_solve;
   opt.float_build = a.float_build;
   ProgressBar bar(ProgressBar::stderr_is_terminal());
   opt.progress_every_s = ProgressBar::stderr_is_terminal() ? 0.25 : 5.0;
@@ -158,6 +160,10 @@ Runner add_run_command(CLI::App& app) {
       "--isph-eigen-solve", args->isph_eigen_solve,
       "ISPH: the Poisson solve by Eigen's BiCGSTAB in double instead of the "
       "single-precision matrix on the run's threads (the older path; for speed comparisons)");
+  cmd->add_flag("--isph-sweep-solve", args->isph_sweep_solve,
+                "ISPH: the single-precision Poisson solve preconditioned by a symmetric "
+                "Gauss-Seidel sweep instead of the diagonal (half the iterations, not yet faster; "
+                "for speed comparisons)");
   cmd->add_option("--float-build", args->float_build,
                   "Single precision: the build of the float passes (avx512, avx2, neon, portable, "
                   "avx512-intrinsics: the older hand-written one), to compare them; default the "

@@ -47,12 +47,20 @@ void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::V
   assemble_rows(n, threads, row, A, b, scratch);
 }
 
+/// Rows grouped for a Gauss-Seidel sweep on several threads (solve_bicgstab_sgs): the groups of
+/// one colour are swept side by side, the colours one after the other.
+struct SweepGroups {
+  std::vector<int> group;   ///< the group of each row
+  std::vector<int> colour;  ///< the colour of each group; colours are swept in increasing order
+};
+
 /// One pressure Poisson system as the incompressible scheme solves it: A x = b from the guess.
 struct PressureSystem {
   const SparseRowMatrix& A;      ///< the matrix, row-major
   const Eigen::VectorXd& b;      ///< the right-hand side
   const Eigen::VectorXd& guess;  ///< the warm start (the last pressure of each unknown)
   double tolerance;              ///< the relative residual the solve must reach
+  const SweepGroups* groups = nullptr;  ///< the rows' sweep groups (by position along x)
 };
 
 /// Outcome of one solve.

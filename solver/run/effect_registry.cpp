@@ -143,7 +143,7 @@ const std::vector<EffectEntry>& effect_registry() {
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          const RunOptions& o = c.options;
          return std::make_unique<PressureIsph>(c.scene, o.isph_pair_lists, o.isph_float_operator,
-                                               o.on_pressure_system);
+                                               o.on_pressure_system, o.isph_sweep);
        }},
       {"wall_boundary_adami",
        [](const RunContext& c) {

@@ -39,6 +39,10 @@ struct RunOptions {
   /// ISPH: the Poisson solve streams its matrix in single precision on the run's threads
   /// (false: Eigen's BiCGSTAB in double, the path before it, kept to measure against)
   bool isph_float_operator = true;
+  /// ISPH: that single-precision solve preconditioned by a symmetric Gauss-Seidel sweep
+  /// (solve_bicgstab_sgs: half the iterations, no faster yet, docs/performance.md) instead of
+  /// by the diagonal
+  bool isph_sweep = false;
   /// Single precision: the build of the float passes to run, by name ("avx2", "avx512",
   /// "portable", ...: float_build_named in core/float_passes.h); empty = the fastest this CPU runs
   std::string float_build;

@@ -1,5 +1,6 @@
-// The pressure Poisson solve of the incompressible scheme, today's against the one it replaced,
-// on the same systems: the seed's fixed rectangle (`paper_rect_fixed`, ISPH) is run to the bore's
+// The pressure Poisson solve of the incompressible scheme, today's (the diagonal preconditioner in
+// single precision) against the one it replaced (Eigen's in double) and the Gauss-Seidel sweep
+// (solve_bicgstab_sgs), on the same systems: the seed's fixed rectangle (`paper_rect_fixed`, ISPH) is run to the bore's
 // impact, every tenth step's system (or every KEEP_EVERY-th) (matrix, right-hand side, warm start)
 // is kept, and each solver then solves every kept system from its warm start. Reported per solver:
 // iterations and milliseconds per solve (the fastest of three passes over the systems), and the
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/bicgstab_sgs.h"
 #include "core/sparse_rows.h"
 #include "run/simulation.h"
 #include "scene/scene_json.h"
@@ -29,6 +31,7 @@ using namespace shelter;
 struct Kept {
   SparseRowMatrix A;
   Eigen::VectorXd b, guess;
+  SweepGroups groups;
 };
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
@@ -52,8 +55,9 @@ int main(int argc, char** argv) {
   long seen = 0;
   RunOptions opt;
   opt.threads = threads;
+  opt.isph_sweep = true;  // so that each system comes with its sweep's slabs
   opt.on_pressure_system = [&](const PressureSystem& s) {
-    if (seen++ % keep_every == 0) kept.push_back({s.A, s.b, s.guess});
+    if (seen++ % keep_every == 0) kept.push_back({s.A, s.b, s.guess, s.groups ? *s.groups : SweepGroups{}});
   };
   const RunResult r = run_scene(scene, opt);
   std::printf(
@@ -69,35 +73,44 @@ int main(int argc, char** argv) {
   std::printf("largest system: %ld unknowns, %ld nonzeros\n", unknowns, nonzeros);
   Eigen::setNbThreads(threads);
   BicgstabWorkspace w;
-  std::vector<Eigen::VectorXd> answer_eigen(kept.size()), answer_float(kept.size());
-  auto pass = [&](bool use_float, long& iterations) {
+  SgsWorkspace ws;
+  // Solver 0: Eigen, double, diagonal; 1: single precision, diagonal; 2: single, the sweep.
+  const char* names[3] = {"Eigen BiCGSTAB, diagonal, double (oldest)",
+                          "solve_bicgstab_float, diagonal (today)",
+                          "solve_bicgstab_sgs, Gauss-Seidel sweep"};
+  std::vector<Eigen::VectorXd> answer[3];
+  for (auto& a : answer) a.resize(kept.size());
+  auto pass = [&](int solver, long& iterations) {
     iterations = 0;
     const auto t = std::chrono::steady_clock::now();
     for (std::size_t k = 0; k < kept.size(); ++k) {
       Eigen::VectorXd x = kept[k].guess;
       const LinearSolve s =
-          use_float ? solve_bicgstab_float(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, w)
-                    : solve_bicgstab(kept[k].A, kept[k].b, x, 1e-6, 2000);
+          solver == 2   ? solve_bicgstab_sgs(kept[k].A, kept[k].b, x, 1e-6, 2000, threads,
+                                             kept[k].groups, ws)
+          : solver == 1 ? solve_bicgstab_float(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, w)
+                        : solve_bicgstab(kept[k].A, kept[k].b, x, 1e-6, 2000);
+      if (!s.converged) std::printf("solver %d did not converge on system %zu\n", solver, k);
       iterations += s.iterations;
-      (use_float ? answer_float : answer_eigen)[k] = x;
+      answer[solver][k] = x;
     }
     return seconds_since(t);
   };
-  double best[2] = {1e300, 1e300};
-  long iterations[2] = {0, 0};
+  double best[3] = {1e300, 1e300, 1e300};
+  long iterations[3] = {0, 0, 0};
   for (int round = 0; round < 3; ++round)
-    for (int f = 0; f < 2; ++f) best[f] = std::min(best[f], pass(f == 1, iterations[f]));
-  double worst = 0;
-  for (std::size_t k = 0; k < kept.size(); ++k)
-    worst = std::max(worst, (answer_float[k] - answer_eigen[k]).norm() /
-                                std::max(answer_eigen[k].norm(), 1e-300));
+    for (int f = 0; f < 3; ++f) best[f] = std::min(best[f], pass(f, iterations[f]));
+  double worst[3] = {0, 0, 0};
+  for (int f = 1; f < 3; ++f)
+    for (std::size_t k = 0; k < kept.size(); ++k)
+      worst[f] = std::max(worst[f], (answer[f][k] - answer[0][k]).norm() /
+                                        std::max(answer[0][k].norm(), 1e-300));
   const double n = static_cast<double>(kept.size());
-  std::printf("%-44s %10s %12s\n", "solver", "iter/solve", "ms/solve");
-  std::printf("%-44s %10.1f %12.2f\n", "Eigen BiCGSTAB, Jacobi, double (old)", iterations[0] / n,
-              1e3 * best[0] / n);
-  std::printf("%-44s %10.1f %12.2f\n", "solve_bicgstab_float (new)", iterations[1] / n,
-              1e3 * best[1] / n);
-  std::printf("speed-up %.2fx; largest |x_new - x_old| / |x_old| = %.2e\n", best[0] / best[1],
-              worst);
+  std::printf("%-46s %10s %10s %12s %14s\n", "solver", "iter/solve", "ms/solve", "speed-up",
+              "|x - x_eigen|");
+  for (int f = 0; f < 3; ++f)
+    std::printf("%-46s %10.1f %10.2f %11.2fx %14.2e\n", names[f], iterations[f] / n,
+                1e3 * best[f] / n, best[0] / best[f], worst[f]);
+  std::printf("the sweep against the single-precision diagonal solve: %.2fx\n", best[1] / best[2]);
   return 0;
 }

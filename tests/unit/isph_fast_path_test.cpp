@@ -12,6 +12,7 @@
 
 #include "core/pair_list.h"
 #include "core/sparse_rows.h"
+#include "unit/poisson_test_system.h"
 #include "run/simulation.h"
 #include "support/test_support.h"
 
@@ -129,36 +130,6 @@ TEST(PairList, TurnedRoundIsTheOtherSidesSearch) {
   EXPECT_EQ(wall_fluid.pairs(), fluid_wall.pairs());
   expect_list_matches_grid(wall_fluid, wall.pos, fluid, k);
 }
-
-// A nonsymmetric, diagonally dominant system on a 24^3 grid (the 7-point Laplacian with an
-// upwinded convection and a small reaction term), with a known solution.
-struct TestSystem {
-  SparseRowMatrix A;
-  Eigen::VectorXd b, exact;
-  explicit TestSystem(int m) {
-    const int n = m * m * m;
-    exact.resize(n);
-    for (int k = 0; k < n; ++k) exact[k] = std::sin(0.37 * k) + 2.0;
-    auto id = [m](int x, int y, int z) { return x + m * (y + m * z); };
-    Eigen::VectorXd unused;
-    assemble_rows(
-        n, 2,
-        [&](int k, RowEntries& e, double& rhs) {
-          const int x = k % m, y = (k / m) % m, z = k / (m * m);
-          e.add(k, 6.3);
-          const int nb[6][3] = {{x - 1, y, z}, {x + 1, y, z}, {x, y - 1, z},
-                                {x, y + 1, z}, {x, y, z - 1}, {x, y, z + 1}};
-          for (int q = 0; q < 6; ++q) {
-            const auto [a, c, d] = std::tuple(nb[q][0], nb[q][1], nb[q][2]);
-            if (a < 0 || c < 0 || d < 0 || a >= m || c >= m || d >= m) continue;
-            e.add(id(a, c, d), q == 0 ? -1.25 : q == 1 ? -0.75 : -1.0);
-          }
-          rhs = 0;
-        },
-        A, unused);
-    b = A * exact;
-  }
-};
 
 TEST(BicgstabFloat, SolvesWhatEigensBicgstabSolvesInTheSameIterations) {
   const TestSystem sys(24);

@@ -48,7 +48,7 @@ std::vector<StageAccess> PressureIsph::access() const {
 }
 
 PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator,
-                           std::function<void(const PressureSystem&)> on_system)
+                           std::function<void(const PressureSystem&)> on_system, bool sweep)
     : cfl_(s.resolution.cfl),
       dp_(s.resolution.dp),
       no_slip_(s.domain.no_slip),
@@ -56,6 +56,7 @@ PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator,
       moving_(s.shelter.has_value() && s.shelter->support != Support::Fixed),
       use_lists_(pair_lists),
       float_operator_(float_operator),
+      sweep_(sweep),
       on_system_(std::move(on_system)) {}
 
 FluidPairLists PressureIsph::pair_lists() const {
@@ -136,12 +137,30 @@ void PressureIsph::force(SimState& st) {
     const auto [kind, i] = rows_[k];
     x_[k] = kind == kFluidRow ? f.p[i] : kind == kWallRow ? st.wall.p[i] : st.body.p[i];
   }
+  // The sweep's slabs: each unknown by its particle's x, the body's unknowns swept last.
+  if (float_operator_ && sweep_) {
+    slab_x_.resize(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      if (k >= particle_rows_) {
+        slab_x_[k] = 0;
+        continue;
+      }
+      const auto [kind, i] = rows_[k];
+      slab_x_[k] = (kind == kFluidRow ? f.pos[i] : kind == kWallRow ? st.wall.pos[i] : st.body.pos[i]).x();
+    }
+    slab_groups(slab_x_, kSweepSlabs, st.kernel.support(), n - particle_rows_, sweep_groups_);
+  }
   assemble_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - assembly_start).count();
   // The observer (a benchmark keeping systems) is timed in neither the assembly nor the solve.
-  if (on_system_) on_system_(PressureSystem{A_, b_, x_, kTolerance});
+  if (on_system_)
+    on_system_(PressureSystem{A_, b_, x_, kTolerance, float_operator_ && sweep_ ? &sweep_groups_ : nullptr});
   const auto solve_start = std::chrono::steady_clock::now();
-  last_ = float_operator_ ? solve_bicgstab_float(A_, b_, x_, kTolerance, kMaxIterations, st.threads, workspace_)
-                          : solve_bicgstab(A_, b_, x_, kTolerance, kMaxIterations);
+  if (!float_operator_)
+    last_ = solve_bicgstab(A_, b_, x_, kTolerance, kMaxIterations);
+  else if (sweep_)
+    last_ = solve_bicgstab_sgs(A_, b_, x_, kTolerance, kMaxIterations, st.threads, sweep_groups_, sgs_workspace_);
+  else
+    last_ = solve_bicgstab_float(A_, b_, x_, kTolerance, kMaxIterations, st.threads, workspace_);
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   nonzeros_max_ = std::max<long>(nonzeros_max_, static_cast<long>(A_.nonZeros()));
   ++solves_;

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/bicgstab_sgs.h"
 #include "core/pair_list.h"
 #include "core/sparse_rows.h"
 #include "effects/effect.h"
@@ -26,9 +27,11 @@ class PressureIsph : public Effect {
   /// Reads CFL, viscosity flags and the wall condition from the scene; with `pair_lists` the
   /// passes of a step read neighbour lists found once (else each searches the grids); with
   /// `float_operator` the solve streams the matrix in single precision on the run's threads
-  /// (solve_bicgstab_float; else Eigen's BiCGSTAB in double).
+  /// (else Eigen's BiCGSTAB in double), preconditioned by a symmetric Gauss-Seidel sweep over
+  /// slabs along x with `sweep` (solve_bicgstab_sgs), else by the diagonal (solve_bicgstab_float).
   explicit PressureIsph(const Scene& scene, bool pair_lists = true, bool float_operator = true,
-                        std::function<void(const PressureSystem&)> on_system = {});
+                        std::function<void(const PressureSystem&)> on_system = {},
+                        bool sweep = false);
   std::string name() const override { return "pressure_isph"; }
   std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
@@ -47,6 +50,9 @@ class PressureIsph : public Effect {
   static constexpr double kTolerance = 1e-6;
   /// Iterations after which a solve that has not converged ends the run unstable.
   static constexpr int kMaxIterations = 2000;
+  /// Slabs along x the sweep's rows are grouped in (fewer where the fluid spans less than this
+  /// many kernel supports); a fixed count, so that a run does not depend on its threads.
+  static constexpr int kSweepSlabs = 16;
 
  private:
   void force(SimState& st);
@@ -59,8 +65,10 @@ class PressureIsph : public Effect {
   void build_pair_lists(SimState& st);
 
   double cfl_, dp_;
-  bool no_slip_, body_, moving_, use_lists_, float_operator_;
+  bool no_slip_, body_, moving_, use_lists_, float_operator_, sweep_;
   BicgstabWorkspace workspace_;
+  SweepGroups sweep_groups_;  // the slabs of this step's unknowns
+  SgsWorkspace sgs_workspace_;
   std::function<void(const PressureSystem&)> on_system_;  // RunOptions::on_pressure_system  // the single-precision solve's vectors, kept between steps
   // This step's neighbours: of each fluid particle among fluid, walls and hull, and of each
   // wall and hull particle among the fluid (their Poisson rows).
@@ -72,6 +80,7 @@ class PressureIsph : public Effect {
   IsphBodyRows body_rows_;
   PairTerms terms_;
   std::vector<double> div_r_;
+  std::vector<double> slab_x_;  // x of each unknown, for the sweep's slabs
   std::vector<unsigned char> free_surface_;
   std::vector<Eigen::Vector3d> surface_normal_;  // sum_b V_b grad_a W_ab (points inwards)
   std::vector<double> p_surface_;                // the given pressure of free-surface particles
