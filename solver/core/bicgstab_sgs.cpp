@@ -136,8 +136,8 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
     w.row_begin[m + 1] = w.row_begin[m] + (outer[i + 1] - outer[i]);
   }
 
-  w.values.resize(static_cast<std::size_t>(A.nonZeros()));
-  w.columns.resize(static_cast<std::size_t>(A.nonZeros()));
+  w.values.resize(static_cast<std::size_t>(A.nonZeros()) + 1);
+  w.columns.resize(static_cast<std::size_t>(A.nonZeros()) + 1);
   for (std::vector<int>* v : {&w.lower_end, &w.coupled_end, &w.upper_end})
     v->resize(static_cast<std::size_t>(n));
   for (std::vector<double>* v : {&w.diag, &w.inv_diag, &w.r, &w.rh, &w.rh0, &w.p, &w.v, &w.s,
@@ -202,7 +202,7 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
       for (long m = lo; m < hi; ++m) {
         const int i = group_rows[m], km = key[m];
         const int b0 = outer[i], len = outer[i + 1] - b0;
-        place.resize(static_cast<std::size_t>(len));
+        if (place.size() < static_cast<std::size_t>(len)) place.resize(static_cast<std::size_t>(len));
         // Counted in registers: an array indexed by the part would chain each entry's count
         // through memory.
         int c0 = 0, c1 = 0, c2 = 0;
@@ -215,21 +215,30 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
           c1 += coupled;
           c2 += above;
           if (mj == m) d += static_cast<double>(static_cast<float>(av[b0 + k]));
-          // part in the top two bits: 0 below, 1 coupled, 2 above, 3 the diagonal
-          const int part = coupled ? 1 : below ? 0 : above ? 2 : 3;
+          // part in the top two bits: 0 below, 1 coupled, 2 above, 3 the diagonal; by
+          // arithmetic, since below and above are a coin toss a branch would mispredict
+          const int part = static_cast<int>(coupled) + 2 * static_cast<int>(above) +
+                           3 * static_cast<int>(mj == m);
           place[static_cast<std::size_t>(k)] = mj | part << 30;
         }
         const int row0 = row_begin[m];
         lower_end[m] = row0 + c0;
         coupled_end[m] = row0 + c0 + c1;
         upper_end[m] = row0 + c0 + c1 + c2;
-        int at0 = row0, at1 = row0 + c0, at2 = row0 + c0 + c1;
+        // Without branches: the slot by arithmetic; the diagonal goes to the slot after the row's
+        // three parts (the row's own last, or the spare entry at the end), which nothing reads.
+        int at0 = row0, at1 = row0 + c0, at2 = row0 + c0 + c1, spare = row0 + c0 + c1 + c2;
         for (int k = 0; k < len; ++k) {
-          const int pk = place[static_cast<std::size_t>(k)], part = static_cast<unsigned>(pk) >> 30;
-          if (part == 3) continue;
-          int& at = part == 0 ? at0 : part == 1 ? at1 : at2;
+          const int pk = place[static_cast<std::size_t>(k)];
+          const unsigned part = static_cast<unsigned>(pk) >> 30;
+          const int at = at0 + static_cast<int>(part == 1) * (at1 - at0) +
+                         static_cast<int>(part == 2) * (at2 - at0) +
+                         static_cast<int>(part == 3) * (spare - at0);
+          at0 += part == 0;
+          at1 += part == 1;
+          at2 += part == 2;
           col[at] = pk & 0x3fffffff;
-          val[at++] = static_cast<float>(av[b0 + k]);
+          val[at] = static_cast<float>(av[b0 + k]);
         }
         diag[m] = d;
         inv_diag[m] = 1.0 / (d != 0 ? d : 1.0);
