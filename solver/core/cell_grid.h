@@ -56,6 +56,13 @@ class CellGrid {
   void for_each_near(const Eigen::Vector3d& p, double radius,
                      const std::vector<Eigen::Vector3d>& pos, F&& f) const;
 
+  /// The same visit restricted to the particles j >= first, on a grid without periodic axes:
+  /// the cells whose particles all come before `first` are not scanned.
+  template <class F>
+  void for_each_near_from(const Eigen::Vector3d& p, double radius,
+                          const std::vector<Eigen::Vector3d>& pos, std::uint32_t first,
+                          F&& f) const;
+
  private:
   GridGeometry geom_;
   std::vector<std::uint32_t> start_;
@@ -129,6 +136,26 @@ void CellGrid::for_each_near(const Eigen::Vector3d& p, double radius,
       }
     }
   }
+}
+
+template <class F>
+void CellGrid::for_each_near_from(const Eigen::Vector3d& p, double radius,
+                                  const std::vector<Eigen::Vector3d>& pos, std::uint32_t first,
+                                  F&& f) const {
+  const GridGeometry& g = geom_;
+  if (start_.empty()) return;
+  const double r2max = radius * radius;
+  const int cx = g.coord(p.x(), 0), cy = g.coord(p.y(), 1), cz = g.coord(p.z(), 2);
+  const int k = g.reach;
+  const int x0 = cx - k > 0 ? cx - k : 0;
+  const int x1 = cx + k < g.n[0] ? cx + k : g.n[0] - 1;
+  for (int z = cz - k > 0 ? cz - k : 0; z <= cz + k && z < g.n[2]; ++z)
+    for (int y = cy - k > 0 ? cy - k : 0; y <= cy + k && y < g.n[1]; ++y) {
+      const std::uint32_t e = start_[g.index(x1, y, z) + 1];
+      if (e <= first) continue;
+      const std::uint32_t b = start_[g.index(x0, y, z)];
+      scan_range(b > first ? b : first, e, p.x(), p.y(), p.z(), r2max, pos, f);
+    }
 }
 
 }  // namespace shelter

@@ -65,6 +65,94 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
   }
 }
 
+bool PairList::build_own(const CellGrid& grid, const std::vector<Eigen::Vector3d>& pos,
+                         const KernelWendland& kernel, int threads) {
+  const GridGeometry& g = grid.geometry();
+  if (g.periodic[0] || g.periodic[1] || g.periodic[2]) return false;
+  periodic_ = false;
+  period_ = Eigen::Vector3d::Zero();
+  points_ = pos.size();
+  const long n = static_cast<long>(pos.size());
+  const double radius = kernel.support();
+  const int T = threads > 0 ? threads : 1;
+  if (blocks_.size() < static_cast<std::size_t>(T)) blocks_.resize(static_cast<std::size_t>(T));
+  blocks_used_ = static_cast<std::size_t>(T);
+#pragma omp parallel num_threads(T)
+  {
+    const auto [t, lo, hi] = thread_share(n);
+    Block& B = blocks_[static_cast<std::size_t>(t)];
+    B.first = static_cast<std::size_t>(lo);
+    B.image.clear();
+    // Each pair once, from its lower index (the point itself included, as a search finds it).
+    B.half_start.assign(static_cast<std::size_t>(hi - lo) + 1, 0);
+    B.half_index.clear();
+    B.half_r2.clear();
+    for (long i = lo; i < hi; ++i) {
+      grid.for_each_near_from(pos[static_cast<std::size_t>(i)], radius, pos,
+                              static_cast<std::uint32_t>(i),
+                              [&](std::uint32_t j, const Eigen::Vector3d&, double d2) {
+                                B.half_index.push_back(j);
+                                B.half_r2.push_back(d2);
+                              });
+      B.half_start[static_cast<std::size_t>(i - lo) + 1] = B.half_index.size();
+    }
+    const std::size_t m = B.half_r2.size();
+    B.half_fr.resize(m);
+    const double* r2 = B.half_r2.data();
+    double* fr = B.half_fr.data();
+    for (std::size_t k = 0; k < m; ++k) fr[k] = kernel.gradient_over_r(std::sqrt(r2[k]));
+#pragma omp barrier
+    // The other side: the pairs (j, i) with j < i whose i is this thread's, from this block and
+    // the ones before it, in increasing j, so each row's lower part comes out sorted.
+    auto each_lower = [&](auto&& visit) {
+      for (int s = 0; s <= t; ++s) {
+        const Block& S = blocks_[static_cast<std::size_t>(s)];
+        const std::size_t rows = S.half_start.size() - 1;
+        for (std::size_t r = 0; r < rows; ++r) {
+          std::size_t a = S.half_start[r];
+          const std::size_t e = S.half_start[r + 1];
+          if (a == e || S.half_index[e - 1] < static_cast<std::uint32_t>(lo)) continue;
+          const std::uint32_t j = static_cast<std::uint32_t>(S.first + r);
+          while (a < e && (S.half_index[a] <= j || S.half_index[a] < static_cast<std::uint32_t>(lo)))
+            ++a;
+          for (; a < e && S.half_index[a] < static_cast<std::uint32_t>(hi); ++a) visit(S, a, j);
+        }
+      }
+    };
+    B.lower.assign(static_cast<std::size_t>(hi - lo), 0);
+    each_lower([&](const Block& S, std::size_t a, std::uint32_t) {
+      ++B.lower[S.half_index[a] - static_cast<std::size_t>(lo)];
+    });
+    B.start.assign(static_cast<std::size_t>(hi - lo) + 1, 0);
+    for (long i = 0; i < hi - lo; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      B.start[k + 1] = B.start[k] + B.lower[k] + (B.half_start[k + 1] - B.half_start[k]);
+    }
+    const std::size_t total = B.start.back();
+    B.index.resize(total);
+    B.r2.resize(total);
+    B.fr.resize(total);
+    // lower[k] becomes the next free slot of row k's lower part.
+    for (std::size_t k = 0; k < B.lower.size(); ++k) B.lower[k] = B.start[k];
+    each_lower([&](const Block& S, std::size_t a, std::uint32_t j) {
+      const std::size_t at = B.lower[S.half_index[a] - static_cast<std::size_t>(lo)]++;
+      B.index[at] = j;
+      B.r2[at] = S.half_r2[a];
+      B.fr[at] = S.half_fr[a];
+    });
+    for (std::size_t k = 0; k + 1 < B.start.size(); ++k) {
+      const std::size_t from = B.half_start[k], count = B.half_start[k + 1] - from;
+      std::copy_n(B.half_index.begin() + static_cast<long>(from), count,
+                  B.index.begin() + static_cast<long>(B.lower[k]));
+      std::copy_n(B.half_r2.begin() + static_cast<long>(from), count,
+                  B.r2.begin() + static_cast<long>(B.lower[k]));
+      std::copy_n(B.half_fr.begin() + static_cast<long>(from), count,
+                  B.fr.begin() + static_cast<long>(B.lower[k]));
+    }
+  }
+  return true;
+}
+
 bool PairList::build_transposed(const PairList& list, std::size_t points) {
   if (list.periodic_) return false;
   periodic_ = false;
@@ -108,8 +196,12 @@ std::size_t PairList::pairs() const {
 std::size_t PairList::bytes() const {
   std::size_t total = fill_.capacity() * sizeof(std::size_t);
   for (const Block& b : blocks_)
-    total += b.start.capacity() * sizeof(std::size_t) + b.index.capacity() * sizeof(std::uint32_t) +
-             (b.r2.capacity() + b.fr.capacity()) * sizeof(double) + b.image.capacity();
+    total += (b.start.capacity() + b.half_start.capacity() + b.lower.capacity()) *
+                 sizeof(std::size_t) +
+             (b.index.capacity() + b.half_index.capacity()) * sizeof(std::uint32_t) +
+             (b.r2.capacity() + b.fr.capacity() + b.half_r2.capacity() + b.half_fr.capacity()) *
+                 sizeof(double) +
+             b.image.capacity();
   return total;
 }
 

@@ -26,6 +26,14 @@ class PairList {
   void build(const std::vector<Eigen::Vector3d>& points, const CellGrid& grid,
              const std::vector<Eigen::Vector3d>& pos, const KernelWendland& kernel, int threads);
 
+  /// Finds the neighbours of each particle of `grid` (positions `pos`, sorted by cell) among
+  /// the same particles: the list build(pos, grid, pos, ...) gives, bit for bit, with each pair
+  /// searched once (from its lower index; the other side by turning the pair round, as
+  /// build_transposed does), on `threads` threads. Returns false (and builds nothing) on a grid
+  /// with a periodic axis.
+  bool build_own(const CellGrid& grid, const std::vector<Eigen::Vector3d>& pos,
+                 const KernelWendland& kernel, int threads);
+
   /// Makes this the list of the other side of `list`'s pairs: for each of `points` particles j
   /// of the set `list` searched, the points i whose neighbour j is, in increasing i. When
   /// `list` was built from a grid without periodic axes over points sorted by cell, that is
@@ -63,6 +71,12 @@ class PairList {
     // Periodic grids only: the image of each pair, (sx + 1) + 3 (sy + 1) for shifts sx, sy
     // in {-1, 0, 1} periods (z is never periodic); empty otherwise.
     std::vector<std::uint8_t> image;
+    // build_own only: each point's neighbours j >= i (rows at half_start), and the count of its
+    // neighbours j < i.
+    std::vector<std::size_t> half_start;
+    std::vector<std::uint32_t> half_index;
+    std::vector<double> half_r2, half_fr;
+    std::vector<std::size_t> lower;
   };
   /// The block that holds point i.
   const Block& block_of(std::size_t i) const {

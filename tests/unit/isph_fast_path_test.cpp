@@ -90,6 +90,28 @@ TEST(PairList, GivesWhatTheGridSearchGivesOnAnyThreadCount) {
   }
 }
 
+// A set's own pairs searched once, from the lower index, and turned round for the other side:
+// what the search from every point gives, to the bit, on one to three threads (whose blocks
+// share pairs across their edges), with cells of one support and of half a support.
+TEST(PairList, OwnPairsSearchedOnceAreWhatTheSearchFromEachSideGives) {
+  const KernelWendland k(0.05);
+  for (int reach : {1, 2}) {
+    const GridGeometry g = GridGeometry::covering({0, 0, 0}, {1, 1, 0.5}, k.support(),
+                                                  {false, false, false}, reach);
+    const Cloud fluid(g, random_points(6000, 7, 0.0, 0.5));
+    for (int threads : {1, 2, 3}) {
+      PairList list;
+      ASSERT_TRUE(list.build_own(fluid.grid, fluid.pos, k, threads));
+      expect_list_matches_grid(list, fluid.pos, fluid, k);
+    }
+  }
+  const GridGeometry periodic =
+      GridGeometry::covering({0, 0, 0}, {0.6, 0.5, 0.3}, k.support(), {true, false, false});
+  const Cloud wrapped(periodic, random_points(500, 5, 0.0, 0.3));
+  PairList list;
+  EXPECT_FALSE(list.build_own(wrapped.grid, wrapped.pos, k, 2));
+}
+
 // A periodic axis: the neighbours across it come with the image's r.
 TEST(PairList, GivesThePeriodicImageAsTheGridDoes) {
   const KernelWendland k(0.04);
