@@ -58,6 +58,10 @@ double default_seconds_per_work(const std::string& cls) {
   return cls.rfind("isph/", 0) == 0 ? precision * kDefaultIsphFactor : precision;
 }
 
+double default_bytes_per_particle(const std::string& cls) {
+  return cls.rfind("isph/", 0) == 0 ? kDefaultIsphBytesPerParticle : kDefaultBytesPerParticle;
+}
+
 std::string cost_class(const Scene& scene) {
   return scene.fluid.scheme + "/" + scene.resolution.precision + "/" + support_name(scene);
 }
@@ -112,7 +116,7 @@ CostPrediction CostModel::predict(const Scene& scene, int threads) const {
   p.size = estimate_cost(scene);
   const std::string cls = cost_class(scene);
   p.seconds = seconds(cls, threads, cost_work(scene, p.size), &p.basis);
-  double bytes = kDefaultBytesPerParticle;
+  double bytes = default_bytes_per_particle(cls);
   if (const auto it = one_thread_.find(cls);
       it != one_thread_.end() && it->second.bytes_per_particle > 0)
     bytes = it->second.bytes_per_particle;

@@ -31,7 +31,7 @@ struct CostSample {
 struct CostPrediction {
   CostEstimate size;     ///< particles, dt, steps, particle-steps
   double seconds = 0;    ///< predicted wall time (s)
-  double memory_mb = 0;  ///< predicted particle arrays (MB)
+  double memory_mb = 0;  ///< predicted memory: particles, grids and the effects' storage (MB)
   std::string basis;     ///< "fitted to 12 stored wcsph/single/fixed runs on 1 thread", ...
 };
 
@@ -70,17 +70,24 @@ constexpr double kDefaultSecondsPerWork = 2.6e-7;
 constexpr double kDefaultMooredSecondsPerWork = 6.3e-7;
 /// Double precision against single on the same runs (2.4x fixed, 1.9x dam break).
 constexpr double kDefaultDoubleFactor = 2.1;
-/// Built-in cost of an isph particle-step over a wcsph double one on the development machine
-/// (measured: 9.8 s for the fixed rectangle quick preset's 283 steps against the 2 s the wcsph
-/// double rate gives; 36 s against 3 s for the dam break at dp 2.5 mm, whose Poisson solve takes
-/// more iterations; 5 splits them): rough, as the iterations grow with resolution; stored runs
-/// replace it.
-constexpr double kDefaultIsphFactor = 5.0;
+/// Built-in cost of an isph particle-step over a wcsph double one on the development machine,
+/// after issue 27's neighbour lists and single-precision solve: `paper_rect_fixed` (dp 0.02 m,
+/// 561 steps) in 61.7 s on 2 threads gives 3.0, its quick preset (281 steps, fewer Poisson
+/// iterations a solve) in 4.46 s gives 2.0 (2-core AMD EPYC, Zen 4, 2026-12-23). The seed
+/// resolution's figure is taken, so that the long runs a study plans are not underestimated;
+/// stored runs replace it. (It was 5 before those two changes.)
+constexpr double kDefaultIsphFactor = 3.0;
 
 /// The built-in rate of a cost class (seconds per unit of work on one thread).
 double default_seconds_per_work(const std::string& cost_class);
 /// Bytes per particle when nothing is stored (the solver's single-precision figure).
 constexpr double kDefaultBytesPerParticle = 150;
+/// The same for isph, whose neighbour lists and Poisson system dwarf the particles: 297 MB for
+/// `paper_rect_fixed` (dp 0.02 m, the run's largest lists and system), 2,500 bytes for each of
+/// the 118,759 particles the estimate counts (its quick preset: 1,560).
+constexpr double kDefaultIsphBytesPerParticle = 2500;
+/// The built-in bytes per particle of a cost class.
+double default_bytes_per_particle(const std::string& cost_class);
 /// Parallel efficiency assumed from 1 to N threads when no run on N threads is stored:
 /// time(N) = time(1) / N^kThreadExponent (docs/performance.md: 2 threads 1.8x on small trials).
 constexpr double kThreadExponent = 0.85;

@@ -33,6 +33,17 @@ struct SgsWorkspace {
   std::vector<double> r, rh, rh0, p, v, s, t, y, back, fwd, bh, xp, bp;
   std::vector<double> part;       ///< partial sums of each block of rows
   std::vector<long> first_block;  ///< each thread's first block
+  /// Bytes held.
+  std::size_t bytes() const {
+    std::size_t total = values.capacity() * sizeof(float);
+    for (const auto* v : {&columns, &lower_end, &coupled_end, &upper_end, &group_start, &group_rows,
+                          &colour_start, &sweep_of, &key, &row_begin})
+      total += v->capacity() * sizeof(int);
+    for (const auto* v : {&diag, &inv_diag, &r, &rh, &rh0, &p, &v, &s, &t, &y, &back, &fwd, &bh,
+                          &xp, &bp, &part})
+      total += v->capacity() * sizeof(double);
+    return total;
+  }
 };
 
 /// Solves A x = b from the guess in x to |b - A_f x| / |b| <= tolerance, A_f being A with its

@@ -82,7 +82,24 @@ struct BicgstabWorkspace {
   std::vector<double> inv_diag, r, r0, p, v, y, s, z, t;
   std::vector<double> part;                                 ///< partial sums of each block
   std::vector<long> first_block;                            ///< each thread's first block
+  /// Bytes held.
+  std::size_t bytes() const {
+    std::size_t total = values.capacity() * sizeof(float) + part.capacity() * sizeof(double);
+    for (const auto* v : {&inv_diag, &r, &r0, &p, &v, &y, &s, &z, &t})
+      total += v->capacity() * sizeof(double);
+    return total;
+  }
 };
+
+/// Bytes held by a matrix (its coefficients, columns and row starts) and by assembly rows.
+inline std::size_t sparse_bytes(const SparseRowMatrix& A, const RowScratch& scratch) {
+  std::size_t total = static_cast<std::size_t>(A.data().allocatedSize()) * (sizeof(double) + sizeof(int)) +
+                      static_cast<std::size_t>(A.outerSize() + 1) * sizeof(int) +
+                      scratch.length.capacity() * sizeof(int);
+  for (const auto& c : scratch.cols) total += c.capacity() * sizeof(int);
+  for (const auto& v : scratch.values) total += v.capacity() * sizeof(double);
+  return total;
+}
 
 /// The same BiCGSTAB (van der Vorst 1992, Algorithm "Bi-CGSTAB", with the diagonal as right
 /// preconditioner and Eigen's restart when r0 . r vanishes) on A's coefficients rounded to

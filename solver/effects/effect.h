@@ -56,6 +56,9 @@ class Effect {
   virtual void finish(SimState&) {}
   /// Adds this effect's summary metrics, computed from the sampled series.
   virtual void add_metrics(const SimState&, std::map<std::string, double>&) const {}
+  /// The most memory this effect's own storage held over the run (its lists, matrices and
+  /// buffers; the particles' fields are counted apart), in bytes.
+  virtual std::size_t bytes_held() const { return 0; }
   /// For effects evaluated inside the fluid pair loop: adds their coefficients.
   virtual void add_pair_terms(PairTerms&) const {}
   /// The effects whose loop can evaluate this one (empty when it runs on its own); it is built

@@ -86,6 +86,12 @@ void Pipeline::add_metrics(const SimState& st, std::map<std::string, double>& me
   for (const auto& e : effects_) e->add_metrics(st, metrics);
 }
 
+std::size_t Pipeline::bytes_held() const {
+  std::size_t total = 0;
+  for (const auto& e : effects_) total += e->bytes_held();
+  return total;
+}
+
 std::vector<std::string> Pipeline::names() const {
   std::vector<std::string> out;
   for (const auto& e : effects_) out.push_back(e->name());

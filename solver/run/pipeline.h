@@ -27,6 +27,8 @@ class Pipeline {
   void finish(SimState& st);
   /// Collects every effect's metrics.
   void add_metrics(const SimState& st, std::map<std::string, double>& metrics) const;
+  /// The memory the effects' own storage held (Effect::bytes_held), in bytes.
+  std::size_t bytes_held() const;
   /// Names of the effects built, in registry order.
   std::vector<std::string> names() const;
   /// Names of the effects that run in `stage` (kStageInit: every effect's init), in run order.

@@ -10,6 +10,7 @@
 #include "cost/cost_model.h"
 #include "reports/martin_moyce_reference.h"
 #include "search/grid_convergence.h"
+#include "support/test_support.h"
 
 namespace {
 
@@ -137,6 +138,22 @@ TEST(CostModel, FitsTheMedianRatePerClassAndThreadCount) {
               1e-9);
   EXPECT_NE(basis.find("built-in"), std::string::npos) << basis;
   EXPECT_EQ(m.samples(), 5u);
+}
+
+// With nothing stored, an isph scene's memory is planned with its lists and Poisson system
+// (2,500 bytes a particle), a wcsph one's with its particles (150): the same scene, the same
+// particles, 16.7 times the memory.
+TEST(CostModel, TheBuiltInMemoryOfAnIsphSceneHoldsItsListsAndSystem) {
+  const shelter::CostModel none(std::vector<shelter::CostSample>{});
+  const shelter::Scene isph = shelter::test::load_scene("paper_rect_fixed_quick");
+  const shelter::Scene wcsph =
+      shelter::test::load_scene("paper_rect_fixed_quick", {"/fluid/scheme=\"wcsph\""});
+  const shelter::CostPrediction pi = none.predict(isph, 2), pw = none.predict(wcsph, 2);
+  ASSERT_EQ(isph.fluid.scheme, "isph");
+  ASSERT_GT(pi.size.particles, 10000);
+  EXPECT_NEAR(pi.memory_mb, 2500 * pi.size.particles / 1e6, 1e-9);
+  EXPECT_NEAR(pw.memory_mb, 150 * pw.size.particles / 1e6, 1e-9);
+  EXPECT_NEAR(pi.memory_mb / pw.memory_mb, 2500.0 / 150.0, 1e-9);
 }
 
 TEST(CostModel, LeaveOneOutCheckSaysHowFarItWasOff) {

@@ -256,5 +256,28 @@ TEST(IsphFastPath, ListsChangeNoBitAndTheFloatSolveStaysWithinTheTolerance) {
   EXPECT_LT(std::sqrt(dp2 / p2), 1e-4);
 }
 
+// The memory a run reports holds what the incompressible scheme keeps besides the particles:
+// its neighbour lists and its Poisson system (a designer plans the finer runs by it).
+TEST(IsphMemory, TheReportedBytesHoldTheListsAndThePoissonSystem) {
+  const Scene isph = test::load_scene("floating_box", {"/fluid/scheme=\"isph\"", "/time/end=0.02"});
+  const Scene wcsph = test::load_scene("floating_box", {"/fluid/scheme=\"wcsph\"", "/time/end=0.02"});
+  RunOptions opt;
+  opt.threads = 2;
+  const RunResult ri = run_scene(isph, opt);
+  const RunResult rw = run_scene(wcsph, opt);
+  ASSERT_EQ(ri.status, RunStatus::Ok) << ri.reason;
+  ASSERT_EQ(rw.status, RunStatus::Ok) << rw.reason;
+  const double n = static_cast<double>(ri.particles.fluid + ri.particles.wall);
+  const double lists = ri.numerics.at("isph_pair_list_bytes_max");
+  const double nonzeros = ri.numerics.at("ppe_nonzeros_max");
+  ASSERT_GT(lists, 0);
+  ASSERT_GT(nonzeros, 0);
+  // The lists, the matrix in double (value and column) and its float copy, at the least.
+  EXPECT_GE(ri.bytes_per_particle * n, lists + 16 * nonzeros);
+  // And the difference from the weakly compressible run is that storage, not the particles.
+  EXPECT_GE((ri.bytes_per_particle - rw.bytes_per_particle) * n, lists + 16 * nonzeros);
+  EXPECT_LT(rw.bytes_per_particle * n, lists);
+}
+
 }  // namespace
 }  // namespace shelter

@@ -166,6 +166,7 @@ void PressureIsph::force(SimState& st) {
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   nonzeros_max_ = std::max<long>(nonzeros_max_, static_cast<long>(A_.nonZeros()));
   ++solves_;
+  bytes_max_ = std::max(bytes_max_, held_bytes());
   iterations_sum_ += last_.iterations;
   iterations_max_ = std::max(iterations_max_, last_.iterations);
   residual_max_ = std::max(residual_max_, last_.residual);
@@ -183,6 +184,20 @@ void PressureIsph::force(SimState& st) {
   }
   scatter(st);
   pressure_acceleration(st);
+}
+
+std::size_t PressureIsph::held_bytes() const {
+  auto held = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t total = sparse_bytes(A_, row_scratch_) + workspace_.bytes() + sgs_workspace_.bytes() +
+                      sizeof(double) * static_cast<std::size_t>(b_.size() + x_.size());
+  if (lists_built_) {
+    total += fluid_fluid_.bytes() + fluid_wall_.bytes() + wall_fluid_.bytes();
+    if (body_) total += fluid_body_.bytes() + body_fluid_.bytes();
+  }
+  total += held(div_r_) + held(slab_x_) + held(free_surface_) + held(surface_normal_) +
+           held(p_surface_) + held(visc_) + held(vstar_) + held(row_fluid_) + held(row_wall_) +
+           held(row_body_) + held(rows_) + held(sweep_groups_.group);
+  return total;
 }
 
 void PressureIsph::surface_pressure(SimState& st) {

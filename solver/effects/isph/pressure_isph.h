@@ -39,6 +39,9 @@ class PressureIsph : public Effect {
   void connect(const std::vector<Effect*>& all) override;
   void run(Stage stage, SimState& st) override;
   void finish(SimState& st) override;
+  /// The neighbour lists, the Poisson system, its assembly's rows and the solvers' buffers at
+  /// their largest.
+  std::size_t bytes_held() const override { return bytes_max_; }
 
   /// Free-surface flags of this step's Force stage (fluid order of that stage).
   const std::vector<unsigned char>& free_surface() const { return free_surface_; }
@@ -63,6 +66,7 @@ class PressureIsph : public Effect {
   void scatter(SimState& st);
   void pressure_acceleration(SimState& st);
   void build_pair_lists(SimState& st);
+  std::size_t held_bytes() const;
 
   double cfl_, dp_;
   bool no_slip_, body_, moving_, use_lists_, float_operator_, sweep_;
@@ -98,6 +102,7 @@ class PressureIsph : public Effect {
   double assemble_s_ = 0, solve_s_ = 0;  // wall time in the assembly and in BiCGSTAB
   double lists_s_ = 0;                    // wall time finding the neighbour lists
   std::size_t list_bytes_max_ = 0;
+  std::size_t bytes_max_ = 0;  // bytes_held(), updated after each solve
 };
 
 }  // namespace shelter
