@@ -5,14 +5,12 @@
 #include <omp.h>
 #endif
 
+#include "core/row_blocks.h"
 #include "core/sparse_rows.h"
 
 namespace shelter {
 
 namespace {
-
-/// Rows per block of a dot product: the blocks' partial sums are added in block order.
-constexpr long kBlock = 2048;
 
 /// The matrix with single-precision coefficients, borrowing A's row starts and columns.
 struct FloatRows {
@@ -61,29 +59,17 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
   for (std::vector<double>* v : {&w.inv_diag, &w.r, &w.r0, &w.p, &w.v, &w.y, &w.s, &w.z, &w.t})
     v->resize(static_cast<std::size_t>(n));
   const FloatRows M{outer, inner, w.values.data()};
-  const long blocks = (n + kBlock - 1) / kBlock;
+  const long blocks = row_blocks(n);
   w.part.resize(static_cast<std::size_t>(2 * blocks));
   double* part = w.part.data();
   // Each thread takes a contiguous run of blocks holding about the same number of coefficients
   // (the fluid's rows are two to three times the boundary's).
-  const int T = static_cast<int>(std::max(1L, std::min<long>(threads > 0 ? threads : 1, blocks)));
-  w.first_block.assign(static_cast<std::size_t>(T) + 1, blocks);
-  w.first_block[0] = 0;
-  {
-    const double per_thread = static_cast<double>(A.nonZeros()) / T;
-    int t = 1;
-    for (long blk = 0; blk < blocks && t < T; ++blk)
-      if (outer[std::min(n, (blk + 1) * kBlock)] >= per_thread * t) w.first_block[t++] = blk + 1;
-  }
+  const int T = split_row_blocks(outer, n, threads, w.first_block);
   double *inv_diag = w.inv_diag.data(), *r = w.r.data(), *r0 = w.r0.data(), *p = w.p.data(),
          *v = w.v.data(), *y = w.y.data(), *s = w.s.data(), *z = w.z.data(), *t_ = w.t.data(),
          *xs = x.data();
   const double* bs = b.data();
-  auto sum_parts = [&](int which) {
-    double total = 0;
-    for (long k = 0; k < blocks; ++k) total += part[2 * k + which];
-    return total;
-  };
+  auto sum_parts = [&](int which) { return sum_block_parts(w.part, which); };
   const double eps2 =
       std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
   const double tol2 = tolerance * tolerance * bnorm * bnorm;
@@ -102,7 +88,7 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
     const long b_lo = w.first_block[tid], b_hi = w.first_block[tid + 1];
     auto each_block = [&](auto&& body) {
       for (long blk = b_lo; blk < b_hi; ++blk)
-        body(blk, blk * kBlock, std::min(n, (blk + 1) * kBlock));
+        body(blk, blk * kRowBlock, std::min(n, (blk + 1) * kRowBlock));
     };
     // Round the coefficients and take the diagonal (1 where a row has none, or a zero one);
     // then r = r0 = b - A x.

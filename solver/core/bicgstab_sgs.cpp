@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "core/row_blocks.h"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -11,9 +13,6 @@
 namespace shelter {
 
 namespace {
-
-/// Rows per block of a vector operation: the blocks' partial sums are added in block order.
-constexpr long kBlock = 2048;
 
 int team_thread() {
 #ifdef _OPENMP
@@ -140,22 +139,13 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
   w.columns.resize(static_cast<std::size_t>(A.nonZeros()) + 1);
   for (std::vector<int>* v : {&w.lower_end, &w.coupled_end, &w.upper_end})
     v->resize(static_cast<std::size_t>(n));
-  for (std::vector<double>* v : {&w.diag, &w.inv_diag, &w.r, &w.rh, &w.rh0, &w.p, &w.v, &w.s,
-                                 &w.t, &w.y, &w.back, &w.fwd, &w.bh, &w.xp, &w.bp})
+  for (std::vector<double>* v : {&w.diag, &w.inv_diag, &w.r, &w.rh, &w.rh0, &w.p, &w.v, &w.s, &w.t,
+                                 &w.y, &w.back, &w.fwd, &w.bh, &w.xp, &w.bp})
     v->resize(static_cast<std::size_t>(n));
-  const long blocks = (n + kBlock - 1) / kBlock;
-  w.part.resize(static_cast<std::size_t>(2 * blocks));
+  w.part.resize(static_cast<std::size_t>(2 * row_blocks(n)));
   double* part = w.part.data();
-  const int T = static_cast<int>(std::max(1L, std::min<long>(threads > 0 ? threads : 1, blocks)));
   const int* row_begin = w.row_begin.data();
-  w.first_block.assign(static_cast<std::size_t>(T) + 1, blocks);
-  w.first_block[0] = 0;
-  {
-    const double per_thread = static_cast<double>(A.nonZeros()) / T;
-    int t = 1;
-    for (long blk = 0; blk < blocks && t < T; ++blk)
-      if (row_begin[std::min(n, (blk + 1) * kBlock)] >= per_thread * t) w.first_block[t++] = blk + 1;
-  }
+  const int T = split_row_blocks(row_begin, n, threads, w.first_block);
   float* val = w.values.data();
   int* col = w.columns.data();
   int *lower_end = w.lower_end.data(), *coupled_end = w.coupled_end.data(),
@@ -169,11 +159,7 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
   const int* sweep_of = w.sweep_of.data();
   const int* key = w.key.data();
   const int* colour_start = w.colour_start.data();
-  auto sum_parts = [&](int which) {
-    double total = 0;
-    for (long k = 0; k < blocks; ++k) total += part[2 * k + which];
-    return total;
-  };
+  auto sum_parts = [&](int which) { return sum_block_parts(w.part, which); };
   const double eps2 =
       std::numeric_limits<double>::epsilon() * std::numeric_limits<double>::epsilon();
   const double tol2 = tolerance * tolerance * bnorm * bnorm;
@@ -188,7 +174,7 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
     const long b_lo = w.first_block[tid], b_hi = w.first_block[tid + 1];
     auto each_block = [&](auto&& body) {
       for (long blk = b_lo; blk < b_hi; ++blk)
-        body(blk, blk * kBlock, std::min(n, (blk + 1) * kBlock));
+        body(blk, blk * kRowBlock, std::min(n, (blk + 1) * kRowBlock));
     };
     // This thread's groups of colour c, a contiguous share of them.
     auto each_group = [&](int c, auto&& body) {
@@ -202,7 +188,8 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
       for (long m = lo; m < hi; ++m) {
         const int i = group_rows[m], km = key[m];
         const int b0 = outer[i], len = outer[i + 1] - b0;
-        if (place.size() < static_cast<std::size_t>(len)) place.resize(static_cast<std::size_t>(len));
+        if (place.size() < static_cast<std::size_t>(len))
+          place.resize(static_cast<std::size_t>(len));
         // Counted in registers: an array indexed by the part would chain each entry's count
         // through memory.
         int c0 = 0, c1 = 0, c2 = 0;

@@ -23,10 +23,10 @@ void slab_groups(const std::vector<double>& coordinate, int slabs, double min_wi
 
 /// What solve_bicgstab_sgs keeps from one solve to the next, so that a step allocates nothing.
 struct SgsWorkspace {
-  std::vector<float> values;                     ///< off-diagonal coefficients, in sweep order
-  std::vector<int> columns;                      ///< their columns
+  std::vector<float> values;  ///< off-diagonal coefficients, in sweep order
+  std::vector<int> columns;   ///< their columns
   std::vector<int> lower_end, coupled_end, upper_end;  ///< each row's parts of those arrays
-  std::vector<double> diag, inv_diag;            ///< the diagonal, and 1 / the sweep's pivot
+  std::vector<double> diag, inv_diag;                  ///< the diagonal, and 1 / the sweep's pivot
   std::vector<int> group_start, group_rows, colour_start;  ///< rows of each group by colour
   std::vector<int> sweep_of, key, row_begin;  ///< each row's place in the sweep, its group, start
   /// The iteration's vectors.
@@ -39,8 +39,8 @@ struct SgsWorkspace {
     for (const auto* v : {&columns, &lower_end, &coupled_end, &upper_end, &group_start, &group_rows,
                           &colour_start, &sweep_of, &key, &row_begin})
       total += v->capacity() * sizeof(int);
-    for (const auto* v : {&diag, &inv_diag, &r, &rh, &rh0, &p, &v, &s, &t, &y, &back, &fwd, &bh,
-                          &xp, &bp, &part})
+    for (const auto* v :
+         {&diag, &inv_diag, &r, &rh, &rh0, &p, &v, &s, &t, &y, &back, &fwd, &bh, &xp, &bp, &part})
       total += v->capacity() * sizeof(double);
     return total;
   }

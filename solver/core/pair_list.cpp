@@ -9,6 +9,17 @@ namespace shelter {
 
 namespace {
 
+/// F(r) of every pair of a block in one loop, which vectorises (the square root and the kernel
+/// are a long chain when taken one hit at a time inside the search).
+void gradients_over_r(const std::vector<double>& r2s, std::vector<double>& fr,
+                      const KernelWendland& kernel) {
+  const std::size_t m = r2s.size();
+  fr.resize(m);
+  const double* r2 = r2s.data();
+  double* out = fr.data();
+  for (std::size_t k = 0; k < m; ++k) out[k] = kernel.gradient_over_r(std::sqrt(r2[k]));
+}
+
 /// The whole periods, -1, 0 or 1, by which the grid shifted a point along one axis.
 int image_of(double unshifted, double shifted, double period) {
   if (period <= 0) return 0;
@@ -24,14 +35,11 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
   periodic_ = g.periodic[0] || g.periodic[1];
   period_ =
       Eigen::Vector3d(g.periodic[0] ? g.period.x() : 0.0, g.periodic[1] ? g.period.y() : 0.0, 0.0);
-  points_ = points.size();
   const long n = static_cast<long>(points.size());
   const double radius = kernel.support();
   // Each thread finds the neighbours of a contiguous run of points into its own block; which
   // block holds a point does not change what a pass over the list sees.
-  const int T = threads > 0 ? threads : 1;
-  if (blocks_.size() < static_cast<std::size_t>(T)) blocks_.resize(static_cast<std::size_t>(T));
-  blocks_used_ = static_cast<std::size_t>(T);
+  const int T = use_blocks(points.size(), threads);
 #pragma omp parallel num_threads(T)
   {
     const auto [t, lo, hi] = thread_share(n);
@@ -55,14 +63,16 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
       });
       B.start[static_cast<std::size_t>(i - lo) + 1] = B.index.size();
     }
-    // F(r) of the whole block in one loop, which vectorises (the square root and the kernel
-    // are a long chain when taken one hit at a time inside the search).
-    const std::size_t m = B.r2.size();
-    B.fr.resize(m);
-    const double* r2 = B.r2.data();
-    double* fr = B.fr.data();
-    for (std::size_t k = 0; k < m; ++k) fr[k] = kernel.gradient_over_r(std::sqrt(r2[k]));
+    gradients_over_r(B.r2, B.fr, kernel);
   }
+}
+
+int PairList::use_blocks(std::size_t points, int threads) {
+  points_ = points;
+  const int T = threads > 0 ? threads : 1;
+  if (blocks_.size() < static_cast<std::size_t>(T)) blocks_.resize(static_cast<std::size_t>(T));
+  blocks_used_ = static_cast<std::size_t>(T);
+  return T;
 }
 
 bool PairList::build_own(const CellGrid& grid, const std::vector<Eigen::Vector3d>& pos,
@@ -71,12 +81,9 @@ bool PairList::build_own(const CellGrid& grid, const std::vector<Eigen::Vector3d
   if (g.periodic[0] || g.periodic[1] || g.periodic[2]) return false;
   periodic_ = false;
   period_ = Eigen::Vector3d::Zero();
-  points_ = pos.size();
   const long n = static_cast<long>(pos.size());
   const double radius = kernel.support();
-  const int T = threads > 0 ? threads : 1;
-  if (blocks_.size() < static_cast<std::size_t>(T)) blocks_.resize(static_cast<std::size_t>(T));
-  blocks_used_ = static_cast<std::size_t>(T);
+  const int T = use_blocks(pos.size(), threads);
 #pragma omp parallel num_threads(T)
   {
     const auto [t, lo, hi] = thread_share(n);
@@ -96,11 +103,7 @@ bool PairList::build_own(const CellGrid& grid, const std::vector<Eigen::Vector3d
                               });
       B.half_start[static_cast<std::size_t>(i - lo) + 1] = B.half_index.size();
     }
-    const std::size_t m = B.half_r2.size();
-    B.half_fr.resize(m);
-    const double* r2 = B.half_r2.data();
-    double* fr = B.half_fr.data();
-    for (std::size_t k = 0; k < m; ++k) fr[k] = kernel.gradient_over_r(std::sqrt(r2[k]));
+    gradients_over_r(B.half_r2, B.half_fr, kernel);
 #pragma omp barrier
     // The other side: the pairs (j, i) with j < i whose i is this thread's, from this block and
     // the ones before it, in increasing j, so each row's lower part comes out sorted.
@@ -113,7 +116,8 @@ bool PairList::build_own(const CellGrid& grid, const std::vector<Eigen::Vector3d
           const std::size_t e = S.half_start[r + 1];
           if (a == e || S.half_index[e - 1] < static_cast<std::uint32_t>(lo)) continue;
           const std::uint32_t j = static_cast<std::uint32_t>(S.first + r);
-          while (a < e && (S.half_index[a] <= j || S.half_index[a] < static_cast<std::uint32_t>(lo)))
+          while (a < e &&
+                 (S.half_index[a] <= j || S.half_index[a] < static_cast<std::uint32_t>(lo)))
             ++a;
           for (; a < e && S.half_index[a] < static_cast<std::uint32_t>(hi); ++a) visit(S, a, j);
         }
@@ -196,12 +200,12 @@ std::size_t PairList::pairs() const {
 std::size_t PairList::bytes() const {
   std::size_t total = fill_.capacity() * sizeof(std::size_t);
   for (const Block& b : blocks_)
-    total += (b.start.capacity() + b.half_start.capacity() + b.lower.capacity()) *
-                 sizeof(std::size_t) +
-             (b.index.capacity() + b.half_index.capacity()) * sizeof(std::uint32_t) +
-             (b.r2.capacity() + b.fr.capacity() + b.half_r2.capacity() + b.half_fr.capacity()) *
-                 sizeof(double) +
-             b.image.capacity();
+    total +=
+        (b.start.capacity() + b.half_start.capacity() + b.lower.capacity()) * sizeof(std::size_t) +
+        (b.index.capacity() + b.half_index.capacity()) * sizeof(std::uint32_t) +
+        (b.r2.capacity() + b.fr.capacity() + b.half_r2.capacity() + b.half_fr.capacity()) *
+            sizeof(double) +
+        b.image.capacity();
   return total;
 }
 

@@ -78,6 +78,9 @@ class PairList {
     std::vector<double> half_r2, half_fr;
     std::vector<std::size_t> lower;
   };
+  /// Sets the point count and one block per thread (kept from earlier builds); returns the
+  /// thread count.
+  int use_blocks(std::size_t points, int threads);
   /// The block that holds point i.
   const Block& block_of(std::size_t i) const {
     std::size_t t = 0;

@@ -93,9 +93,10 @@ struct BicgstabWorkspace {
 
 /// Bytes held by a matrix (its coefficients, columns and row starts) and by assembly rows.
 inline std::size_t sparse_bytes(const SparseRowMatrix& A, const RowScratch& scratch) {
-  std::size_t total = static_cast<std::size_t>(A.data().allocatedSize()) * (sizeof(double) + sizeof(int)) +
-                      static_cast<std::size_t>(A.outerSize() + 1) * sizeof(int) +
-                      scratch.length.capacity() * sizeof(int);
+  std::size_t total =
+      static_cast<std::size_t>(A.data().allocatedSize()) * (sizeof(double) + sizeof(int)) +
+      static_cast<std::size_t>(A.outerSize() + 1) * sizeof(int) +
+      scratch.length.capacity() * sizeof(int);
   for (const auto& c : scratch.cols) total += c.capacity() * sizeof(int);
   for (const auto& v : scratch.values) total += v.capacity() * sizeof(double);
   return total;

@@ -60,12 +60,13 @@ struct RunResult {
   double sound_speed = 0;                      ///< c0 used (m/s)
   double smoothing_length = 0;                 ///< h (m)
   double dt_min = 0, dt_max = 0;               ///< range of time steps taken (s)
-  double bytes_per_particle = 0;  ///< particle, grid and the effects' storage / fluid and wall particles
-  std::map<std::string, double> numerics;      ///< scheme-specific figures (SimState::numerics)
-  std::map<std::string, double> metrics;       ///< named metrics (docs/solver.md)
-  std::vector<std::string> series_names;       ///< series columns, "t" first
-  std::vector<SeriesRow> series;               ///< sampled rows
-  std::string scene_hash;                      ///< sha256 of the resolved scene
+  double bytes_per_particle =
+      0;  ///< particle, grid and the effects' storage / fluid and wall particles
+  std::map<std::string, double> numerics;  ///< scheme-specific figures (SimState::numerics)
+  std::map<std::string, double> metrics;   ///< named metrics (docs/solver.md)
+  std::vector<std::string> series_names;   ///< series columns, "t" first
+  std::vector<SeriesRow> series;           ///< sampled rows
+  std::string scene_hash;                  ///< sha256 of the resolved scene
 };
 
 }  // namespace shelter

@@ -1,10 +1,11 @@
 // The pressure Poisson solve of the incompressible scheme, today's (the diagonal preconditioner in
 // single precision) against the one it replaced (Eigen's in double) and the Gauss-Seidel sweep
-// (solve_bicgstab_sgs), on the same systems: the seed's fixed rectangle (`paper_rect_fixed`, ISPH) is run to the bore's
-// impact, every tenth step's system (or every KEEP_EVERY-th) (matrix, right-hand side, warm start)
-// is kept, and each solver then solves every kept system from its warm start. Reported per solver:
-// iterations and milliseconds per solve (the fastest of three passes over the systems), and the
-// largest difference between the two answers relative to the pressure's norm.
+// (solve_bicgstab_sgs), on the same systems: the seed's fixed rectangle (`paper_rect_fixed`, ISPH)
+// is run to the bore's impact, every tenth step's system (or every KEEP_EVERY-th) (matrix,
+// right-hand side, warm start) is kept, and each solver then solves every kept system from its warm
+// start. Reported per solver: iterations and milliseconds per solve (the fastest of three passes
+// over the systems), and the largest difference between the two answers relative to the pressure's
+// norm.
 //
 // Usage: bench_ppe_solve [DP [END_S [THREADS [KEEP_EVERY]]]]   (defaults 0.02 m, 0.6 s, 2 threads,
 // every 10th system)
@@ -57,7 +58,8 @@ int main(int argc, char** argv) {
   opt.threads = threads;
   opt.isph_sweep = true;  // so that each system comes with its sweep's slabs
   opt.on_pressure_system = [&](const PressureSystem& s) {
-    if (seen++ % keep_every == 0) kept.push_back({s.A, s.b, s.guess, s.groups ? *s.groups : SweepGroups{}});
+    if (seen++ % keep_every == 0)
+      kept.push_back({s.A, s.b, s.guess, s.groups ? *s.groups : SweepGroups{}});
   };
   const RunResult r = run_scene(scene, opt);
   std::printf(
@@ -86,8 +88,8 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < kept.size(); ++k) {
       Eigen::VectorXd x = kept[k].guess;
       const LinearSolve s =
-          solver == 2   ? solve_bicgstab_sgs(kept[k].A, kept[k].b, x, 1e-6, 2000, threads,
-                                             kept[k].groups, ws)
+          solver == 2
+              ? solve_bicgstab_sgs(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, kept[k].groups, ws)
           : solver == 1 ? solve_bicgstab_float(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, w)
                         : solve_bicgstab(kept[k].A, kept[k].b, x, 1e-6, 2000);
       if (!s.converged) std::printf("solver %d did not converge on system %zu\n", solver, k);
@@ -103,8 +105,8 @@ int main(int argc, char** argv) {
   double worst[3] = {0, 0, 0};
   for (int f = 1; f < 3; ++f)
     for (std::size_t k = 0; k < kept.size(); ++k)
-      worst[f] = std::max(worst[f], (answer[f][k] - answer[0][k]).norm() /
-                                        std::max(answer[0][k].norm(), 1e-300));
+      worst[f] = std::max(
+          worst[f], (answer[f][k] - answer[0][k]).norm() / std::max(answer[0][k].norm(), 1e-300));
   const double n = static_cast<double>(kept.size());
   std::printf("%-46s %10s %10s %12s %14s\n", "solver", "iter/solve", "ms/solve", "speed-up",
               "|x - x_eigen|");

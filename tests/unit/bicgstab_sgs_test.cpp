@@ -2,12 +2,13 @@
 // solves what the diagonal one solves in fewer iterations, whatever the groups of its sweep
 // (couplings inside a colour included), with the same bits on any thread count; and the slabs
 // the incompressible scheme groups its unknowns in.
+#include "core/bicgstab_sgs.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
 #include <stdexcept>
 
-#include "core/bicgstab_sgs.h"
 #include "run/simulation.h"
 #include "support/test_support.h"
 #include "unit/poisson_test_system.h"
@@ -40,8 +41,8 @@ TEST(BicgstabSgs, SolvesTheSystemInFewerIterationsThanTheDiagonalPreconditioner)
   EXPECT_LT(3 * s.iterations, 2 * d.iterations) << s.iterations << " against " << d.iterations;
   EXPECT_GT(s.iterations, 2);
   // A warm start from the answer needs at most one iteration.
-  EXPECT_LE(solve_bicgstab_sgs(sys.A, sys.b, x_sgs, 1e-8, 2000, 2, grid_slabs(24, 8), ws).iterations,
-            1);
+  EXPECT_LE(
+      solve_bicgstab_sgs(sys.A, sys.b, x_sgs, 1e-8, 2000, 2, grid_slabs(24, 8), ws).iterations, 1);
 }
 
 TEST(BicgstabSgs, GivesTheSameBitsOnOneTwoAndThreeThreads) {
@@ -85,7 +86,8 @@ TEST(BicgstabSgs, SolvesTheSameSystemWhenGroupsOfOneColourAreCoupled) {
   EXPECT_LT((x_striped - x_diag).norm() / x_diag.norm(), 1e-8);
   EXPECT_LT((x_striped - sys.exact).norm() / sys.exact.norm(), 1e-6);
   // The sweep of diagonal groups is the diagonal preconditioner, split in two halves.
-  EXPECT_LE(std::abs(e.iterations - d.iterations), 3) << e.iterations << " against " << d.iterations;
+  EXPECT_LE(std::abs(e.iterations - d.iterations), 3)
+      << e.iterations << " against " << d.iterations;
   EXPECT_LT(s.iterations, e.iterations);
 }
 
@@ -101,7 +103,8 @@ TEST(BicgstabSgs, SaysWhenItHasNotConvergedAndRefusesGroupsThatDoNotFit) {
   SweepGroups too_few;
   too_few.group.assign(5, 0);
   too_few.colour = {0};
-  EXPECT_THROW(solve_bicgstab_sgs(sys.A, sys.b, x, 1e-9, 10, 2, too_few, ws), std::invalid_argument);
+  EXPECT_THROW(solve_bicgstab_sgs(sys.A, sys.b, x, 1e-9, 10, 2, too_few, ws),
+               std::invalid_argument);
   SweepGroups no_colour = grid_slabs(10, 2);
   no_colour.colour.pop_back();
   EXPECT_THROW(solve_bicgstab_sgs(sys.A, sys.b, x, 1e-9, 10, 2, no_colour, ws),

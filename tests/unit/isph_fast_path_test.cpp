@@ -12,9 +12,9 @@
 
 #include "core/pair_list.h"
 #include "core/sparse_rows.h"
-#include "unit/poisson_test_system.h"
 #include "run/simulation.h"
 #include "support/test_support.h"
+#include "unit/poisson_test_system.h"
 
 namespace shelter {
 namespace {
@@ -96,8 +96,8 @@ TEST(PairList, GivesWhatTheGridSearchGivesOnAnyThreadCount) {
 TEST(PairList, OwnPairsSearchedOnceAreWhatTheSearchFromEachSideGives) {
   const KernelWendland k(0.05);
   for (int reach : {1, 2}) {
-    const GridGeometry g = GridGeometry::covering({0, 0, 0}, {1, 1, 0.5}, k.support(),
-                                                  {false, false, false}, reach);
+    const GridGeometry g =
+        GridGeometry::covering({0, 0, 0}, {1, 1, 0.5}, k.support(), {false, false, false}, reach);
     const Cloud fluid(g, random_points(6000, 7, 0.0, 0.5));
     for (int threads : {1, 2, 3}) {
       PairList list;
@@ -260,7 +260,8 @@ TEST(IsphFastPath, ListsChangeNoBitAndTheFloatSolveStaysWithinTheTolerance) {
 // its neighbour lists and its Poisson system (a designer plans the finer runs by it).
 TEST(IsphMemory, TheReportedBytesHoldTheListsAndThePoissonSystem) {
   const Scene isph = test::load_scene("floating_box", {"/fluid/scheme=\"isph\"", "/time/end=0.02"});
-  const Scene wcsph = test::load_scene("floating_box", {"/fluid/scheme=\"wcsph\"", "/time/end=0.02"});
+  const Scene wcsph =
+      test::load_scene("floating_box", {"/fluid/scheme=\"wcsph\"", "/time/end=0.02"});
   RunOptions opt;
   opt.threads = 2;
   const RunResult ri = run_scene(isph, opt);

@@ -148,19 +148,24 @@ void PressureIsph::force(SimState& st) {
         continue;
       }
       const auto [kind, i] = rows_[k];
-      slab_x_[k] = (kind == kFluidRow ? f.pos[i] : kind == kWallRow ? st.wall.pos[i] : st.body.pos[i]).x();
+      slab_x_[k] = (kind == kFluidRow  ? f.pos[i]
+                    : kind == kWallRow ? st.wall.pos[i]
+                                       : st.body.pos[i])
+                       .x();
     }
     slab_groups(slab_x_, kSweepSlabs, st.kernel.support(), n - particle_rows_, sweep_groups_);
   }
   assemble_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - assembly_start).count();
   // The observer (a benchmark keeping systems) is timed in neither the assembly nor the solve.
   if (on_system_)
-    on_system_(PressureSystem{A_, b_, x_, kTolerance, float_operator_ && sweep_ ? &sweep_groups_ : nullptr});
+    on_system_(PressureSystem{A_, b_, x_, kTolerance,
+                              float_operator_ && sweep_ ? &sweep_groups_ : nullptr});
   const auto solve_start = std::chrono::steady_clock::now();
   if (!float_operator_)
     last_ = solve_bicgstab(A_, b_, x_, kTolerance, kMaxIterations);
   else if (sweep_)
-    last_ = solve_bicgstab_sgs(A_, b_, x_, kTolerance, kMaxIterations, st.threads, sweep_groups_, sgs_workspace_);
+    last_ = solve_bicgstab_sgs(A_, b_, x_, kTolerance, kMaxIterations, st.threads, sweep_groups_,
+                               sgs_workspace_);
   else
     last_ = solve_bicgstab_float(A_, b_, x_, kTolerance, kMaxIterations, st.threads, workspace_);
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
