@@ -25,11 +25,22 @@ rank_pid() {  # PATTERN RANK: the pid of that rank of the job whose command line
 }
 
 wait_both_ranks_busy() {  # DB: until two trials run and none has finished yet (up to 30 s)
-  local q="SELECT (SELECT count(*) FROM trials WHERE status = 'running') = 2 AND"
-  q="$q (SELECT count(*) FROM trials WHERE status = 'complete') = 0"
-  for _ in $(seq 1 600); do
-    [ -f "$1" ] && [ "$(sql "$1" "$q" 2>/dev/null || echo 0)" = 1 ] && return 0
-    sleep 0.05
-  done
-  return 1
+  # One Python polling every 10 ms: a trial of these tiny scenes takes well under a second, and
+  # a new interpreter for each look (60-100 ms under load) could miss the window.
+  python3 - "$1" <<'PY'
+import os, sqlite3, sys, time
+q = ("SELECT (SELECT count(*) FROM trials WHERE status = 'running') = 2 AND "
+     "(SELECT count(*) FROM trials WHERE status = 'complete') = 0")
+end = time.monotonic() + 30
+while time.monotonic() < end:
+    if os.path.exists(sys.argv[1]):
+        try:
+            with sqlite3.connect(sys.argv[1], timeout=0.05) as db:
+                if db.execute(q).fetchone()[0] == 1:
+                    sys.exit(0)
+        except sqlite3.Error:
+            pass  # the store is being created or written: look again
+    time.sleep(0.01)
+sys.exit(1)
+PY
 }
