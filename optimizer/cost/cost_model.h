@@ -71,7 +71,7 @@ constexpr double kDefaultMooredSecondsPerWork = 6.3e-7;
 /// Double precision against single on the same runs (2.4x fixed, 1.9x dam break).
 constexpr double kDefaultDoubleFactor = 2.1;
 /// Built-in cost of an isph particle-step over a wcsph double one on the development machine,
-/// after issue 27's neighbour lists and single-precision solve: `paper_rect_fixed` (dp 0.02 m,
+/// with the step's neighbour lists and the single-precision solve: `paper_rect_fixed` (dp 0.02 m,
 /// 561 steps) in 61.7 s on 2 threads gives 3.0, its quick preset (281 steps, fewer Poisson
 /// iterations a solve) in 4.46 s gives 2.0 (2-core AMD EPYC, Zen 4, 2026-12-23). The seed
 /// resolution's figure is taken, so that the long runs a study plans are not underestimated;

@@ -135,8 +135,8 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
     w.row_begin[m + 1] = w.row_begin[m] + (outer[i + 1] - outer[i]);
   }
 
-  w.values.resize(static_cast<std::size_t>(A.nonZeros()) + 1);
-  w.columns.resize(static_cast<std::size_t>(A.nonZeros()) + 1);
+  w.values.resize(static_cast<std::size_t>(A.nonZeros()));
+  w.columns.resize(static_cast<std::size_t>(A.nonZeros()));
   for (std::vector<int>* v : {&w.lower_end, &w.coupled_end, &w.upper_end})
     v->resize(static_cast<std::size_t>(n));
   for (std::vector<double>* v : {&w.diag, &w.inv_diag, &w.r, &w.rh, &w.rh0, &w.p, &w.v, &w.s, &w.t,
@@ -212,8 +212,8 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
         lower_end[m] = row0 + c0;
         coupled_end[m] = row0 + c0 + c1;
         upper_end[m] = row0 + c0 + c1 + c2;
-        // Without branches: the slot by arithmetic; the diagonal goes to the slot after the row's
-        // three parts (the row's own last, or the spare entry at the end), which nothing reads.
+        // Without branches: the slot by arithmetic; a diagonal entry goes to the row's last slot,
+        // after its three parts, which nothing reads (it exists only when the row has one).
         int at0 = row0, at1 = row0 + c0, at2 = row0 + c0 + c1, spare = row0 + c0 + c1 + c2;
         for (int k = 0; k < len; ++k) {
           const int pk = place[static_cast<std::size_t>(k)];
@@ -385,9 +385,8 @@ LinearSolve solve_bicgstab_sgs(const SparseRowMatrix& A, const Eigen::VectorXd& 
       }
       // x += (D + U)^-1 y, then the true residual of the rounded system.
       sweep_back(y);
-      each_block([&](long blk, long lo, long hi) {
+      each_block([&](long, long lo, long hi) {
         for (long i = lo; i < hi; ++i) xs[i] += back[i];
-        (void)blk;
       });
 #pragma omp barrier
       each_block([&](long blk, long lo, long hi) {
