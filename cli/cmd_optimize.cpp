@@ -61,9 +61,10 @@ double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& mo
       predicted_text(t.wall_s).c_str(), jobs, t.peak_mb, t.basis.c_str());
   if (!study.verify_scenes.empty())
     std::printf(
-        "          verify %d design(s) at %zu spacings: %s of it (the search's and the "
+        "          verify %d design(s) at %zu spacings%s: %s of it (the search's and the "
         "refinement's own spacings are cache hits)\n",
-        spec.verify_designs, study.verify_scenes.size(), predicted_text(t.verify_s).c_str());
+        spec.verify_designs, spec.verify.size(), spec.verify_scatter ? " and a scatter run" : "",
+        predicted_text(t.verify_s).c_str());
   if (t.budget_s && *t.budget_s < t.wall_s)
     std::printf("          the study's max_wall_s of %s stops it sooner\n",
                 format_duration(*t.budget_s).c_str());

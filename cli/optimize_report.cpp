@@ -64,7 +64,10 @@ void print_verification(const json& v) {
   std::printf("verification at dp =");
   for (const auto& h : v.value("spacings", json::array()))
     if (h.is_number()) std::printf(" %g", h.get<double>());
-  std::printf(" m (grid convergence index, Celik et al. 2008)\n");
+  std::printf(" m (grid convergence index, Celik et al. 2008)");
+  if (v.value("scatter", false))
+    std::printf(", and at the finest with the time step perturbed (run-to-run scatter)");
+  std::printf("\n");
   int rank = 0;
   for (const auto& d : v.value("designs", json::array())) {
     std::printf("  %-10s %s\n", rank++ == 0 ? "answer" : "runner-up",
@@ -75,20 +78,39 @@ void print_verification(const json& v) {
     std::printf("  (trials");
     for (const auto& t : d.value("trials", json::array())) std::printf(" %d", t.get<int>());
     std::printf(")\n");
+    if (d.contains("scatter_run")) {
+      const json& s = d["scatter_run"];
+      std::printf("    scatter run: ");
+      s["value"].is_number() ? std::printf("%.6g", s["value"].get<double>()) : std::printf("-");
+      std::printf("  (trial %d, CFL x %g)\n", s.value("trial", -1), s.value("cfl_factor", 1.0));
+    }
     if (!d.value("ok", false)) {
       std::printf("    not verified: %s\n", d.value("reason", "").c_str());
       continue;
     }
     const json& o = d["objective"];
-    std::printf("    objective  %s (GCI %.1f%%; %s)", o.value("text", "").c_str(),
-                o["gci"].is_number() ? 100 * o["gci"].get<double>() : INFINITY,
+    auto parts = [](const json& b) {
+      auto num = [&b](const char* k) {
+        return b.contains(k) && b[k].is_number() ? b[k].get<double>() : NAN;
+      };
+      char buf[96];
+      if (std::isfinite(num("scatter")))
+        std::snprintf(buf, sizeof(buf), "grid %.2g, scatter %.2g", num("grid_uncertainty"),
+                      num("scatter"));
+      else
+        std::snprintf(buf, sizeof(buf), "grid %.2g, scatter not measured", num("grid_uncertainty"));
+      return std::string(buf);
+    };
+    std::printf("    objective  %s (%s; GCI %.1f%%; %s)", o.value("text", "").c_str(),
+                parts(o).c_str(), o["gci"].is_number() ? 100 * o["gci"].get<double>() : INFINITY,
                 o.value("basis", "").c_str());
     if (o.value("observed_order", false) && o["extrapolated"].is_number())
       std::printf(", extrapolated %.6g", o["extrapolated"].get<double>());
     std::printf("\n");
     const json metrics = d.value("metrics", json::object());
     for (const auto& [name, m] : metrics.items())
-      std::printf("    %-10s %s\n", name.c_str(), m.value("text", "").c_str());
+      std::printf("    %-10s %s (%s)\n", name.c_str(), m.value("text", "").c_str(),
+                  parts(m).c_str());
   }
   std::printf("verdict: %s: %s\n", v.value("verdict", "").c_str(), v.value("text", "").c_str());
 }

@@ -84,16 +84,19 @@ StudyTime predict_optimize_time(const ResolvedOptimizeStudy& study, const CostMo
   const int refine_side = std::max(1, std::min(jobs, spec.refine_best));
   t.wall_s = t.search_s / side + refine_each * ((spec.refine_best + refine_side - 1) / refine_side);
   t.refine_s = refine_each * spec.refine_best;
-  // The verify stage: each verified design at every verify spacing, side by side up to `jobs`.
-  // A spacing that is the search's or the refinement's own resolution is a cache hit for the
-  // designs that ran there (the verified ones are the refined, then the best searched).
-  auto same = [](const Fidelity& a, const Fidelity& b) {
-    return a.dp == b.dp && a.dp_body == b.dp_body;
-  };
+  // The verify stage: each verified design at every verify run (each spacing, then the scatter
+  // run), side by side up to `jobs`. A run whose scene is the search's or the refinement's own
+  // (the same resolved scene for the initial design, hence for every design) is a cache hit for
+  // the designs that ran there (the verified ones are the refined, then the best searched).
+  const std::string search_hash =
+      study.initial_scenes.empty() ? std::string() : study.initial_scenes[0].scene_hash;
+  const std::string refine_hash = spec.refine_best > 0 && study.initial_scenes.size() > 1
+                                      ? study.initial_scenes[1].scene_hash
+                                      : std::string();
   std::vector<double> verify_runs;
   for (const TrialPoint& p : study.verify_scenes) {
-    const Fidelity& f = spec.verify.at(static_cast<std::size_t>(p.number));
-    if (same(f, spec.fidelity) || (spec.refine_best >= spec.verify_designs && same(f, spec.refine)))
+    if (p.scene_hash == search_hash ||
+        (spec.refine_best >= spec.verify_designs && p.scene_hash == refine_hash))
       continue;
     const CostPrediction c = model.predict(p.parsed, threads);
     count_trial(t, c);

@@ -34,45 +34,93 @@ std::vector<std::string> scored_metrics(const OptimizeSpec& spec) {
 DesignVerification verify_design(const OptimizeSpec& spec, const std::vector<Evaluation>& all,
                                  const std::vector<int>& indices) {
   DesignVerification d;
-  d.ok = indices.size() >= 3;
-  if (!d.ok) d.reason = "fewer than three spacings ran";
   const std::vector<std::string> names = scored_metrics(spec);
+  const int spacings = static_cast<int>(spec.verify.size());
   std::map<std::string, std::vector<double>> series;
+  std::map<std::string, double> scatter;
+  auto fail = [&d](const std::string& why) {
+    if (d.reason.empty()) d.reason = why;
+  };
   for (int i : indices) {
     const Evaluation& e = all.at(static_cast<std::size_t>(i));
     d.params = e.params;
-    d.trials.push_back(e.trial);
-    d.dp.push_back(e.fidelity_dp);
     const auto objective = e.status == TrialState::Complete
                                ? objective_value(spec.objective, e.metrics)
                                : std::nullopt;
-    d.values.push_back(objective ? *objective : NAN);
-    if (!objective && d.ok) {
-      d.ok = false;
-      d.reason = "trial " + std::to_string(e.trial) + " at dp = " + json(e.fidelity_dp).dump() +
-                 " m ended " + state_name(e.status) +
-                 (e.reason.empty() ? std::string() : ": " + e.reason);
-    }
-    for (const auto& m : names) {
+    const bool scatter_run = e.level >= spacings;
+    if (!objective)
+      fail(std::string(scatter_run ? "the scatter run, " : "") + "trial " +
+           std::to_string(e.trial) + " at dp = " + json(e.fidelity_dp).dump() + " m ended " +
+           state_name(e.status) + (e.reason.empty() ? std::string() : ": " + e.reason));
+    auto metric = [&e](const std::string& m) {
       const auto it = e.metrics.find(m);
-      series[m].push_back(it != e.metrics.end() ? it->second : NAN);
+      return it != e.metrics.end() ? it->second : NAN;
+    };
+    if (scatter_run) {
+      d.scatter_trial = e.trial;
+      d.scatter_value = objective ? *objective : NAN;
+      for (const auto& m : names) scatter[m] = metric(m);
+      continue;
     }
+    d.trials.push_back(e.trial);
+    d.dp.push_back(e.fidelity_dp);
+    d.values.push_back(objective ? *objective : NAN);
+    for (const auto& m : names) series[m].push_back(metric(m));
   }
+  if (static_cast<int>(d.trials.size()) < std::max(3, spacings))
+    fail("fewer than " + std::to_string(std::max(3, spacings)) + " spacings ran");
+  else if (spec.verify_scatter && d.scatter_trial < 0)
+    fail("the scatter run did not run");
+  d.ok = d.reason.empty();
   if (!d.ok) return d;
-  d.objective = finest_three(d.dp, d.values);
-  for (const auto& m : names) d.metrics[m] = finest_three(d.dp, series[m]);
+  d.objective = verified_band(finest_three(d.dp, d.values), d.scatter_value);
+  for (const auto& m : names) {
+    const auto it = scatter.find(m);
+    d.metrics[m] =
+        verified_band(finest_three(d.dp, series[m]), it != scatter.end() ? it->second : NAN);
+  }
   return d;
 }
 
-json band_json(const GridUncertainty& u) {
+json band_json(const VerifiedBand& b) {
   auto finite = [](double x) { return std::isfinite(x) ? json(x) : json(nullptr); };
-  return {{"value", finite(u.value)}, {"uncertainty", finite(u.uncertainty)},
-          {"gci", finite(u.gci)},     {"observed_order", u.observed},
-          {"order", u.order},         {"extrapolated", finite(u.extrapolated)},
-          {"basis", u.basis},         {"text", value_with_uncertainty(u.value, u.uncertainty)}};
+  const GridUncertainty& u = b.grid;
+  return {{"value", finite(b.value)},
+          {"uncertainty", finite(b.uncertainty)},
+          {"grid_uncertainty", finite(u.uncertainty)},
+          {"scatter", finite(b.scatter)},
+          {"gci", finite(u.gci)},
+          {"observed_order", u.observed},
+          {"order", u.order},
+          {"extrapolated", finite(u.extrapolated)},
+          {"basis", u.basis},
+          {"text", value_with_uncertainty(b.value, b.uncertainty)}};
+}
+
+/// "12.3 +- 0.4 (grid 0.3, scatter 0.2)": the band and its parts.
+std::string band_text(const VerifiedBand& b) {
+  std::string out = value_with_uncertainty(b.value, b.uncertainty);
+  char buf[96];
+  if (std::isfinite(b.scatter))
+    std::snprintf(buf, sizeof(buf), " (grid %.2g, scatter %.2g)", b.grid.uncertainty, b.scatter);
+  else
+    std::snprintf(buf, sizeof(buf), " (grid %.2g, scatter not measured)", b.grid.uncertainty);
+  return out + buf;
 }
 
 }  // namespace
+
+VerifiedBand verified_band(const GridUncertainty& grid, double scatter_value) {
+  VerifiedBand b;
+  b.grid = grid;
+  b.value = grid.value;
+  b.uncertainty = grid.uncertainty;
+  if (std::isfinite(scatter_value)) {
+    b.scatter = std::sqrt(2.0) * std::fabs(scatter_value - grid.value);
+    b.uncertainty = std::hypot(grid.uncertainty, b.scatter);
+  }
+  return b;
+}
 
 std::string value_with_uncertainty(double value, double uncertainty) {
   char buf[96];
@@ -104,7 +152,7 @@ AnswerVerification verify_answer(const OptimizeSpec& spec, const std::vector<Eva
   }
   if (v.designs.size() < 2 || !v.designs[1].ok) {
     v.verdict = "no runner-up verified";
-    v.text = "the answer is " + value_with_uncertainty(a.objective.value, a.objective.uncertainty) +
+    v.text = "the answer is " + band_text(a.objective) +
              (v.designs.size() < 2 ? "; no runner-up to compare with"
                                    : "; the runner-up was not verified: " + v.designs[1].reason);
     return v;
@@ -114,12 +162,11 @@ AnswerVerification verify_answer(const OptimizeSpec& spec, const std::vector<Eva
   v.combined = a.objective.uncertainty + b.objective.uncertainty;
   v.order_kept = a.objective.value <= b.objective.value;
   v.verdict = v.margin > v.combined ? kVerdictDistinguishable : kVerdictWithinGridError;
-  char buf[320];
+  char buf[400];
   std::snprintf(buf, sizeof(buf),
                 "answer %s, runner-up %s: the margin %.3g %s the uncertainties' sum %.3g%s",
-                value_with_uncertainty(a.objective.value, a.objective.uncertainty).c_str(),
-                value_with_uncertainty(b.objective.value, b.objective.uncertainty).c_str(),
-                v.margin, v.margin > v.combined ? "exceeds" : "is within", v.combined,
+                band_text(a.objective).c_str(), band_text(b.objective).c_str(), v.margin,
+                v.margin > v.combined ? "exceeds" : "is within", v.combined,
                 v.order_kept ? "" : " (the runner-up is lower at the finest spacing)");
   v.text = buf;
   return v;
@@ -134,6 +181,11 @@ json verification_json(const AnswerVerification& v, const OptimizeSpec& spec) {
     for (double x : d.values) values.push_back(std::isfinite(x) ? json(x) : json(nullptr));
     json out = {
         {"params", d.params}, {"trials", d.trials}, {"dp", d.dp}, {"values", values}, {"ok", d.ok}};
+    if (d.scatter_trial >= 0)
+      out["scatter_run"] = {
+          {"trial", d.scatter_trial},
+          {"cfl_factor", kScatterCflFactor},
+          {"value", std::isfinite(d.scatter_value) ? json(d.scatter_value) : json(nullptr)}};
     if (!d.ok) out["reason"] = d.reason;
     if (d.ok) {
       out["objective"] = band_json(d.objective);
@@ -142,9 +194,10 @@ json verification_json(const AnswerVerification& v, const OptimizeSpec& spec) {
     }
     designs.push_back(std::move(out));
   }
-  return {{"spacings", spacings}, {"designs", designs},     {"verdict", v.verdict},
-          {"margin", v.margin},   {"combined", v.combined}, {"order_kept", v.order_kept},
-          {"text", v.text}};
+  return {{"spacings", spacings},       {"scatter", spec.verify_scatter},
+          {"designs", designs},         {"verdict", v.verdict},
+          {"margin", v.margin},         {"combined", v.combined},
+          {"order_kept", v.order_kept}, {"text", v.text}};
 }
 
 }  // namespace shelter

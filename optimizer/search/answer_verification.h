@@ -1,9 +1,17 @@
 #pragma once
 /// An optimisation's answer with its numerical uncertainty: the answer and the runners-up run
 /// at three or more spacings (the study's `verify`), the objective's and each scored metric's
-/// grid convergence index at the finest (grid_convergence.h), and whether the answer's margin
-/// over the runner-up exceeds the two uncertainties. When it does not, the "best design" is
-/// decided by the grid, and the verdict says so.
+/// grid convergence index at the finest (grid_convergence.h), their run-to-run scatter there,
+/// and whether the answer's margin over the runner-up exceeds the two uncertainties. When it
+/// does not, the "best design" is decided by the grid (or by round-off), and the verdict says so.
+///
+/// The scatter: each design runs once more at the finest spacing with its time step perturbed
+/// by kScatterCflFactor. Two runs whose round-off deviations are independent with standard
+/// deviation s differ by s sqrt(2) in the mean square, so s = |f' - f| / sqrt(2) and the band at
+/// two standard deviations (the coverage of the GCI's Fs = 1.25, Celik et al. 2008) is
+/// sqrt(2) |f' - f|. The two bands are independent and add in quadrature (ASME V&V 20-2009,
+/// Sec. 1-5: u_num combined from its independent parts by the root sum of squares).
+#include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -20,16 +28,29 @@ inline constexpr const char* kVerdictDistinguishable = "distinguishable";
 /// The verdict when they do: the ranking is decided by the grid.
 inline constexpr const char* kVerdictWithinGridError = "within the grid error";
 
-/// One design run at every verify spacing.
+/// A verified figure at the finest spacing: its grid band, its run-to-run band, combined.
+struct VerifiedBand {
+  GridUncertainty grid;    ///< the grid convergence band from the three finest spacings
+  double scatter = NAN;    ///< the run-to-run band sqrt(2) |f' - f| (NaN: not measured)
+  double value = 0;        ///< the finest spacing's value (the grid band's f3)
+  double uncertainty = 0;  ///< sqrt(grid^2 + scatter^2); the grid band alone when unmeasured
+};
+
+/// The band of a figure from its grid band and, when finite, the scatter run's value.
+VerifiedBand verified_band(const GridUncertainty& grid, double scatter_value);
+
+/// One design run at every verify spacing, and once more for the scatter.
 struct DesignVerification {
   nlohmann::json params;       ///< the design
   std::vector<int> trials;     ///< its verify trials, coarsest spacing first
   std::vector<double> dp;      ///< the spacings they ran at (m)
   std::vector<double> values;  ///< the objective at each spacing (NaN where none)
-  bool ok = false;             ///< every spacing gave a complete result with the objective
+  int scatter_trial = -1;      ///< the trial at the finest spacing, time step perturbed (or -1)
+  double scatter_value = NAN;  ///< the objective there
+  bool ok = false;             ///< every run gave a complete result with the objective
   std::string reason;          ///< why not, when not ok
-  GridUncertainty objective;   ///< the objective at the finest spacing, with its band
-  std::map<std::string, GridUncertainty> metrics;  ///< the objective's and constraints' metrics
+  VerifiedBand objective;      ///< the objective at the finest spacing, with its band
+  std::map<std::string, VerifiedBand> metrics;  ///< the objective's and constraints' metrics
 };
 
 /// The verify stage's outcome.
@@ -42,8 +63,9 @@ struct AnswerVerification {
   std::string text;        ///< the verdict in a sentence
 };
 
-/// The verification of `designs` (each a list of evaluation indices, one per verify spacing,
-/// coarsest first) from the report's evaluations. The band uses the three finest spacings.
+/// The verification of `designs` (each a list of evaluation indices, one per verify run by
+/// level: the spacings coarsest first, then the scatter run) from the report's evaluations.
+/// The grid band uses the three finest spacings.
 AnswerVerification verify_answer(const OptimizeSpec& spec, const std::vector<Evaluation>& all,
                                  const std::vector<std::vector<int>>& designs);
 

@@ -17,7 +17,7 @@ struct EvaluationRequest {
   int trial = 0;                      ///< trial number in the study, given by the loop's rounds
   nlohmann::json params;              ///< {pointer: value}, continuous and discrete
   std::string phase = "search";       ///< "search", "refine" or "verify" (its fidelity)
-  int level = 0;                      ///< the verify spacing's index, coarsest first
+  int level = 0;                      ///< the verify run: a spacing coarsest first, then scatter
   int run = 0;                        ///< discrete combination (NLopt run) it belongs to
   std::optional<double> prune_above;  ///< stop once the objective metric's running max is above
   std::string skip_reason;            ///< not empty: record the design without simulating it
@@ -29,7 +29,7 @@ struct Evaluation {
   int trial = -1;                         ///< trial number in the study (-1: none stored)
   nlohmann::json params;                  ///< the design
   std::string phase;                      ///< "search", "refine" or "verify"
-  int level = 0;                          ///< the verify spacing's index, coarsest first
+  int level = 0;  ///< the verify run: a spacing coarsest first, then scatter
   int run = 0;                            ///< discrete combination
   double fidelity_dp = 0;                 ///< particle spacing it ran at (m)
   TrialState status = TrialState::Failed;  ///< complete, unstable, failed, pruned or cancelled

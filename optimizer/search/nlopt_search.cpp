@@ -89,7 +89,7 @@ class StudySearch {
       : spec_(spec), ev_(ev), options_(options) {
     const int per_run = spec.variables.empty() ? 1 : spec.max_evals;
     progress_.planned = static_cast<int>(spec.runs()) * per_run + spec.refine_best +
-                        spec.verify_designs * static_cast<int>(spec.verify.size());
+                        spec.verify_designs * spec.verify_levels();
   }
 
   /// Runs every combination side by side, then the refinement.
@@ -335,7 +335,8 @@ class StudySearch {
   }
 
   /// Runs the answer and its runners-up (the best distinct feasible designs: refined ones
-  /// first, then search ones) at every verify spacing, and judges the answer's margin.
+  /// first, then search ones) at every verify spacing and once more for the scatter, and
+  /// judges the answer's margin.
   void verify() {
     if (spec_.verify_designs <= 0 || spec_.verify.empty()) return;
     std::vector<std::pair<json, int>> designs;
@@ -343,7 +344,7 @@ class StudySearch {
     take_best(report_.refined, spec_.verify_designs, seen, designs);
     take_best(of_phase("search"), spec_.verify_designs, seen, designs);
     if (designs.empty()) return;
-    report_.verified = run_side_by_side(designs, "verify", static_cast<int>(spec_.verify.size()));
+    report_.verified = run_side_by_side(designs, "verify", spec_.verify_levels());
     if (stop_ == Stop::None && !failure_)
       report_.verification = verify_answer(spec_, report_.evaluations, report_.verified);
   }
@@ -384,9 +385,11 @@ class StudySearch {
       report_.status_text += "; refined " + std::to_string(report_.refined.size()) + " of " +
                              std::to_string(spec_.refine_best);
     if (report_.verification)
-      report_.status_text += "; verified " + std::to_string(report_.verified.size()) +
-                             " design(s) at " + std::to_string(spec_.verify.size()) +
-                             " spacings: " + report_.verification->verdict;
+      report_.status_text +=
+          "; verified " + std::to_string(report_.verified.size()) + " design(s) at " +
+          std::to_string(spec_.verify.size()) +
+          (spec_.verify_scatter ? " spacings and for scatter: " : " spacings: ") +
+          report_.verification->verdict;
     if (report_.best_search < 0) report_.status_text += "; no feasible design found";
     report_.wall_s = elapsed();
     return report_;

@@ -58,7 +58,7 @@ json optimize_report_json(const OptimizeReport& r, const OptimizeSpec& spec) {
     if (out.contains("answer") && !r.verification->designs.empty() &&
         r.verification->designs[0].ok &&
         r.verification->designs[0].params == r.evaluations[r.answer].params) {
-      const GridUncertainty& u = r.verification->designs[0].objective;
+      const VerifiedBand& u = r.verification->designs[0].objective;
       out["answer"]["uncertainty"] =
           std::isfinite(u.uncertainty) ? json(u.uncertainty) : json(nullptr);
       out["answer"]["verified_objective"] = u.value;

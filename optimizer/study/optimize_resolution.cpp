@@ -1,5 +1,7 @@
 #include "study/optimize_resolution.h"
 
+#include <algorithm>
+
 #include "scene/json_reader.h"
 #include "search/design_score.h"
 #include "search/nlopt_search.h"
@@ -49,9 +51,9 @@ std::vector<double> initial_from_scene(const OptimizeSpec& spec, const SceneLoad
 
 }  // namespace
 
-const Fidelity& phase_fidelity(const OptimizeSpec& spec, const std::string& phase, int level) {
+Fidelity phase_fidelity(const OptimizeSpec& spec, const std::string& phase, int level) {
   if (phase == "refine") return spec.refine;
-  if (phase == "verify") return spec.verify.at(static_cast<std::size_t>(level));
+  if (phase == "verify") return spec.verify_fidelity(level);
   return spec.fidelity;
 }
 
@@ -115,19 +117,20 @@ ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const Sce
       }
     }
   }
-  // The initial design at each verify spacing: a spacing the scene refuses (below its limits,
+  // The initial design at each verify run: a spacing the scene refuses (below its limits,
   // too many particles) is refused here, not after the search has run.
-  for (std::size_t l = 0; l < spec.verify.size() && problems.empty(); ++l) {
+  for (int l = 0; l < spec.verify_levels() && problems.empty(); ++l) {
     const json params = initial_design(spec, study.initial, 0);
     try {
-      study.verify_scenes.push_back(
-          trial_point(static_cast<int>(l), params,
-                      resolve_scene(study.base_scene, params, spec.verify[l], limits)));
+      study.verify_scenes.push_back(trial_point(
+          l, params, resolve_scene(study.base_scene, params, spec.verify_fidelity(l), limits)));
     } catch (const InputError& e) {
+      const int spacing = std::min(l, static_cast<int>(spec.verify.size()) - 1);
       for (const auto& p : e.problems())
-        problems.push_back({"/verify/dp/" + std::to_string(l),
-                            "the initial design at this spacing is not a valid scene: " +
-                                (p.path.empty() ? "/" : p.path) + ": " + p.message});
+        problems.push_back(
+            {l == spacing ? "/verify/dp/" + std::to_string(spacing) : "/verify/scatter",
+             "the initial design at this spacing is not a valid scene: " +
+                 (p.path.empty() ? "/" : p.path) + ": " + p.message});
     }
   }
   if (!problems.empty()) throw InputError(problems);

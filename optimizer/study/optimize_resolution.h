@@ -21,17 +21,17 @@ struct ResolvedOptimizeStudy {
   /// when the study refines: the scenes validated here and judged by a cost cap, resolved by
   /// the same resolve_scene call as the trials that run (number = combination).
   std::vector<TrialPoint> initial_scenes;
-  /// The first combination's initial design at each verify spacing, coarsest first (number =
-  /// the spacing's index): validated and cost-capped like initial_scenes.
+  /// The first combination's initial design at each verify run, coarsest spacing first, the
+  /// scatter run last (number = the run's level): validated and cost-capped like initial_scenes.
   std::vector<TrialPoint> verify_scenes;
 };
 
-/// The resolution of a phase: the search fidelity, the refine fidelity, or verify spacing
-/// `level` (coarsest first).
-const Fidelity& phase_fidelity(const OptimizeSpec& spec, const std::string& phase, int level = 0);
+/// The resolution of a phase: the search fidelity, the refine fidelity, or verify run `level`
+/// (a spacing, coarsest first, then the scatter run: OptimizeSpec::verify_fidelity).
+Fidelity phase_fidelity(const OptimizeSpec& spec, const std::string& phase, int level = 0);
 
-/// The scene of a design at a phase's fidelity ("search", "refine", or "verify" at spacing
-/// `level`): the one resolution path of an optimisation (scene_resolution.h); throws InputError.
+/// The scene of a design at a phase's fidelity ("search", "refine", or "verify" run `level`):
+/// the one resolution path of an optimisation (scene_resolution.h); throws InputError.
 ResolvedScene design_scene(const ResolvedOptimizeStudy& study, const nlohmann::json& params,
                            const std::string& phase, const SceneLimits& limits = {}, int level = 0);
 

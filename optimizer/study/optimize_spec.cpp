@@ -3,6 +3,7 @@
 #include <cmath>
 #include <regex>
 #include <set>
+#include <stdexcept>
 
 #include "execution/running_max.h"
 #include "scene/json_reader.h"
@@ -172,13 +173,14 @@ void read_fidelity(const json& doc, const std::string& key, std::vector<InputPro
 }
 
 /// `verify`: {"designs": n (default 2), "dp": [coarse ... fine], "dp_body": [...] (optional,
-/// as many)}. Three to six spacings, strictly decreasing: the grid convergence index needs
-/// three, and a refinement ratio near 1 makes it meaningless.
+/// as many), "scatter": true (default) | false}. Three to six spacings, strictly decreasing:
+/// the grid convergence index needs three, and a refinement ratio near 1 makes it meaningless.
+/// `scatter` adds a run per design at the finest spacing with a perturbed time step.
 void read_verify(const json& doc, std::vector<InputProblem>& problems, OptimizeSpec& spec) {
   if (!doc.contains("verify")) return;
   const std::string path = "/verify";
   JsonReader reader(problems);
-  if (!reader.object(doc["verify"], path, {"designs", "dp", "dp_body"})) return;
+  if (!reader.object(doc["verify"], path, {"designs", "dp", "dp_body", "scatter"})) return;
   const json& v = doc["verify"];
   double designs = 2;
   if (reader.number(v, "designs", path, designs) &&
@@ -215,6 +217,12 @@ void read_verify(const json& doc, std::vector<InputProblem>& problems, OptimizeS
   const std::vector<double> dp = spacings("dp", true), dp_body = spacings("dp_body", false);
   if (!dp_body.empty() && dp_body.size() != dp.size())
     problems.push_back({path + "/dp_body", "must have as many spacings as /verify/dp"});
+  if (v.contains("scatter")) {
+    if (v["scatter"].is_boolean())
+      spec.verify_scatter = v["scatter"].get<bool>();
+    else
+      problems.push_back({path + "/scatter", "must be true or false"});
+  }
   spec.verify_designs = static_cast<int>(designs);
   spec.verify.clear();
   for (std::size_t i = 0; i < dp.size(); ++i) {
@@ -303,6 +311,22 @@ std::string OptimizeSpec::single_metric() const {
 
 std::size_t OptimizeSpec::runs() const {
   return combinations() * static_cast<std::size_t>(starts);
+}
+
+int OptimizeSpec::verify_levels() const {
+  if (verify.empty()) return 0;
+  return static_cast<int>(verify.size()) + (verify_scatter ? 1 : 0);
+}
+
+Fidelity OptimizeSpec::verify_fidelity(int level) const {
+  const auto spacings = static_cast<int>(verify.size());
+  if (level < 0 || level >= verify_levels())
+    throw std::out_of_range("verify run " + std::to_string(level) + " of " +
+                            std::to_string(verify_levels()));
+  if (level < spacings) return verify[static_cast<std::size_t>(level)];
+  Fidelity f = verify.back();
+  f.cfl_factor = kScatterCflFactor;
+  return f;
 }
 
 std::size_t OptimizeSpec::combinations() const {

@@ -45,6 +45,12 @@ struct MetricConstraint {
   std::string text;    ///< as written, e.g. "ax_max_g <= 0.2"
 };
 
+/// The verify stage's scatter run scales the Courant number by this. A time step changed by
+/// 1e-4 of itself changes no converged figure; what it moves is the scene's run-to-run scatter,
+/// a round-off difference grown by the bore's impact (1-2% of the sustained peak of a blunt bow,
+/// docs/performance.md), below which no two designs can be told apart.
+inline constexpr double kScatterCflFactor = 1.0001;
+
 /// The optimisation study as written.
 struct OptimizeSpec {
   std::string name;                           ///< short identifier
@@ -68,6 +74,8 @@ struct OptimizeSpec {
   Fidelity refine;                            ///< resolution of the refinement
   int verify_designs = 0;  ///< designs run at the verify spacings: the answer, the runner-up...
   std::vector<Fidelity> verify;  ///< the verify spacings, coarsest first (three or more)
+  bool verify_scatter = true;    ///< each verified design also runs once more at the finest
+                                 ///< spacing with the time step perturbed (kScatterCflFactor)
   std::optional<double> prune_factor;         ///< prune when the running max > factor * best
   std::vector<std::string> record;            ///< metrics shown per trial (empty = all)
   nlohmann::json source;                      ///< the document as read
@@ -78,6 +86,11 @@ struct OptimizeSpec {
   std::size_t combinations() const;
   /// Number of NLopt runs: combinations x starts.
   std::size_t runs() const;
+  /// The verify stage's runs of one design: one per spacing, then the scatter run.
+  int verify_levels() const;
+  /// The fidelity of verify run `level`: spacing `level` (coarsest first), or at
+  /// level verify.size() the finest spacing with the Courant number times kScatterCflFactor.
+  Fidelity verify_fidelity(int level) const;
 };
 
 /// Reads an optimisation study; throws InputError listing every problem with its JSON path.

@@ -11,6 +11,12 @@ ResolvedScene resolve_scene(const nlohmann::json& base, const std::vector<Overri
   if (fidelity.dp_body) all.push_back({"/resolution/dp_body", *fidelity.dp_body});
   apply_overrides(out.document, all);
   out.scene = parse_scene(out.document, limits);
+  if (fidelity.cfl_factor) {
+    // The factor scales the Courant number the scene resolves to, its default included.
+    apply_overrides(out.document,
+                    {{"/resolution/cfl", out.scene.resolution.cfl * *fidelity.cfl_factor}});
+    out.scene = parse_scene(out.document, limits);
+  }
   out.resolved = scene_to_json(out.scene);
   return out;
 }

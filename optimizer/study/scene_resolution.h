@@ -13,10 +13,14 @@
 
 namespace shelter {
 
-/// Resolution of a phase: overrides of /resolution/dp and /resolution/dp_body.
+/// Resolution of a phase: overrides of /resolution/dp and /resolution/dp_body, and for a
+/// run-to-run scatter trial a perturbation of the time step.
 struct Fidelity {
   std::optional<double> dp;       ///< fluid particle spacing (m); empty = the base scene's
   std::optional<double> dp_body;  ///< body particle spacing (m); empty = the base scene's
+  /// The scene's Courant number (/resolution/cfl, as given or defaulted) times this; empty =
+  /// unchanged. A factor of 1 + 1e-4 perturbs the trajectory at round-off and nothing else.
+  std::optional<double> cfl_factor;
 };
 
 /// A scene document made a scene.

@@ -144,6 +144,10 @@ try {
   check(optBest.verification && shownBand === optBest.verification.designs[0].objective.text
     && shownBand.includes(' +- '),
   `the answer is shown with its grid uncertainty as the API gives it (${shownBand})`);
+  const answerRow = await page.locator('.verification li').first().textContent();
+  const scatter = optBest.verification.designs[0].objective.scatter;
+  check(typeof scatter === 'number' && answerRow.includes(`scatter ${await page.evaluate(async (x) => (await import('./js/format.js')).num(x), scatter)}`),
+    `the answer's band shows its run-to-run scatter as the API gives it (${answerRow})`);
   const shownVerdict = await page.locator('.verification .verdict').textContent();
   check(shownVerdict === optBest.verification.verdict,
     `the verdict on the answer's margin is shown (${shownVerdict})`);

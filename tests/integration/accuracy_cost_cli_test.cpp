@@ -315,13 +315,16 @@ TEST_F(AccuracyCostReport, EstimatesBeforeRunningFittedToTheStoresRuns) {
   r = shelter_in(*dir_, "sweep DIR/more.json --db DIR/ac.db --estimate --jobs 1");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("7 stored already, 1 to run"), std::string::npos) << r.output;
-  std::ofstream(*dir_ / "opt.json")
-      << shelter::test::tiny_optimize_study(
-             "opt", {{"/shelter/hull/bow/length", {{"min", 0.05}, {"max", 0.25}}}})
-             .dump();
+  json opt = shelter::test::tiny_optimize_study(
+      "opt", {{"/shelter/hull/bow/length", {{"min", 0.05}, {"max", 0.25}}}});
+  opt["verify"] = {{"designs", 2}, {"dp", {0.04, 0.035, 0.03}}};
+  std::ofstream(*dir_ / "opt.json") << opt.dump();
   r = shelter_in(*dir_, "optimize DIR/opt.json --estimate --threads 1");
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("estimate: 1 combination(s) x 6 evaluations"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("verify 2 design(s) at 3 spacings and a scatter run: "),
+            std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(*dir_ / "opt.db"));
   r = shelter_in(*dir_, "report cost-model --db DIR/ac.db");

@@ -9,12 +9,15 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <thread>
+#include <vector>
 
+#include "study/optimize_spec.h"
 #include "support/cli_store_support.h"
 
 extern char** environ;
@@ -249,8 +252,9 @@ TEST(Optimize, SideBySideEvaluationsStoreTheSameTrialsAndAnswerAsOneAtATime) {
 }
 
 // The verify stage on real simulations: the two designs at three spacings (the finest the
-// search's own, so those two are cache hits), the answer's band in the store, the verdict
-// consistent with the stored values, and both the CLI's report and `studies show` saying it.
+// search's own, so those two are cache hits) and once more with the time step perturbed, the
+// answer's band in the store made of the stored values, the verdict consistent with them, and
+// both the CLI's report and `studies show` saying it.
 TEST(Optimize, AVerifiedAnswerCarriesItsGridUncertaintyInTheStoreAndTheCli) {
   const fs::path dir = shelter::test::fresh_dir("shelter_opt", "verify");
   const fs::path db = dir / "v.db";
@@ -259,35 +263,56 @@ TEST(Optimize, AVerifiedAnswerCarriesItsGridUncertaintyInTheStoreAndTheCli) {
   const fs::path study = write_study(dir, doc);
   const auto r = optimize(study, db, dir);
   ASSERT_EQ(r.code, 0) << r.output;
-  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE phase = 'verify'"), "6");
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE phase = 'verify'"), "8");
   EXPECT_EQ(query_scalar(db,
                          "SELECT count(*) FROM trials WHERE phase = 'verify' AND "
                          "fidelity_dp = 0.03 AND cache_hit = 1"),
             "2");
-  // The finest verify value of each design is its fx_max at dp 0.03 m, the answer the lower.
-  const auto fine = query_rows(db,
-                               "SELECT json_extract(t.params_json, '$./shelter/hull/bow/length'), "
-                               "m.value FROM trials t JOIN metrics m ON m.trial_id = t.id AND "
-                               "m.name = 'fx_max' WHERE t.phase = 'verify' AND t.fidelity_dp = "
-                               "0.03 ORDER BY m.value");
-  ASSERT_EQ(fine.size(), 2u);
+  auto stored = [&db](int trial, const std::string& what) {
+    return query_scalar(db, "SELECT " + what +
+                                " FROM trials t LEFT JOIN metrics m ON m.trial_id = t.id AND "
+                                "m.name = 'fx_max' WHERE t.number = " +
+                                std::to_string(trial));
+  };
   const json result = json::parse(query_scalar(db, "SELECT result_json FROM studies"));
   const json& v = result["verification"];
   ASSERT_EQ(v["designs"].size(), 2u) << v.dump(2);
+  EXPECT_TRUE(v["scatter"].get<bool>());
+  std::vector<double> finest;
   for (int d = 0; d < 2; ++d) {
     const json& design = v["designs"][d];
     ASSERT_TRUE(design["ok"].get<bool>()) << design.dump();
-    EXPECT_NEAR(design["objective"]["value"].get<double>(), std::stod(fine[d][1]), 1e-9);
-    EXPECT_EQ(design["params"][kBow].dump(), fine[d][0]);
-    EXPECT_GE(design["objective"]["uncertainty"].get<double>(), 0.0);
+    ASSERT_EQ(design["trials"].size(), 3u);
+    const int fine_trial = design["trials"][2].get<int>();
+    const int scatter_trial = design["scatter_run"]["trial"].get<int>();
+    // The finest value is that trial's fx_max; the scatter run is the same design at the same
+    // spacing, its Courant number alone scaled.
+    const double f = std::stod(stored(fine_trial, "m.value"));
+    const double f_scatter = std::stod(stored(scatter_trial, "m.value"));
+    finest.push_back(f);
+    EXPECT_NEAR(design["objective"]["value"].get<double>(), f, 1e-9);
+    EXPECT_EQ(design["params"][kBow].dump(),
+              stored(fine_trial, "json_extract(t.params_json, '$./shelter/hull/bow/length')"));
+    EXPECT_EQ(stored(scatter_trial, "t.fidelity_dp"), "0.03");
+    EXPECT_NEAR(std::stod(stored(scatter_trial, "json_extract(t.scene_json, '$.resolution.cfl')")),
+                std::stod(stored(fine_trial, "json_extract(t.scene_json, '$.resolution.cfl')")) *
+                    shelter::kScatterCflFactor,
+                1e-12);
+    const json& o = design["objective"];
+    EXPECT_NEAR(o["scatter"].get<double>(), std::sqrt(2.0) * std::fabs(f_scatter - f), 1e-9);
+    EXPECT_NEAR(o["uncertainty"].get<double>(),
+                std::hypot(o["grid_uncertainty"].get<double>(), o["scatter"].get<double>()), 1e-9);
+    EXPECT_GE(o["grid_uncertainty"].get<double>(), 0.0);
   }
+  EXPECT_LE(finest[0], finest[1]);  // the answer the lower
   const double margin = v["margin"].get<double>(), combined = v["combined"].get<double>();
-  EXPECT_NEAR(margin, std::stod(fine[1][1]) - std::stod(fine[0][1]), 1e-9);
+  EXPECT_NEAR(margin, finest[1] - finest[0], 1e-9);
   EXPECT_EQ(v["verdict"], margin > combined ? "distinguishable" : "within the grid error");
   EXPECT_EQ(result["answer"]["uncertainty"], v["designs"][0]["objective"]["uncertainty"]);
   EXPECT_EQ(result["answer"]["verdict"], v["verdict"]);
   EXPECT_NE(r.output.find("verdict: " + v["verdict"].get<std::string>()), std::string::npos)
       << r.output;
+  EXPECT_NE(r.output.find("scatter run: "), std::string::npos) << r.output;
   const std::string band = v["designs"][0]["objective"]["text"].get<std::string>();
   EXPECT_NE(band.find(" +- "), std::string::npos) << band;
   const auto shown = shelter::test::run_shelter("studies show 1 --db " + db.string(), dir);

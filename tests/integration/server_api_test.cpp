@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <barrier>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -179,7 +180,8 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
   json spec =
       tiny_optimize_study("served", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
   spec["max_evals"] = 4;
-  // The answer and the runner-up at three spacings, the finest the search's own (cache hits).
+  // The answer and the runner-up at three spacings, the finest the search's own (cache hits),
+  // and each once more for its run-to-run scatter.
   spec["verify"] = {{"designs", 2}, {"dp", {0.04, 0.035, 0.03}}};
   const long long id = submit_study(c, spec);
   ASSERT_GT(id, 0) << server.log();
@@ -192,9 +194,9 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
   const json& rows = list.is_array() ? list : list["trials"];
   int verify = 0;
   for (const auto& t : rows) verify += t["phase"] == "verify";
-  EXPECT_EQ(verify, 6);
-  EXPECT_GE(rows.size(), 2u + 6u);
-  EXPECT_LE(rows.size(), 4u + 6u);
+  EXPECT_EQ(verify, 8);
+  EXPECT_GE(rows.size(), 2u + 8u);
+  EXPECT_LE(rows.size(), 4u + 8u);
   for (const auto& t : rows) EXPECT_EQ(t["status"], "complete") << t.dump();
   // The answer as the API gives it carries its band and the verdict on its margin.
   const json& v = study["best"]["verification"];
@@ -204,6 +206,12 @@ TEST(Server, ASubmittedOptimisationRunsEveryEvaluationAsATrial) {
                               : "within the grid error");
   EXPECT_EQ(study["best"]["uncertainty"], v["designs"][0]["objective"]["uncertainty"]);
   EXPECT_EQ(study["best"]["verified_objective"], v["designs"][0]["objective"]["value"]);
+  for (const auto& d : v["designs"]) {
+    const json& o = d["objective"];
+    ASSERT_TRUE(o["scatter"].is_number()) << d.dump();
+    EXPECT_NEAR(o["uncertainty"].get<double>(),
+                std::hypot(o["grid_uncertainty"].get<double>(), o["scatter"].get<double>()), 1e-9);
+  }
   // The same numbers as the CLI's export of the same file.
   const json exported = json::parse(
       run_cli("studies export " + std::to_string(id) + " --format json --db " + db.string(),

@@ -56,21 +56,24 @@ TEST(GridConvergence, WithoutAnObservedOrderTheBandIsThreeTimesTheFirstOrderEsti
 
 /// Test double standing in for the solver: f = (x - 0.3)^2 + 0.1 + C dp^2 at the spacing of
 /// the request's phase (search 0.02 m; verify 0.04, 0.02, 0.01 m), so Richardson's limit is
-/// (x - 0.3)^2 + 0.1 exactly. Designs with x above `unstable_above` at the finest verify
-/// spacing come back unstable.
+/// (x - 0.3)^2 + 0.1 exactly. The scatter run (verify level 3: dp 0.01 m, time step perturbed)
+/// adds `scatter` to f. Designs with x above `unstable_above` at the finest verify spacing come
+/// back unstable.
 class GridErrorSolverDouble : public shelter::DesignEvaluator {
  public:
   explicit GridErrorSolverDouble(double c) : c_(c) {}
   double unstable_above = 1e9;
+  double scatter = 0;
   std::map<std::string, double> design_metrics(const json&) override { return {}; }
   Evaluation evaluate(const EvaluationRequest& r) override {
     std::lock_guard lock(mutex_);
-    static const double kVerify[] = {0.04, 0.02, 0.01};
+    static const double kVerify[] = {0.04, 0.02, 0.01, 0.01};
     Evaluation e;
     e.trial = r.trial;
     e.params = r.params;
     e.phase = r.phase;
     e.run = r.run;
+    e.level = r.level;
     e.fidelity_dp = r.phase == "verify" ? kVerify[r.level] : 0.02;
     const double x = r.params["/x"].get<double>();
     if (r.phase == "verify" && r.level == 2 && x > unstable_above) {
@@ -80,7 +83,8 @@ class GridErrorSolverDouble : public shelter::DesignEvaluator {
     }
     e.status = TrialState::Complete;
     e.simulated = true;
-    e.metrics = {{"f", std::pow(x - 0.3, 2) + 0.1 + c_ * e.fidelity_dp * e.fidelity_dp}};
+    e.metrics = {{"f", std::pow(x - 0.3, 2) + 0.1 + c_ * e.fidelity_dp * e.fidelity_dp +
+                           (r.phase == "verify" && r.level == 3 ? scatter : 0.0)}};
     return e;
   }
   void judged(const Evaluation&) override {}
@@ -90,14 +94,18 @@ class GridErrorSolverDouble : public shelter::DesignEvaluator {
   std::mutex mutex_;
 };
 
-json verified_spec() {
-  return {{"kind", "optimize"},     {"name", "verified"},
-          {"base_scene", "unused"}, {"variables", {{"/x", {{"choices", {0.9, 0.5, 0.3}}}}}},
-          {"objective", "f"},       {"verify", {{"designs", 2}, {"dp", {0.04, 0.02, 0.01}}}}};
+json verified_spec(bool scatter = true) {
+  return {{"kind", "optimize"},
+          {"name", "verified"},
+          {"base_scene", "unused"},
+          {"variables", {{"/x", {{"choices", {0.9, 0.5, 0.3}}}}}},
+          {"objective", "f"},
+          {"verify", {{"designs", 2}, {"dp", {0.04, 0.02, 0.01}}, {"scatter", scatter}}}};
 }
 
-shelter::OptimizeReport optimise(GridErrorSolverDouble& solver, int parallel = 1) {
-  const auto spec = shelter::parse_optimize_spec(verified_spec());
+shelter::OptimizeReport optimise(GridErrorSolverDouble& solver, int parallel = 1,
+                                 bool scatter = true) {
+  const auto spec = shelter::parse_optimize_spec(verified_spec(scatter));
   shelter::OptimizeOptions o;
   o.parallel = parallel;
   return shelter::run_optimization(spec, shelter::initial_point(spec), solver, o);
@@ -115,22 +123,25 @@ TEST(AnswerVerification, TheAnswerAndRunnerUpRunAtEverySpacingAndTheBandHoldsThe
     ASSERT_TRUE(d.ok) << d.reason;
     ASSERT_EQ(d.dp, (std::vector<double>{0.04, 0.02, 0.01}));
     const double exact = std::pow(d.params["/x"].get<double>() - 0.3, 2) + 0.1;
-    EXPECT_TRUE(d.objective.observed) << d.objective.basis;
-    EXPECT_NEAR(d.objective.order, 2.0, 1e-6);
-    EXPECT_NEAR(d.objective.extrapolated, exact, 1e-9);
+    EXPECT_TRUE(d.objective.grid.observed) << d.objective.grid.basis;
+    EXPECT_NEAR(d.objective.grid.order, 2.0, 1e-6);
+    EXPECT_NEAR(d.objective.grid.extrapolated, exact, 1e-9);
     // GCI_fine = 1.25 |f2 - f3| / (2^2 - 1) = 1.25 * 10 * (0.0004 - 0.0001) / 3.
     EXPECT_NEAR(d.objective.uncertainty, 1.25 * 10 * 3e-4 / 3, 1e-12);
     EXPECT_LE(std::fabs(d.objective.value - exact), d.objective.uncertainty);  // the band holds
     EXPECT_NEAR(d.metrics.at("f").uncertainty, d.objective.uncertainty, 1e-12);
+    EXPECT_GE(d.scatter_trial, 0);  // the scatter run ran, and found none
+    EXPECT_EQ(d.objective.scatter, 0.0);
   }
   EXPECT_EQ(v.verdict, shelter::kVerdictDistinguishable) << v.text;
   EXPECT_TRUE(v.order_kept);
-  EXPECT_NE(r.status_text.find("verified 2 design(s) at 3 spacings: distinguishable"),
-            std::string::npos)
+  EXPECT_NE(
+      r.status_text.find("verified 2 design(s) at 3 spacings and for scatter: distinguishable"),
+      std::string::npos)
       << r.status_text;
   int verify_runs = 0;
   for (const auto& e : r.evaluations) verify_runs += e.phase == "verify";
-  EXPECT_EQ(verify_runs, 6);
+  EXPECT_EQ(verify_runs, 8);  // three spacings and the scatter run, for two designs
   const json j = shelter::verification_json(v, shelter::parse_optimize_spec(verified_spec()));
   EXPECT_EQ(j["spacings"], json({0.04, 0.02, 0.01}));
   EXPECT_EQ(j["designs"][0]["objective"]["text"],
@@ -146,6 +157,46 @@ TEST(AnswerVerification, AMarginInsideTheGridErrorIsSaidToBeSo) {
   // Each band 1.25 * 400 * 3e-4 / 3 = 0.05; together 0.1 > the margin of 0.04.
   EXPECT_NEAR(r.verification->combined, 0.1, 1e-9);
   EXPECT_NEAR(r.verification->margin, 0.04, 1e-9);
+}
+
+// The run-to-run band: a scatter run 0.01 off the finest value gives a band of sqrt(2) 0.01,
+// added in quadrature to the grid band of 1.25 * 10 * 3e-4 / 3 = 0.00125. The margin of 0.04
+// exceeds the two bands' sum 2 hypot(0.00125, 0.01414) = 0.0284; a scatter run 0.03 off makes
+// it 2 hypot(0.00125, 0.0424) = 0.0849, and the margin is then within it.
+TEST(AnswerVerification, TheRunToRunScatterWidensTheBandAndCanDecideTheVerdict) {
+  GridErrorSolverDouble solver(10.0);
+  solver.scatter = 0.01;
+  auto r = optimise(solver);
+  ASSERT_TRUE(r.verification) << r.status_text;
+  const double grid = 1.25 * 10 * 3e-4 / 3;
+  for (const auto& d : r.verification->designs) {
+    ASSERT_TRUE(d.ok) << d.reason;
+    EXPECT_NEAR(d.objective.grid.uncertainty, grid, 1e-12);
+    EXPECT_NEAR(d.objective.scatter, std::sqrt(2.0) * 0.01, 1e-12);
+    EXPECT_NEAR(d.objective.uncertainty, std::hypot(grid, std::sqrt(2.0) * 0.01), 1e-12);
+    EXPECT_NEAR(d.scatter_value - d.objective.value, 0.01, 1e-12);
+    EXPECT_NEAR(d.metrics.at("f").scatter, d.objective.scatter, 1e-12);
+  }
+  EXPECT_EQ(r.verification->verdict, shelter::kVerdictDistinguishable) << r.verification->text;
+  EXPECT_NE(r.verification->text.find("scatter 0.014"), std::string::npos) << r.verification->text;
+  solver.scatter = -0.03;  // the sign does not matter, the size does
+  r = optimise(solver);
+  ASSERT_TRUE(r.verification);
+  EXPECT_EQ(r.verification->verdict, shelter::kVerdictWithinGridError) << r.verification->text;
+  EXPECT_NEAR(r.verification->combined, 2 * std::hypot(grid, std::sqrt(2.0) * 0.03), 1e-12);
+  // Without the scatter run the band is the grid's alone, and the verdict is the grid's.
+  r = optimise(solver, 1, false);
+  ASSERT_TRUE(r.verification);
+  for (const auto& d : r.verification->designs) {
+    EXPECT_EQ(d.scatter_trial, -1);
+    EXPECT_TRUE(std::isnan(d.objective.scatter));
+    EXPECT_NEAR(d.objective.uncertainty, grid, 1e-12);
+  }
+  EXPECT_EQ(r.verification->verdict, shelter::kVerdictDistinguishable);
+  int verify_runs = 0;
+  for (const auto& e : r.evaluations) verify_runs += e.phase == "verify";
+  EXPECT_EQ(verify_runs, 6);
+  EXPECT_NE(r.verification->text.find("scatter not measured"), std::string::npos);
 }
 
 TEST(AnswerVerification, AVerifyRunThatFailsLeavesTheAnswerUnverifiedWithTheReason) {
@@ -185,6 +236,8 @@ TEST(AnswerVerification, VerifySpacingsAreRefusedByJsonPath) {
   doc["verify"] = {{"designs", 0}, {"dp", {0.04, 0.02, 0.01}}, {"dp_body", {0.01}}};
   EXPECT_TRUE(refused_at(doc, "/verify/designs"));
   EXPECT_TRUE(refused_at(doc, "/verify/dp_body"));
+  doc["verify"] = {{"dp", {0.04, 0.02, 0.01}}, {"scatter", "yes"}};
+  EXPECT_TRUE(refused_at(doc, "/verify/scatter"));
   doc["verify"] = {{"spacings", 3}};
   EXPECT_TRUE(refused_at(doc, "/verify/spacings"));
   EXPECT_TRUE(refused_at(doc, "/verify/dp"));

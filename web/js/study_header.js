@@ -3,16 +3,23 @@ import { h } from './dom.js';
 import { num, duration, dateTime, paramName, valueLabel } from './format.js';
 import { badge, progressBar, kvTable } from './widgets.js';
 
-// The verify stage (the answer and runners-up at three or more spacings): each design's
-// objective as value +- its grid convergence index, and whether the answer's margin over the
-// runner-up exceeds the two bands.
+// The verify stage (the answer and runners-up at three or more spacings, and once more with the
+// time step perturbed): each design's objective as value +- its band (the grid convergence index
+// and the run-to-run scatter in quadrature), and whether the answer's margin over the runner-up
+// exceeds the two bands.
+// "grid 0.3, scatter 0.2": the two parts of a verified band.
+function bandParts(o) {
+  const scatter = o.scatter === null || o.scatter === undefined ? 'scatter not measured' : `scatter ${num(o.scatter)}`;
+  return `grid ${num(o.grid_uncertainty)}, ${scatter}`;
+}
+
 function verificationView(v) {
   if (!v) return null;
   const spacings = (v.spacings || []).map((d) => num(d)).join(', ');
   const rows = (v.designs || []).map((d, i) => h('li', { class: d.ok ? '' : 'bad' },
     `${i === 0 ? 'answer' : 'runner-up'}: `,
     d.ok ? h('strong', { class: 'verified-value' }, (d.objective || {}).text || '') : `not verified (${d.reason || ''})`,
-    d.ok ? ` (GCI ${num(100 * d.objective.gci)}%; ${d.objective.basis || ''})` : '',
+    d.ok ? ` (${bandParts(d.objective)}; GCI ${num(100 * d.objective.gci)}%; ${d.objective.basis || ''})` : '',
     h('span', { class: 'muted small' }, ` — by spacing ${(d.values || []).map((x) => (x === null ? '–' : num(x))).join(', ')}`)));
   const cls = v.verdict === 'distinguishable' ? 'ok' : 'bad';
   return h('div', { class: 'verification' },
