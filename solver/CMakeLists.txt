@@ -32,6 +32,7 @@ add_library(shelter_solver
   effects/body/body_boundary_adami.cpp
   effects/body/body_ground_contact.cpp
   effects/body/body_output.cpp
+  effects/body/design_code_loads.cpp
   effects/body/fluid_body_force.cpp
   effects/body/keel_uplift.cpp
   effects/body/rigid_body_6dof.cpp

@@ -50,7 +50,23 @@ constexpr const char* kKnownMetrics[] = {"fx_max",
                                          "anchor_tension_max",
                                          "lines_broken",
                                          "front_x_max",
-                                         "front_x_final"};
+                                         "front_x_final",
+                                         "hu2_max_m3ps2",
+                                         "code_asce7_cd",
+                                         "code_asce7_drag_N",
+                                         "code_asce7_bore_N",
+                                         "code_asce7_hydrostatic_N",
+                                         "code_asce7_buoyancy_N",
+                                         "code_fema_p646_drag_N",
+                                         "code_fema_p646_surge_N",
+                                         "code_japan_a3_N",
+                                         "code_japan_a2_N",
+                                         "code_japan_a15_N",
+                                         "fx_max_to_code_asce7_drag",
+                                         "fx_max_to_code_asce7_bore",
+                                         "fx_max_to_code_fema_p646_drag",
+                                         "fx_max_to_code_fema_p646_surge",
+                                         "fx_max_to_code_japan_a3"};
 
 constexpr const char* kAccelAxes[] = {"ax", "ay", "az"};
 constexpr const char* kAccelReadings[] = {"_max_g", "_max_g_5hz", "_max_g_20hz", "_max_g_raw"};

@@ -8,6 +8,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -79,6 +80,44 @@ TEST(Optimize, ARealTinyStudyStoresEveryEvaluationAndABestDesign) {
   EXPECT_TRUE(std::regex_search(again.output, std::regex(": 0 simulated, [0-9]+ cache hits, " +
                                                          std::to_string(trials) + " replayed")))
       << again.output;
+  fs::remove_all(dir);
+}
+
+// The design codes' loads are metrics like any other: every trial stores them, made of its own
+// bore (h2) and hull, the export has them as columns, and a study may constrain the simulated
+// peak's ratio to one.
+TEST(Optimize, EveryTrialCarriesTheDesignCodesLoadsAndAStudyMayConstrainTheRatio) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "codes");
+  const fs::path db = dir / "c.db";
+  json doc = tiny_study("codes", {{kBow, {{"min", 0.0}, {"max", 0.45}}}});
+  doc["max_evals"] = 2;
+  doc["constraints"] = {"fx_max_to_code_japan_a3 <= 5"};
+  const auto r = optimize(write_study(dir, doc), db, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = query_rows(
+      db,
+      "SELECT (SELECT value FROM metrics WHERE trial_id = t.id AND name = 'h2'), "
+      "(SELECT value FROM metrics WHERE trial_id = t.id AND name = 'code_japan_a3_N'), "
+      "(SELECT value FROM metrics WHERE trial_id = t.id AND name = 'fx_max'), "
+      "(SELECT value FROM metrics WHERE trial_id = t.id AND name = 'fx_max_to_code_japan_a3'), "
+      "json_extract(t.scene_json, '$.shelter.hull.breadth'), "
+      "json_extract(t.scene_json, '$.shelter.hull.height') FROM trials t WHERE t.status = "
+      "'complete'");
+  ASSERT_GE(rows.size(), 2u);
+  for (const auto& row : rows) {
+    const double h2 = std::stod(row[0]), japan = std::stod(row[1]), fx_max = std::stod(row[2]);
+    const double b = std::stod(row[4]), height = std::stod(row[5]);
+    const double top = std::min(3 * h2, height);
+    EXPECT_NEAR(japan, 1000 * 9.81 * b * (3 * h2 * top - 0.5 * top * top), 1e-6 * japan);
+    EXPECT_NEAR(std::stod(row[3]), fx_max / japan, 1e-6);
+  }
+  const auto csv =
+      shelter::test::run_shelter("studies export 1 --format csv --db " + db.string(), dir);
+  ASSERT_EQ(csv.code, 0) << csv.output;
+  const std::string header = csv.output.substr(0, csv.output.find('\n'));
+  for (const char* column : {"code_asce7_drag_N", "code_fema_p646_surge_N", "code_japan_a3_N",
+                             "fx_max_to_code_asce7_drag"})
+    EXPECT_NE(header.find(column), std::string::npos) << column << " in " << header;
   fs::remove_all(dir);
 }
 

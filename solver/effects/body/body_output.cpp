@@ -4,8 +4,9 @@
 #include <cmath>
 
 #include "core/series_signal.h"
-#include "effects/state_fields.h"
 #include "core/sustained_peak.h"
+#include "effects/body/design_code_loads.h"
+#include "effects/state_fields.h"
 
 namespace shelter {
 
@@ -23,6 +24,7 @@ BodyOutput::BodyOutput(const Scene& s)
     : geometry_(s.shelter->hull),
       heading_rad_(s.shelter->heading_deg * M_PI / 180.0),
       rho_g_(s.fluid.density * s.fluid.gravity),
+      gravity_(s.fluid.gravity),
       dp_(s.resolution.dp),
       dry_depth_(2.0 * s.resolution.dp),
       fixed_(s.shelter->support == Support::Fixed),
@@ -56,6 +58,18 @@ void BodyOutput::run(Stage, SimState& st) {
   elapsed_ = 0;
   st.pending_row.insert(st.pending_row.end(),
                         {f.x(), f.y(), f.z(), m.x(), m.y(), m.z(), sup.x(), sup.y()});
+}
+
+double BodyOutput::wet_volume(double depth) const {
+  // The side profile's length at each height, midpoint rule: the volume below z = depth.
+  constexpr int kCells = 400;
+  const double dz = depth / kCells;
+  double v = 0;
+  for (int k = 0; k < kCells; ++k) {
+    const double z = (k + 0.5) * dz;
+    v += std::max(0.0, geometry_.stern_x(z) - geometry_.bow_x(z)) * dz;
+  }
+  return geometry_.hull().breadth * v;
 }
 
 void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& metrics) const {
@@ -121,6 +135,12 @@ void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& 
   }
   metrics["h2"] = h2;
   metrics["u2"] = u2;
+  // The incident bore's largest momentum flux per width, (h u^2)max, up to the impact: what the
+  // design codes' drag is computed from (design_code_loads.h).
+  double hu2_max = 0;
+  for (std::size_t i = 0; i < toe.size() && t[i] <= t_impact; ++i)
+    hu2_max = std::max(hu2_max, toe[i] * toe_u[i] * toe_u[i]);
+  metrics["hu2_max_m3ps2"] = hu2_max;
   // At the hull's upstream edge: the highest depth, and the highest speed while wet.
   double h2_local = 0, u2_local = 0;
   for (std::size_t i = 0; i < depth.size(); ++i) {
@@ -150,6 +170,15 @@ void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& 
     metrics["support_mean_star"] = metrics["support_mean"] / scale;
     metrics["fx_max_100ms_star"] = sustained.fx / scale;
     if (!sx_raw.empty()) metrics["support_max_100ms_star"] = sustained.support / scale;
+    CodeLoadInputs in;
+    in.rho = rho_g_ / gravity_;
+    in.g = gravity_;
+    in.width = width;
+    in.height = hull.height;
+    in.h = h2;
+    in.hu2_max = hu2_max;
+    in.wet_volume = wet_volume(std::min(h2, hull.height));
+    add_code_load_metrics(code_loads(in), fx_max, metrics);
   }
 }
 

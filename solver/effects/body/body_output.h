@@ -3,8 +3,9 @@
 /// force over the impact window, their values normalised by rho g H2 A_front, the support
 /// load, the capacity, the incident bore (h2, u2) at the `toe` gauge where the seed measures H2
 /// (Ardianti et al. 2017, §4.1 and Fig. 11), the bore at the hull's edge (h2_local, u2_local at
-/// the `front` gauge) and the mean roll and pitch. Each sample of the loads is their mean over
-/// the output interval. Definitions: docs/solver.md.
+/// the `front` gauge), the mean roll and pitch, and the design codes' loads from that bore with
+/// the simulated peak's ratio to each (design_code_loads.h). Each sample of the loads is their
+/// mean over the output interval. Definitions: docs/solver.md.
 #include "effects/effect.h"
 #include "scene/hull_geometry.h"
 #include "scene/scene.h"
@@ -35,7 +36,10 @@ class BodyOutput : public Effect {
   Eigen::Vector3d moment_impulse_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d support_impulse_ = Eigen::Vector3d::Zero();
   double elapsed_ = 0;
-  double heading_rad_, rho_g_, dp_, dry_depth_;
+  /// The hull's closed volume below z = depth, keel at z = 0 (m^3).
+  double wet_volume(double depth) const;
+
+  double heading_rad_, rho_g_, gravity_, dp_, dry_depth_;
   bool fixed_, fluid_;
 };
 
