@@ -63,6 +63,7 @@ add_library(shelter_solver
   run/pipeline.cpp
   run/scene_builder.cpp
   run/simulation.cpp
+  run/prototype_metrics.cpp
   io/run_output.cpp
 )
 target_include_directories(shelter_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

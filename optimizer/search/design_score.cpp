@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "run/prototype_metrics.h"
+
 namespace shelter {
 
 namespace {
@@ -75,6 +77,13 @@ std::vector<std::string> known_metrics() {
   std::vector<std::string> names(std::begin(kKnownMetrics), std::end(kKnownMetrics));
   for (const char* axis : kAccelAxes)
     for (const char* reading : kAccelReadings) names.push_back(std::string(axis) + reading);
+  // A scene that states its prototype's scale reports each dimensional metric at that scale
+  // too (run/prototype_metrics.h).
+  const std::size_t model = names.size();
+  for (std::size_t i = 0; i < model; ++i)
+    if (const auto d = metric_dimension(names[i]))
+      names.push_back(prototype_metric_name(names[i], *d));
+  names.push_back("scale_lambda");
   return names;
 }
 

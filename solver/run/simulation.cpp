@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "run/prototype_metrics.h"
 #include "run/scene_builder.h"
 #include "scene/mooring_layout.h"
 
@@ -128,6 +129,8 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   r.series_names = st.series_names;
   r.series = std::move(st.series);
   metrics_from_series(r);
+  // A scene that states the prototype it models reports each figure at that scale too.
+  if (scene_.scale) add_prototype_metrics(*scene_.scale, scene_.fluid.density, r.metrics);
   r.wall_s = seconds_since(t_start_);
   return r;
 }

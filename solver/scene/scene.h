@@ -180,6 +180,15 @@ struct Mooring {
 };
 
 /// A whole scene, SI units.
+/// The scene as a Froude-scaled model of a prototype: gravity and the Froude number kept, so a
+/// length scales by lambda, a time and a speed by sqrt(lambda), a force by lambda^3 rho_p /
+/// rho_m (Hughes 1993, "Physical Models and Laboratory Techniques in Coastal Engineering",
+/// Sec. 2.3, Table 2.3). The seed's model is at 1/30 to 1/100 (Ardianti et al. 2017, Sec. 2).
+struct ModelScale {
+  double lambda = 1;                ///< the prototype's length over the model's (>= 1)
+  double prototype_density = 1025;  ///< the prototype's water: sea water (kg/m^3)
+};
+
 struct Scene {
   std::string name = "scene";      ///< short identifier
   std::string description;         ///< free text
@@ -192,6 +201,7 @@ struct Scene {
   Output output;                   ///< optional outputs
   std::optional<Shelter> shelter;  ///< the shelter, when the scene has one
   std::optional<Mooring> mooring;  ///< its mooring, when the support is moored
+  std::optional<ModelScale> scale;  ///< the prototype it models, when the scene states one
   std::string hash;                ///< sha256 of the resolved scene JSON (set by the parser)
 };
 

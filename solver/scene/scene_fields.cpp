@@ -262,6 +262,24 @@ Section<Mooring> mooring_fields() {
   };
 }
 
+Section<ModelScale> scale_fields() {
+  return {
+      {"lambda",
+       [](JsonReader& r, const json& j, const std::string& path, ModelScale& m) {
+         if (!j.contains("lambda")) {
+           r.fail(path + "/lambda", "required: the prototype's length over the model's (>= 1)");
+           return;
+         }
+         if (r.number(j, "lambda", path, m.lambda) && !(m.lambda >= 1 && m.lambda <= 1000))
+           r.fail(path + "/lambda",
+                  "must be from 1 to 1000 (the prototype's length over the model's; got " +
+                      number_text(m.lambda) + ")");
+       },
+       [](const ModelScale& m, json& out) { out["lambda"] = m.lambda; }},
+      number("prototype_density", &ModelScale::prototype_density, in_range(500.0, 2000.0)),
+  };
+}
+
 Section<Scene> make_scene_fields() {
   return {
       text("name", &Scene::name),
@@ -303,6 +321,7 @@ Section<Scene> make_scene_fields() {
       nested("output", &Scene::output, output_fields()),
       optional_nested("shelter", &Scene::shelter, shelter_fields()),
       optional_nested("mooring", &Scene::mooring, mooring_fields()),
+      optional_nested("scale", &Scene::scale, scale_fields()),
   };
 }
 

@@ -97,6 +97,9 @@ TEST(DesignCodeLoads, ARunReportsTheClausesAppliedToItsOwnBore) {
   // Overtopped, the whole closed volume is below the surface.
   EXPECT_NEAR(m.at("code_asce7_buoyancy_N"), rho_s * g * m.at("capacity_m3"),
               1e-4 * rho_s * g * m.at("capacity_m3"));
+  // A scene without a stated scale reports model values only.
+  for (const auto& [name, value] : m) EXPECT_NE(name.rfind("full_", 0), 0u) << name;
+  EXPECT_EQ(m.count("scale_lambda"), 0u);
   std::printf(
       "quick rectangle: fx_max %.2f N; ASCE 7 drag %.2f N (ratio %.2f), bore %.2f N; "
       "FEMA P-646 surge %.2f N; Japan a = 3 %.2f N (ratio %.2f)\n",

@@ -273,6 +273,17 @@ TEST(OptimizeSpec, BadFieldsAreNamedByJsonPath) {
   EXPECT_TRUE(has(ps, "/pruning"));
 }
 
+// A study may optimise or constrain a design code's ratio and a figure at full scale, named as
+// the summary names them; a name that is not one of them is refused.
+TEST(OptimizeSpec, CodeRatiosAndFullScaleFiguresAreKnownMetrics) {
+  for (const char* name :
+       {"fx_max_to_code_japan_a3", "code_asce7_drag_N", "full_fx_max_kN", "full_tension_max_kN",
+        "full_support_max_100ms_kN", "full_h2_m", "full_impact_start_s", "scale_lambda"})
+    EXPECT_TRUE(shelter::is_known_metric(name)) << name;
+  for (const char* name : {"full_fx_max_star", "full_roll_max_deg", "full_fx_max_N"})
+    EXPECT_FALSE(shelter::is_known_metric(name)) << name;
+}
+
 TEST(OptimizeSpec, ConstraintsReadBothDirections) {
   shelter::MetricConstraint c;
   ASSERT_TRUE(shelter::parse_metric_constraint("capacity_m3 >= 3.5e-3", c));

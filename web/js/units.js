@@ -2,7 +2,15 @@
 
 const RULES = [
   [/^t$/, 's'],
-  [/_star$/, ''],                                    // normalised forms are dimensionless
+  [/_kns$/, 'kN s'],  // prototype figures (full_*)
+  [/_kn$/, 'kN'],
+  [/_knpm$/, 'kN/m'],
+  [/_mps$/, 'm/s'],
+  [/_m3ps2$/, 'm³/s²'],
+  [/^code_asce7_cd$|^scale_lambda$/, ''],
+  [/^code_.*_n$/, 'N'],  // the design codes' loads
+  [/^full_.*_m$/, 'm'],
+  [/_star$/, ''],  // normalised forms are dimensionless
   [/_ns$/, 'N s'],
   [/_deg$|^(roll|pitch|yaw)$/, 'deg'],
   [/_g$|_g_\d+hz$|_g_raw$/, 'g'],
@@ -32,7 +40,7 @@ export function unitOf(name) {
   const last = (parts.length ? parts[parts.length - 1] : String(name)).toLowerCase();
   const key = /^\d+$/.test(last) && parts.length > 1 ? parts[parts.length - 2].toLowerCase() : last;
   if (/^(bow|stern)$/.test(parts[parts.length - 2] || '') && last === 'length') return 'fraction of L';
-  if (/_over_/.test(key)) return '';  // a ratio (dp_over_length)
+  if (/_over_|_to_code_/.test(key)) return '';  // a ratio (dp_over_length, fx_max_to_code_*)
   for (const [re, unit] of RULES) if (re.test(key)) return unit;
   return '';
 }
