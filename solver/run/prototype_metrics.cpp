@@ -6,27 +6,52 @@
 
 namespace shelter {
 
-double froude_factor(Dimension d, const ModelScale& scale, double model_density) {
-  const double l = scale.lambda, r = scale.prototype_density / model_density;
+namespace {
+
+/// How a dimension scales and what its prototype unit is: the factor is lambda^length_power,
+/// times rho_p / rho_m for a quantity carrying a mass, and the prototype value is divided by
+/// `unit_divisor` into `unit`.
+struct DimensionRule {
+  double length_power;
+  bool carries_mass;
+  const char* unit;
+  double unit_divisor;
+};
+
+const DimensionRule& rule_of(Dimension d) {
+  static const DimensionRule kLength{1, false, "m", 1}, kArea{2, false, "m2", 1},
+      kVolume{3, false, "m3", 1}, kTime{0.5, false, "s", 1}, kSpeed{0.5, false, "mps", 1},
+      kForce{3, true, "kN", 1000}, kImpulse{3.5, true, "kNs", 1000},
+      kMomentumFlux{2, false, "m3ps2", 1}, kStiffness{2, true, "kNpm", 1000};
   switch (d) {
     case Dimension::Length:
-      return l;
+      return kLength;
     case Dimension::Area:
-    case Dimension::MomentumFlux:
-      return l * l;
+      return kArea;
     case Dimension::Volume:
-      return l * l * l;
+      return kVolume;
     case Dimension::Time:
+      return kTime;
     case Dimension::Speed:
-      return std::sqrt(l);
+      return kSpeed;
     case Dimension::Force:
-      return r * l * l * l;
+      return kForce;
     case Dimension::Impulse:
-      return r * l * l * l * std::sqrt(l);
+      return kImpulse;
+    case Dimension::MomentumFlux:
+      return kMomentumFlux;
     case Dimension::Stiffness:
-      return r * l * l;
+      return kStiffness;
   }
-  return 1;
+  return kLength;
+}
+
+}  // namespace
+
+double froude_factor(Dimension d, const ModelScale& scale, double model_density) {
+  const DimensionRule& r = rule_of(d);
+  const double mass = r.carries_mass ? scale.prototype_density / model_density : 1.0;
+  return std::pow(scale.lambda, r.length_power) * mass;
 }
 
 double to_model(Dimension d, double value, const ModelScale& scale, double model_density) {
@@ -63,28 +88,7 @@ std::optional<Dimension> metric_dimension(const std::string& name) {
 std::string prototype_metric_name(const std::string& name, Dimension d) {
   // Strip a unit the model's name carries, then give the prototype's.
   static const std::regex unit("_(N|ns|m3ps2|m3|m2|s)$");
-  const std::string base = std::regex_replace(name, unit, "");
-  switch (d) {
-    case Dimension::Force:
-      return "full_" + base + "_kN";
-    case Dimension::Impulse:
-      return "full_" + base + "_kNs";
-    case Dimension::Length:
-      return "full_" + base + "_m";
-    case Dimension::Area:
-      return "full_" + base + "_m2";
-    case Dimension::Volume:
-      return "full_" + base + "_m3";
-    case Dimension::Time:
-      return "full_" + base + "_s";
-    case Dimension::Speed:
-      return "full_" + base + "_mps";
-    case Dimension::MomentumFlux:
-      return "full_" + base + "_m3ps2";
-    case Dimension::Stiffness:
-      return "full_" + base + "_kNpm";
-  }
-  return "full_" + base;
+  return "full_" + std::regex_replace(name, unit, "") + "_" + rule_of(d).unit;
 }
 
 void add_prototype_metrics(const ModelScale& scale, double model_density,
@@ -93,10 +97,8 @@ void add_prototype_metrics(const ModelScale& scale, double model_density,
   for (const auto& [name, value] : metrics) {
     const auto d = metric_dimension(name);
     if (!d) continue;
-    double v = to_prototype(*d, value, scale, model_density);
-    if (*d == Dimension::Force || *d == Dimension::Impulse || *d == Dimension::Stiffness)
-      v /= 1000;  // kN, kN s, kN/m
-    full[prototype_metric_name(name, *d)] = v;
+    full[prototype_metric_name(name, *d)] =
+        to_prototype(*d, value, scale, model_density) / rule_of(*d).unit_divisor;
   }
   metrics.insert(full.begin(), full.end());
   metrics["scale_lambda"] = scale.lambda;
