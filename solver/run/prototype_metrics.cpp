@@ -19,31 +19,12 @@ struct DimensionRule {
 };
 
 const DimensionRule& rule_of(Dimension d) {
-  static const DimensionRule kLength{1, false, "m", 1}, kArea{2, false, "m2", 1},
-      kVolume{3, false, "m3", 1}, kTime{0.5, false, "s", 1}, kSpeed{0.5, false, "mps", 1},
-      kForce{3, true, "kN", 1000}, kImpulse{3.5, true, "kNs", 1000},
-      kMomentumFlux{2, false, "m3ps2", 1}, kStiffness{2, true, "kNpm", 1000};
-  switch (d) {
-    case Dimension::Length:
-      return kLength;
-    case Dimension::Area:
-      return kArea;
-    case Dimension::Volume:
-      return kVolume;
-    case Dimension::Time:
-      return kTime;
-    case Dimension::Speed:
-      return kSpeed;
-    case Dimension::Force:
-      return kForce;
-    case Dimension::Impulse:
-      return kImpulse;
-    case Dimension::MomentumFlux:
-      return kMomentumFlux;
-    case Dimension::Stiffness:
-      return kStiffness;
-  }
-  return kLength;
+  // In the order of Dimension's enumerators.
+  static const DimensionRule kRules[] = {
+      {1, false, "m", 1},       {2, false, "m2", 1},    {3, false, "m3", 1},
+      {0.5, false, "s", 1},     {0.5, false, "mps", 1}, {3, true, "kN", 1000},
+      {3.5, true, "kNs", 1000}, {2, false, "m3ps2", 1}, {2, true, "kNpm", 1000}};
+  return kRules[static_cast<int>(d)];
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 
 namespace shelter {
 
-/// What a quantity is, for its Froude scaling.
+/// What a quantity is, for its Froude scaling (prototype_metrics.cpp's table follows this order).
 enum class Dimension { Length, Area, Volume, Time, Speed, Force, Impulse, MomentumFlux, Stiffness };
 
 /// The prototype's value over the model's for `d`.
