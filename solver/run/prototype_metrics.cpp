@@ -55,7 +55,7 @@ std::optional<Dimension> metric_dimension(const std::string& name) {
       {std::regex(".*_m3$"), Dimension::Volume},
       {std::regex(".*_m2$"), Dimension::Area},
       {std::regex(".*_s$"), Dimension::Time},
-      {std::regex("^code_.*_N$"), Dimension::Force},
+      {std::regex(".*_N$"), Dimension::Force},
       {std::regex("^(fx|fy|fz|support)_(max|mean)(_raw|_100ms)?$"), Dimension::Force},
       {std::regex("^(anchor_)?tension_max(_[0-9]+)?$"), Dimension::Force},
       {std::regex("^h2(_local)?$|^front_x_(max|final)$"), Dimension::Length},

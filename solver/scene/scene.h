@@ -174,6 +174,10 @@ struct Mooring {
   int elements_per_line = 20;             ///< elements of a line, anchor and fairlead included
   double damping_ratio = 0.05;            ///< fraction of critical damping of bonds and contacts
   std::optional<double> breaking_strain;  ///< bond strain past which the line breaks (unset: never)
+  /// The line's breaking load (N, at the scene's scale) a designer sizes it by; unset: the load
+  /// that stretches the whole line to `breaking_strain` (stiffness x line_length x strain), or
+  /// none when the line never breaks.
+  std::optional<double> breaking_load;
   double slack = 0.0;                     ///< 1 - chord / length: > 0 slack, < 0 pretensioned
   double friction = 0.5;                  ///< Coulomb coefficient of element contacts
   double drag_coefficient = 1.2;          ///< Morison drag coefficient of a submerged element

@@ -248,6 +248,7 @@ Section<Mooring> mooring_fields() {
       nullable(
           "breaking_strain", &Mooring::breaking_strain,
           unless([](double v) { return v > 0; }, "must be > 0 (or null: the line never breaks)")),
+      nullable("breaking_load", &Mooring::breaking_load, positive(), Unset::kOmit),
       number("slack", &Mooring::slack, in_range(-0.5, 0.9)),
       number("friction", &Mooring::friction, non_negative()),
       number("drag_coefficient", &Mooring::drag_coefficient, non_negative()),

@@ -58,6 +58,7 @@ TEST(PrototypeScale, OnlyDimensionalMetricsScaleEachUnderItsPrototypeName) {
   EXPECT_EQ(metric_dimension("impact_start_s"), Dimension::Time);
   EXPECT_EQ(metric_dimension("capacity_m3"), Dimension::Volume);
   EXPECT_EQ(metric_dimension("hu2_max_m3ps2"), Dimension::MomentumFlux);
+  EXPECT_EQ(metric_dimension("line_breaking_load_N"), Dimension::Force);
   for (const char* same :
        {"fx_max_star", "ax_max_g", "az_max_g_5hz", "roll_max_deg", "fx_max_to_code_asce7_drag",
         "hull_contact_impulse_ratio", "dp_over_length", "lines_broken", "code_asce7_cd"})

@@ -48,6 +48,11 @@ MooringEdem::MooringEdem(const Scene& s)
   fairlead_sum_.assign(n, 0.0);
   anchor_sum_.assign(n, 0.0);
   tension_max_.assign(n, 0.0);
+  const Mooring& m = *s.mooring;
+  if (m.breaking_load)
+    breaking_load_ = m.breaking_load;
+  else if (m.breaking_strain)
+    breaking_load_ = m.stiffness * m.line_length * *m.breaking_strain;
 }
 
 void MooringEdem::init(SimState& st) {
@@ -111,6 +116,10 @@ void MooringEdem::add_metrics(const SimState&, std::map<std::string, double>& me
   metrics["anchor_tension_max"] = anchor_max_;
   metrics["lines_broken"] = lines_.broken_lines();
   metrics["mooring_lines"] = lines_.lines();
+  if (breaking_load_) {
+    metrics["line_breaking_load_N"] = *breaking_load_;
+    if (overall > 0) metrics["mooring_safety_factor"] = *breaking_load_ / overall;
+  }
 }
 
 }  // namespace shelter

@@ -7,8 +7,14 @@
 /// the ground
 /// (`support_x`, `support_y`). Series: `tension_i` at the fairlead and `anchor_tension_i` of each
 /// line (N, the mean over the fluid step's sub-steps). Metrics: `tension_max`, `tension_max_i`,
-/// `anchor_tension_max`, `lines_broken`. A non-finite bond force ends the run unstable.
+/// `anchor_tension_max`, `lines_broken`, and when the line has a breaking load (Mooring::
+/// breaking_load, or from its breaking strain) `line_breaking_load_N` and
+/// `mooring_safety_factor`, the breaking load over the peak tension at a fairlead or an anchor:
+/// the factor a line is sized by (API RP 2SK asks 1.67 of an intact line in a dynamic
+/// analysis), the same at model and full scale under Froude similarity. A non-finite bond
+/// force ends the run unstable.
 #include <memory>
+#include <optional>
 
 #include "core/line_system.h"
 #include "effects/body/body_load.h"
@@ -43,6 +49,7 @@ class MooringEdem : public Effect, public BodyLoad {
   std::vector<Eigen::Vector3d> fairleads_;
   LineSystem lines_;
   std::vector<double> fairlead_sum_, anchor_sum_, tension_max_;
+  std::optional<double> breaking_load_;  // N, when the line has one
   double anchor_max_ = 0;
   int substeps_ = 0;
 };
