@@ -166,6 +166,16 @@ try {
         (await page.textContent('body')).includes("trial's resolved scene"),
         'the hull is drawn from the resolved scene the trial ran');
   await page.screenshot({ path: path.join(artifacts, 'trial.png'), fullPage: true });
+  // A trial the bore reached: the design codes' loads beside the simulated one.
+  const boreTrial = (await api(`/api/studies/${idOf('tiny_bow')}/trials`)).trials[0];
+  await page.goto(`${base}/#/trial/${boreTrial.id}`);
+  await ready();
+  const cells = await page.$$eval('#metrics tbody tr', (rows) => Object.fromEntries(
+    rows.map((r) => [r.cells[0].textContent, [...r.cells].slice(1).map((c) => c.textContent)])));
+  check(boreTrial.metrics && boreTrial.metrics.code_japan_a3_N > 0 && cells.code_japan_a3_N
+    && cells.code_japan_a3_N[1] === 'N' && cells.fx_max_to_code_japan_a3
+    && cells.fx_max_to_code_japan_a3[1] === '–' && cells.code_asce7_drag_N[1] === 'N',
+  `a trial's design-code loads are shown in newtons and their ratios without a unit (${JSON.stringify(cells.code_japan_a3_N)}, ${JSON.stringify(cells.fx_max_to_code_japan_a3)})`);
 
   const unstable = (await api(`/api/studies/${idOf('too_large_a_step')}/trials`)).trials[0];
   check(unstable.status === 'unstable', `the fixture's third study has an unstable trial (${unstable.status})`);
