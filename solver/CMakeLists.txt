@@ -5,6 +5,7 @@ add_library(shelter_solver
   scene/json_reader.cpp
   scene/mooring_layout.cpp
   scene/scene_check.cpp
+  scene/design_tsunami.cpp
   scene/scene_estimate.cpp
   scene/scene_fields.cpp
   scene/scene_overrides.cpp

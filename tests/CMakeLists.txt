@@ -39,7 +39,8 @@ shelter_test(unit_tests unit
   unit/sustained_peak_test.cpp
   unit/design_code_loads_test.cpp
   unit/prototype_metrics_test.cpp
-  unit/mooring_safety_test.cpp)
+  unit/mooring_safety_test.cpp
+  unit/design_tsunami_test.cpp)
 # GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 packet code (avx512fintrin.h,
 # '__Y') where a test takes a norm of a dynamic vector, on machines with AVX-512 only.
 set_source_files_properties(unit/isph_fast_path_test.cpp unit/bicgstab_sgs_test.cpp PROPERTIES

@@ -47,7 +47,7 @@ std::optional<Dimension> metric_dimension(const std::string& name) {
   // Dimensionless first: normalised, ratios, angles, accelerations in g, counts.
   static const std::regex same(
       "(.*_star$)|(.*_to_code_.*)|(.*_ratio$)|(.*_deg$)|(.*_g$)|(.*_g_.*)|(^dp_over_length$)|"
-      "(^lines_broken$)|(^code_asce7_cd$)|(^scale_lambda$)|(^full_.*)");
+      "(^lines_broken$)|(^code_asce7_cd$)|(^scale_lambda$)|(^full_.*)|(.*_error$)");
   if (std::regex_match(name, same)) return std::nullopt;
   static const std::vector<std::pair<std::regex, Dimension>> rules = {
       {std::regex(".*_ns$"), Dimension::Impulse},
@@ -58,8 +58,8 @@ std::optional<Dimension> metric_dimension(const std::string& name) {
       {std::regex(".*_N$"), Dimension::Force},
       {std::regex("^(fx|fy|fz|support)_(max|mean)(_raw|_100ms)?$"), Dimension::Force},
       {std::regex("^(anchor_)?tension_max(_[0-9]+)?$"), Dimension::Force},
-      {std::regex("^h2(_local)?$|^front_x_(max|final)$"), Dimension::Length},
-      {std::regex("^u2(_local)?$"), Dimension::Speed},
+      {std::regex("^h2(_local|_target)?$|^front_x_(max|final)$"), Dimension::Length},
+      {std::regex("^u2(_local|_target)?$"), Dimension::Speed},
   };
   for (const auto& [re, d] : rules)
     if (std::regex_match(name, re)) return d;

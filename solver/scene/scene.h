@@ -193,6 +193,15 @@ struct ModelScale {
   double prototype_density = 1025;  ///< the prototype's water: sea water (kg/m^3)
 };
 
+/// The site's design tsunami at full scale, as a hazard map gives it: the inundation depth and
+/// flow speed at the structure. A scene that names one states its `scale`; the first water
+/// column's height is then the one whose bore gives that depth and speed at the `toe` gauge
+/// (scene/design_tsunami.h).
+struct DesignTsunami {
+  double depth_m = 0;    ///< the inundation depth at full scale (m)
+  double speed_mps = 0;  ///< the flow speed at full scale (m/s)
+};
+
 struct Scene {
   std::string name = "scene";      ///< short identifier
   std::string description;         ///< free text
@@ -206,6 +215,7 @@ struct Scene {
   std::optional<Shelter> shelter;  ///< the shelter, when the scene has one
   std::optional<Mooring> mooring;  ///< its mooring, when the support is moored
   std::optional<ModelScale> scale;  ///< the prototype it models, when the scene states one
+  std::optional<DesignTsunami> tsunami;  ///< the bore it asks for at full scale, if any
   std::string hash;                ///< sha256 of the resolved scene JSON (set by the parser)
 };
 

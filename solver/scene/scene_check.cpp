@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/design_tsunami.h"
 #include "scene/mooring_layout.h"
 #include "scene/scene_estimate.h"
 #include "scene/scene_fields.h"
@@ -120,6 +121,8 @@ void check_geometry(JsonReader& r, const Scene& s, const SceneLimits& limits) {
 }  // namespace
 
 void check_scene(JsonReader& r, Scene& s, const SceneLimits& limits) {
+  // A design tsunami sets the column's height before anything is checked against it.
+  if (r.ok()) apply_design_tsunami(r, s);
   if (r.ok()) check_shelter(r, s);
   // Every support kind runs under either scheme: under isph a free or moored hull is coupled
   // monolithically (effects/isph/isph_body_rows.h), as the added mass of a light hull requires.

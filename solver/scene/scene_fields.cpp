@@ -281,6 +281,27 @@ Section<ModelScale> scale_fields() {
   };
 }
 
+/// A required positive number of the tsunami section.
+Field<DesignTsunami> tsunami_number(const char* key, double DesignTsunami::*m, const char* what) {
+  return {key,
+          [=](JsonReader& r, const json& j, const std::string& path, DesignTsunami& t) {
+            const std::string at = path + "/" + key;
+            if (!j.contains(key)) {
+              r.fail(at, std::string("required: ") + what);
+              return;
+            }
+            if (r.number(j, key, path, t.*m) && !(t.*m > 0)) r.fail(at, "must be > 0");
+          },
+          [=](const DesignTsunami& t, json& out) { out[key] = t.*m; }};
+}
+
+Section<DesignTsunami> tsunami_fields() {
+  return {
+      tsunami_number("depth_m", &DesignTsunami::depth_m, "the inundation depth at full scale (m)"),
+      tsunami_number("speed_mps", &DesignTsunami::speed_mps, "the flow speed at full scale (m/s)"),
+  };
+}
+
 Section<Scene> make_scene_fields() {
   return {
       text("name", &Scene::name),
@@ -323,6 +344,7 @@ Section<Scene> make_scene_fields() {
       optional_nested("shelter", &Scene::shelter, shelter_fields()),
       optional_nested("mooring", &Scene::mooring, mooring_fields()),
       optional_nested("scale", &Scene::scale, scale_fields()),
+      optional_nested("tsunami", &Scene::tsunami, tsunami_fields()),
   };
 }
 

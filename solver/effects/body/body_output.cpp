@@ -28,7 +28,9 @@ BodyOutput::BodyOutput(const Scene& s)
       dp_(s.resolution.dp),
       dry_depth_(2.0 * s.resolution.dp),
       fixed_(s.shelter->support == Support::Fixed),
-      fluid_(has_fluid(s)) {}
+      fluid_(has_fluid(s)) {
+  if (s.tsunami && s.scale) target_ = model_bore(*s.tsunami, *s.scale, s.fluid.gravity);
+}
 
 void BodyOutput::init(SimState& st) {
   for (const char* c : {"fx", "fy", "fz", "mx", "my", "mz", "support_x", "support_y"})
@@ -135,6 +137,13 @@ void BodyOutput::add_metrics(const SimState& st, std::map<std::string, double>& 
   }
   metrics["h2"] = h2;
   metrics["u2"] = u2;
+  // How close the bore came to the design tsunami's (its first guess, scene/design_tsunami.h).
+  if (target_) {
+    metrics["h2_target"] = target_->h2;
+    metrics["u2_target"] = target_->u2;
+    metrics["h2_error"] = h2 / target_->h2 - 1;
+    metrics["u2_error"] = u2 / target_->u2 - 1;
+  }
   // The incident bore's largest momentum flux per width, (h u^2)max, up to the impact: what the
   // design codes' drag is computed from (design_code_loads.h).
   double hu2_max = 0;

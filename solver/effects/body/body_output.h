@@ -6,7 +6,10 @@
 /// the `front` gauge), the mean roll and pitch, and the design codes' loads from that bore with
 /// the simulated peak's ratio to each (design_code_loads.h). Each sample of the loads is their
 /// mean over the output interval. Definitions: docs/solver.md.
+#include <optional>
+
 #include "effects/effect.h"
+#include "scene/design_tsunami.h"
 #include "scene/hull_geometry.h"
 #include "scene/scene.h"
 
@@ -40,6 +43,7 @@ class BodyOutput : public Effect {
   double wet_volume(double depth) const;
 
   double heading_rad_, rho_g_, gravity_, dp_, dry_depth_;
+  std::optional<ModelBore> target_;  // the design tsunami's bore, when the scene names one
   bool fixed_, fluid_;
 };
 
