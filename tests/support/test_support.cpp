@@ -12,6 +12,16 @@
 
 namespace shelter::test {
 
+bool scene_refused_at(const nlohmann::json& doc, const std::string& path) {
+  try {
+    parse_scene(doc);
+  } catch (const InputError& e) {
+    for (const auto& p : e.problems())
+      if (p.path == path) return true;
+  }
+  return false;
+}
+
 nlohmann::json scene_json(const std::string& name) {
   return read_json_file(std::string(SHELTER_SCENES_DIR) + "/" + name + ".json");
 }

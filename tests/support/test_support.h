@@ -13,6 +13,9 @@ namespace shelter::test {
 /// The JSON document of studies/scenes/NAME.json.
 nlohmann::json scene_json(const std::string& name);
 
+/// True when parsing `doc` is refused with a problem at JSON pointer `path`.
+bool scene_refused_at(const nlohmann::json& doc, const std::string& path);
+
 /// Loads studies/scenes/NAME.json, applies "pointer=value" overrides, parses it.
 Scene load_scene(const std::string& name, const std::vector<std::string>& overrides = {});
 

@@ -43,15 +43,7 @@ json quick_with_tsunami(double depth, double speed) {
   return doc;
 }
 
-bool refused_at(const json& doc, const std::string& path) {
-  try {
-    parse_scene(doc);
-  } catch (const InputError& e) {
-    for (const auto& p : e.problems())
-      if (p.path == path) return true;
-  }
-  return false;
-}
+using test::scene_refused_at;
 
 TEST(DesignTsunami, TheColumnIsSetFromTheTargetAndAnImpossibleTargetIsRefused) {
   // 4 m at 7 m/s at 1:50: F = 1.117, h0 = 0.08 (3.117)^2 / 4 = 0.194 m, under the 0.2286 m top.
@@ -61,15 +53,15 @@ TEST(DesignTsunami, TheColumnIsSetFromTheTargetAndAnImpossibleTargetIsRefused) {
   EXPECT_NEAR(s.fluid.columns[0].max[2] - s.fluid.columns[0].min[2], h0, 1e-12);
   // The resolved scene is a fixed point: read back, the same scene.
   EXPECT_EQ(parse_scene(scene_to_json(s)).hash, s.hash);
-  EXPECT_TRUE(refused_at(quick_with_tsunami(5.0, 10.5), "/tsunami/depth_m"));  // 0.306 m
+  EXPECT_TRUE(scene_refused_at(quick_with_tsunami(5.0, 10.5), "/tsunami/depth_m"));  // 0.306 m
   json no_scale = quick_with_tsunami(4.0, 7.0);
   no_scale.erase("scale");
-  EXPECT_TRUE(refused_at(no_scale, "/tsunami"));
-  EXPECT_TRUE(refused_at(quick_with_tsunami(30.0, 20.0), "/tsunami/depth_m"));  // too tall
+  EXPECT_TRUE(scene_refused_at(no_scale, "/tsunami"));
+  EXPECT_TRUE(scene_refused_at(quick_with_tsunami(30.0, 20.0), "/tsunami/depth_m"));  // too tall
   json missing = quick_with_tsunami(4.0, 7.0);
   missing["tsunami"].erase("speed_mps");
-  EXPECT_TRUE(refused_at(missing, "/tsunami/speed_mps"));
-  EXPECT_TRUE(refused_at(quick_with_tsunami(-1.0, 7.0), "/tsunami/depth_m"));
+  EXPECT_TRUE(scene_refused_at(missing, "/tsunami/speed_mps"));
+  EXPECT_TRUE(scene_refused_at(quick_with_tsunami(-1.0, 7.0), "/tsunami/depth_m"));
 }
 
 // The quick rectangle's own bore, 0.093 m at 0.859 m/s at its toe, asked for at 1:50: Ritter's

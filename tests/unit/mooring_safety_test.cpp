@@ -34,14 +34,7 @@ TEST(MooringSafety, TheFactorIsTheBreakingLoadOverThePeakTension) {
 TEST(MooringSafety, ABreakingLoadThatIsNotALoadIsRefusedByPath) {
   nlohmann::json doc = test::scene_json("mooring_sideways_pull");
   doc["mooring"]["breaking_load"] = -3;
-  try {
-    parse_scene(doc);
-    FAIL() << "a negative breaking load was accepted";
-  } catch (const InputError& e) {
-    bool named = false;
-    for (const auto& p : e.problems()) named |= p.path == "/mooring/breaking_load";
-    EXPECT_TRUE(named);
-  }
+  EXPECT_TRUE(test::scene_refused_at(doc, "/mooring/breaking_load"));
   doc["mooring"].erase("breaking_load");
   const std::string hash = parse_scene(doc).hash;
   doc["mooring"]["breaking_load"] = nullptr;  // unset, as if not written

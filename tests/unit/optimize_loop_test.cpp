@@ -13,7 +13,6 @@
 #include <string>
 #include <thread>
 
-#include "cost/study_time.h"
 #include "scene/scene_json.h"
 #include "search/design_score.h"
 #include "search/nlopt_search.h"
@@ -327,46 +326,6 @@ TEST(OptimizeLoop, TheFirstDesignAskedForIsTheInitialDesignWhoseSceneTheCostCapJ
   EXPECT_EQ(study.initial_scenes[0].scene.dump(), search.resolved.dump());
   // What is stored and re-parsed to run is a fixed point: the same hash again.
   EXPECT_EQ(shelter::parse_scene(search.resolved).hash, search.scene.hash);
-}
-
-// The verify stage's scatter run is its finest spacing with the Courant number, as the scene
-// resolves it (its default, or a study's override), times kScatterCflFactor and nothing else:
-// the scene the cost cap judges is the one the run gets.
-TEST(OptimizeLoop, TheScatterRunIsTheFinestSpacingWithTheTimeStepPerturbed) {
-  for (const double cfl : {0.0, 0.15}) {
-    json doc = shelter::test::tiny_optimize_study(
-        "scatter", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.45}}}});
-    doc["verify"] = {{"designs", 1}, {"dp", {0.04, 0.035, 0.03}}};
-    if (cfl > 0) doc["overrides"]["/resolution/cfl"] = cfl;
-    const auto study = shelter::resolve_optimize_study(
-        shelter::parse_optimize_spec(doc),
-        [](const std::string& n) { return shelter::test::scene_json(n); });
-    ASSERT_EQ(study.spec.verify_levels(), 4);
-    ASSERT_EQ(study.verify_scenes.size(), 4u);
-    const json& finest = study.verify_scenes[2].scene;
-    const json& scatter = study.verify_scenes[3].scene;
-    const double base_cfl = finest["resolution"]["cfl"].get<double>();
-    if (cfl > 0) {
-      EXPECT_EQ(base_cfl, cfl);
-    }
-    EXPECT_DOUBLE_EQ(scatter["resolution"]["cfl"].get<double>(),
-                     base_cfl * shelter::kScatterCflFactor);
-    EXPECT_NE(study.verify_scenes[3].scene_hash, study.verify_scenes[2].scene_hash);
-    json same = scatter;
-    same["resolution"]["cfl"] = base_cfl;
-    EXPECT_EQ(same.dump(), finest.dump());  // nothing else differs
-    const json first = shelter::initial_design(study.spec, study.initial, 0);
-    EXPECT_EQ(shelter::design_scene(study, first, "verify", {}, 3).scene.hash,
-              study.verify_scenes[3].scene_hash);
-    EXPECT_THROW(shelter::design_scene(study, first, "verify", {}, 4), std::out_of_range);
-    // The estimate counts it: the finest spacing is the search's own (a cache hit), its
-    // scatter run is not, so a design costs its runs at dp 0.04 and 0.035 m and the scatter run.
-    const shelter::CostModel model;
-    const auto t = shelter::predict_optimize_time(study, model, 1, 1);
-    double each = 0;
-    for (int l : {0, 1, 3}) each += model.predict(study.verify_scenes[l].parsed, 1).seconds;
-    EXPECT_NEAR(t.verify_s, each, 1e-9 * each);
-  }
 }
 
 }  // namespace

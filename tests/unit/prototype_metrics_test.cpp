@@ -81,13 +81,7 @@ TEST(PrototypeScale, TheScaleSectionIsRefusedByPath) {
   auto problem = [&](const json& scale, const std::string& path) {
     json d = doc;
     d["scale"] = scale;
-    try {
-      parse_scene(d);
-    } catch (const InputError& e) {
-      for (const auto& p : e.problems())
-        if (p.path == path) return true;
-    }
-    return false;
+    return test::scene_refused_at(d, path);
   };
   EXPECT_TRUE(problem(json::object(), "/scale/lambda"));  // required, not a silent 1
   EXPECT_TRUE(problem({{"lambda", 0.5}}, "/scale/lambda"));
