@@ -4,14 +4,17 @@
 #include <cstdio>
 #include <iostream>
 
+#include "calibration_report.h"
 #include "commands.h"
 #include "core/float_passes.h"
 #include "cost_display.h"
+#include "execution/guarded_run.h"
 #include "io/run_output.h"
 #include "progress_bar.h"
 #include "run/simulation.h"
 #include "scene/scene_json.h"
 #include "scene_files.h"
+#include "store/calibration_store.h"
 #include "study/scene_resolution.h"
 
 namespace shelter::cli {
@@ -32,7 +35,7 @@ struct RunArgs {
   double max_particles = 5.0e6;
   bool quiet = false;
   bool estimate = false;          // predict the cost and stop
-  std::string db;                 // store whose runs calibrate the estimate
+  std::string db;  // store whose runs calibrate the estimate, and that keeps tsunami calibrations
   bool isph_grid_search = false;  // the ISPH passes without neighbour lists (to measure against)
   bool isph_eigen_solve = false;  // the ISPH solve by Eigen's BiCGSTAB in double (the same)
   bool isph_sweep_solve = false;  // the ISPH solve with the Gauss-Seidel sweep (to measure)
@@ -65,15 +68,29 @@ void print_summary(const RunResult& r, const Scene& s) {
   for (const auto& [k, v] : r.metrics) std::printf("metric    %s = %.6g\n", k.c_str(), v);
 }
 
+/// A design tsunami's column from the store's calibration, made there first when it has none;
+/// throws InputError when the calibration cannot reach its target.
+void calibrate_column(const RunArgs& a, ResolvedScene& resolved) {
+  StudyStore store(a.db);
+  const int threads = a.threads;
+  const BoreRunner runner = [&](const Scene& s) {
+    return run_guarded(s, threads, &g_interrupted, std::nullopt, std::nullopt).result;
+  };
+  bool reused = false;
+  const TsunamiCalibration c = calibration_for(store, resolved.document, runner, &reused);
+  print_calibration(c, reused);
+  resolved = resolve_scene(reached_scene(resolved.document, c), std::vector<Override>{}, Fidelity{},
+                           SceneLimits{a.max_particles});
+}
+
 int run(const RunArgs& a) {
-  Scene scene;
+  ResolvedScene resolved;
   try {
     std::vector<Override> overrides;
     for (const auto& s : a.sets) overrides.push_back(parse_override(s));
     if (a.vtk_every >= 0) overrides.push_back({"/output/vtk_every", a.vtk_every});
-    scene = resolve_scene(read_json_file(resolve_scene_path(a.scene)), overrides, Fidelity{},
-                          SceneLimits{a.max_particles})
-                .scene;
+    resolved = resolve_scene(read_json_file(resolve_scene_path(a.scene)), overrides, Fidelity{},
+                             SceneLimits{a.max_particles});
   } catch (const InputError& e) {
     print_problems(e);
     return kExitBadInput;
@@ -82,6 +99,27 @@ int run(const RunArgs& a) {
     std::fprintf(stderr, "error: --threads: must be >= 0 (0 = all cores)\n");
     return kExitBadInput;
   }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  if (!a.estimate && needs_calibration(resolved.document)) {
+    if (a.db.empty()) {
+      std::fprintf(stderr,
+                   "note: the design tsunami's column is Ritter's first guess; give --db FILE to "
+                   "calibrate it from short runs (kept in that store)\n");
+    } else {
+      try {
+        calibrate_column(a, resolved);
+      } catch (const InputError& e) {
+        print_problems(e);
+        return kExitBadInput;
+      } catch (const StoreError& e) {
+        std::fprintf(stderr, "error: --db: %s\n", e.what());
+        return kExitError;
+      }
+      if (g_interrupted.load()) return kExitCancelled;
+    }
+  }
+  const Scene& scene = resolved.scene;
   if (a.estimate) {
     const int threads = resolve_threads(a.threads);
     std::printf("scene     %s (%s)\n", scene.name.c_str(), scene.hash.substr(0, 12).c_str());
@@ -97,8 +135,6 @@ int run(const RunArgs& a) {
                  a.float_build.c_str(), float_build_names().c_str());
     return kExitBadInput;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   RunOptions opt;
   opt.threads = a.threads;
   opt.output_dir = a.out;
@@ -171,7 +207,8 @@ Runner add_run_command(CLI::App& app) {
   cmd->add_flag("--estimate", args->estimate,
                 "Print the predicted particles, steps, memory and wall time; do not simulate");
   cmd->add_option("--db", args->db,
-                  "With --estimate: a store whose runs calibrate the rate (else the built-in one)");
+                  "A store: with --estimate, its runs calibrate the rate (else the built-in one); "
+                  "for a design tsunami, where its column's calibration is kept (made there once)");
   return [args, cmd]() -> int { return *cmd ? run(*args) : -1; };
 }
 

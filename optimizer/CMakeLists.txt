@@ -24,6 +24,7 @@ add_library(shelter_optimizer
   store/search_trials.cpp
   store/series_blob.cpp
   store/sqlite_db.cpp
+  store/calibration_store.cpp
   store/store_schema.cpp
   store/study_export.cpp
   store/study_store.cpp
@@ -34,6 +35,7 @@ add_library(shelter_optimizer
   study/scene_presets.cpp
   study/scene_resolution.cpp
   study/study_resolution.cpp
+  study/tsunami_calibration.cpp
   study/states.cpp
   study/study_spec.cpp
 )

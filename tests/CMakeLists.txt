@@ -88,6 +88,7 @@ shelter_optimizer_test(optimizer_unit_tests unit
   unit/trial_wire_test.cpp
   unit/optimize_loop_test.cpp
   unit/answer_verification_test.cpp
+  unit/tsunami_calibration_test.cpp
   unit/running_max_test.cpp
   support/cli_store_support.cpp)
 

@@ -124,6 +124,15 @@ ALTER TABLE trials_v4 RENAME TO trials;
 CREATE INDEX trials_by_status ON trials(study_id, status, number);
 CREATE INDEX trials_by_hash ON trials(scene_hash, status);
 )sql",
+    // 4 -> 5: design tsunamis calibrated once (study/tsunami_calibration.h): each target's
+    // calibration runs and the column they found, keyed by the first-guess scene's hash.
+    R"sql(
+CREATE TABLE tsunami_calibrations (
+  key TEXT PRIMARY KEY,
+  result_json TEXT NOT NULL,
+  created_at REAL NOT NULL
+) STRICT;
+)sql",
 };
 
 int user_version(SqliteDb& db) {

@@ -200,6 +200,10 @@ struct ModelScale {
 struct DesignTsunami {
   double depth_m = 0;    ///< the inundation depth at full scale (m)
   double speed_mps = 0;  ///< the flow speed at full scale (m/s)
+  /// The first column's height and downstream face (its gate) as a calibration found them
+  /// (optimizer/study/tsunami_calibration.h), or as a user sets them: when given they replace
+  /// Ritter's first guess. {height_m, gate_x_m}, model scale.
+  std::optional<std::array<double, 2>> column;
 };
 
 struct Scene {

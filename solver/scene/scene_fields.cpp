@@ -299,6 +299,35 @@ Section<DesignTsunami> tsunami_fields() {
   return {
       tsunami_number("depth_m", &DesignTsunami::depth_m, "the inundation depth at full scale (m)"),
       tsunami_number("speed_mps", &DesignTsunami::speed_mps, "the flow speed at full scale (m/s)"),
+      {"column",
+       [](JsonReader& r, const json& j, const std::string& path, DesignTsunami& t) {
+         if (!j.contains("column")) return;
+         const json& c = j["column"];
+         const std::string at = path + "/column";
+         if (!c.is_object()) {
+           r.fail(at, "must be an object {\"height_m\", \"gate_x_m\"}");
+           return;
+         }
+         std::array<double, 2> v{};
+         const char* keys[] = {"height_m", "gate_x_m"};
+         for (int k = 0; k < 2; ++k) {
+           if (!c.contains(keys[k])) {
+             r.fail(at + "/" + keys[k], "required: the calibrated column's " +
+                                            std::string(k == 0 ? "height" : "downstream face x") +
+                                            " (m, model scale)");
+             return;
+           }
+           if (!r.number(c, keys[k], at, v[k])) return;
+         }
+         if (!(v[0] > 0)) {
+           r.fail(at + "/height_m", "must be > 0");
+           return;
+         }
+         t.column = v;
+       },
+       [](const DesignTsunami& t, json& out) {
+         if (t.column) out["column"] = {{"height_m", (*t.column)[0]}, {"gate_x_m", (*t.column)[1]}};
+       }},
   };
 }
 

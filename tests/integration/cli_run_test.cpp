@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -225,4 +226,54 @@ TEST(YehPetroffValidation, IsphAtTwoCentimetresHoldsThePlateauWithinTenPercentOf
   // The safeguard carried 8.8% of the impulse here; a boundary that lets more through shows.
   EXPECT_LT(share, 0.12);
   fs::remove_all(out);
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// A design tsunami at full scale, end to end: `run --db` calibrates its column from runs of the
+// scene and keeps the calibration in the store; the run reads the target within 5% at the toe
+// gauge; a second run takes the column from the store and runs nothing more first.
+TEST(CliRun, ADesignTsunamiIsCalibratedOnceInItsStoreAndTheRunReadsItsTarget) {
+  const fs::path dir = fresh_dir("tsunami");
+  fs::create_directories(dir);
+  const std::string db = (dir / "store.sqlite").string();
+  const std::string scene =
+      "run paper_rect_fixed_quick --threads 2 --quiet --set /scale/lambda=50"
+      " --set '/tsunami={\"depth_m\":4.0,\"speed_mps\":7.0}'";
+  const Result first = shelter(scene + " --db " + db + " --out " + (dir / "a").string());
+  ASSERT_EQ(first.code, 0) << first.output;
+  EXPECT_NE(first.output.find("calibrate 2"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("tsunami   calibrated"), std::string::npos) << first.output;
+  const auto m = read_json(dir / "a" / "summary.json")["metrics"];
+  EXPECT_LT(std::fabs(m["h2_error"].get<double>()), 0.05);
+  EXPECT_LT(std::fabs(m["u2_error"].get<double>()), 0.05);
+  EXPECT_NEAR(m["full_h2_target_m"].get<double>(), 4.0, 1e-9);
+  const auto column = read_json(dir / "a" / "scene.json")["tsunami"]["column"];
+  EXPECT_GT(column["height_m"].get<double>(), 0);
+
+  const Result second = shelter(scene + " --db " + db + " --out " + (dir / "b").string());
+  ASSERT_EQ(second.code, 0) << second.output;
+  EXPECT_NE(second.output.find("from the store"), std::string::npos) << second.output;
+  EXPECT_EQ(read_json(dir / "b" / "scene.json")["tsunami"]["column"], column);
+  EXPECT_NEAR(read_json(dir / "b" / "summary.json")["metrics"]["h2"].get<double>(),
+              m["h2"].get<double>(), 1e-3 * m["h2"].get<double>());
+
+  // Without a store the run is Ritter's first guess, and says so.
+  const Result plain = shelter(scene + " --out " + (dir / "c").string());
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  EXPECT_NE(plain.output.find("first guess"), std::string::npos) << plain.output;
+  EXPECT_FALSE(read_json(dir / "c" / "scene.json")["tsunami"].contains("column"));
+  // A target the channel cannot make is refused, naming /tsunami, and nothing is written.
+  const Result beyond = shelter(
+      "run paper_rect_fixed_quick --threads 2 --quiet --set /scale/lambda=50"
+      " --set '/tsunami={\"depth_m\":2.0,\"speed_mps\":12.0}' --db " +
+      db + " --out " + (dir / "d").string());
+  EXPECT_EQ(beyond.code, 2) << beyond.output;
+  EXPECT_NE(beyond.output.find("error: /tsunami: the calibration did not reach"), std::string::npos)
+      << beyond.output;
+  EXPECT_FALSE(fs::exists(dir / "d" / "summary.json"));
+  fs::remove_all(dir);
 }
