@@ -1,6 +1,9 @@
 #include "calibration_report.h"
 
 #include <cstdio>
+#include <optional>
+
+#include "execution/guarded_run.h"
 
 namespace shelter::cli {
 
@@ -21,6 +24,20 @@ void print_calibration(const TsunamiCalibration& c, bool reused) {
       std::printf("%s%s%s\n", r.status.c_str(), r.reason.empty() ? "" : ": ", r.reason.c_str());
   }
   std::printf("tsunami   %s: %s\n", c.reached ? "calibrated" : "not reached", c.note.c_str());
+}
+
+void print_base_calibrations(const std::vector<BaseCalibration>& done) {
+  for (const auto& c : done) {
+    if (!c.where.empty()) std::printf("variant   %s\n", c.where.c_str());
+    print_calibration(c.calibration, c.reused);
+  }
+  std::fflush(stdout);
+}
+
+BoreRunner calibration_runner(int threads, const std::atomic<bool>* cancel) {
+  return [threads, cancel](const Scene& s) {
+    return run_guarded(s, threads, cancel, std::nullopt, std::nullopt).result;
+  };
 }
 
 }  // namespace shelter::cli

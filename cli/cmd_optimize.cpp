@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 
+#include "calibration_report.h"
 #include "commands.h"
 #include "cost/study_time.h"
 #include "cost_display.h"
@@ -74,13 +75,23 @@ double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& mo
 int optimize(const OptimizeArgs& a, MpiJob& mpi) {
   ResolvedOptimizeStudy study;
   try {
-    const auto loader = study_scene_loader(a.study);
-    study = resolve_optimize_study(parse_optimize_spec(read_json_file(a.study)), loader);
+    const SceneLoader loader = study_scene_loader(a.study);
+    nlohmann::json doc = read_json_file(a.study);
+    parse_optimize_spec(doc);            // a malformed study is refused before anything runs
+    if (!a.db.empty() && !a.estimate) {  // a design tsunami: its column first
+      StudyStore store(a.db);
+      print_base_calibrations(
+          calibrate_study_document(doc, loader, store, calibration_runner(a.threads, &g_stop)));
+    }
+    study = resolve_optimize_study(parse_optimize_spec(doc), loader);
   } catch (const InputError& e) {
     for (const auto& p : e.problems())
       std::fprintf(stderr, "error: %s: %s\n", p.path.empty() ? "/" : p.path.c_str(),
                    p.message.c_str());
     return kExitBadInput;
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
+    return kExitError;
   }
   if (a.threads < 0) {
     std::fprintf(stderr, "error: --threads: must be >= 1 (0 = all cores)\n");

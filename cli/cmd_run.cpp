@@ -8,7 +8,6 @@
 #include "commands.h"
 #include "core/float_passes.h"
 #include "cost_display.h"
-#include "execution/guarded_run.h"
 #include "io/run_output.h"
 #include "progress_bar.h"
 #include "run/simulation.h"
@@ -72,12 +71,9 @@ void print_summary(const RunResult& r, const Scene& s) {
 /// throws InputError when the calibration cannot reach its target.
 void calibrate_column(const RunArgs& a, ResolvedScene& resolved) {
   StudyStore store(a.db);
-  const int threads = a.threads;
-  const BoreRunner runner = [&](const Scene& s) {
-    return run_guarded(s, threads, &g_interrupted, std::nullopt, std::nullopt).result;
-  };
   bool reused = false;
-  const TsunamiCalibration c = calibration_for(store, resolved.document, runner, &reused);
+  const TsunamiCalibration c = calibration_for(
+      store, resolved.document, calibration_runner(a.threads, &g_interrupted), &reused);
   print_calibration(c, reused);
   resolved = resolve_scene(reached_scene(resolved.document, c), std::vector<Override>{}, Fidelity{},
                            SceneLimits{a.max_particles});

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "calibration_report.h"
 #include "commands.h"
 #include "cost/study_time.h"
 #include "cost_display.h"
@@ -70,10 +71,21 @@ void print_trial(const SweepEvent& e, const std::vector<std::string>& record) {
 int sweep(const SweepArgs& a, MpiJob& mpi) {
   ResolvedStudy study;
   try {
-    study = resolve_study(parse_study_spec(read_json_file(a.study)), study_scene_loader(a.study));
+    nlohmann::json doc = read_json_file(a.study);
+    const SceneLoader loader = study_scene_loader(a.study);
+    parse_study_spec(doc);  // a malformed study is refused before anything runs
+    if (!a.db.empty() && !a.dry_run && !a.estimate) {  // a design tsunami: its column first
+      StudyStore store(a.db);
+      print_base_calibrations(calibrate_study_document(
+          doc, loader, store, calibration_runner(a.threads_per_job, &g_interrupted)));
+    }
+    study = resolve_study(parse_study_spec(doc), loader);
   } catch (const InputError& e) {
     print_problems(e);
     return kExitBadInput;
+  } catch (const StoreError& e) {
+    std::fprintf(stderr, "error: --db %s: %s\n", a.db.c_str(), e.what());
+    return kExitError;
   }
   if (a.dry_run && !a.estimate) {
     print_sweep_plan(study);

@@ -25,6 +25,7 @@ add_library(shelter_optimizer
   store/series_blob.cpp
   store/sqlite_db.cpp
   store/calibration_store.cpp
+  store/study_calibration.cpp
   store/store_schema.cpp
   store/study_export.cpp
   store/study_store.cpp

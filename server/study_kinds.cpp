@@ -8,6 +8,7 @@
 #include "scene/scene_json.h"
 #include "search/optimize_runner.h"
 #include "search/sweep_runner.h"
+#include "store/calibration_store.h"
 #include "store/search_trials.h"
 #include "study/optimize_resolution.h"
 #include "study/optimize_spec.h"
@@ -17,10 +18,24 @@ namespace shelter {
 
 namespace {
 
+/// The server runs no calibration of its own: a study whose design tsunami has no column yet is
+/// refused, with how to make one, rather than run on Ritter's first guess.
+void refuse_uncalibrated(const std::vector<TrialPoint>& points) {
+  for (const auto& p : points)
+    if (needs_calibration(p.scene))
+      throw InputError(std::vector<InputProblem>{
+          {"/base_scene",
+           "asks for a design tsunami whose column is not calibrated, and the server runs no "
+           "calibration: run the study once with `shelter sweep` or `shelter optimize` and "
+           "--db on this store (or `shelter run SCENE --db`), or give the column as the "
+           "override /tsunami/column {height_m, gate_x_m}"}});
+}
+
 StudyPlan plan_sweep(const nlohmann::json& doc, const SceneLoader& load) {
   // No particle cap here: the server's cost cap (422) is the one gate on size.
   auto study = std::make_shared<ResolvedStudy>(
       resolve_study(parse_study_spec(doc), load, SceneLimits::unlimited()));
+  refuse_uncalibrated(study->points);
   StudyPlan plan;
   plan.name = study->spec.name;
   plan.points = study->points;
@@ -62,6 +77,7 @@ bool sweep_interrupted(StudyStore& store, const StudyRecord& s) {
 StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
   auto study = std::make_shared<ResolvedOptimizeStudy>(
       resolve_optimize_study(parse_optimize_spec(doc), load));
+  refuse_uncalibrated(study->initial_scenes);
   StudyPlan plan;
   plan.name = study->spec.name;
   // The cost cap judges the very scenes the first evaluations run: the initial design of each

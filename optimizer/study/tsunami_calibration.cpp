@@ -9,7 +9,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "effects/body/body_output.h"
 #include "scene/design_tsunami.h"
 #include "scene/scene_error.h"
 #include "scene/scene_json.h"
@@ -118,7 +117,7 @@ TsunamiCalibration calibrate_tsunami(const nlohmann::json& scene_doc, const Bore
     cr.reason = r.reason;
     cr.h2 = metric_or_nan(r, "h2");
     cr.u2 = metric_or_nan(r, "u2");
-    cr.window_s = metric_or_nan(r, "impact_start_s") - 0.5 * BodyOutput::kToeWindowS;
+    cr.window_s = metric_or_nan(r, "impact_start_s") - 0.5 * kBoreWindowS;
     cr.wall_s = r.wall_s;
     cal.runs.push_back(cr);
     const double err = cr.worst_error(target.h2, target.u2);

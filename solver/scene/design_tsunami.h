@@ -20,6 +20,10 @@
 
 namespace shelter {
 
+/// Length (s) of the window before the impact starts over which the `toe` gauge's H2 and U2
+/// are averaged (the run's metrics h2 and u2; seed Sec. 4.1), which a calibration reads.
+constexpr double kBoreWindowS = 0.1;
+
 /// The bore a design tsunami asks for at the scene's scale.
 struct ModelBore {
   double h2 = 0;         ///< depth at the toe gauge (m)

@@ -95,6 +95,17 @@ TEST(ServerRefusals, EveryErrorClassHasItsStatusAndShapeAndWritesNothing) {
   by_path["base_scene"] = "../../etc/passwd";
   store.refused(c.Post("/api/studies", auth, by_path.dump(), "application/json"), 400,
                 "/base_scene");
+  // A design tsunami whose column is not calibrated: the server runs no calibration, and says
+  // how to make one rather than run Ritter's first guess as if it were the asked bore.
+  const json tsunami = {
+      {"kind", "sweep"},
+      {"name", "tsunami"},
+      {"base_scene", "paper_rect_fixed_quick"},
+      {"overrides", {{"/scale/lambda", 50}, {"/tsunami", {{"depth_m", 4.0}, {"speed_mps", 7.0}}}}},
+      {"grid", {{"/fluid/artificial_viscosity", {0.02}}}}};
+  r = c.Post("/api/studies", auth, tsunami.dump(), "application/json");
+  store.refused(r, 400, "/base_scene");
+  EXPECT_NE(r->body.find("not calibrated"), std::string::npos) << r->body;
   store.refused(c.Get("/api/studies/1/trials?after=x"), 400, "?after");
   store.refused(c.Get("/api/studies/1/trials?status=done"), 400, "?status");
   store.refused(c.Get("/api/trials/1/series?names=no_such"), 400, "?names");

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -307,6 +308,56 @@ TEST(Sweep, ValuesOutsideTheirConvergedRangeAreMarkedScreeningGrade) {
   EXPECT_EQ(table.output.find(std::string(capacity) + "~"), std::string::npos) << table.output;
   EXPECT_NE(table.output.find("~ screening-grade"), std::string::npos) << table.output;
   fs::remove_all(dir);
+}
+
+// A sweep whose base scene asks for a design tsunami: its column is calibrated once in the
+// store before the trials are made, every trial runs it, the point equal to the base reads the
+// target within 5%, and a second run of the same study takes the calibration from the store.
+// A grid that moves the tsunami is refused before anything runs.
+TEST(Sweep, ADesignTsunamiIsCalibratedOnceForTheStudysBaseScene) {
+  const fs::path dir = work_dir("tsunami");
+  const fs::path db = dir / "s.sqlite";
+  json study = {
+      {"kind", "sweep"},
+      {"name", "tsunami_sweep"},
+      {"base_scene", "paper_rect_fixed_quick"},
+      {"overrides", {{"/scale/lambda", 50}, {"/tsunami", {{"depth_m", 4.0}, {"speed_mps", 7.0}}}}},
+      {"grid", {{"/fluid/artificial_viscosity", {0.02, 0.03}}}},
+      {"record", {"h2_error", "u2_error"}}};
+  const fs::path file = write_study(dir, study);
+  const std::string cmd =
+      "sweep " + file.string() + " --db " + db.string() + " --jobs 1 --threads-per-job 2";
+  const Result first = shelter(cmd, dir);
+  ASSERT_EQ(first.code, 0) << first.output;
+  EXPECT_NE(first.output.find("calibrate 2"), std::string::npos) << first.output;
+  EXPECT_NE(first.output.find("tsunami   calibrated"), std::string::npos) << first.output;
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM tsunami_calibrations"), "1");
+  // Every trial runs the one calibrated column.
+  const auto columns = query(db,
+                             "SELECT DISTINCT json_extract(scene_json, '$.tsunami.column') "
+                             "FROM trials");
+  ASSERT_EQ(columns.size(), 1u);
+  EXPECT_NE(columns[0][0].find("gate_x_m"), std::string::npos) << columns[0][0];
+  const auto errors = query(db,
+                            "SELECT m.name, m.value FROM metrics m JOIN trials t ON t.id = "
+                            "m.trial_id WHERE t.number = 0 AND m.name IN ('h2_error', "
+                            "'u2_error')");
+  ASSERT_EQ(errors.size(), 2u);
+  for (const auto& row : errors) EXPECT_LT(std::fabs(std::stod(row[1])), 0.05) << row[0];
+
+  const Result again = shelter(cmd, dir);
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("from the store"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("0 to run (resumed)"), std::string::npos) << again.output;
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM studies"), "1");
+
+  study["name"] = "tsunami_range";
+  study["grid"] = {{"/tsunami/depth_m", {3.0, 4.0}}};
+  const Result range =
+      shelter("sweep " + write_study(dir, study).string() + " --db " + db.string(), dir);
+  EXPECT_EQ(range.code, 2) << range.output;
+  EXPECT_NE(range.output.find("/grid/~1tsunami~1depth_m"), std::string::npos) << range.output;
+  EXPECT_EQ(scalar(db, "SELECT count(*) FROM studies"), "1");
 }
 
 }  // namespace

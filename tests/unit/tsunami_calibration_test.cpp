@@ -14,6 +14,9 @@
 #include "scene/design_tsunami.h"
 #include "scene/scene_error.h"
 #include "store/calibration_store.h"
+#include "store/study_calibration.h"
+#include "study/study_resolution.h"
+#include "support/cli_store_support.h"
 #include "support/test_support.h"
 
 namespace shelter {
@@ -145,6 +148,60 @@ TEST(TsunamiCalibration, TheStoreCalibratesATargetOnceAndItsKeyIgnoresTheColumnI
   json finer = doc;
   finer["resolution"]["dp"] = 0.02;
   EXPECT_NE(calibration_key(finer), first.key);
+  fs::remove(db);
+}
+
+// A study's document carries its base's calibrated column in its overrides (the study's, or the
+// variant's whose base asks for a tsunami), so that its hash and every resume hold it; a study
+// that varies the bore it calibrates once is refused at the variable's path.
+TEST(TsunamiCalibration, AStudyDocumentCarriesItsBasesColumnInItsOverrides) {
+  const fs::path db = fs::temp_directory_path() /
+                      ("shelter_study_calibration_" + std::to_string(::getpid()) + ".sqlite");
+  fs::remove(db);
+  StudyStore store(db.string());
+  RitterBoreDouble bore;
+  const SceneLoader load = [](const std::string& name) { return test::scene_json(name); };
+  const json tsunami = {{"depth_m", 4.0}, {"speed_mps", 7.0}};
+  json sweep = {
+      {"kind", "sweep"},
+      {"name", "variants"},
+      {"base_scene", "paper_rect_fixed_quick"},
+      {"grid", {{"/fluid/artificial_viscosity", {0.02}}}},
+      {"variants",
+       {{{"name", "design_tsunami"}, {"overrides", {{"/scale/lambda", 50}, {"/tsunami", tsunami}}}},
+        {{"name", "seed_bore"}}}}};
+  const auto done = calibrate_study_document(sweep, load, store, std::ref(bore));
+  ASSERT_EQ(done.size(), 1u);
+  EXPECT_EQ(done[0].where, "design_tsunami");
+  EXPECT_FALSE(done[0].reused);
+  const json& column = sweep["variants"][0]["overrides"]["/tsunami/column"];
+  EXPECT_DOUBLE_EQ(column["height_m"].get<double>(), done[0].calibration.closest().height_m);
+  EXPECT_FALSE(sweep["variants"][1].contains("overrides"));
+  const ResolvedStudy resolved = resolve_study(parse_study_spec(sweep), load);
+  EXPECT_NEAR(resolved.points[0].parsed.fluid.columns[0].max[0],
+              done[0].calibration.closest().gate_x_m, 1e-12);
+
+  json optimize = test::tiny_optimize_study(
+      "bore", {{"/shelter/hull/bow/length", {{"min", 0.0}, {"max", 0.2}}}});
+  optimize["base_scene"] = "paper_rect_fixed_quick";
+  optimize["overrides"] = {{"/scale/lambda", 50}, {"/tsunami", tsunami}};
+  const int calls = bore.calls;
+  const auto again = calibrate_study_document(optimize, load, store, std::ref(bore));
+  ASSERT_EQ(again.size(), 1u);
+  EXPECT_TRUE(again[0].reused);  // the same base scene, target and dp: the stored calibration
+  EXPECT_EQ(bore.calls, calls);
+  EXPECT_EQ(optimize["overrides"]["/tsunami/column"], column);
+
+  json varied =
+      test::tiny_optimize_study("range", {{"/tsunami/speed_mps", {{"min", 6.0}, {"max", 8.0}}}});
+  varied["base_scene"] = "paper_rect_fixed_quick";
+  varied["overrides"] = {{"/scale/lambda", 50}, {"/tsunami", tsunami}};
+  try {
+    calibrate_study_document(varied, load, store, std::ref(bore));
+    ADD_FAILURE() << "a study over the tsunami it calibrates once must be refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.problems().at(0).path, "/variables/~1tsunami~1speed_mps");
+  }
   fs::remove(db);
 }
 

@@ -31,7 +31,7 @@ class BodyOutput : public Effect {
   /// Width (s) of the moving average through which peak loads are read.
   static constexpr double kFilterS = 0.01;
   /// Length (s) of the window before the impact starts over which H2 and U2 are averaged.
-  static constexpr double kToeWindowS = 0.1;
+  static constexpr double kToeWindowS = kBoreWindowS;
 
  private:
   HullGeometry geometry_;
