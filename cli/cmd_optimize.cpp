@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 
 #include "calibration_report.h"
 #include "commands.h"
@@ -53,6 +54,14 @@ double optimize_estimate(const ResolvedOptimizeStudy& study, const CostModel& mo
       std::printf("combination %zu refined: ~%.0f particles, ~%.0f steps, %s a design\n",
                   i / stride, p.size.particles, p.size.steps, predicted_text(p.seconds).c_str());
   }
+  for (const TrialPoint& p : study.scenario_scenes) {
+    const CostPrediction c = model.predict(p.parsed, threads);
+    std::printf(
+        "scenario %s: ~%.0f particles, ~%.0f steps, %s a design (every evaluation runs "
+        "each scenario)\n",
+        p.params.value("scenario", std::string("?")).c_str(), c.size.particles, c.size.steps,
+        predicted_text(c.seconds).c_str());
+  }
   std::printf(
       "estimate: %zu combination(s) x %d evaluations: %s; refine %d design(s): %s; in all %s "
       "on %d thread(s), wall %s at %d at once, peak ~%.0f MB a simulation (rate: %s; nothing "
@@ -79,9 +88,13 @@ int optimize(const OptimizeArgs& a, MpiJob& mpi) {
     nlohmann::json doc = read_json_file(a.study);
     parse_optimize_spec(doc);            // a malformed study is refused before anything runs
     if (!a.db.empty() && !a.estimate) {  // a design tsunami: its column first
-      StudyStore store(a.db);
+      std::optional<StudyStore> store;   // opened only when a tsunami needs it
+      const StoreOpener open = [&]() -> StudyStore& {
+        if (!store) store.emplace(a.db);
+        return *store;
+      };
       print_base_calibrations(
-          calibrate_study_document(doc, loader, store, calibration_runner(a.threads, &g_stop)));
+          calibrate_study_document(doc, loader, open, calibration_runner(a.threads, &g_stop)));
     }
     study = resolve_optimize_study(parse_optimize_spec(doc), loader);
   } catch (const InputError& e) {

@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "calibration_report.h"
 #include "commands.h"
@@ -75,9 +76,13 @@ int sweep(const SweepArgs& a, MpiJob& mpi) {
     const SceneLoader loader = study_scene_loader(a.study);
     parse_study_spec(doc);  // a malformed study is refused before anything runs
     if (!a.db.empty() && !a.dry_run && !a.estimate) {  // a design tsunami: its column first
-      StudyStore store(a.db);
+      std::optional<StudyStore> store;                 // opened only when a tsunami needs it
+      const StoreOpener open = [&]() -> StudyStore& {
+        if (!store) store.emplace(a.db);
+        return *store;
+      };
       print_base_calibrations(calibrate_study_document(
-          doc, loader, store, calibration_runner(a.threads_per_job, &g_interrupted)));
+          doc, loader, open, calibration_runner(a.threads_per_job, &g_interrupted)));
     }
     study = resolve_study(parse_study_spec(doc), loader);
   } catch (const InputError& e) {

@@ -17,6 +17,7 @@ add_library(shelter_optimizer
   search/nlopt_names.cpp
   search/nlopt_search.cpp
   search/optimize_runner.cpp
+  search/scenario_evaluator.cpp
   search/simulation_evaluator.cpp
   search/sweep_runner.cpp
   store/lease_keeper.cpp
@@ -33,6 +34,7 @@ add_library(shelter_optimizer
   study/optimize_resolution.cpp
   study/metric_grade.cpp
   study/optimize_spec.cpp
+  study/scenario_spec.cpp
   study/scene_presets.cpp
   study/scene_resolution.cpp
   study/study_resolution.cpp

@@ -78,6 +78,7 @@ StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
   auto study = std::make_shared<ResolvedOptimizeStudy>(
       resolve_optimize_study(parse_optimize_spec(doc), load));
   refuse_uncalibrated(study->initial_scenes);
+  refuse_uncalibrated(study->scenario_scenes);
   StudyPlan plan;
   plan.name = study->spec.name;
   // The cost cap judges the very scenes the first evaluations run: the initial design of each
@@ -85,6 +86,8 @@ StudyPlan plan_optimize(const nlohmann::json& doc, const SceneLoader& load) {
   // initial design at each verify spacing.
   plan.points = study->initial_scenes;
   plan.points.insert(plan.points.end(), study->verify_scenes.begin(), study->verify_scenes.end());
+  plan.points.insert(plan.points.end(), study->scenario_scenes.begin(),
+                     study->scenario_scenes.end());
   plan.create = [study](StudyStore& store, bool& created) {
     return SearchTrials(store).open_study(study->spec.name, study->spec.source, study->spec_hash,
                                           study->parameters, study->spec.record, created);

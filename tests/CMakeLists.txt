@@ -89,6 +89,7 @@ shelter_optimizer_test(optimizer_unit_tests unit
   unit/optimize_loop_test.cpp
   unit/answer_verification_test.cpp
   unit/tsunami_calibration_test.cpp
+  unit/scenario_evaluator_test.cpp
   unit/running_max_test.cpp
   support/cli_store_support.cpp)
 

@@ -70,11 +70,24 @@ StudyTime predict_optimize_time(const ResolvedOptimizeStudy& study, const CostMo
   const int per_run = evaluations_per_combination(spec);
   StudyTime t;
   double refine_each = 0;
+  // With scenarios a design costs its scenarios' runs: the base scene's cost times their ratio,
+  // taken at the search fidelity on the initial design (the base scene itself never runs).
+  double scenarios = 1;
+  int scenario_count = 1;
+  if (!study.scenario_scenes.empty() && !study.initial_scenes.empty()) {
+    const double base = model.predict(study.initial_scenes[0].parsed, threads).seconds;
+    double sum = 0;
+    for (const TrialPoint& p : study.scenario_scenes)
+      sum += model.predict(p.parsed, threads).seconds;
+    scenarios = base > 0 ? sum / base : static_cast<double>(study.scenario_scenes.size());
+    scenario_count = static_cast<int>(study.scenario_scenes.size());
+  }
   // initial_scenes holds each combination's search scene, then its refine scene when refining.
   const std::size_t stride = spec.refine_best > 0 ? 2 : 1;
   for (std::size_t i = 0; i < study.initial_scenes.size(); ++i) {
-    const CostPrediction p = model.predict(study.initial_scenes[i].parsed, threads);
+    CostPrediction p = model.predict(study.initial_scenes[i].parsed, threads);
     count_trial(t, p);
+    p.seconds *= scenarios;
     if (i % stride == 0)
       t.search_s += per_run * p.seconds;
     else
@@ -100,13 +113,14 @@ StudyTime predict_optimize_time(const ResolvedOptimizeStudy& study, const CostMo
       continue;
     const CostPrediction c = model.predict(p.parsed, threads);
     count_trial(t, c);
-    for (int d = 0; d < spec.verify_designs; ++d) verify_runs.push_back(c.seconds);
+    for (int d = 0; d < spec.verify_designs; ++d) verify_runs.push_back(c.seconds * scenarios);
   }
   for (double s : verify_runs) t.verify_s += s;
   const int verify_count = static_cast<int>(verify_runs.size());
   t.wall_s += schedule_seconds(std::move(verify_runs), jobs);
   t.total_s = t.search_s + t.refine_s + t.verify_s;
-  t.to_run = per_run * static_cast<int>(spec.combinations()) + spec.refine_best + verify_count;
+  t.to_run = scenario_count *
+             (per_run * static_cast<int>(spec.combinations()) + spec.refine_best + verify_count);
   t.budget_s = spec.max_wall_s;
   return t;
 }

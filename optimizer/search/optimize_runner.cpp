@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "search/design_score.h"
+#include "search/scenario_evaluator.h"
 #include "search/simulation_evaluator.h"
 #include "store/lease_keeper.h"
 #include "store/lease_owner.h"
@@ -23,15 +24,21 @@ json design_json(const Evaluation& e, const OptimizeSpec& spec) {
     margins.push_back(
         {{"constraint", c.text}, {"margin", m ? json(*m) : json(nullptr)}, {"met", m && *m >= 0}});
   }
-  return {{"trial", e.trial},
-          {"phase", e.phase},
-          {"params", e.params},
-          {"status", state_name(e.status)},
-          {"objective", e.objective},
-          {"feasible", e.feasible},
-          {"fidelity_dp", e.fidelity_dp},
-          {"metrics", e.metrics},
-          {"constraints", margins}};
+  json out = {{"trial", e.trial},
+              {"phase", e.phase},
+              {"params", e.params},
+              {"status", state_name(e.status)},
+              {"objective", e.objective},
+              {"feasible", e.feasible},
+              {"fidelity_dp", e.fidelity_dp},
+              {"metrics", e.metrics},
+              {"constraints", margins}};
+  // With scenarios: the scenario whose trial set the objective's worst case (its "trial").
+  const auto worst = e.metrics.find("scenario_worst");
+  if (worst != e.metrics.end() && worst->second >= 0 &&
+      worst->second < static_cast<double>(spec.scenarios.size()))
+    out["worst_scenario"] = spec.scenarios[static_cast<std::size_t>(worst->second)].name;
+  return out;
 }
 
 template <class F>
@@ -101,9 +108,13 @@ OptimizeRun run_optimize_study(StoreWriter& writer, const ResolvedOptimizeStudy&
                       std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                           std::chrono::duration<double>(*spec.max_wall_s));
   SimulationEvaluator simulation(writer, config);
+  // With scenarios, each design is one trial per scenario (scenario_evaluator.h).
+  std::unique_ptr<DesignEvaluator> scenarios;
+  if (!spec.scenarios.empty()) scenarios = std::make_unique<ScenarioEvaluator>(simulation, spec);
+  DesignEvaluator& per_design = scenarios ? *scenarios : simulation;
   std::unique_ptr<DesignEvaluator> wrapped;
-  if (options.wrap_evaluator) wrapped = options.wrap_evaluator(simulation);
-  DesignEvaluator& evaluator = wrapped ? *wrapped : simulation;
+  if (options.wrap_evaluator) wrapped = options.wrap_evaluator(per_design);
+  DesignEvaluator& evaluator = wrapped ? *wrapped : per_design;
   OptimizeOptions loop_options;
   loop_options.cancel = options.cancel;
   loop_options.parallel = std::max(1, options.jobs);

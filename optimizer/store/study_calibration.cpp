@@ -20,7 +20,7 @@ bool varies_the_bore(const std::string& pointer) {
 nlohmann::json calibrate_study_base(const nlohmann::json& base_scene,
                                     const std::vector<Override>& overrides,
                                     const std::vector<VariedPointer>& varied,
-                                    const SceneLoader& load, StudyStore& store,
+                                    const SceneLoader& load, const StoreOpener& store,
                                     const BoreRunner& run, const std::string& path,
                                     BaseCalibration& done) {
   const StudyBase base = load_study_base(base_scene, overrides, load);
@@ -33,7 +33,7 @@ nlohmann::json calibrate_study_base(const nlohmann::json& base_scene,
                           "once for its base scene: run each tsunami as a study of its "
                           "own"});
   if (!problems.empty()) throw InputError(problems);
-  done.calibration = calibration_for(store, base.document, run, &done.reused);
+  done.calibration = calibration_for(store(), base.document, run, &done.reused);
   try {
     return reached_scene(base.document, done.calibration)["tsunami"]["column"];
   } catch (const InputError& e) {
@@ -42,7 +42,8 @@ nlohmann::json calibrate_study_base(const nlohmann::json& base_scene,
 }
 
 std::vector<BaseCalibration> calibrate_study_document(nlohmann::json& doc, const SceneLoader& load,
-                                                      StudyStore& store, const BoreRunner& run) {
+                                                      const StoreOpener& store,
+                                                      const BoreRunner& run) {
   const std::string kind = doc.is_object() && doc.contains("kind") && doc["kind"].is_string()
                                ? doc["kind"].get<std::string>()
                                : "sweep";
@@ -67,7 +68,18 @@ std::vector<BaseCalibration> calibrate_study_document(nlohmann::json& doc, const
       varied.push_back({v.pointer, "/variables/" + pointer_escape(v.pointer)});
     for (const auto& v : spec.choices)
       varied.push_back({v.pointer, "/variables/" + pointer_escape(v.pointer)});
-    calibrate_case(spec.base_scene, spec.overrides, "/base_scene", "", doc);
+    if (spec.scenarios.empty()) {
+      calibrate_case(spec.base_scene, spec.overrides, "/base_scene", "", doc);
+      return done;
+    }
+    // Each scenario is its own bore (a design tsunami apiece): each is calibrated, once.
+    for (std::size_t k = 0; k < spec.scenarios.size(); ++k) {
+      std::vector<Override> overrides = spec.overrides;
+      const Scenario& sc = spec.scenarios[k];
+      overrides.insert(overrides.end(), sc.overrides.begin(), sc.overrides.end());
+      calibrate_case(spec.base_scene, overrides, "/scenarios/" + std::to_string(k), sc.name,
+                     doc["scenarios"][k]);
+    }
     return done;
   }
   if (kind != "sweep") return done;

@@ -4,6 +4,7 @@
 /// design and grid point of the study runs the base's calibrated column, and each trial reports
 /// its own h2_error and u2_error. So a study may not vary the tsunami, the scale or the first
 /// column (each tsunami is a study, or a scenario, of its own).
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -23,6 +24,10 @@ struct BaseCalibration {
   bool reused = false;             ///< read from the store without running
 };
 
+/// Opens the store when a calibration first needs it (a study without a design tsunami opens
+/// none, and so creates no file).
+using StoreOpener = std::function<StudyStore&()>;
+
 /// A scene pointer a study varies, with where the study file names it (e.g. "/grid/~1x").
 using VariedPointer = std::pair<std::string, std::string>;
 
@@ -33,15 +38,17 @@ using VariedPointer = std::pair<std::string, std::string>;
 nlohmann::json calibrate_study_base(const nlohmann::json& base_scene,
                                     const std::vector<Override>& overrides,
                                     const std::vector<VariedPointer>& varied,
-                                    const SceneLoader& load, StudyStore& store,
+                                    const SceneLoader& load, const StoreOpener& store,
                                     const BoreRunner& run, const std::string& path,
                                     BaseCalibration& done);
 
 /// Calibrates the design tsunami of a study document's base scenes (a sweep's, each of its
-/// variants', an optimisation's) and writes each column into the document's overrides, so that
+/// variants', an optimisation's or each of its scenarios') and writes each column into the
+/// document's overrides (the study's, the variant's or the scenario's), so that
 /// the stored study, its hash and every resume carry it; returns the calibrations done. A
 /// document of another kind, or whose bases ask for none, is left as it is.
 std::vector<BaseCalibration> calibrate_study_document(nlohmann::json& doc, const SceneLoader& load,
-                                                      StudyStore& store, const BoreRunner& run);
+                                                      const StoreOpener& store,
+                                                      const BoreRunner& run);
 
 }  // namespace shelter

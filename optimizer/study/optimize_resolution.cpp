@@ -59,14 +59,24 @@ Fidelity phase_fidelity(const OptimizeSpec& spec, const std::string& phase, int 
 
 ResolvedScene design_scene(const ResolvedOptimizeStudy& study, const json& params,
                            const std::string& phase, const SceneLimits& limits, int level) {
-  return resolve_scene(study.base_scene, params, phase_fidelity(study.spec, phase, level), limits);
+  json pointers = json::object();  // a label such as "scenario" names no field
+  for (const auto& [key, value] : params.items())
+    if (!key.empty() && key[0] == '/') pointers[key] = value;
+  return resolve_scene(study.base_scene, pointers, phase_fidelity(study.spec, phase, level),
+                       limits);
+}
+
+json with_scenario(json params, const Scenario& scenario) {
+  params["scenario"] = scenario.name;
+  for (const auto& o : scenario.overrides) params[o.pointer] = o.value;
+  return params;
 }
 
 ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const SceneLoader& load,
                                              const SceneLimits& limits) {
   const StudyBase base = load_study_base(spec.base_scene, spec.overrides, load, limits);
   std::vector<InputProblem> problems;
-  ResolvedOptimizeStudy study{spec, base.document, {}, "", {}, {}, {}};
+  ResolvedOptimizeStudy study{spec, base.document, {}, "", {}, {}, {}, {}};
   for (const auto& v : spec.variables) {
     study.parameters.push_back(v.pointer);
     if (!study_field_exists(base, v.pointer))
@@ -131,6 +141,34 @@ ResolvedOptimizeStudy resolve_optimize_study(const OptimizeSpec& spec, const Sce
             {l == spacing ? "/verify/dp/" + std::to_string(spacing) : "/verify/scatter",
              "the initial design at this spacing is not a valid scene: " +
                  (p.path.empty() ? "/" : p.path) + ": " + p.message});
+    }
+  }
+  // The initial design in each scenario: a scenario that sets a variable, or whose overrides do
+  // not make a scene, is refused by its path before anything runs.
+  for (std::size_t k = 0; k < spec.scenarios.size() && problems.empty(); ++k) {
+    const Scenario& sc = spec.scenarios[k];
+    const std::string at = "/scenarios/" + std::to_string(k);
+    for (const auto& o : sc.overrides)
+      for (const auto& pointer : study.parameters)
+        if (o.pointer == pointer)
+          problems.push_back({at + "/overrides/" + pointer_escape(o.pointer),
+                              "sets a variable of the study: a scenario may not fix a design "
+                              "variable"});
+    if (!problems.empty()) break;
+    const json params = with_scenario(initial_design(spec, study.initial, 0), sc);
+    try {
+      study.scenario_scenes.push_back(
+          trial_point(static_cast<int>(k), params, design_scene(study, params, "search", limits)));
+    } catch (const InputError& e) {
+      for (const auto& p : e.problems()) {
+        std::string path = at;
+        for (const auto& o : sc.overrides)
+          if (p.path.rfind(o.pointer, 0) == 0)
+            path = at + "/overrides/" + pointer_escape(o.pointer);
+        problems.push_back({path, "the initial design in scenario \"" + sc.name +
+                                      "\" is not a valid scene: " +
+                                      (p.path.empty() ? "/" : p.path) + ": " + p.message});
+      }
     }
   }
   if (!problems.empty()) throw InputError(problems);

@@ -24,7 +24,14 @@ struct ResolvedOptimizeStudy {
   /// The first combination's initial design at each verify run, coarsest spacing first, the
   /// scatter run last (number = the run's level): validated and cost-capped like initial_scenes.
   std::vector<TrialPoint> verify_scenes;
+  /// The first combination's initial design in each scenario at the search fidelity (number =
+  /// the scenario's index); empty without scenarios.
+  std::vector<TrialPoint> scenario_scenes;
 };
+
+/// A design's params in a scenario: the scenario's name under "scenario" and its overrides, which
+/// design_scene applies with the design's own.
+nlohmann::json with_scenario(nlohmann::json params, const Scenario& scenario);
 
 /// The resolution of a phase: the search fidelity, the refine fidelity, or verify run `level`
 /// (a spacing, coarsest first, then the scatter run: OptimizeSpec::verify_fidelity).

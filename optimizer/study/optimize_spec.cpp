@@ -360,7 +360,7 @@ OptimizeSpec parse_optimize_spec(const json& doc) {
       {"kind",      "name",        "description", "base_scene", "overrides",  "variables",
        "objective", "constraints", "algorithm",   "max_evals",  "max_wall_s", "xtol_rel",
        "seed",      "initial",     "starts",      "penalty",    "fidelity",   "refine",
-       "verify",    "pruning",     "record"});
+       "verify",    "pruning",     "record",      "scenarios",  "aggregate"});
   OptimizeSpec spec;
   spec.source = doc;
   JsonReader reader(problems);
@@ -380,6 +380,7 @@ OptimizeSpec parse_optimize_spec(const json& doc) {
     problems.push_back({"/refine/best", "required: how many of the best designs to re-run"});
   read_verify(doc, problems, spec);
   read_record(doc, problems, spec);
+  read_scenarios(doc, problems, spec.scenarios, spec.aggregate);
   if (!problems.empty()) throw InputError(problems);
   return spec;
 }

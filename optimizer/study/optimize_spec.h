@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "scene/scene_json.h"
+#include "study/scenario_spec.h"
 #include "study/scene_resolution.h"
 
 namespace shelter {
@@ -77,6 +78,8 @@ struct OptimizeSpec {
   bool verify_scatter = true;    ///< each verified design also runs once more at the finest
                                  ///< spacing with the time step perturbed (kScatterCflFactor)
   std::optional<double> prune_factor;         ///< prune when the running max > factor * best
+  std::vector<Scenario> scenarios;  ///< every design is evaluated on each (empty: the base alone)
+  ScenarioAggregate aggregate;      ///< how the scenarios make one evaluation
   std::vector<std::string> record;            ///< metrics shown per trial (empty = all)
   nlohmann::json source;                      ///< the document as read
 

@@ -40,16 +40,26 @@ run(['sweep', study('sweep.json', {
   grid: { '/mooring/layout': ['corners4', 'corners4+sides2'], '/mooring/stiffness': [149, 596] },
   record: ['support_max', 'fx_max', 'tension_max'],
 }), '--db', db, '--quiet']);
+// The tiny fixed streamline of the optimisation tests.
+const tinyStream = {
+  '/domain/max/0': 1.25, '/domain/max/1': 0.2, '/fluid/columns/0/max/0': 0.5,
+  '/fluid/columns/0/max/1': 0.2, '/shelter/position/0': 0.95, '/shelter/position/1': 0.1,
+  '/time/end': 0.35, '/resolution/dp': 0.03, '/resolution/dp_body': 0.02,
+};
 run(['optimize', study('opt.json', {
   kind: 'optimize', name: 'tiny_bow', base_scene: 'paper_stream_fixed_quick',
-  overrides: {
-    '/domain/max/0': 1.25, '/domain/max/1': 0.2, '/fluid/columns/0/max/0': 0.5,
-    '/fluid/columns/0/max/1': 0.2, '/shelter/position/0': 0.95, '/shelter/position/1': 0.1,
-    '/time/end': 0.35, '/resolution/dp': 0.03, '/resolution/dp_body': 0.02,
-  },
+  overrides: tinyStream,
   variables: { '/shelter/hull/bow/length': { min: 0.0, max: 0.45 } },
   objective: 'fx_max', max_evals: 4,
   verify: { designs: 2, dp: [0.04, 0.035, 0.03] },
+}), '--db', db, '--threads', '1', '--quiet']);
+run(['optimize', study('scenarios.json', {
+  kind: 'optimize', name: 'tiny_bores', base_scene: 'paper_stream_fixed_quick',
+  overrides: tinyStream,
+  variables: { '/shelter/hull/bow/length': { min: 0.0, max: 0.45 } },
+  objective: 'fx_max', max_evals: 3,
+  scenarios: [{ name: 'weak', overrides: { '/fluid/columns/0/max/2': 0.15 } },
+    { name: 'strong', overrides: { '/fluid/columns/0/max/2': 0.2 } }],
 }), '--db', db, '--threads', '1', '--quiet']);
 run(['sweep', study('unstable.json', {
   kind: 'sweep', name: 'too_large_a_step', base_scene: 'dambreak_martin_moyce',
@@ -99,7 +109,7 @@ try {
   await page.goto(base + '/');
   await ready();
   const rows = await page.locator('#studies tr[data-study-id]').count();
-  check(rows === 3, `the studies page lists the 3 stored studies (${rows} rows)`);
+  check(rows === 4, `the studies page lists the 4 stored studies (${rows} rows)`);
   // Finished studies show when they started and how long they took (the API's started_at and
   // finished_at), not a dash.
   for (const s of studies) {
@@ -152,6 +162,27 @@ try {
   check(shownVerdict === optBest.verification.verdict,
     `the verdict on the answer's margin is shown (${shownVerdict})`);
   await page.screenshot({ path: path.join(artifacts, 'study_optimize.png'), fullPage: true });
+
+  // A scenario study: each design's trials carry their scenario, and the worst is marked, the
+  // trial of the design whose fx_max (the objective) is the larger, as the API's trials say.
+  await page.goto(`${base}/#/study/${idOf('tiny_bores')}`);
+  await ready();
+  const boreTrials = (await api(`/api/studies/${idOf('tiny_bores')}/trials`)).trials;
+  const worstByDesign = new Map();
+  for (const t of boreTrials) {
+    const d = Math.floor(t.trial / 2);
+    if (t.status === 'complete' && (!worstByDesign.has(d) || t.metrics.fx_max > worstByDesign.get(d).fx)) {
+      worstByDesign.set(d, { fx: t.metrics.fx_max, scenario: t.params.scenario });
+    }
+  }
+  const worstShown = await page.locator('#trials .worst').allTextContents();
+  const expectWorst = [...worstByDesign.values()].map((w) => `${w.scenario} (worst)`).sort();
+  check(boreTrials.length >= 4 && worstShown.length === worstByDesign.size
+    && JSON.stringify([...worstShown].sort()) === JSON.stringify(expectWorst),
+  `each design's worst scenario is marked in the table (${JSON.stringify(worstShown)} against ${JSON.stringify(expectWorst)})`);
+  const answer = (await api(`/api/studies/${idOf('tiny_bores')}`)).best;
+  check(answer && typeof answer.worst_scenario === 'string',
+    `the scenario study's answer names its worst scenario (${answer && answer.worst_scenario})`);
 
   const trial = (await api(`/api/studies/${idOf('tiny_stiffness')}/trials`)).trials[0];
   await page.goto(`${base}/#/trial/${trial.id}`);
@@ -226,7 +257,7 @@ try {
   await page.setViewportSize({ width: 420, height: 800 });
   await page.goto(base + '/');
   await ready();
-  check(await page.locator('#studies tr[data-study-id]').count() === 4, 'the narrow window lists the studies');
+  check(await page.locator('#studies tr[data-study-id]').count() === 5, 'the narrow window lists the studies');
   await page.screenshot({ path: path.join(artifacts, 'studies_narrow.png'), fullPage: true });
 
   check(consoleErrors.length === 0, `no console errors${consoleErrors.length ? ': ' + consoleErrors.join(' | ') : ''}`);

@@ -58,3 +58,29 @@ seq_q="SELECT number, phase, run_index, params_json, scene_hash, status, objecti
 answer="SELECT json_extract(result_json, '$.answer') FROM studies"
 [ "$(sql "$work/alone.db" "$answer")" = "$(sql "$work/ranks.db" "$answer")" ] || fail "another answer"
 echo "PASS: 2 NLopt runs on 2 ranks, rank 1 killed, its trial re-run; 7 trials and the answer as alone"
+
+# A scenario study (two bores, every design one trial per bore) on the ranks: the same trials,
+# scenario by scenario, and the same worst-case answer as one process alone.
+python3 - "$work/opt.study.json" > "$work/bores.study.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["name"] = "mpi_bores"
+d["scenarios"] = [{"name": "weak", "overrides": {"/fluid/columns/0/max/2": 0.15}},
+                  {"name": "strong", "overrides": {"/fluid/columns/0/max/2": 0.2}}]
+d["max_evals"] = 2
+d.pop("refine")
+print(json.dumps(d))
+PY
+"$shelter" optimize "$work/bores.study.json" --db "$work/bores_alone.db" --threads 1 \
+  > "$work/bores_alone.log" 2>&1 || fail "the scenario study alone exited $?"
+"${mpi[@]}" "$shelter" optimize "$work/bores.study.json" --db "$work/bores_ranks.db" --threads 1 \
+  > "$work/bores_ranks.log" 2>&1 || fail "the scenario study on the ranks exited $?"
+[ "$(rows "$work/bores_alone.db" "$seq_q" | wc -l)" -ge 8 ] || fail "the scenario study has under 8 trials"
+[ "$(sql "$work/bores_alone.db" "SELECT count(DISTINCT json_extract(params_json, '$.scenario')) FROM trials")" = 2 ] \
+  || fail "the trials do not carry their two scenarios"
+[ "$(rows "$work/bores_alone.db" "$seq_q")" = "$(rows "$work/bores_ranks.db" "$seq_q")" ] \
+  || { diff <(rows "$work/bores_alone.db" "$seq_q") <(rows "$work/bores_ranks.db" "$seq_q") || true; fail "the ranks' scenario trials differ"; }
+[ "$(sql "$work/bores_alone.db" "$answer")" = "$(sql "$work/bores_ranks.db" "$answer")" ] \
+  || fail "another scenario answer"
+grep -q '"worst_scenario"' <(sql "$work/bores_ranks.db" "$answer") || fail "the answer names no worst scenario"
+echo "PASS: a two-bore scenario study on 2 ranks: the trials and the worst-case answer as alone"

@@ -421,6 +421,65 @@ TEST(Optimize, InterruptedThenRerunReplaysAndFinishes) {
   fs::remove_all(dir);
 }
 
+// Designs that hold over a range of bores: each evaluation is one trial per scenario (a weak
+// and a strong bore), consecutive and linked by the design's params; the study minimises the
+// worst case, so the answer's fx_max is its strong bore's, and the estimate counts both runs.
+TEST(Optimize, AScenarioStudyRunsEachDesignOnEveryScenarioAndAnswersItsWorstCase) {
+  const fs::path dir = shelter::test::fresh_dir("shelter_opt", "scenarios");
+  const fs::path db = dir / "o.db";
+  json doc = tiny_study("bores", {{kBow, {{"min", 0.0}, {"max", 0.45}}}});
+  doc["max_evals"] = 4;
+  const fs::path plain = write_study(dir, doc);
+  doc["name"] = "bores_scenarios";
+  doc["scenarios"] = {{{"name", "weak"}, {"overrides", {{"/fluid/columns/0/max/2", 0.15}}}},
+                      {{"name", "strong"}, {"overrides", {{"/fluid/columns/0/max/2", 0.2}}}}};
+  const fs::path study = write_study(dir, doc);
+  const auto predicted = [&](const fs::path& f) {
+    const auto r = shelter::test::run_shelter(
+        "optimize " + f.string() + " --estimate --json --threads 1", dir);
+    EXPECT_EQ(r.code, 0) << r.output;
+    return json::parse(r.output)["predicted_study_s"].get<double>();
+  };
+  const double ratio = predicted(study) / predicted(plain);
+  EXPECT_GT(ratio, 1.4);  // the strong bore is the base scene's own, the weak one cheaper
+  EXPECT_LE(ratio, 2.0);
+  const auto r = optimize(study, db, dir);
+  ASSERT_EQ(r.code, 0) << r.output;
+  const auto rows = query_rows(db,
+                               "SELECT t.number, json_extract(t.params_json, '$.scenario'), "
+                               "json_extract(t.params_json, '$.\"/shelter/hull/bow/length\"'), "
+                               "m.value FROM trials t JOIN metrics m ON m.trial_id = t.id AND "
+                               "m.name = 'fx_max' ORDER BY t.number");
+  ASSERT_GE(rows.size(), 4u);
+  ASSERT_EQ(rows.size() % 2, 0u);
+  double answer_fx = 1e300;
+  for (std::size_t i = 0; i < rows.size(); i += 2) {
+    EXPECT_EQ(std::stoi(rows[i][0]), static_cast<int>(i));
+    EXPECT_EQ(rows[i][1], "weak");
+    EXPECT_EQ(rows[i + 1][1], "strong");
+    EXPECT_EQ(rows[i][2], rows[i + 1][2]);  // one design, two bores
+    answer_fx = std::min(answer_fx, std::max(std::stod(rows[i][3]), std::stod(rows[i + 1][3])));
+  }
+  const json result = json::parse(query_scalar(db, "SELECT result_json FROM studies"));
+  const json& answer = result["answer"];
+  EXPECT_NEAR(answer["metrics"]["fx_max"].get<double>(), answer_fx, 1e-9 * answer_fx);
+  const std::string worst = answer["worst_scenario"].get<std::string>();
+  EXPECT_EQ(query_scalar(db,
+                         "SELECT json_extract(params_json, '$.scenario') FROM trials WHERE "
+                         "number = " +
+                             std::to_string(answer["trial"].get<int>())),
+            worst);
+  // Every trial of a design carries the design's objective.
+  EXPECT_EQ(query_scalar(db, "SELECT count(*) FROM trials WHERE objective IS NULL"), "0");
+  const auto again = optimize(study, db, dir);
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_TRUE(std::regex_search(
+      again.output,
+      std::regex(": 0 simulated, [0-9]+ cache hits, " + std::to_string(rows.size()) + " replayed")))
+      << again.output;
+  fs::remove_all(dir);
+}
+
 TEST(Optimize, MalformedStudiesAreRefusedByPathAndWriteNothing) {
   const fs::path dir = shelter::test::fresh_dir("shelter_opt", "bad");
   const fs::path db = dir / "o.db";

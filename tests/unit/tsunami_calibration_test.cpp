@@ -158,7 +158,8 @@ TEST(TsunamiCalibration, AStudyDocumentCarriesItsBasesColumnInItsOverrides) {
   const fs::path db = fs::temp_directory_path() /
                       ("shelter_study_calibration_" + std::to_string(::getpid()) + ".sqlite");
   fs::remove(db);
-  StudyStore store(db.string());
+  StudyStore opened(db.string());
+  const StoreOpener store = [&]() -> StudyStore& { return opened; };
   RitterBoreDouble bore;
   const SceneLoader load = [](const std::string& name) { return test::scene_json(name); };
   const json tsunami = {{"depth_m", 4.0}, {"speed_mps", 7.0}};

@@ -17,6 +17,27 @@ export function tableMetrics(study, trials) {
   return seen.slice(0, 8);
 }
 
+// A scenario study (issue 28 item 4) stores each design as one trial per scenario, numbered
+// design x scenarios + scenario: the trial of each design whose objective metric is largest, its
+// worst case, which the study minimises.
+export function worstScenarioTrials(study, trials) {
+  const spec = study.spec || {};
+  const n = Array.isArray(spec.scenarios) ? spec.scenarios.length : 0;
+  const worst = new Set();
+  if (!n) return worst;
+  const objective = typeof spec.objective === 'string' ? spec.objective
+    : (Array.isArray(spec.objective) && spec.objective[0] ? spec.objective[0].metric : null);
+  const best = new Map();
+  for (const t of trials) {
+    const v = t.metrics ? t.metrics[objective] : undefined;
+    if (t.status !== 'complete' || typeof v !== 'number') continue;
+    const design = Math.floor(t.trial / n);
+    if (!best.has(design) || v > best.get(design).v) best.set(design, { v, trial: t.trial });
+  }
+  for (const { trial } of best.values()) worst.add(trial);
+  return worst;
+}
+
 export function trialColumns(study, trials) {
   const cols = [
     { key: 'trial', label: '#', numeric: true, render: (t) => h('a', { href: `#/trial/${t.id}` }, String(t.trial)) },
@@ -27,6 +48,16 @@ export function trialColumns(study, trials) {
     cols.push({ key: `p:${p}`, label: paramName(p) + (u ? ` (${u})` : ''), value: (t) => sortable((t.params || {})[p]),
                 numeric: trials.some((t) => typeof (t.params || {})[p] === 'number'),
                 render: (t) => valueLabel((t.params || {})[p]) });
+  }
+  if (study.spec && Array.isArray(study.spec.scenarios)) {
+    const worst = worstScenarioTrials(study, trials);
+    const n = study.spec.scenarios.length;
+    cols.push(
+      { key: 'design', label: 'design', numeric: true, value: (t) => Math.floor(t.trial / n) },
+      { key: 'scenario', label: 'scenario', value: (t) => (t.params || {}).scenario,
+        render: (t) => (worst.has(t.trial)
+          ? h('span', { class: 'worst', title: 'this design\'s worst case: the scenario its objective is' }, `${(t.params || {}).scenario} (worst)`)
+          : String((t.params || {}).scenario ?? '—')) });
   }
   if (study.kind === 'optimize') {
     cols.push(
