@@ -183,6 +183,50 @@ TEST(ServerWorkers, TwoWorkersRunAnOptimisationsCombinationsAndGiveTheAnswerOfOn
   EXPECT_EQ(count_trials(db, "attempts = 1"), "7");
 }
 
+// A scenario study (two bores) submitted to the API and run by two HTTP workers: the same
+// trials, scenario by scenario, and the same worst-case answer as one process alone; the API's
+// `best` names the worst scenario.
+TEST(ServerWorkers, TwoWorkersRunAScenarioStudyAndGiveTheAnswerOfOneProcess) {
+  const fs::path dir = server_work_dir("workers_bores");
+  const fs::path db = dir / "s.db", alone = dir / "alone.db";
+  const fs::path token = token_file(dir);
+  json study = tiny_optimize_study("workers_bores",
+                                   {{"/shelter/hull/bow/length", {{"choices", {0.45, 0.1}}}},
+                                    {"/shelter/hull/stern/length", {{"min", 0.0}, {"max", 0.45}}}});
+  study["max_evals"] = 2;
+  study["scenarios"] = {{{"name", "weak"}, {"overrides", {{"/fluid/columns/0/max/2", 0.15}}}},
+                        {{"name", "strong"}, {"overrides", {{"/fluid/columns/0/max/2", 0.2}}}}};
+  const fs::path file = dir / "bores.study.json";
+  std::ofstream(file) << study.dump(2);
+  const CliResult one =
+      run_shelter("optimize " + file.string() + " --db " + alone.string() + " --threads 1", dir);
+  ASSERT_EQ(one.code, 0) << one.output;
+  ServerProcess server(db,
+                       {"--remote-slots", "2", "--token-file", token.string(), "--grace-s", "0"},
+                       dir / "server.log");
+  ASSERT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  c.set_bearer_token_auth("s3cret-workers");
+  WorkerProcess a(server.port(), token, dir / "a.log");
+  WorkerProcess b(server.port(), token, dir / "b.log");
+  const long long id = submit_study(c, study);
+  ASSERT_GT(id, 0) << server.log();
+  const json done = wait_for_status(c, id, "complete", 120);
+  EXPECT_EQ(done["status"], "complete") << server.log();
+  const std::string seq =
+      "SELECT number, phase, run_index, params_json, scene_hash, status, objective, feasible "
+      "FROM trials ORDER BY number";
+  const auto rows = query_rows(alone, seq);
+  ASSERT_EQ(rows.size(), 8u);  // 2 choices x 2 evaluations x 2 scenarios
+  EXPECT_EQ(query_rows(db, seq), rows);
+  const std::string answer = "SELECT json_extract(result_json, '$.answer') FROM studies";
+  EXPECT_EQ(query_scalar(db, answer), query_scalar(alone, answer));
+  EXPECT_EQ(done["best"]["worst_scenario"],
+            json::parse(query_scalar(alone, answer))["worst_scenario"]);
+  EXPECT_NE(a.log().find(": complete in"), std::string::npos) << a.log();
+  EXPECT_NE(b.log().find(": complete in"), std::string::npos) << b.log();
+}
+
 TEST(ServerWorkers, AWrongTokenOrAForeignTrialIsRefusedAndChangesNothing) {
   const fs::path dir = server_work_dir("workers_refused");
   const fs::path db = dir / "s.db";
