@@ -29,9 +29,9 @@ nlohmann::json calibrate_study_base(const nlohmann::json& base_scene,
   for (const auto& [pointer, where] : varied)
     if (varies_the_bore(pointer))
       problems.push_back({where,
-                          "varies the design tsunami's bore, which the study calibrates "
-                          "once for its base scene: run each tsunami as a study of its "
-                          "own"});
+                          "varies the design tsunami's bore, which a study calibrates once "
+                          "for each base scene: give each tsunami as a variant of a sweep, "
+                          "or as a scenario of an optimisation (each is calibrated once)"});
   if (!problems.empty()) throw InputError(problems);
   done.calibration = calibration_for(store(), base.document, run, &done.reused);
   try {

@@ -3,7 +3,7 @@
 /// bore is the channel's, as a flume's is calibrated once before the models go in: every
 /// design and grid point of the study runs the base's calibrated column, and each trial reports
 /// its own h2_error and u2_error. So a study may not vary the tsunami, the scale or the first
-/// column (each tsunami is a study, or a scenario, of its own).
+/// column: each tsunami is a sweep's variant or an optimisation's scenario, calibrated once.
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
