@@ -143,43 +143,62 @@ TEST(ServerWorkers, ThreeWorkersFinishAStudyAndAKilledOneLosesNothing) {
   EXPECT_GE(lines(b.log()), 1u);
 }
 
+/// An optimisation run by one process into `alone`, then submitted to a server that hands its
+/// trials to two HTTP workers and writes `db`: the server's final study and the workers' logs.
+struct OnTwoWorkers {
+  json study;                ///< GET /api/studies/{id} once complete (null when it never was)
+  std::string a_log, b_log;  ///< what each worker printed
+};
+
+OnTwoWorkers alone_then_on_two_workers(const fs::path& dir, const json& study,
+                                       const fs::path& alone, const fs::path& db) {
+  const fs::path token = token_file(dir);
+  const fs::path file = dir / "opt.study.json";
+  std::ofstream(file) << study.dump(2);
+  const CliResult one =
+      run_shelter("optimize " + file.string() + " --db " + alone.string() + " --threads 1", dir);
+  EXPECT_EQ(one.code, 0) << one.output;
+  ServerProcess server(db,
+                       {"--remote-slots", "2", "--token-file", token.string(), "--grace-s", "0"},
+                       dir / "server.log");
+  EXPECT_GT(server.port(), 0) << server.log();
+  httplib::Client c = server.client();
+  c.set_bearer_token_auth("s3cret-workers");
+  WorkerProcess a(server.port(), token, dir / "a.log");
+  WorkerProcess b(server.port(), token, dir / "b.log");
+  const long long id = submit_study(c, study);
+  EXPECT_GT(id, 0) << server.log();
+  OnTwoWorkers out;
+  if (id > 0) out.study = wait_for_status(c, id, "complete", 120);
+  EXPECT_TRUE(out.study.is_object() && out.study.value("status", std::string()) == "complete")
+      << server.log();
+  out.a_log = a.log();
+  out.b_log = b.log();
+  return out;
+}
+
+const char* const kTrialSequence =
+    "SELECT number, phase, run_index, params_json, scene_hash, status, objective, feasible "
+    "FROM trials ORDER BY number";
+const char* const kAnswer = "SELECT json_extract(result_json, '$.answer') FROM studies";
+
 TEST(ServerWorkers, TwoWorkersRunAnOptimisationsCombinationsAndGiveTheAnswerOfOneProcess) {
   const fs::path dir = server_work_dir("workers_opt");
   const fs::path db = dir / "s.db", alone = dir / "alone.db";
-  const fs::path token = token_file(dir);
   json study = tiny_optimize_study("workers_opt",
                                    {{"/shelter/hull/bow/length", {{"choices", {0.45, 0.1}}}},
                                     {"/shelter/hull/stern/length", {{"min", 0.0}, {"max", 0.45}}}});
   study["max_evals"] = 3;
   study["pruning"] = {{"factor", 1.2}};
   study["refine"] = {{"best", 1}, {"dp", 0.025}, {"dp_body", 0.015}};
-  const fs::path file = dir / "opt.study.json";
-  std::ofstream(file) << study.dump(2);
-  const CliResult one =
-      run_shelter("optimize " + file.string() + " --db " + alone.string() + " --threads 1", dir);
-  ASSERT_EQ(one.code, 0) << one.output;
-  ServerProcess server(db,
-                       {"--remote-slots", "2", "--token-file", token.string(), "--grace-s", "0"},
-                       dir / "server.log");
-  ASSERT_GT(server.port(), 0) << server.log();
-  httplib::Client c = server.client();
-  c.set_bearer_token_auth("s3cret-workers");
-  WorkerProcess a(server.port(), token, dir / "a.log");
-  WorkerProcess b(server.port(), token, dir / "b.log");
-  const long long id = submit_study(c, study);
-  ASSERT_GT(id, 0) << server.log();
-  EXPECT_EQ(wait_for_status(c, id, "complete", 120)["status"], "complete") << server.log();
-  const std::string seq =
-      "SELECT number, phase, run_index, params_json, scene_hash, status, objective, feasible "
-      "FROM trials ORDER BY number";
-  const auto rows = query_rows(alone, seq);
+  const OnTwoWorkers run = alone_then_on_two_workers(dir, study, alone, db);
+  const auto rows = query_rows(alone, kTrialSequence);
   ASSERT_EQ(rows.size(), 7u);
-  EXPECT_EQ(query_rows(db, seq), rows);
-  const std::string answer = "SELECT json_extract(result_json, '$.answer') FROM studies";
-  EXPECT_EQ(query_scalar(db, answer), query_scalar(alone, answer));
+  EXPECT_EQ(query_rows(db, kTrialSequence), rows);
+  EXPECT_EQ(query_scalar(db, kAnswer), query_scalar(alone, kAnswer));
   // Both workers ran trials (the round's two combinations side by side), and nothing else did.
-  EXPECT_NE(a.log().find(": complete in"), std::string::npos) << a.log();
-  EXPECT_NE(b.log().find(": complete in"), std::string::npos) << b.log();
+  EXPECT_NE(run.a_log.find(": complete in"), std::string::npos) << run.a_log;
+  EXPECT_NE(run.b_log.find(": complete in"), std::string::npos) << run.b_log;
   EXPECT_EQ(count_trials(db, "attempts = 1"), "7");
 }
 
@@ -189,42 +208,21 @@ TEST(ServerWorkers, TwoWorkersRunAnOptimisationsCombinationsAndGiveTheAnswerOfOn
 TEST(ServerWorkers, TwoWorkersRunAScenarioStudyAndGiveTheAnswerOfOneProcess) {
   const fs::path dir = server_work_dir("workers_bores");
   const fs::path db = dir / "s.db", alone = dir / "alone.db";
-  const fs::path token = token_file(dir);
   json study = tiny_optimize_study("workers_bores",
                                    {{"/shelter/hull/bow/length", {{"choices", {0.45, 0.1}}}},
                                     {"/shelter/hull/stern/length", {{"min", 0.0}, {"max", 0.45}}}});
   study["max_evals"] = 2;
   study["scenarios"] = {{{"name", "weak"}, {"overrides", {{"/fluid/columns/0/max/2", 0.15}}}},
                         {{"name", "strong"}, {"overrides", {{"/fluid/columns/0/max/2", 0.2}}}}};
-  const fs::path file = dir / "bores.study.json";
-  std::ofstream(file) << study.dump(2);
-  const CliResult one =
-      run_shelter("optimize " + file.string() + " --db " + alone.string() + " --threads 1", dir);
-  ASSERT_EQ(one.code, 0) << one.output;
-  ServerProcess server(db,
-                       {"--remote-slots", "2", "--token-file", token.string(), "--grace-s", "0"},
-                       dir / "server.log");
-  ASSERT_GT(server.port(), 0) << server.log();
-  httplib::Client c = server.client();
-  c.set_bearer_token_auth("s3cret-workers");
-  WorkerProcess a(server.port(), token, dir / "a.log");
-  WorkerProcess b(server.port(), token, dir / "b.log");
-  const long long id = submit_study(c, study);
-  ASSERT_GT(id, 0) << server.log();
-  const json done = wait_for_status(c, id, "complete", 120);
-  EXPECT_EQ(done["status"], "complete") << server.log();
-  const std::string seq =
-      "SELECT number, phase, run_index, params_json, scene_hash, status, objective, feasible "
-      "FROM trials ORDER BY number";
-  const auto rows = query_rows(alone, seq);
+  const OnTwoWorkers run = alone_then_on_two_workers(dir, study, alone, db);
+  const auto rows = query_rows(alone, kTrialSequence);
   ASSERT_EQ(rows.size(), 8u);  // 2 choices x 2 evaluations x 2 scenarios
-  EXPECT_EQ(query_rows(db, seq), rows);
-  const std::string answer = "SELECT json_extract(result_json, '$.answer') FROM studies";
-  EXPECT_EQ(query_scalar(db, answer), query_scalar(alone, answer));
-  EXPECT_EQ(done["best"]["worst_scenario"],
-            json::parse(query_scalar(alone, answer))["worst_scenario"]);
-  EXPECT_NE(a.log().find(": complete in"), std::string::npos) << a.log();
-  EXPECT_NE(b.log().find(": complete in"), std::string::npos) << b.log();
+  EXPECT_EQ(query_rows(db, kTrialSequence), rows);
+  EXPECT_EQ(query_scalar(db, kAnswer), query_scalar(alone, kAnswer));
+  EXPECT_EQ(run.study["best"]["worst_scenario"],
+            json::parse(query_scalar(alone, kAnswer))["worst_scenario"]);
+  EXPECT_NE(run.a_log.find(": complete in"), std::string::npos) << run.a_log;
+  EXPECT_NE(run.b_log.find(": complete in"), std::string::npos) << run.b_log;
 }
 
 TEST(ServerWorkers, AWrongTokenOrAForeignTrialIsRefusedAndChangesNothing) {
