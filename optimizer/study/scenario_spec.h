@@ -1,7 +1,7 @@
 #pragma once
 /// An optimisation's scenarios: named sets of scene overrides (design tsunamis, the seed's two
 /// bores) that every design is evaluated on, one trial each, and how the objective and the
-/// constraints aggregate over them (issue 28, item 4).
+/// constraints aggregate over them, so that a design is judged by every tsunami in its range.
 #include <map>
 #include <nlohmann/json.hpp>
 #include <string>

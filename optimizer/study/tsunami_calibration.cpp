@@ -62,6 +62,13 @@ double metric_or_nan(const RunResult& r, const char* name) {
   return it == r.metrics.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
 }
 
+/// The stored key of a first-guess scene's hash under `terms`.
+std::string key_of(const std::string& first_guess_hash, const CalibrationTerms& terms) {
+  return sha256_hex(std::string(kCalibrationVersion) + " tolerance " +
+                    std::to_string(terms.tolerance) + " runs " + std::to_string(terms.max_runs) +
+                    " " + first_guess_hash);
+}
+
 }  // namespace
 
 double CalibrationRun::worst_error(double h2_target, double u2_target) const {
@@ -76,10 +83,7 @@ const CalibrationRun& TsunamiCalibration::closest() const {
 }
 
 std::string calibration_key(const nlohmann::json& scene_doc, const CalibrationTerms& terms) {
-  const Scene first_guess = parse_scene(without_column(scene_doc));
-  return sha256_hex(std::string(kCalibrationVersion) + " tolerance " +
-                    std::to_string(terms.tolerance) + " runs " + std::to_string(terms.max_runs) +
-                    " " + first_guess.hash);
+  return key_of(parse_scene(without_column(scene_doc)).hash, terms);
 }
 
 TsunamiCalibration calibrate_tsunami(const nlohmann::json& scene_doc, const BoreRunner& run,
@@ -94,7 +98,7 @@ TsunamiCalibration calibrate_tsunami(const nlohmann::json& scene_doc, const Bore
   const double g = first.fluid.gravity;
 
   TsunamiCalibration cal;
-  cal.key = calibration_key(scene_doc, terms);
+  cal.key = key_of(first.hash, terms);
   cal.h2_target = target.h2;
   cal.u2_target = target.u2;
   cal.tolerance = terms.tolerance;

@@ -1,6 +1,6 @@
 #pragma once
-/// A design tsunami's column, corrected from short runs of the scene itself until the `toe`
-/// gauge reads the target depth and speed (issue 28, item 1). Ritter's dam-break solution
+/// A design tsunami's column, corrected from runs of the scene itself until the `toe`
+/// gauge reads the target depth and speed within a tolerance. Ritter's dam-break solution
 /// (scene/design_tsunami.h; Ritter 1892, Z. Ver. Dtsch. Ing. 36, 947-954) is the model each
 /// run corrects: a run at column (h0, gate) reads h2, u2 over the toe window centred t_w after
 /// release, where Ritter predicts (h_R, u_R) = ritter_flow(h0, gate, x_toe, t_w); the next

@@ -17,7 +17,7 @@ export function tableMetrics(study, trials) {
   return seen.slice(0, 8);
 }
 
-// A scenario study (issue 28 item 4) stores each design as one trial per scenario, numbered
+// A scenario study stores each design as one trial per scenario, numbered
 // design x scenarios + scenario: the trial of each design whose objective metric is largest, its
 // worst case, which the study minimises.
 export function worstScenarioTrials(study, trials) {
