@@ -26,6 +26,7 @@ shelter_test(unit_tests unit
   unit/effect_order_test.cpp
   unit/effect_order_made_up_test.cpp
   unit/isph_test.cpp
+  unit/ppe_tolerance_test.cpp
   unit/isph_fast_path_test.cpp
   unit/bicgstab_sgs_test.cpp
   unit/sha256_test.cpp

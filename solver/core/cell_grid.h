@@ -3,6 +3,7 @@
 /// (counting sort) so that neighbours lie close in memory.
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -68,6 +69,18 @@ class CellGrid {
   std::vector<std::uint32_t> start_;
 };
 
+/// rx^2 + ry^2 + rz^2 formed the same way wherever it is inlined. Left to itself the compiler
+/// may fuse either product into the sum, and chooses by the code around it; spelled out as fused
+/// multiply-adds (on CPUs that have them) the bits cannot depend on the call site, so a pass that
+/// forms r^2 again from r_ij (PairList::for_each) reads what the search found.
+inline double squared_distance(double rx, double ry, double rz) {
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+  return std::fma(rz, rz, std::fma(ry, ry, rx * rx));
+#else
+  return rx * rx + ry * ry + rz * rz;  // no fused multiply-add to choose
+#endif
+}
+
 /// Scans candidates [b, e) against point (px, py, pz): distances first, into a small buffer
 /// without branches (hits are compacted by index arithmetic), then calls f on the hits. This
 /// keeps the unpredictable "is it a neighbour?" test out of the branch predictor.
@@ -82,7 +95,7 @@ inline void scan_range(std::uint32_t b, std::uint32_t e, double px, double py, d
     std::uint32_t hits = 0;
     for (std::uint32_t j = c; j < end; ++j) {
       const double rx = px - pos[j].x(), ry = py - pos[j].y(), rz = pz - pos[j].z();
-      const double r2 = rx * rx + ry * ry + rz * rz;
+      const double r2 = squared_distance(rx, ry, rz);
       idx[hits] = j;
       r2s[hits] = r2;
       hits += r2 < r2max ? 1u : 0u;

@@ -9,15 +9,13 @@ namespace shelter {
 
 namespace {
 
-/// F(r) of every pair of a block in one loop, which vectorises (the square root and the kernel
-/// are a long chain when taken one hit at a time inside the search).
-void gradients_over_r(const std::vector<double>& r2s, std::vector<double>& fr,
-                      const KernelWendland& kernel) {
-  const std::size_t m = r2s.size();
-  fr.resize(m);
-  const double* r2 = r2s.data();
-  double* out = fr.data();
-  for (std::size_t k = 0; k < m; ++k) out[k] = kernel.gradient_over_r(std::sqrt(r2[k]));
+/// F(r) of every pair of a block in one loop over the r^2 the search stored there, in place,
+/// which vectorises (the square root and the kernel are a long chain when taken one hit at a
+/// time inside the search).
+void gradients_over_r(std::vector<double>& r2_then_fr, const KernelWendland& kernel) {
+  const std::size_t m = r2_then_fr.size();
+  double* v = r2_then_fr.data();
+  for (std::size_t k = 0; k < m; ++k) v[k] = kernel.gradient_over_r(std::sqrt(v[k]));
 }
 
 /// The whole periods, -1, 0 or 1, by which the grid shifted a point along one axis.
@@ -47,14 +45,13 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
     B.first = static_cast<std::size_t>(lo);
     B.start.assign(static_cast<std::size_t>(hi - lo) + 1, 0);
     B.index.clear();
-    B.r2.clear();
     B.fr.clear();
     B.image.clear();
     for (long i = lo; i < hi; ++i) {
       const Eigen::Vector3d p = points[static_cast<std::size_t>(i)];
       grid.for_each_near(p, radius, pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double d2) {
         B.index.push_back(j);
-        B.r2.push_back(d2);
+        B.fr.push_back(d2);
         if (periodic_) {
           const int sx = image_of(p.x() - pos[j].x(), r.x(), period_.x());
           const int sy = image_of(p.y() - pos[j].y(), r.y(), period_.y());
@@ -63,7 +60,7 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
       });
       B.start[static_cast<std::size_t>(i - lo) + 1] = B.index.size();
     }
-    gradients_over_r(B.r2, B.fr, kernel);
+    gradients_over_r(B.fr, kernel);
   }
 }
 
@@ -93,17 +90,17 @@ bool PairList::build_own(const CellGrid& grid, const std::vector<Eigen::Vector3d
     // Each pair once, from its lower index (the point itself included, as a search finds it).
     B.half_start.assign(static_cast<std::size_t>(hi - lo) + 1, 0);
     B.half_index.clear();
-    B.half_r2.clear();
+    B.half_fr.clear();
     for (long i = lo; i < hi; ++i) {
       grid.for_each_near_from(pos[static_cast<std::size_t>(i)], radius, pos,
                               static_cast<std::uint32_t>(i),
                               [&](std::uint32_t j, const Eigen::Vector3d&, double d2) {
                                 B.half_index.push_back(j);
-                                B.half_r2.push_back(d2);
+                                B.half_fr.push_back(d2);
                               });
       B.half_start[static_cast<std::size_t>(i - lo) + 1] = B.half_index.size();
     }
-    gradients_over_r(B.half_r2, B.half_fr, kernel);
+    gradients_over_r(B.half_fr, kernel);
 #pragma omp barrier
     // The other side: the pairs (j, i) with j < i whose i is this thread's, from this block and
     // the ones before it, in increasing j, so each row's lower part comes out sorted.
@@ -134,22 +131,18 @@ bool PairList::build_own(const CellGrid& grid, const std::vector<Eigen::Vector3d
     }
     const std::size_t total = B.start.back();
     B.index.resize(total);
-    B.r2.resize(total);
     B.fr.resize(total);
     // lower[k] becomes the next free slot of row k's lower part.
     for (std::size_t k = 0; k < B.lower.size(); ++k) B.lower[k] = B.start[k];
     each_lower([&](const Block& S, std::size_t a, std::uint32_t j) {
       const std::size_t at = B.lower[S.half_index[a] - static_cast<std::size_t>(lo)]++;
       B.index[at] = j;
-      B.r2[at] = S.half_r2[a];
       B.fr[at] = S.half_fr[a];
     });
     for (std::size_t k = 0; k + 1 < B.start.size(); ++k) {
       const std::size_t from = B.half_start[k], count = B.half_start[k + 1] - from;
       std::copy_n(B.half_index.begin() + static_cast<long>(from), count,
                   B.index.begin() + static_cast<long>(B.lower[k]));
-      std::copy_n(B.half_r2.begin() + static_cast<long>(from), count,
-                  B.r2.begin() + static_cast<long>(B.lower[k]));
       std::copy_n(B.half_fr.begin() + static_cast<long>(from), count,
                   B.fr.begin() + static_cast<long>(B.lower[k]));
     }
@@ -173,7 +166,6 @@ bool PairList::build_transposed(const PairList& list, std::size_t points) {
   for (std::size_t j = 0; j < points; ++j) B.start[j + 1] += B.start[j];
   const std::size_t total = B.start[points];
   B.index.resize(total);
-  B.r2.resize(total);
   B.fr.resize(total);
   // A counting sort by the neighbour, visiting the points in increasing order: each row comes
   // out sorted by point.
@@ -184,7 +176,6 @@ bool PairList::build_transposed(const PairList& list, std::size_t points) {
       for (std::size_t m = L.start[k]; m < L.start[k + 1]; ++m) {
         const std::size_t at = fill_[L.index[m]]++;
         B.index[at] = static_cast<std::uint32_t>(L.first + k);
-        B.r2[at] = L.r2[m];
         B.fr[at] = L.fr[m];
       }
   }
@@ -203,9 +194,7 @@ std::size_t PairList::bytes() const {
     total +=
         (b.start.capacity() + b.half_start.capacity() + b.lower.capacity()) * sizeof(std::size_t) +
         (b.index.capacity() + b.half_index.capacity()) * sizeof(std::uint32_t) +
-        (b.r2.capacity() + b.fr.capacity() + b.half_r2.capacity() + b.half_fr.capacity()) *
-            sizeof(double) +
-        b.image.capacity();
+        (b.fr.capacity() + b.half_fr.capacity()) * sizeof(double) + b.image.capacity();
   return total;
 }
 

@@ -67,7 +67,7 @@ class PairList {
     std::size_t first = 0;
     std::vector<std::size_t> start;
     std::vector<std::uint32_t> index;  // neighbour
-    std::vector<double> r2, fr;        // squared distance and F(r)
+    std::vector<double> fr;            // F(r); r^2 is formed again from r_ij as the search did
     // Periodic grids only: the image of each pair, (sx + 1) + 3 (sy + 1) for shifts sx, sy
     // in {-1, 0, 1} periods (z is never periodic); empty otherwise.
     std::vector<std::uint8_t> image;
@@ -75,7 +75,7 @@ class PairList {
     // neighbours j < i.
     std::vector<std::size_t> half_start;
     std::vector<std::uint32_t> half_index;
-    std::vector<double> half_r2, half_fr;
+    std::vector<double> half_fr;  // r^2 as searched, then F(r) in place
     std::vector<std::size_t> lower;
   };
   /// Sets the point count and one block per thread (kept from earlier builds); returns the
@@ -99,11 +99,14 @@ void PairList::for_each(std::size_t i, const Eigen::Vector3d& p,
                         const std::vector<Eigen::Vector3d>& pos, F&& f) const {
   const Block& B = block_of(i);
   const std::size_t b = B.start[i - B.first], e = B.start[i - B.first + 1];
+  // r^2 formed again as the search formed it (squared_distance), so the bits the grid gave.
+  auto visit = [&](std::uint32_t j, double rx, double ry, double rz, double fr) {
+    f(j, Eigen::Vector3d(rx, ry, rz), squared_distance(rx, ry, rz), fr);
+  };
   if (!periodic_) {
     for (std::size_t k = b; k < e; ++k) {
       const std::uint32_t j = B.index[k];
-      f(j, Eigen::Vector3d(p.x() - pos[j].x(), p.y() - pos[j].y(), p.z() - pos[j].z()), B.r2[k],
-        B.fr[k]);
+      visit(j, p.x() - pos[j].x(), p.y() - pos[j].y(), p.z() - pos[j].z(), B.fr[k]);
     }
     return;
   }
@@ -113,7 +116,7 @@ void PairList::for_each(std::size_t i, const Eigen::Vector3d& p,
     // The shifted point as CellGrid::for_each_near forms it: p - shift, then minus x_j.
     const double px = sx == 0 ? p.x() : p.x() - sx * period_.x();
     const double py = sy == 0 ? p.y() : p.y() - sy * period_.y();
-    f(j, Eigen::Vector3d(px - pos[j].x(), py - pos[j].y(), p.z() - pos[j].z()), B.r2[k], B.fr[k]);
+    visit(j, px - pos[j].x(), py - pos[j].y(), p.z() - pos[j].z(), B.fr[k]);
   }
 }
 

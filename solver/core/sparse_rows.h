@@ -15,15 +15,21 @@ namespace shelter {
 /// Row-major sparse matrix, the storage the solver multiplies with on several threads.
 using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
-/// One row being filled: column indices and values, the diagonal among them.
+/// One row being filled, appended straight to its thread's columns and values (the rows of a
+/// thread follow one another there): the entries from `first` on are this row's.
 struct RowEntries {
-  std::vector<int> cols;       ///< column of each entry
-  std::vector<double> values;  ///< value of each entry
+  std::vector<int>* cols;       ///< the thread's columns
+  std::vector<double>* values;  ///< the thread's values
+  std::size_t first = 0;        ///< where this row's entries start in both
   /// Appends one entry.
   void add(int col, double value) {
-    cols.push_back(col);
-    values.push_back(value);
+    cols->push_back(col);
+    values->push_back(value);
   }
+  /// The value of this row's k-th entry.
+  double& value(std::size_t k) { return (*values)[first + k]; }
+  /// Entries of this row so far.
+  std::size_t size() const { return cols->size() - first; }
 };
 
 /// Each thread's rows while they are assembled, kept from one assembly to the next so that a
@@ -134,17 +140,22 @@ void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::V
 #pragma omp parallel num_threads(T)
   {
     const auto [t, lo, hi] = thread_share(n);
-    RowEntries e;
+    // The thread's buffers are moved to its own stack while it appends: their headers lie side
+    // by side in `scratch`, and appending there would share one cache line between threads.
+    std::vector<int> my_cols;
+    std::vector<double> my_vals;
+    my_cols.swap(cols[t]);
+    my_vals.swap(vals[t]);
+    RowEntries e{&my_cols, &my_vals};
     for (long k = lo; k < hi; ++k) {
-      e.cols.clear();
-      e.values.clear();
+      e.first = my_cols.size();
       double rhs = 0;
       row(static_cast<int>(k), e, rhs);
       b[k] = rhs;
-      length[k + 1] = static_cast<int>(e.cols.size());
-      cols[t].insert(cols[t].end(), e.cols.begin(), e.cols.end());
-      vals[t].insert(vals[t].end(), e.values.begin(), e.values.end());
+      length[k + 1] = static_cast<int>(e.size());
     }
+    my_cols.swap(cols[t]);
+    my_vals.swap(vals[t]);
   }
   for (int k = 0; k < n; ++k) length[k + 1] += length[k];
   A.resize(n, n);

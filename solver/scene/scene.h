@@ -69,6 +69,9 @@ struct Resolution {
   /// Expert override: a fixed fluid time step (s) in place of the CFL-limited one; unset =
   /// adaptive. Past the stable step the health checks end the run unstable.
   std::optional<double> fixed_dt;
+  /// The relative residual |A p - b| / |b| the isph Poisson solve must reach; unset = 1e-6
+  /// (PressureIsph::kTolerance). What it costs and buys: docs/accuracy-cost.md.
+  std::optional<double> ppe_tolerance;
   /// Arithmetic of the fluid pair loop: "single" (float sums, the default) or "double".
   std::string precision = "single";
   /// Whether the file named the precision (the isph scheme defaults it to "double"); not part

@@ -90,6 +90,7 @@ Section<Resolution> resolution_fields() {
       number("h_over_dp", &Resolution::h_over_dp, in_range(1.0, 3.0)),
       number("cfl", &Resolution::cfl, in_range(0.0, 0.5, true)),
       nullable("fixed_dt", &Resolution::fixed_dt, positive(), Unset::kOmit),
+      nullable("ppe_tolerance", &Resolution::ppe_tolerance, in_range(1e-10, 1e-3), Unset::kOmit),
       {"precision",
        [](JsonReader& r, const json& j, const std::string& path, Resolution& res) {
          res.precision_given = j.contains("precision");
@@ -352,7 +353,13 @@ Section<Scene> make_scene_fields() {
            r.fail("/fluid/diffusion_gradient",
                   "\"renormalised\" runs in the single-precision pair loop; set "
                   "resolution.precision to \"single\" or use \"hydrostatic\"");
-         if (s.fluid.scheme != "isph") return;
+         if (s.fluid.scheme != "isph") {
+           if (s.resolution.ppe_tolerance)
+             r.fail("/resolution/ppe_tolerance",
+                    "only the isph scheme solves a pressure Poisson equation; leave it out or set "
+                    "fluid.scheme to \"isph\"");
+           return;
+         }
          // The Poisson solve runs in double; single precision is the wcsph pair loop's option.
          if (s.resolution.precision_given && s.resolution.precision == "single")
            r.fail("/resolution/precision",

@@ -5,6 +5,7 @@
 // the single-precision matrix).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -254,6 +255,36 @@ TEST(IsphFastPath, ListsChangeNoBitAndTheFloatSolveStaysWithinTheTolerance) {
     p2 += old_path.p[i] * old_path.p[i];
   }
   EXPECT_LT(std::sqrt(dp2 / p2), 1e-4);
+}
+
+// The fixed rectangle of the seed through the start of the bore's impact, on the default path
+// (the single-precision solve): the lists give every pass the bits a search of the grids gives,
+// the hull's pairs included, so the two runs end on the same particles and the same load.
+TEST(IsphFastPath, ListsGiveTheGridsBitsThroughTheImpactOnAFixedHull) {
+  auto run = [](bool lists) {
+    const Scene s = test::load_scene("paper_rect_fixed_quick", {"/time/end=0.5"});
+    RunOptions opt;
+    opt.threads = 2;
+    opt.isph_pair_lists = lists;
+    Simulation sim(s, opt);
+    double fx_largest = 0;
+    while (!sim.done()) {
+      sim.step();
+      fx_largest = std::max(fx_largest, std::abs(sim.state().body_force.x()));
+    }
+    const SimState& st = sim.state();
+    EXPECT_FALSE(st.unstable) << st.unstable->reason;
+    return std::tuple(st.fluid.pos, st.body_force, fx_largest, st.step);
+  };
+  const auto [grid_pos, grid_force, grid_fx, grid_steps] = run(false);
+  const auto [list_pos, list_force, list_fx, list_steps] = run(true);
+  EXPECT_GT(grid_fx, 1.0);  // the bore has reached the hull
+  ASSERT_EQ(grid_steps, list_steps);
+  ASSERT_EQ(grid_pos.size(), list_pos.size());
+  EXPECT_EQ(
+      std::memcmp(grid_pos.data(), list_pos.data(), sizeof(Eigen::Vector3d) * grid_pos.size()), 0);
+  EXPECT_TRUE(same_bits(grid_force.x(), list_force.x()) && same_bits(grid_fx, list_fx))
+      << grid_force.x() << " against " << list_force.x();
 }
 
 // The memory a run reports holds what the incompressible scheme keeps besides the particles:

@@ -51,6 +51,7 @@ PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator,
                            std::function<void(const PressureSystem&)> on_system, bool sweep)
     : cfl_(s.resolution.cfl),
       dp_(s.resolution.dp),
+      tolerance_(s.resolution.ppe_tolerance.value_or(kTolerance)),
       no_slip_(s.domain.no_slip),
       body_(s.shelter.has_value()),
       moving_(s.shelter.has_value() && s.shelter->support != Support::Fixed),
@@ -158,16 +159,16 @@ void PressureIsph::force(SimState& st) {
   assemble_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - assembly_start).count();
   // The observer (a benchmark keeping systems) is timed in neither the assembly nor the solve.
   if (on_system_)
-    on_system_(PressureSystem{A_, b_, x_, kTolerance,
+    on_system_(PressureSystem{A_, b_, x_, tolerance_,
                               float_operator_ && sweep_ ? &sweep_groups_ : nullptr});
   const auto solve_start = std::chrono::steady_clock::now();
   if (!float_operator_)
-    last_ = solve_bicgstab(A_, b_, x_, kTolerance, kMaxIterations);
+    last_ = solve_bicgstab(A_, b_, x_, tolerance_, kMaxIterations);
   else if (sweep_)
-    last_ = solve_bicgstab_sgs(A_, b_, x_, kTolerance, kMaxIterations, st.threads, sweep_groups_,
+    last_ = solve_bicgstab_sgs(A_, b_, x_, tolerance_, kMaxIterations, st.threads, sweep_groups_,
                                sgs_workspace_);
   else
-    last_ = solve_bicgstab_float(A_, b_, x_, kTolerance, kMaxIterations, st.threads, workspace_);
+    last_ = solve_bicgstab_float(A_, b_, x_, tolerance_, kMaxIterations, st.threads, workspace_);
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   nonzeros_max_ = std::max<long>(nonzeros_max_, static_cast<long>(A_.nonZeros()));
   ++solves_;
@@ -181,9 +182,9 @@ void PressureIsph::force(SimState& st) {
   surface_sum_ += f.size() ? static_cast<double>(surface) / static_cast<double>(f.size()) : 0.0;
   if (!last_.converged) {
     std::ostringstream m;
-    m << "pressure Poisson solve did not converge: relative residual " << last_.residual << " after "
-      << last_.iterations << " BiCGSTAB iterations (tolerance " << kTolerance << ", " << n
-      << " unknowns); reduce the time step (cfl)";
+    m << "pressure Poisson solve did not converge: relative residual " << last_.residual
+      << " after " << last_.iterations << " BiCGSTAB iterations (tolerance " << tolerance_ << ", "
+      << n << " unknowns); reduce the time step (cfl)";
     st.fail(m.str());
     return;
   }
@@ -335,7 +336,7 @@ void PressureIsph::assemble(SimState& st, double dt) {
           e.add((*B.rows)[j], -c);
         });
       }
-      e.values[0] = diag > 0 ? diag : 1.0;  // an isolated particle: p = its source
+      e.value(0) = diag > 0 ? diag : 1.0;  // an isolated particle: p = its source
       rhs = -rho0 * div / dt + known;
       return;
     }
@@ -361,7 +362,7 @@ void PressureIsph::assemble(SimState& st, double dt) {
       else
         known += wk * p_surface_[j];
     });
-    e.values[0] = sum_w > 0 ? sum_w : 1.0;
+    e.value(0) = sum_w > 0 ? sum_w : 1.0;
     rhs = rho0 * source / dt + known;
     // A moving hull: v_w = v_w,pred + dV + dOmega x arm, the correction on the left.
     if (kind == kBodyRow && coupled_now_)

@@ -49,7 +49,8 @@ class PressureIsph : public Effect {
   /// grids), valid while the fluid and the hull stay where they were then.
   FluidPairLists pair_lists() const;
 
-  /// Relative residual the Poisson solve must reach.
+  /// Relative residual the Poisson solve must reach unless the scene sets
+  /// resolution.ppe_tolerance.
   static constexpr double kTolerance = 1e-6;
   /// Iterations after which a solve that has not converged ends the run unstable.
   static constexpr int kMaxIterations = 2000;
@@ -68,7 +69,7 @@ class PressureIsph : public Effect {
   void build_pair_lists(SimState& st);
   std::size_t held_bytes() const;
 
-  double cfl_, dp_;
+  double cfl_, dp_, tolerance_;
   bool no_slip_, body_, moving_, use_lists_, float_operator_, sweep_;
   BicgstabWorkspace workspace_;
   SweepGroups sweep_groups_;  // the slabs of this step's unknowns
