@@ -185,5 +185,31 @@ TEST(FixedShelter, IsphSameBoreSmootherForceThanWcsph) {
   EXPECT_LT(hf_i, hf_w);
 }
 
+// The hull's boundary condition on a face the flow does not turn round: the quick rectangle
+// widened to span the channel (0.5 m, between the free-slip side walls) and raised above the
+// reflected bore (0.2 m), so that its bow is a wall with no edge in the water. Under ISPH the
+// pressure then holds the water off the face and the wall_contact safeguard carries under 2% of
+// the impulse (0.8% measured). On the seed's 0.14 m x 0.049 m bow it carries 19.5%: the share
+// comes from the edges, about 31% x 2 dp / B from the vertical ones and 16% x dp / H from an
+// overtopped top (docs/validation.md section 11, "Where the share comes from",
+// scripts/study_edge_share). A boundary that lets water through its faces fails here.
+TEST(FixedShelter, IsphFaceWithoutEdgesHoldsTheWaterOffWithoutTheSafeguard) {
+  const RunResult r =
+      run("paper_rect_fixed_quick",
+          {"/fluid/scheme=\"isph\"", "/shelter/hull/breadth=0.5", "/shelter/hull/height=0.2"});
+  ASSERT_EQ(r.status, RunStatus::Ok) << r.reason;
+  const double share = r.metrics.at("hull_contact_impulse_ratio");
+  std::printf(
+      "isph wall across the channel: safeguard %.2f%% of the impulse (%.3f of %.2f N s), "
+      "fx_mean %.2f N, fx_max %.2f N, %zu corrections, %.1f s wall\n",
+      100 * share, r.metrics.at("hull_contact_impulse_x_ns"), r.metrics.at("fx_impulse_ns"),
+      r.metrics.at("fx_mean"), r.metrics.at("fx_max"), r.particles.wall_contact_corrections,
+      r.wall_s);
+  // The whole column's bore reached the face: several times the seed hull's 4.6 N s.
+  EXPECT_GT(r.metrics.at("fx_impulse_ns"), 20.0);
+  EXPECT_GE(share, 0.0);
+  EXPECT_LT(share, 0.02);
+}
+
 }  // namespace
 }  // namespace shelter
