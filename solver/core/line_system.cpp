@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/rigid_body.h"
-
 namespace shelter {
 
 namespace {
@@ -34,7 +32,6 @@ LineSystem::LineSystem(const LineProperties& p) : props_(p) {
 std::uint32_t LineSystem::add_element(const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
   x.push_back(pos);
   v.push_back(vel);
-  q.push_back(Eigen::Quaterniond::Identity());
   w.push_back(Eigen::Vector3d::Zero());
   role.push_back(ElementRole::Free);
   line_of.push_back(-1);
@@ -69,6 +66,14 @@ int LineSystem::add_line(const std::vector<Eigen::Vector3d>& centres, double len
     b.rest_length = length / static_cast<double>(n - 1);
     b.stiffness = props_.line_stiffness * static_cast<double>(n - 1);  // n - 1 springs in series
     b.pinned = (k == 0 && held(first)) || (k + 2 == n && held(last));
+    // The bond's constants, once: they depend on its stiffness and its ends' roles only.
+    const double nu = props_.poisson_ratio, zeta = props_.damping_ratio, r = props_.radius;
+    b.damping = 2.0 * zeta * std::sqrt(reduced_mass(b.i, b.j) * b.stiffness);
+    b.shear_stiffness = b.stiffness / (2.0 * (1.0 + nu));
+    b.shear_damping = b.damping / std::sqrt(2.0 * (1.0 + nu));
+    b.bend_stiffness = b.stiffness * r * r / 4.0;
+    b.twist_stiffness = b.shear_stiffness * r * r / 2.0;
+    b.rotation_damping = 2.0 * zeta * std::sqrt(0.5 * inertia_ * b.bend_stiffness);
     bonds.push_back(b);
   }
   bond_last_.push_back(static_cast<std::uint32_t>(bonds.size()));
@@ -95,7 +100,6 @@ double LineSystem::reduced_mass(std::uint32_t a, std::uint32_t b) const {
 }
 
 void LineSystem::bond_forces(double dt) {
-  const double nu = props_.poisson_ratio, zeta = props_.damping_ratio, r = props_.radius;
   for (LineBond& b : bonds) {
     b.tension = 0;
     if (b.broken) continue;
@@ -115,8 +119,7 @@ void LineSystem::bond_forces(double dt) {
       b.strain = 0;
       continue;
     }
-    const double m_star = reduced_mass(b.i, b.j);
-    const double cn = 2.0 * zeta * std::sqrt(m_star * b.stiffness);
+    const double cn = b.damping;
     const Eigen::Vector3d vrel = v[b.j] - v[b.i];
     const double fa =
         s > 0 ? std::max(0.0, b.stiffness * s + cn * vrel.dot(n)) : 0.0;  // tension only
@@ -124,8 +127,7 @@ void LineSystem::bond_forces(double dt) {
     force_[b.i] += fa * n;
     force_[b.j] -= fa * n;
     if (b.pinned) continue;
-    const double ks = b.stiffness / (2.0 * (1.0 + nu));  // seed Eq. 18
-    const double cs = cn / std::sqrt(2.0 * (1.0 + nu));  // seed Eq. 20
+    const double ks = b.shear_stiffness, cs = b.shear_damping;  // seed Eqs. 18 and 20
     const Eigen::Vector3d arm = 0.5 * l * n;
     Eigen::Vector3d vt = (v[b.j] - w[b.j].cross(arm)) - (v[b.i] + w[b.i].cross(arm));
     vt -= vt.dot(n) * n;
@@ -137,8 +139,7 @@ void LineSystem::bond_forces(double dt) {
     const Eigen::Vector3d ts = arm.cross(fs);
     moment_[b.i] += ts;
     moment_[b.j] += ts;
-    const double k_bend = b.stiffness * r * r / 4.0, k_twist = ks * r * r / 2.0;
-    const double cr = 2.0 * zeta * std::sqrt(0.5 * inertia_ * k_bend);
+    const double k_bend = b.bend_stiffness, k_twist = b.twist_stiffness, cr = b.rotation_damping;
     const Eigen::Vector3d wrel = w[b.j] - w[b.i];
     double twist = b.rotation.dot(n);
     Eigen::Vector3d bend = b.rotation - twist * n;
@@ -188,6 +189,9 @@ void LineSystem::contact_forces(double dt, const HullFrame& hull, LineLoads& loa
     for (std::size_t t = s + 1; t < sweep_.size(); ++t) {
       const std::uint32_t b = sweep_[t];
       if (x[b].x() - x[a].x() >= 2.0 * r) break;
+      // Lines across the sweep's axis put many elements at one x: reject those apart in y or z
+      // here, before the pair's work.
+      if ((x[a] - x[b]).squaredNorm() >= 4.0 * r * r) continue;
       if (held(role[a]) && held(role[b])) continue;
       if (line_of[a] >= 0 && line_of[a] == line_of[b] && (a + 1 == b || b + 1 == a))
         continue;  // bonded
@@ -273,7 +277,6 @@ LineLoads LineSystem::step(double dt, const Eigen::Vector3d& g, const HullFrame&
     v[e] += dt / mass_ * f;
     x[e] += dt * v[e];
     w[e] += dt / inertia_ * moment_[e];
-    q[e] = (rotation_increment(w[e], dt) * q[e]).normalized();
   }
   return loads;
 }

@@ -64,6 +64,12 @@ struct LineBond {
   Eigen::Vector3d shear{0, 0, 0};     ///< tangential spring displacement at the bond's middle
   Eigen::Vector3d rotation{0, 0, 0};  ///< accumulated relative rotation of j against i
   double tension = 0;                 ///< axial force of the last sub-step (N, >= 0)
+  double damping = 0;                 ///< axial c_n = 2 zeta sqrt(m* k_b) (N s/m), seed Eq. 19
+  double shear_stiffness = 0;         ///< k_s = k_b / (2 (1 + nu)) (N/m), seed Eq. 18
+  double shear_damping = 0;           ///< c_s = c_n / sqrt(2 (1 + nu)) (N s/m), seed Eq. 20
+  double bend_stiffness = 0;          ///< k_b r^2 / 4 (N m/rad)
+  double twist_stiffness = 0;         ///< k_s r^2 / 2 (N m/rad)
+  double rotation_damping = 0;        ///< 2 zeta sqrt(I k_bend / 2) (N m s/rad)
   double strain = 0;                  ///< (l - l0) / l0 of the last sub-step
 };
 
@@ -119,8 +125,8 @@ class LineSystem {
 
   std::vector<Eigen::Vector3d> x;     ///< element centres (world)
   std::vector<Eigen::Vector3d> v;     ///< velocities
-  std::vector<Eigen::Quaterniond> q;  ///< attitudes
-  std::vector<Eigen::Vector3d> w;     ///< angular velocities (world)
+  std::vector<Eigen::Vector3d> w;     ///< angular velocities (world); the bonds carry the relative
+                                      ///< rotations, so no element keeps its own attitude
   std::vector<ElementRole> role;      ///< what holds each element
   std::vector<int> line_of;           ///< line of each element (-1: loose element)
   std::vector<Eigen::Vector3d>

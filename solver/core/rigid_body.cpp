@@ -15,6 +15,11 @@ Eigen::Vector3d RigidBody::omega(const Eigen::Quaterniond& at) const {
   return r * inertia_body.ldlt().solve(r.transpose() * angular_momentum);
 }
 
+Eigen::Vector3d RigidBody::point_velocity(const Eigen::Vector3d& p,
+                                          const Eigen::Vector3d& omega_now) const {
+  return v + omega_now.cross(p - x);
+}
+
 void RigidBody::step(double dt, const Eigen::Vector3d& f, const Eigen::Vector3d& t) {
   const Eigen::Vector3d omega0 = omega();
   acceleration = f / mass;

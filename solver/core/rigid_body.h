@@ -32,8 +32,10 @@ struct RigidBody {
   void step(double dt, const Eigen::Vector3d& f, const Eigen::Vector3d& t);
   /// Velocity of a world point rigidly attached to the body.
   Eigen::Vector3d point_velocity(const Eigen::Vector3d& p) const {
-    return v + omega().cross(p - x);
+    return point_velocity(p, omega());
   }
+  /// The same, with the angular velocity `omega_now` already found (omega() costs a solve).
+  Eigen::Vector3d point_velocity(const Eigen::Vector3d& p, const Eigen::Vector3d& omega_now) const;
   /// Roll, pitch, yaw (degrees; z-y-x convention), for reporting only.
   Eigen::Vector3d roll_pitch_yaw_deg() const;
 };

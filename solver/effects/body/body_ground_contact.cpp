@@ -49,6 +49,7 @@ double BodyGroundContact::stiffest_frequency(const RigidBody& body) const {
 void BodyGroundContact::add_load(const RigidBody& body, double dt, Eigen::Vector3d& force,
                                  Eigen::Vector3d& torque, Eigen::Vector3d& ground) {
   const Eigen::Matrix3d r = body.rotation();
+  const Eigen::Vector3d omega = body.omega();  // once, not at every point in contact
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const Plane& wall = walls_[w];
     Eigen::Vector3d normal = Eigen::Vector3d::Zero();  // into the domain
@@ -63,7 +64,7 @@ void BodyGroundContact::add_load(const RigidBody& body, double dt, Eigen::Vector
         shear.setZero();  // out of contact: the tangential spring lets go
         continue;
       }
-      const Eigen::Vector3d v = body.point_velocity(p);
+      const Eigen::Vector3d v = body.point_velocity(p, omega);
       const double vn = v.dot(normal);
       const double fn = std::max(0.0, kn_ * depth - cn_ * vn);
       const Eigen::Vector3d vt = v - vn * normal;
