@@ -157,7 +157,7 @@ void LineSystem::pair_contact(std::uint32_t a, std::uint32_t b, double dt) {
   const double r = props_.radius;
   const Eigen::Vector3d d = x[a] - x[b];
   const double dist2 = d.squaredNorm();
-  if (dist2 >= 4.0 * r * r || dist2 <= 0) return;
+  if (dist2 <= 0) return;  // contact_forces passes only pairs closer than 2 r
   const double dist = std::sqrt(dist2);
   const Eigen::Vector3d n = d / dist;  // from b to a
   const ContactLaw law = sphere_sphere_law(r, props_.young_modulus, props_.poisson_ratio,
