@@ -39,6 +39,7 @@ struct RunArgs {
   bool isph_eigen_solve = false;  // the ISPH solve by Eigen's BiCGSTAB in double (the same)
   bool isph_sweep_solve = false;  // the ISPH solve with the Gauss-Seidel sweep (to measure)
   std::string float_build;        // the build of the float passes ("" = the fastest)
+  bool body_force_pass = false;   // WCSPH: the hull's load by its own pass (to measure against)
 };
 
 void print_problems(const InputError& e) {
@@ -139,6 +140,7 @@ int run(const RunArgs& a) {
   opt.isph_float_operator = !a.isph_eigen_solve;
   opt.isph_sweep = a.isph_sweep_solve;
   opt.float_build = a.float_build;
+  opt.body_force_pass = a.body_force_pass;
   ProgressBar bar(ProgressBar::stderr_is_terminal());
   opt.progress_every_s = ProgressBar::stderr_is_terminal() ? 0.25 : 5.0;
   if (!a.quiet)
@@ -196,6 +198,10 @@ Runner add_run_command(CLI::App& app) {
                 "ISPH: the single-precision Poisson solve preconditioned by a symmetric "
                 "Gauss-Seidel sweep instead of the diagonal (half the iterations, not yet faster; "
                 "for speed comparisons)");
+  cmd->add_flag("--body-force-pass", args->body_force_pass,
+                "WCSPH: the hull's load by its own search round each hull particle instead of "
+                "the reaction the pair loop keeps (the older path, the same sum in another "
+                "order; for speed comparisons)");
   cmd->add_option("--float-build", args->float_build,
                   "Single precision: the build of the float passes (avx512, avx2, neon, portable, "
                   "avx512-intrinsics: the older hand-written one), to compare them; default the "

@@ -1,5 +1,7 @@
 #include "core/float_passes.h"
 
+#include <algorithm>
+
 namespace shelter {
 
 namespace {
@@ -77,7 +79,9 @@ PairConstants constants(const SimState& st, const PairTerms& terms) {
 }
 
 /// For every cell, whether the fluid grid holds a particle in the (2 reach + 1)^3 block around
-/// it: the occupancy dilated by `reach` along x, y and z in turn (wrapped on periodic axes).
+/// it: the occupancy dilated by `reach` along x, y and z in turn (wrapped on periodic axes). With
+/// c = lo + stride (q + n hi) for the axis' coordinate q, each (hi, q) is a run of `stride`
+/// consecutive cells that take their neighbours along the axis at whole strides.
 void mark_fluid_near(const SimState& st, std::vector<std::uint8_t>& near) {
   const GridGeometry& g = st.geometry;
   const std::uint32_t* start = st.fluid_grid.start_data();
@@ -85,24 +89,52 @@ void mark_fluid_near(const SimState& st, std::vector<std::uint8_t>& near) {
   std::vector<std::uint8_t> in(static_cast<std::size_t>(cells));
   near.resize(in.size());
   for (long c = 0; c < cells; ++c) in[c] = start && start[c + 1] != start[c];
-  const int stride[3] = {1, g.n[0], g.n[0] * g.n[1]};
+  long stride = 1;
   for (int a = 0; a < 3; ++a) {
     const int n = g.n[a], k = g.reach;
+    const long lines = cells / (stride * n);  // values of hi
+    const bool periodic = g.periodic[a];
+    const std::uint8_t* src = in.data();
+    std::uint8_t* dst = near.data();
+    if (stride == 1 && !periodic && n > 2 * k) {  // along x: each line's interior branch-free
 #pragma omp parallel for schedule(static) num_threads(st.threads)
-    for (long c = 0; c < cells; ++c) {
-      const int coord = static_cast<int>((c / stride[a]) % n);
-      std::uint8_t any = 0;
-      for (int d = -k; d <= k; ++d) {
-        int q = coord + d;
-        if (q < 0 || q >= n) {
-          if (!g.periodic[a]) continue;
-          q = q < 0 ? q + n : q - n;
+      for (long hi = 0; hi < lines; ++hi) {
+        const std::uint8_t* line = src + hi * n;
+        std::uint8_t* out = dst + hi * n;
+        for (int q = 0; q < n; ++q) {
+          if (q >= k && q < n - k) {
+            std::uint8_t any = 0;
+            for (int d = -k; d <= k; ++d) any |= line[q + d];
+            out[q] = any;
+            continue;
+          }
+          std::uint8_t any = 0;
+          for (int r = std::max(q - k, 0); r <= std::min(q + k, n - 1); ++r) any |= line[r];
+          out[q] = any;
         }
-        any |= in[c + static_cast<long>(q - coord) * stride[a]];
       }
-      near[c] = any;
+      in.swap(near);
+      stride *= n;
+      continue;
     }
+#pragma omp parallel for collapse(2) schedule(static) num_threads(st.threads)
+    for (long hi = 0; hi < lines; ++hi)
+      for (int q = 0; q < n; ++q) {
+        const long run = q + static_cast<long>(n) * hi;
+        std::uint8_t* out = dst + run * stride;
+        std::fill(out, out + stride, std::uint8_t{0});
+        for (int d = -k; d <= k; ++d) {
+          int r = q + d;
+          if (r < 0 || r >= n) {
+            if (!periodic) continue;
+            r = r < 0 ? r + n : r - n;
+          }
+          const std::uint8_t* from = src + (run + (r - q)) * stride;
+          for (long lo = 0; lo < stride; ++lo) out[lo] |= from[lo];
+        }
+      }
     if (a < 2) in.swap(near);
+    stride *= n;
   }
 }
 
@@ -253,7 +285,7 @@ void density_gradient_f32(SimState& st, FloatBuild b) {
   b.density_gradient(g);
 }
 
-void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b) {
+void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b, bool hull_reaction) {
   PairLoopArgs a{};
   a.fluid = fluid_view(st);
   a.wall = boundary_view(st.wall_f32, st.wall_grid, st.wall.mass);
@@ -261,6 +293,10 @@ void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b) {
   a.c = constants(st, terms);
   a.flags = PairFlags{terms.delta > 0, terms.renormalised, terms.alpha > 0,
                       terms.nu > 0,    terms.no_slip,      terms.body};
+  if (terms.body && hull_reaction) {
+    st.fluid_hull_acc.resize(3 * st.fluid.size());
+    a.hull_acc = st.fluid_hull_acc.data();
+  }
   if (st.fluid.size() == 0) return;
   if (a.flags.diffusion && a.flags.renormalised) {
     density_gradient_f32(st, b);

@@ -46,7 +46,8 @@ void adami_boundary_pressure_f32(SimState& st, WallParticles& w, FloatBoundary& 
 /// The renormalised density gradient of every fluid particle (Antuono et al. 2010, Eq. 6) into
 /// st.fluid_f32.grad_* (the fluid's copy loaded).
 void density_gradient_f32(SimState& st, FloatBuild b);
-/// The fluid pair loop in float: sets st.fluid.acc and st.fluid.drho.
-void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b);
+/// The fluid pair loop in float: sets st.fluid.acc and st.fluid.drho, and with hull_reaction
+/// (and a hull) st.fluid_hull_acc.
+void pair_loop_f32(SimState& st, const PairTerms& terms, FloatBuild b, bool hull_reaction);
 
 }  // namespace shelter

@@ -72,7 +72,9 @@ struct PairLoopArgs {
   PairFlags flags;        ///< optional terms
   double* acc;            ///< out: acceleration, 3 per fluid particle (m/s^2, gravity included)
   double* drho;           ///< out: density rate per fluid particle
-  int threads;            ///< OpenMP threads
+  /// out (when not null, with flags.body): the hull's part of acc, 3 per fluid particle (m/s^2)
+  double* hull_acc = nullptr;
+  int threads;  ///< OpenMP threads
 };
 
 /// The boundary pass of Adami et al. (2012) Eq. 27: pressure (and ghost velocity) of each

@@ -247,10 +247,16 @@ void pair_pass(const PairLoopArgs& a) {
     if constexpr (kDiff) dr += static_cast<double>(pc.diff_coef) * m * L::sum(sf.diff);
     if constexpr (kBody) {
       const double mb = a.body.mass;
-      ax += mb * L::sum(sb.ax);
-      ay += mb * L::sum(sb.ay);
-      az += mb * L::sum(sb.az);
+      const double bx = mb * L::sum(sb.ax), by = mb * L::sum(sb.ay), bz = mb * L::sum(sb.az);
+      ax += bx;
+      ay += by;
+      az += bz;
       dr += mb * L::sum(sb.drho);
+      if (a.hull_acc) {  // the reaction is the hull's load (fluid_body_force)
+        a.hull_acc[3 * i] = bx;
+        a.hull_acc[3 * i + 1] = by;
+        a.hull_acc[3 * i + 2] = bz;
+      }
     }
     a.acc[3 * i] = ax + pc.gx;
     a.acc[3 * i + 1] = ay + pc.gy;

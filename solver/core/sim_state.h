@@ -51,6 +51,9 @@ struct SimState {
   Eigen::Vector3d body_cog{0, 0, 0};                            ///< world centre of gravity
   Eigen::Vector3d body_force{0, 0, 0};     ///< fluid force on the body (N), latest force pass
   Eigen::Vector3d body_moment{0, 0, 0};    ///< fluid moment about the centre of gravity (N m)
+  /// The hull's pressure part of each fluid particle's acceleration, 3 per particle (m/s^2),
+  /// when the WCSPH pair loop keeps it for fluid_body_force (empty otherwise)
+  std::vector<double> fluid_hull_acc;
   Eigen::Vector3d body_support{0, 0, 0};   ///< load the body puts on the ground (N)
   Eigen::Vector3d body_velocity{0, 0, 0};  ///< velocity of the centre of gravity (m/s)
   Eigen::Vector3d body_omega{0, 0, 0};     ///< angular velocity (rad/s, world)

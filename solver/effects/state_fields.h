@@ -18,6 +18,8 @@ inline constexpr const char* kFluidOrder = "fluid.order";
 /// The fluid cell grid binned for the current index order (what a neighbour search needs).
 inline constexpr const char* kFluidGrid = "fluid.grid";
 inline constexpr const char* kFluidF32 = "fluid.f32";  ///< float copy of the fluid
+/// The hull's part of the fluid's acceleration (st.fluid_hull_acc), for the hull's load.
+inline constexpr const char* kFluidHullAcc = "fluid.hull_acc";
 inline constexpr const char* kWallPos = "wall.pos";    ///< wall positions and wall cell grid
 inline constexpr const char* kWallP = "wall.p";        ///< wall pressures
 inline constexpr const char* kWallRho = "wall.rho";    ///< wall densities
@@ -46,12 +48,12 @@ inline constexpr const char* kUnstable = "unstable";         ///< st.unstable (s
 inline constexpr const char* kCounts = "counts";
 
 /// Every field name.
-inline constexpr std::array kAll = {kFluidPos,    kFluidVel,    kFluidRho,    kFluidP,   kFluidAcc,
-                                    kFluidDrho,   kFluidOrder,  kFluidGrid,   kFluidF32, kWallPos,
-                                    kWallP,       kWallRho,     kWallVel,     kWallF32,  kBodyPos,
-                                    kBodyMotion,  kBodyP,       kBodyRho,     kBodyF32,  kBodyForce,
-                                    kBodyState,   kBodySupport, kBodyContact, kDt,       kClock,
-                                    kSeriesNames, kSeriesRow,   kUnstable,    kCounts};
+inline constexpr std::array kAll = {
+    kFluidPos,   kFluidVel,  kFluidRho,    kFluidP,       kFluidAcc,    kFluidDrho,
+    kFluidOrder, kFluidGrid, kFluidF32,    kFluidHullAcc, kWallPos,     kWallP,
+    kWallRho,    kWallVel,   kWallF32,     kBodyPos,      kBodyMotion,  kBodyP,
+    kBodyRho,    kBodyF32,   kBodyForce,   kBodyState,    kBodySupport, kBodyContact,
+    kDt,         kClock,     kSeriesNames, kSeriesRow,    kUnstable,    kCounts};
 
 /// The state that exists before any effect runs: what build_particles sets (fluid and walls),
 /// and what the Simulation owns or starts empty (clock, series, unstable, counts).

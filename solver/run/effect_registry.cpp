@@ -68,6 +68,12 @@ Need isph_needed(const RunContext& c) {
                                         : no("fluid scheme is not isph");
 }
 
+/// Whether the hull's load is the reaction the WCSPH pair loop keeps (fluid_body_force), not a
+/// pass of its own.
+bool hull_load_from_fluid(const RunContext& c) {
+  return wcsph_needed(c).needed && !c.options.body_force_pass;
+}
+
 Need walls_needed(const RunContext& c) {
   if (!has_fluid(c.scene)) return no("scene has no fluid");
   return c.scene.domain.walls.empty() && c.scene.obstacles.empty() && !c.scene.shelter
@@ -137,7 +143,7 @@ const std::vector<EffectEntry>& effect_registry() {
       {"pressure_wcsph", wcsph_needed,
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          return std::make_unique<PressureWcsph>(c.scene.resolution.precision,
-                                                float_build_of(c.options));
+                                                float_build_of(c.options), hull_load_from_fluid(c));
        }},
       {"pressure_isph", isph_needed,
        [](const RunContext& c) -> std::unique_ptr<Effect> {
@@ -195,8 +201,8 @@ const std::vector<EffectEntry>& effect_registry() {
          return std::make_unique<LaminarViscosity>(c.scene.fluid.viscosity);
        }},
       {"fluid_body_force", shelter_in_fluid,
-       [](const RunContext&) -> std::unique_ptr<Effect> {
-         return std::make_unique<FluidBodyForce>();
+       [](const RunContext& c) -> std::unique_ptr<Effect> {
+         return std::make_unique<FluidBodyForce>(hull_load_from_fluid(c));
        }},
       {"keel_uplift",
        [](const RunContext& c) {

@@ -43,6 +43,10 @@ struct RunOptions {
   /// (solve_bicgstab_sgs: half the iterations, no faster yet, docs/performance.md) instead of
   /// by the diagonal
   bool isph_sweep = false;
+  /// WCSPH: the hull's load by its own pass over the hull's particles and their fluid neighbours
+  /// (the path before the pair loop kept the hull's reaction, kept to measure against; the same
+  /// sum in another order, and in double where the pair loop is in float)
+  bool body_force_pass = false;
   /// Single precision: the build of the float passes to run, by name ("avx2", "avx512",
   /// "portable", ...: float_build_named in core/float_passes.h); empty = the fastest this CPU runs
   std::string float_build;

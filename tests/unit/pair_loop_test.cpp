@@ -29,6 +29,7 @@ constexpr double kFloatTolerance = 1e-5;
 struct Rates {
   std::vector<Eigen::Vector3d> acc;
   std::vector<double> drho;
+  std::vector<double> hull_acc;  ///< the hull's part of acc, kept for the hull's load
 };
 
 /// Random fluid, wall and hull particles in one small box, sorted and binned as the solver does.
@@ -102,7 +103,7 @@ Rates brute_force(SimState st, const PairTerms& t, bool periodic_y,
     if (periodic_y) r.y() -= (kHi.y() - kLo.y()) * std::round(r.y() / (kHi.y() - kLo.y()));
     return r;
   };
-  Rates out{std::vector<Eigen::Vector3d>(f.size()), std::vector<double>(f.size())};
+  Rates out{std::vector<Eigen::Vector3d>(f.size()), std::vector<double>(f.size()), {}};
   for (std::size_t i = 0; i < f.size(); ++i) {
     const double rhoi = f.rho[i], pi = f.p[i];
     Eigen::Vector3d acc = Eigen::Vector3d::Zero(), visc = Eigen::Vector3d::Zero();
@@ -155,13 +156,13 @@ Rates brute_force(SimState st, const PairTerms& t, bool periodic_y,
 }
 
 Rates rates_of(const SimState& st) {
-  return {st.fluid.acc, st.fluid.drho};
+  return {st.fluid.acc, st.fluid.drho, st.fluid_hull_acc};
 }
 
 /// The double build through the effect itself (its PreForce sets p and 1/rho).
 Rates run_double(SimState st, const PairTerms& t, int threads) {
   st.threads = threads;
-  PressureWcsph eff("double");
+  PressureWcsph eff("double", best_float_build(), true);
   eff.bind_pair_terms(t);
   eff.run(kStagePreForce, st);
   eff.run(kStageForce, st);
@@ -179,7 +180,7 @@ Rates run_single(SimState st, const PairTerms& t, int threads, FloatBuild build)
   load_boundary_state_f32(st, st.wall, st.wall_f32, t.no_slip);
   load_boundary_geometry_f32(st, st.body, st.body_f32);
   load_boundary_state_f32(st, st.body, st.body_f32, false);
-  pair_loop_f32(st, t, build);
+  pair_loop_f32(st, t, build, true);
   EXPECT_EQ(st.pair_loop, float_build_name(build));
   return rates_of(st);
 }
@@ -197,7 +198,19 @@ std::pair<double, double> relative_error(const Rates& a, const Rates& ref) {
 }
 
 bool identical(const Rates& a, const Rates& b) {
-  return a.acc == b.acc && a.drho == b.drho;
+  return a.acc == b.acc && a.drho == b.drho && a.hull_acc == b.hull_acc;
+}
+
+/// Largest difference of the hull's part of acc relative to its largest reference magnitude.
+double hull_error(const Rates& a, const Rates& ref) {
+  double e = 0, s = 0;
+  for (std::size_t i = 0; i + 2 < ref.hull_acc.size(); i += 3) {
+    const Eigen::Vector3d r(ref.hull_acc[i], ref.hull_acc[i + 1], ref.hull_acc[i + 2]);
+    const Eigen::Vector3d x(a.hull_acc[i], a.hull_acc[i + 1], a.hull_acc[i + 2]);
+    e = std::max(e, (x - r).norm());
+    s = std::max(s, r.norm());
+  }
+  return s > 0 ? e / s : 1.0;
 }
 
 /// Every build of the float passes this CPU runs: the SIMD copies, the portable one, and the
@@ -234,6 +247,27 @@ TEST_P(PairLoop, EveryBuildMatchesBruteForceAndIsThreadCountIndependent) {
     EXPECT_LT(ped, kFloatTolerance) << b.name << ", drho";
     EXPECT_GT(pea + ped, 0.0) << "float sums that equal double to the bit are not float sums";
     EXPECT_TRUE(identical(p1, p2)) << b.name;
+    if (t.body) {
+      ASSERT_EQ(p1.hull_acc.size(), 3 * st.fluid.size()) << b.name;
+      EXPECT_LT(hull_error(p1, d1), kFloatTolerance) << b.name << ", the hull's part of acc";
+    }
+  }
+  if (t.body) {
+    ASSERT_EQ(d1.hull_acc.size(), 3 * st.fluid.size());
+    // Without the hull's part the double loop's acc is that of the same scene without a hull.
+    PairTerms no_hull = t;
+    no_hull.body = false;
+    const Rates bare = run_double(st, no_hull, 1);
+    EXPECT_TRUE(bare.hull_acc.empty());
+    double e = 0, s = 0, hull_max = 0;
+    for (std::size_t i = 0; i < st.fluid.size(); ++i) {
+      const Eigen::Vector3d h(d1.hull_acc[3 * i], d1.hull_acc[3 * i + 1], d1.hull_acc[3 * i + 2]);
+      e = std::max(e, (d1.acc[i] - h - bare.acc[i]).norm());
+      s = std::max(s, d1.acc[i].norm());
+      hull_max = std::max(hull_max, h.norm());
+    }
+    EXPECT_GT(hull_max, 1e-3 * s);
+    EXPECT_LT(e, 1e-12 * s);
   }
 }
 

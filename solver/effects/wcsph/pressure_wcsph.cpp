@@ -13,6 +13,7 @@ std::vector<StageAccess> PressureWcsph::access() const {
   // PreForce: p from rho, and 1/rho (double) or the float copy (single) in the sorted order.
   StageAccess pre{kStagePreForce, {kFluidRho, kFluidGrid}, {kFluidP}, {}};
   StageAccess force{kStageForce, {kFluidGrid, kWallPos}, {kFluidAcc, kFluidDrho}, {}};
+  if (hull_reaction_ && terms_.body) force.writes.push_back(kFluidHullAcc);
   if (single_) {
     pre.reads.insert(pre.reads.end(), {kFluidPos, kFluidVel});
     pre.writes.push_back(kFluidF32);
@@ -126,6 +127,7 @@ void pair_loop(SimState& st, const PairTerms& terms, const std::vector<double>& 
   const double diff_coef = 2.0 * terms.delta * h * c0;
   const Eigen::Vector3d g = st.g;
   const long n = static_cast<long>(f.size());
+  double* hull_acc = st.fluid_hull_acc.empty() ? nullptr : st.fluid_hull_acc.data();
 #pragma omp parallel for schedule(static) num_threads(st.threads)
   for (long i = 0; i < n; ++i) {
     const Eigen::Vector3d xi = f.pos[i], vi = f.vel[i];
@@ -153,8 +155,11 @@ void pair_loop(SimState& st, const PairTerms& terms, const std::vector<double>& 
     if constexpr (kBody) {  // the hull: free slip
       boundary_terms<false, kArtificial, kLaminar, true>(st.body, st.body_grid, inv_rho_body, c,
                                                          radius, rho0, xi, me, sb);
-      acc += st.body.mass * Eigen::Vector3d(sb.ax, sb.ay, sb.az);
+      const Eigen::Vector3d from_hull = st.body.mass * Eigen::Vector3d(sb.ax, sb.ay, sb.az);
+      acc += from_hull;
       drho += st.body.mass * sb.drho;
+      if (hull_acc)  // the reaction is the hull's load (fluid_body_force)
+        for (int a = 0; a < 3; ++a) hull_acc[3 * i + a] = from_hull[a];
     }
     f.acc[i] = acc + g;
     f.drho[i] = drho;
@@ -183,8 +188,8 @@ void inverse(const std::vector<double>& rho, std::vector<double>& out, int threa
 
 }  // namespace
 
-PressureWcsph::PressureWcsph(const std::string& precision, FloatBuild build)
-    : single_(precision == "single"), build_(build) {}
+PressureWcsph::PressureWcsph(const std::string& precision, FloatBuild build, bool hull_reaction)
+    : single_(precision == "single"), build_(build), hull_reaction_(hull_reaction) {}
 
 void PressureWcsph::bind_pair_terms(const PairTerms& terms) {
   terms_ = terms;
@@ -211,7 +216,11 @@ void PressureWcsph::run(Stage stage, SimState& st) {
     }
     return;
   }
-  if (single_) return pair_loop_f32(st, terms_, build_);
+  if (single_) return pair_loop_f32(st, terms_, build_, hull_reaction_);
+  if (terms_.body && hull_reaction_)
+    st.fluid_hull_acc.assign(3 * st.fluid.size(), 0.0);
+  else
+    st.fluid_hull_acc.clear();
   // Boundary densities were set in this step's PreForce stage (the Adami effects).
   inverse(st.wall.rho, inv_rho_wall_, st.threads);
   if (terms_.body) inverse(st.body.rho, inv_rho_body_, st.threads);

@@ -19,8 +19,10 @@ namespace shelter {
 class PressureWcsph : public Effect {
  public:
   /// precision: "single" or "double" (validated by the scene reader); build: the build of the
-  /// float loop that single precision runs.
-  explicit PressureWcsph(const std::string& precision, FloatBuild build = best_float_build());
+  /// float loop that single precision runs; hull_reaction: keep the hull's part of each fluid
+  /// particle's acceleration (st.fluid_hull_acc), from which fluid_body_force sums the hull's load.
+  explicit PressureWcsph(const std::string& precision, FloatBuild build = best_float_build(),
+                         bool hull_reaction = false);
   std::string name() const override { return "pressure_wcsph"; }
   std::vector<StageAccess> access() const override;
   void bind_pair_terms(const PairTerms& terms) override;
@@ -34,6 +36,7 @@ class PressureWcsph : public Effect {
  private:
   bool single_ = false;
   FloatBuild build_;
+  bool hull_reaction_ = false;
   PairTerms terms_;
   std::vector<double> inv_rho_, inv_rho_wall_, inv_rho_body_;  // 1 / rho of this step
   PairLoop loop_ = nullptr;
