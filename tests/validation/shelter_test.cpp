@@ -183,6 +183,25 @@ TEST(FixedShelter, IsphSameBoreSmootherForceThanWcsph) {
   EXPECT_LT(i.metrics.at("fx_max_raw") / i.metrics.at("fx_max"),
             w.metrics.at("fx_max_raw") / w.metrics.at("fx_max"));
   EXPECT_LT(hf_i, hf_w);
+  // The safeguard's share is the hull's edges, as docs/validation.md section 11 fits it: each
+  // vertical edge's strip 2 dp / B and an overtopped top's dp / H, weighed 30.6% and 16.0% under
+  // ISPH (intercept -0.3%), 45.6% and 35.6% under WCSPH (intercept 9.9%, the diffusion's drain of
+  // the face). A boundary that let water through the faces would read well above its line.
+  const Hull& hull = scene.shelter->hull;
+  const double dp = scene.resolution.dp;
+  const double width = scene.domain.box.max[1] - scene.domain.box.min[1];
+  const double e_v = hull.breadth < width ? 2 * dp / hull.breadth : 0.0;
+  auto e_t = [&](const RunResult& r) {
+    return hull.height < 2 * r.metrics.at("h2") ? dp / hull.height : 0.0;
+  };
+  const double law_i = -0.003 + 0.306 * e_v + 0.160 * e_t(i);
+  const double law_w = 0.099 + 0.456 * e_v + 0.356 * e_t(w);
+  const double share_i = i.metrics.at("hull_contact_impulse_ratio");
+  const double share_w = w.metrics.at("hull_contact_impulse_ratio");
+  std::printf("safeguard share: isph %.1f%% (edge law %.1f%%), wcsph %.1f%% (edge law %.1f%%)\n",
+              100 * share_i, 100 * law_i, 100 * share_w, 100 * law_w);
+  EXPECT_NEAR(share_i, law_i, 0.03);
+  EXPECT_NEAR(share_w, law_w, 0.04);
 }
 
 // The hull's boundary condition on a face the flow does not turn round: the quick rectangle
