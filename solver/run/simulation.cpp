@@ -118,11 +118,13 @@ RunResult Simulation::finish(RunStatus status, const std::string& reason) {
   r.smoothing_length = st.kernel.h();
   const double n = static_cast<double>(st.initial_fluid + st.wall.size());
   // Particle fields, the sort buffers (order, cell, scratch vector), the two cell tables, the
-  // float copies of single precision and what the effects held (isph's lists and matrix).
+  // float copies of single precision, the hull's part of the fluid's acceleration (WCSPH with
+  // a hull) and what the effects held (isph's lists and matrix).
   const double bytes = static_cast<double>(st.initial_fluid * FluidParticles::bytes_per_particle() +
                                            st.wall.bytes()) +
                        st.initial_fluid * (4.0 + 4.0 + 24.0) + 2.0 * 4.0 * st.geometry.cells() +
                        static_cast<double>(st.fluid_f32.bytes() + st.wall_f32.bytes()) +
+                       static_cast<double>(st.fluid_hull_acc.capacity() * sizeof(double)) +
                        static_cast<double>(pipeline_.bytes_held());
   r.bytes_per_particle = n > 0 ? bytes / n : 0;
   pipeline_.add_metrics(st, r.metrics);
