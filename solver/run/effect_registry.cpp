@@ -69,9 +69,13 @@ Need isph_needed(const RunContext& c) {
 }
 
 /// Whether the hull's load is the reaction the WCSPH pair loop keeps (fluid_body_force), not a
-/// pass of its own.
+/// pass of its own. Not on a periodic domain: a pair across a periodic face has its fluid
+/// particle a period away from the image the force acts along, so the moment taken at the fluid
+/// particle would be off by the period times the force.
 bool hull_load_from_fluid(const RunContext& c) {
-  return wcsph_needed(c).needed && !c.options.body_force_pass;
+  const auto& periodic = c.scene.domain.periodic;
+  return wcsph_needed(c).needed && !c.options.body_force_pass && !periodic[0] && !periodic[1] &&
+         !periodic[2];
 }
 
 Need walls_needed(const RunContext& c) {

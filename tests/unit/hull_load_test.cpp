@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
 
 #include "run/simulation.h"
 #include "support/test_support.h"
@@ -17,12 +18,18 @@ struct Load {
   long steps;
 };
 
-/// The load after the first step (whole_run false) or at the end of a run to `end` seconds.
+/// The load after the first step (whole_run false) or at the end of a run to `end` seconds, of
+/// the floating box in a walled tank twice its width, off the tank's centre line (so that it
+/// rolls as well as pitches), or in its own periodic slab.
 Load run_floating_box(const std::string& precision, bool body_force_pass, int threads, double end,
-                      bool whole_run) {
-  const Scene s = test::load_scene(
-      "floating_box", {"/fluid/scheme=\"wcsph\"", "/resolution/precision=\"" + precision + "\"",
-                       "/time/end=" + std::to_string(end)});
+                      bool whole_run, bool periodic = false) {
+  std::vector<std::string> set = {"/fluid/scheme=\"wcsph\"",
+                                  "/resolution/precision=\"" + precision + "\"",
+                                  "/time/end=" + std::to_string(end)};
+  if (!periodic)
+    set.insert(set.end(), {"/domain/periodic=[]", R"(/domain/walls=["x-","x+","y-","y+","z-"])",
+                           "/domain/max/1=0.16", "/shelter/position/1=0.07"});
+  const Scene s = test::load_scene("floating_box", set);
   RunOptions opt;
   opt.threads = threads;
   opt.body_force_pass = body_force_pass;
@@ -43,8 +50,8 @@ TEST(HullLoad, TheFluidsReactionGivesTheHullPassesForceAndMomentOnOneState) {
     const Load reaction = run_floating_box(precision, false, 2, 0.015, false);
     // The box starts 1 cm too deep in still water: its first load is buoyancy above its weight.
     ASSERT_GT(pass.force.z(), 1.0) << precision;
-    // Measured: 1.2e-15 (double) and 3.6e-7 (single) of the force, 7e-15 and 1.9e-6 of the
-    // moment (the first step's small pitching moment).
+    // Measured: 4.5e-15 (double) and 2.7e-7 (single) of the force, 8e-16 and 1.0e-6 of the
+    // moment (the box, off the tank's centre line, rolls and pitches).
     const bool dbl = std::string(precision) == "double";
     EXPECT_LT((reaction.force - pass.force).norm(), (dbl ? 1e-12 : 2e-6) * pass.force.norm())
         << precision << ": " << reaction.force.transpose() << " against " << pass.force.transpose();
@@ -67,6 +74,18 @@ TEST(HullLoad, TheReactionFollowsThePassOverARunAndIsThreadCountIndependent) {
   for (int a = 0; a < 3; ++a) {
     EXPECT_EQ(one.force[a], two.force[a]) << a;
     EXPECT_EQ(one.moment[a], two.moment[a]) << a;
+  }
+}
+
+// On a periodic domain a pair across the periodic face acts along the image, a period from the
+// fluid particle: the moment cannot be taken there, and the pass over the hull runs instead.
+TEST(HullLoad, APeriodicDomainKeepsThePassOverTheHull) {
+  const Load pass = run_floating_box("single", true, 2, 0.015, false, true);
+  const Load plain = run_floating_box("single", false, 2, 0.015, false, true);
+  ASSERT_GT(pass.force.z(), 1.0);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(plain.force[a], pass.force[a]) << a;
+    EXPECT_EQ(plain.moment[a], pass.moment[a]) << a;
   }
 }
 
