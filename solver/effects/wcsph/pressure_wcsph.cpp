@@ -218,7 +218,7 @@ void PressureWcsph::run(Stage stage, SimState& st) {
   }
   if (single_) return pair_loop_f32(st, terms_, build_, hull_reaction_);
   if (terms_.body && hull_reaction_)
-    st.fluid_hull_acc.assign(3 * st.fluid.size(), 0.0);
+    st.fluid_hull_acc.resize(3 * st.fluid.size());  // the loop writes every particle's entry
   else
     st.fluid_hull_acc.clear();
   // Boundary densities were set in this step's PreForce stage (the Adami effects).
