@@ -38,6 +38,7 @@ struct RunArgs {
   bool isph_grid_search = false;  // the ISPH passes without neighbour lists (to measure against)
   bool isph_eigen_solve = false;  // the ISPH solve by Eigen's BiCGSTAB in double (the same)
   bool isph_sweep_solve = false;  // the ISPH solve with the Gauss-Seidel sweep (to measure)
+  bool isph_diagonal_solve = false;  // the ISPH solve with the diagonal alone (to measure against)
   std::string float_build;        // the build of the float passes ("" = the fastest)
   bool body_force_pass = false;   // WCSPH: the hull's load by its own pass (to measure against)
 };
@@ -139,6 +140,7 @@ int run(const RunArgs& a) {
   opt.isph_pair_lists = !a.isph_grid_search;
   opt.isph_float_operator = !a.isph_eigen_solve;
   opt.isph_sweep = a.isph_sweep_solve;
+  opt.isph_two_level = !a.isph_diagonal_solve;
   opt.float_build = a.float_build;
   opt.body_force_pass = a.body_force_pass;
   ProgressBar bar(ProgressBar::stderr_is_terminal());
@@ -198,6 +200,9 @@ Runner add_run_command(CLI::App& app) {
                 "ISPH: the single-precision Poisson solve preconditioned by a symmetric "
                 "Gauss-Seidel sweep instead of the diagonal (half the iterations, not yet faster; "
                 "for speed comparisons)");
+  cmd->add_flag("--isph-diagonal-solve", args->isph_diagonal_solve,
+                "ISPH: the single-precision Poisson solve preconditioned by the diagonal alone "
+                "instead of the two-level coarse space (the older path; for speed comparisons)");
   cmd->add_flag("--body-force-pass", args->body_force_pass,
                 "WCSPH: the hull's load by its own search round each hull particle instead of "
                 "the reaction the pair loop keeps (the older path, the same sum in another "

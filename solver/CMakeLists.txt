@@ -14,6 +14,7 @@ add_library(shelter_solver
   scene/scene_write.cpp
   scene/sha256.cpp
   core/bicgstab_float.cpp
+  core/coarse_space.cpp
   core/bicgstab_sgs.cpp
   core/cell_grid.cpp
   core/float_mirror.cpp
@@ -89,5 +90,6 @@ endif()
 # GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 packet code that the sparse
 # solver instantiates (avx512fintrin.h, '__Y'); the project's own code there is checked by the
 # other warnings and by the sanitizer build.
-set_source_files_properties(core/sparse_rows.cpp core/bicgstab_float.cpp core/bicgstab_sgs.cpp effects/isph/pressure_isph.cpp PROPERTIES
+set_source_files_properties(core/sparse_rows.cpp core/bicgstab_float.cpp core/bicgstab_sgs.cpp
+  core/coarse_space.cpp effects/isph/pressure_isph.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized")

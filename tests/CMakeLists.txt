@@ -29,6 +29,7 @@ shelter_test(unit_tests unit
   unit/ppe_tolerance_test.cpp
   unit/isph_fast_path_test.cpp
   unit/bicgstab_sgs_test.cpp
+  unit/coarse_space_test.cpp
   unit/sha256_test.cpp
   unit/hull_geometry_test.cpp
   unit/rigid_body_test.cpp
@@ -45,7 +46,8 @@ shelter_test(unit_tests unit
   unit/design_tsunami_test.cpp)
 # GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 packet code (avx512fintrin.h,
 # '__Y') where a test takes a norm of a dynamic vector, on machines with AVX-512 only.
-set_source_files_properties(unit/isph_fast_path_test.cpp unit/bicgstab_sgs_test.cpp PROPERTIES
+set_source_files_properties(unit/isph_fast_path_test.cpp unit/bicgstab_sgs_test.cpp
+  unit/coarse_space_test.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized")
 
 shelter_test(validation_tests validation

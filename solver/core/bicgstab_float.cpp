@@ -5,8 +5,10 @@
 #include <omp.h>
 #endif
 
+#include "core/coarse_space.h"
 #include "core/row_blocks.h"
 #include "core/sparse_rows.h"
+#include "core/thread_share.h"
 
 namespace shelter {
 
@@ -38,7 +40,8 @@ struct FloatRows {
 
 LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd& b,
                                  Eigen::VectorXd& x, double tolerance, int max_iterations,
-                                 int threads, BicgstabWorkspace& w) {
+                                 int threads, BicgstabWorkspace& w, CoarseSpace* coarse,
+                                 long separate) {
   LinearSolve out;
   const long n = A.rows();
   if (n == 0) {
@@ -75,7 +78,8 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
   const double tol2 = tolerance * tolerance * bnorm * bnorm;
   double rho = 1, alpha = 1, omega = 1, r_r = 0, r0_r0 = 0, r0_r = 0, alpha_new = 0, omega_new = 0;
   int iteration = 0;
-  bool finite = true, restart = false;
+  bool finite = true, restart = false, build_coarse = false, two_level = false;
+  const CoarseRows rows{outer, inner, w.values.data(), n, std::min(separate, n)};
   // Within the region each thread works on its own blocks; a value computed from the partial
   // sums is computed once (single) and read by all after that construct's barrier.
 #pragma omp parallel num_threads(T)
@@ -118,7 +122,67 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
     {
       r_r = r0_r0 = r0_r = sum_parts(0);
       restart = std::abs(r0_r) < eps2 * r0_r0;
+      // No coarse space for a warm start that already meets the tolerance.
+      build_coarse = coarse && r_r > tol2;
+      if (coarse) coarse->factorised = false;
+      if (build_coarse) {
+        build_aggregates(rows, *coarse);
+        coarse->ap_start.assign(static_cast<std::size_t>(n) + 1, 0);
+        if (coarse->thread_cols.size() < static_cast<std::size_t>(T)) {
+          coarse->thread_cols.resize(static_cast<std::size_t>(T));
+          coarse->thread_values.resize(static_cast<std::size_t>(T));
+        }
+      }
     }
+    if (build_coarse) {
+      // A P on every thread, each its own rows into its own buffers (moved to its stack, as
+      // assemble_rows does, so that the threads share no cache line), then joined in order.
+      std::vector<int> my_cols;
+      std::vector<double> my_values;
+      my_cols.swap(coarse->thread_cols[tid]);
+      my_values.swap(coarse->thread_values[tid]);
+      my_cols.clear();
+      my_values.clear();
+      CoarseRowMarks marks(coarse->count);
+      // The thread's rows are its blocks', which hold about the same number of coefficients.
+      const long lo = b_lo * kRowBlock, hi = std::min(n, b_hi * kRowBlock);
+      for (long i = lo; i < hi; ++i)
+        coarse->ap_start[i + 1] = append_coarse_row(rows, *coarse, i, marks, my_cols, my_values);
+#pragma omp barrier
+#pragma omp single
+      {
+        for (long i = 0; i < n; ++i) coarse->ap_start[i + 1] += coarse->ap_start[i];
+        coarse->ap_col.resize(static_cast<std::size_t>(coarse->ap_start[n]));
+        coarse->ap_value.resize(static_cast<std::size_t>(coarse->ap_start[n]));
+      }
+      std::copy(my_cols.begin(), my_cols.end(), coarse->ap_col.begin() + coarse->ap_start[lo]);
+      std::transform(my_values.begin(), my_values.end(),
+                     coarse->ap_value.begin() + coarse->ap_start[lo],
+                     [](double v) { return static_cast<float>(v); });
+      my_cols.swap(coarse->thread_cols[tid]);
+      my_values.swap(coarse->thread_values[tid]);
+#pragma omp barrier
+#pragma omp single
+      {
+        factorise_coarse(*coarse, inv_diag);
+        two_level = coarse->factorised;
+      }
+    }
+    // dst = B src, B = Q + D^-1 (I - A Q) with Q = P A_c^-1 P^T D^-1 (coarse_space.h); every thread calls it after a
+    // barrier that follows the writes of src, and dst is complete after the barrier after it.
+    auto precondition = [&](const double* src, double* dst) {
+      {
+        const auto [tt, lo, hi] = thread_share(coarse->count);
+        (void)tt;
+        restrict_to_coarse(*coarse, inv_diag, src, lo, hi);
+      }
+#pragma omp barrier
+#pragma omp single
+      coarse->correction = coarse->lu.solve(coarse->restricted);
+      each_block([&](long, long lo, long hi) {
+        apply_coarse_then_diagonal(*coarse, inv_diag, src, dst, lo, hi);
+      });
+    };
     while (r_r > tol2 && iteration < max_iterations && finite) {
       if (restart) {
         // r0 has become orthogonal to r: start again from the true residual (as Eigen does).
@@ -139,10 +203,14 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
       each_block([&](long, long lo, long hi) {
         for (long i = lo; i < hi; ++i) {
           p[i] = r[i] + beta * (p[i] - omega * v[i]);
-          y[i] = inv_diag[i] * p[i];
+          if (!two_level) y[i] = inv_diag[i] * p[i];
         }
       });
 #pragma omp barrier
+      if (two_level) {
+        precondition(p, y);
+#pragma omp barrier
+      }
       // v = A y, with r0 . v.
       each_block([&](long blk, long lo, long hi) {
         double r0v = 0;
@@ -159,10 +227,14 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
       each_block([&](long, long lo, long hi) {
         for (long i = lo; i < hi; ++i) {
           s[i] = r[i] - alpha_new * v[i];
-          z[i] = inv_diag[i] * s[i];
+          if (!two_level) z[i] = inv_diag[i] * s[i];
         }
       });
 #pragma omp barrier
+      if (two_level) {
+        precondition(s, z);
+#pragma omp barrier
+      }
       // t = A z, with t . t and t . s.
       each_block([&](long blk, long lo, long hi) {
         double tt = 0, ts = 0;

@@ -12,6 +12,8 @@
 
 namespace shelter {
 
+struct CoarseSpace;
+
 /// Row-major sparse matrix, the storage the solver multiplies with on several threads.
 using SparseRowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
@@ -116,9 +118,15 @@ inline std::size_t sparse_bytes(const SparseRowMatrix& A, const RowScratch& scra
 /// iterates do not depend on the thread count. The rounded matrix is the system solved: the
 /// residual reported is |A_f x - b| / |b|. Each thread takes a contiguous run of row blocks
 /// with about the same number of coefficients.
-LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                                 double tolerance, int max_iterations, int threads,
-                                 BicgstabWorkspace& workspace);
+///
+/// With `coarse`, the preconditioner is two-level (coarse_space.h) instead of the diagonal: the
+/// coarse space is built from this matrix into `coarse`, the last `separate` unknowns each their
+/// own aggregate; where its coarse operator cannot be factorised the diagonal is used
+/// (coarse->factorised then reads false, as it does when the warm start needs no iteration).
+LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd& b,
+                                 Eigen::VectorXd& x, double tolerance, int max_iterations,
+                                 int threads, BicgstabWorkspace& workspace,
+                                 CoarseSpace* coarse = nullptr, long separate = 0);
 
 template <class RowFn>
 void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b,

@@ -153,7 +153,8 @@ const std::vector<EffectEntry>& effect_registry() {
        [](const RunContext& c) -> std::unique_ptr<Effect> {
          const RunOptions& o = c.options;
          return std::make_unique<PressureIsph>(c.scene, o.isph_pair_lists, o.isph_float_operator,
-                                               o.on_pressure_system, o.isph_sweep);
+                                               o.on_pressure_system, o.isph_sweep,
+                                               o.isph_two_level);
        }},
       {"wall_boundary_adami",
        [](const RunContext& c) {

@@ -43,6 +43,10 @@ struct RunOptions {
   /// (solve_bicgstab_sgs: half the iterations, no faster yet, docs/performance.md) instead of
   /// by the diagonal
   bool isph_sweep = false;
+  /// ISPH: that single-precision solve preconditioned by the two-level coarse space of its
+  /// matrix (core/coarse_space.h) instead of by the diagonal alone (false: the diagonal, the path
+  /// before it, kept to measure against)
+  bool isph_two_level = true;
   /// WCSPH: the hull's load by its own pass over the hull's particles and their fluid neighbours
   /// (the path before the pair loop kept the hull's reaction, kept to measure against; the same
   /// sum in another order, and in double where the pair loop is in float)

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/bicgstab_sgs.h"
+#include "core/coarse_space.h"
 #include "core/sparse_rows.h"
 #include "run/simulation.h"
 #include "scene/scene_json.h"
@@ -77,10 +78,12 @@ int main(int argc, char** argv) {
   BicgstabWorkspace w;
   SgsWorkspace ws;
   // Solver 0: Eigen, double, diagonal; 1: single precision, diagonal; 2: single, the sweep.
-  const char* names[3] = {"Eigen BiCGSTAB, diagonal, double (oldest)",
-                          "solve_bicgstab_float, diagonal (today)",
-                          "solve_bicgstab_sgs, Gauss-Seidel sweep"};
-  std::vector<Eigen::VectorXd> answer[3];
+  CoarseSpace coarse;
+  constexpr int kSolvers = 4;
+  const char* names[kSolvers] = {
+      "Eigen BiCGSTAB, diagonal, double (oldest)", "solve_bicgstab_float, diagonal",
+      "solve_bicgstab_sgs, Gauss-Seidel sweep", "solve_bicgstab_float, two-level"};
+  std::vector<Eigen::VectorXd> answer[kSolvers];
   for (auto& a : answer) a.resize(kept.size());
   auto pass = [&](int solver, long& iterations) {
     iterations = 0;
@@ -88,7 +91,9 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < kept.size(); ++k) {
       Eigen::VectorXd x = kept[k].guess;
       const LinearSolve s =
-          solver == 2
+          solver == 3
+              ? solve_bicgstab_float(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, w, &coarse)
+          : solver == 2
               ? solve_bicgstab_sgs(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, kept[k].groups, ws)
           : solver == 1 ? solve_bicgstab_float(kept[k].A, kept[k].b, x, 1e-6, 2000, threads, w)
                         : solve_bicgstab(kept[k].A, kept[k].b, x, 1e-6, 2000);
@@ -98,21 +103,23 @@ int main(int argc, char** argv) {
     }
     return seconds_since(t);
   };
-  double best[3] = {1e300, 1e300, 1e300};
-  long iterations[3] = {0, 0, 0};
+  double best[kSolvers] = {1e300, 1e300, 1e300, 1e300};
+  long iterations[kSolvers] = {0, 0, 0, 0};
   for (int round = 0; round < 3; ++round)
-    for (int f = 0; f < 3; ++f) best[f] = std::min(best[f], pass(f, iterations[f]));
-  double worst[3] = {0, 0, 0};
-  for (int f = 1; f < 3; ++f)
+    for (int f = 0; f < kSolvers; ++f) best[f] = std::min(best[f], pass(f, iterations[f]));
+  double worst[kSolvers] = {0, 0, 0, 0};
+  for (int f = 1; f < kSolvers; ++f)
     for (std::size_t k = 0; k < kept.size(); ++k)
       worst[f] = std::max(
           worst[f], (answer[f][k] - answer[0][k]).norm() / std::max(answer[0][k].norm(), 1e-300));
   const double n = static_cast<double>(kept.size());
   std::printf("%-46s %10s %10s %12s %14s\n", "solver", "iter/solve", "ms/solve", "speed-up",
               "|x - x_eigen|");
-  for (int f = 0; f < 3; ++f)
+  for (int f = 0; f < kSolvers; ++f)
     std::printf("%-46s %10.1f %10.2f %11.2fx %14.2e\n", names[f], iterations[f] / n,
                 1e3 * best[f] / n, best[0] / best[f], worst[f]);
   std::printf("the sweep against the single-precision diagonal solve: %.2fx\n", best[1] / best[2]);
+  std::printf("the two-level against the single-precision diagonal solve: %.2fx\n",
+              best[1] / best[3]);
   return 0;
 }

@@ -48,7 +48,8 @@ std::vector<StageAccess> PressureIsph::access() const {
 }
 
 PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator,
-                           std::function<void(const PressureSystem&)> on_system, bool sweep)
+                           std::function<void(const PressureSystem&)> on_system, bool sweep,
+                           bool two_level)
     : cfl_(s.resolution.cfl),
       dp_(s.resolution.dp),
       tolerance_(s.resolution.ppe_tolerance.value_or(kTolerance)),
@@ -58,6 +59,7 @@ PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator,
       use_lists_(pair_lists),
       float_operator_(float_operator),
       sweep_(sweep),
+      two_level_(two_level),
       on_system_(std::move(on_system)) {}
 
 FluidPairLists PressureIsph::pair_lists() const {
@@ -167,7 +169,12 @@ void PressureIsph::force(SimState& st) {
   else if (sweep_)
     last_ = solve_bicgstab_sgs(A_, b_, x_, tolerance_, kMaxIterations, st.threads, sweep_groups_,
                                sgs_workspace_);
-  else
+  else if (two_level_) {
+    last_ = solve_bicgstab_float(A_, b_, x_, tolerance_, kMaxIterations, st.threads, workspace_,
+                                 &coarse_, n - particle_rows_);
+    coarse_max_ = std::max(coarse_max_, coarse_.count);
+    if (!coarse_.factorised && last_.iterations > 0) ++coarse_fallbacks_;
+  } else
     last_ = solve_bicgstab_float(A_, b_, x_, tolerance_, kMaxIterations, st.threads, workspace_);
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   nonzeros_max_ = std::max<long>(nonzeros_max_, static_cast<long>(A_.nonZeros()));
@@ -195,6 +202,7 @@ void PressureIsph::force(SimState& st) {
 std::size_t PressureIsph::held_bytes() const {
   auto held = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t total = sparse_bytes(A_, row_scratch_) + workspace_.bytes() + sgs_workspace_.bytes() +
+                      coarse_.bytes() +
                       sizeof(double) * static_cast<std::size_t>(b_.size() + x_.size());
   if (lists_built_) {
     total += fluid_fluid_.bytes() + fluid_wall_.bytes() + wall_fluid_.bytes();
@@ -426,6 +434,11 @@ void PressureIsph::finish(SimState& st) {
   st.numerics["ppe_assembly_s"] = assemble_s_;
   st.numerics["ppe_solve_s"] = solve_s_;
   st.numerics["ppe_solve_s_mean"] = solve_s_ / static_cast<double>(solves_);
+  if (float_operator_ && two_level_ && !sweep_) {
+    st.numerics["ppe_coarse_unknowns_max"] = coarse_max_;
+    // Solves whose coarse operator was singular and that were preconditioned by the diagonal.
+    st.numerics["ppe_coarse_fallbacks"] = coarse_fallbacks_;
+  }
   if (use_lists_) {
     st.numerics["isph_pair_lists_s"] = lists_s_;
     st.numerics["isph_pair_list_bytes_max"] = static_cast<double>(list_bytes_max_);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/bicgstab_sgs.h"
+#include "core/coarse_space.h"
 #include "core/pair_list.h"
 #include "core/sparse_rows.h"
 #include "effects/effect.h"
@@ -28,10 +29,11 @@ class PressureIsph : public Effect {
   /// passes of a step read neighbour lists found once (else each searches the grids); with
   /// `float_operator` the solve streams the matrix in single precision on the run's threads
   /// (else Eigen's BiCGSTAB in double), preconditioned by a symmetric Gauss-Seidel sweep over
-  /// slabs along x with `sweep` (solve_bicgstab_sgs), else by the diagonal (solve_bicgstab_float).
+  /// slabs along x with `sweep` (solve_bicgstab_sgs), else by the two-level preconditioner
+  /// (core/coarse_space.h) with `two_level`, else by the diagonal (solve_bicgstab_float).
   explicit PressureIsph(const Scene& scene, bool pair_lists = true, bool float_operator = true,
                         std::function<void(const PressureSystem&)> on_system = {},
-                        bool sweep = false);
+                        bool sweep = false, bool two_level = true);
   std::string name() const override { return "pressure_isph"; }
   std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
@@ -70,9 +72,12 @@ class PressureIsph : public Effect {
   std::size_t held_bytes() const;
 
   double cfl_, dp_, tolerance_;
-  bool no_slip_, body_, moving_, use_lists_, float_operator_, sweep_;
+  bool no_slip_, body_, moving_, use_lists_, float_operator_, sweep_, two_level_;
   BicgstabWorkspace workspace_;
   SweepGroups sweep_groups_;  // the slabs of this step's unknowns
+  CoarseSpace coarse_;        // the two-level preconditioner's coarse space
+  int coarse_max_ = 0;        // the most coarse unknowns of a solve
+  int coarse_fallbacks_ = 0;  // solves whose coarse operator could not be factorised
   SgsWorkspace sgs_workspace_;
   std::function<void(const PressureSystem&)> on_system_;  // RunOptions::on_pressure_system  // the single-precision solve's vectors, kept between steps
   // This step's neighbours: of each fluid particle among fluid, walls and hull, and of each
