@@ -3,6 +3,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 #include "calibration_report.h"
 #include "commands.h"
@@ -39,6 +40,7 @@ struct RunArgs {
   bool isph_eigen_solve = false;  // the ISPH solve by Eigen's BiCGSTAB in double (the same)
   bool isph_sweep_solve = false;  // the ISPH solve with the Gauss-Seidel sweep (to measure)
   bool isph_diagonal_solve = false;  // the ISPH solve with the diagonal alone (to measure against)
+  bool isph_two_level_solve = false;  // the ISPH two-grid cycle at every size (to measure)
   std::string float_build;        // the build of the float passes ("" = the fastest)
   bool body_force_pass = false;   // WCSPH: the hull's load by its own pass (to measure against)
 };
@@ -140,7 +142,8 @@ int run(const RunArgs& a) {
   opt.isph_pair_lists = !a.isph_grid_search;
   opt.isph_float_operator = !a.isph_eigen_solve;
   opt.isph_sweep = a.isph_sweep_solve;
-  opt.isph_two_level = !a.isph_diagonal_solve;
+  if (a.isph_diagonal_solve) opt.isph_two_level_from = std::numeric_limits<long>::max();
+  if (a.isph_two_level_solve) opt.isph_two_level_from = 0;
   opt.float_build = a.float_build;
   opt.body_force_pass = a.body_force_pass;
   ProgressBar bar(ProgressBar::stderr_is_terminal());
@@ -202,7 +205,12 @@ Runner add_run_command(CLI::App& app) {
                 "for speed comparisons)");
   cmd->add_flag("--isph-diagonal-solve", args->isph_diagonal_solve,
                 "ISPH: the single-precision Poisson solve preconditioned by the diagonal alone "
-                "instead of the two-level coarse space (the older path; for speed comparisons)");
+                "at every size, not by the two-grid cycle from 100,000 unknowns on (the older "
+                "path; for speed comparisons)");
+  cmd->add_flag("--isph-two-level-solve", args->isph_two_level_solve,
+                "ISPH: the two-grid cycle at every size, below 100,000 unknowns too (for speed "
+                "comparisons)")
+      ->excludes("--isph-diagonal-solve");
   cmd->add_flag("--body-force-pass", args->body_force_pass,
                 "WCSPH: the hull's load by its own search round each hull particle instead of "
                 "the reaction the pair loop keeps (the older path, the same sum in another "

@@ -128,6 +128,7 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
       if (build_coarse) {
         build_aggregates(rows, *coarse);
         coarse->ap_start.assign(static_cast<std::size_t>(n) + 1, 0);
+        coarse->smoothed_residual.resize(static_cast<std::size_t>(n));
         if (coarse->thread_cols.size() < static_cast<std::size_t>(T)) {
           coarse->thread_cols.resize(static_cast<std::size_t>(T));
           coarse->thread_values.resize(static_cast<std::size_t>(T));
@@ -168,20 +169,25 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
         two_level = coarse->factorised;
       }
     }
-    // dst = B src, B = Q + D^-1 (I - A Q) with Q = P A_c^-1 P^T D^-1 (coarse_space.h); every thread calls it after a
-    // barrier that follows the writes of src, and dst is complete after the barrier after it.
+    // dst = B src, the two-grid cycle (coarse_space.h). Every thread calls it after a barrier
+    // that follows the writes of src and of dst = D^-1 src (the first smoothing step, taken in
+    // the loop that writes src); dst is complete after the barrier after it.
     auto precondition = [&](const double* src, double* dst) {
+      double* r1 = coarse->smoothed_residual.data();
+      each_block([&](long, long lo, long hi) {
+        for (long i = lo; i < hi; ++i) r1[i] = src[i] - M.row_times(i, dst);
+      });
+#pragma omp barrier
       {
         const auto [tt, lo, hi] = thread_share(coarse->count);
         (void)tt;
-        restrict_to_coarse(*coarse, inv_diag, src, lo, hi);
+        restrict_to_coarse(*coarse, inv_diag, r1, lo, hi);
       }
 #pragma omp barrier
 #pragma omp single
       coarse->correction = coarse->lu.solve(coarse->restricted);
-      each_block([&](long, long lo, long hi) {
-        apply_coarse_then_diagonal(*coarse, inv_diag, src, dst, lo, hi);
-      });
+      each_block(
+          [&](long, long lo, long hi) { correct_and_smooth(*coarse, inv_diag, r1, dst, lo, hi); });
     };
     while (r_r > tol2 && iteration < max_iterations && finite) {
       if (restart) {
@@ -203,7 +209,7 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
       each_block([&](long, long lo, long hi) {
         for (long i = lo; i < hi; ++i) {
           p[i] = r[i] + beta * (p[i] - omega * v[i]);
-          if (!two_level) y[i] = inv_diag[i] * p[i];
+          y[i] = inv_diag[i] * p[i];
         }
       });
 #pragma omp barrier
@@ -227,7 +233,7 @@ LinearSolve solve_bicgstab_float(const SparseRowMatrix& A, const Eigen::VectorXd
       each_block([&](long, long lo, long hi) {
         for (long i = lo; i < hi; ++i) {
           s[i] = r[i] - alpha_new * v[i];
-          if (!two_level) z[i] = inv_diag[i] * s[i];
+          z[i] = inv_diag[i] * s[i];
         }
       });
 #pragma omp barrier

@@ -11,7 +11,7 @@ std::size_t CoarseSpace::bytes() const {
   for (const auto& v : thread_cols) threads += held(v);
   for (const auto& v : thread_values) threads += held(v);
   return held(aggregate) + held(member_start) + held(members) + held(ap_start) + held(ap_col) +
-         held(ap_value) + held(scratch) + held(first_step) + threads +
+         held(ap_value) + held(scratch) + held(first_step) + held(smoothed_residual) + threads +
          static_cast<std::size_t>(coarse.nonZeros()) * (sizeof(double) + sizeof(int)) +
          static_cast<std::size_t>(restricted.size() + correction.size()) * sizeof(double);
 }

@@ -9,13 +9,17 @@
 /// aggregates and the coarse operator is Galerkin's for the system scaled by its diagonal D,
 /// A_c = P^T D^-1 A P, factorised by sparse LU: the fluid's rows (a Laplacian) and the boundary
 /// particles' rows (an interpolation) are in different units, and unscaled, the coarse
-/// correction of an aggregate that holds both weighs them by their units. It is applied as the
-/// two-level preconditioner Tang, Nabben, Vuik & Erlangga (2009, J. Sci. Comput. 39, 340) call
-/// A-DEF1, M^-1 P_D + Q, for that scaled system: y = Q r + D^-1 (r - A Q r), Q = P A_c^-1 P^T D^-1,
-/// with the diagonal D of A as the one-level M. A Q r is taken as (A P)(A_c^-1 P^T D^-1 r), with A P
-/// kept as a sparse matrix of a few entries a row, so that one application costs a fraction of
-/// a product with A. On the seed's fixed rectangle it takes a third of the diagonal's
-/// iterations (docs/performance.md).
+/// correction of an aggregate that holds both weighs them by their units.
+///
+/// A preconditioning step is the two-grid cycle with one Jacobi step before and after the coarse
+/// correction (the V(1,1) "MG" preconditioner of Tang, Nabben, Vuik & Erlangga 2009, J. Sci.
+/// Comput. 39, 340, with M = D):
+///   y1 = D^-1 r,  r1 = r - A y1,  y2 = y1 + P A_c^-1 P^T D^-1 r1,  y = y2 + D^-1 (r - A y2).
+/// The last residual is taken as r1 - (A P) e with e = A_c^-1 P^T D^-1 r1 and A P kept as a
+/// sparse matrix of a few entries a row, so that a step costs one product with A and a fraction
+/// of another. On the seed's fixed rectangle at dp 0.0125 m it takes a fifth of the diagonal's
+/// iterations; below about 10^5 unknowns its set-up costs more than it saves
+/// (docs/performance.md).
 ///
 /// Everything is built in index order from the matrix, so the preconditioner, like the rest of
 /// the solve, does not depend on the thread count.
@@ -40,8 +44,9 @@ struct CoarseSpace {
   std::vector<std::vector<double>> thread_values;   ///< their coefficients
   Eigen::SparseMatrix<double> coarse;               ///< A_c = P^T A P
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;  ///< A_c's factors
-  Eigen::VectorXd restricted;                       ///< P^T r
+  Eigen::VectorXd restricted;                       ///< P^T D^-1 r1
   Eigen::VectorXd correction;                       ///< A_c^-1 P^T r
+  std::vector<double> smoothed_residual;            ///< r1 = r - A D^-1 r
   std::vector<int> scratch;                         ///< the aggregation's and A_c's marks
   std::vector<unsigned char> first_step;  ///< 1 for a row the aggregation's first step placed
   bool factorised = false;  ///< A_c was factorised (false: the solve uses the diagonal alone)
@@ -81,16 +86,16 @@ int append_coarse_row(const CoarseRows& A, const CoarseSpace& c, long i, CoarseR
 /// Forms A_c = P^T D^-1 (A P) and factorises it (sequential); sets c.factorised.
 void factorise_coarse(CoarseSpace& c, const double* inv_diag);
 
-/// y_i = (Q r)_i + D^-1_ii (r_i - (A Q r)_i) for rows [lo, hi), once c.correction holds
-/// A_c^-1 P^T D^-1 r.
-inline void apply_coarse_then_diagonal(const CoarseSpace& c, const double* inv_diag,
-                                       const double* r, double* y, long lo, long hi) {
+/// The cycle's last two steps for rows [lo, hi), once c.correction holds e = A_c^-1 P^T D^-1 r1:
+/// y_i += e_agg(i) + D^-1_ii (r1_i - (A P e)_i), where y holds y1 = D^-1 r on entry.
+inline void correct_and_smooth(const CoarseSpace& c, const double* inv_diag, const double* r1,
+                               double* y, long lo, long hi) {
   const double* e = c.correction.data();
   for (long i = lo; i < hi; ++i) {
-    double aq = 0;
+    double ape = 0;
     for (int k = c.ap_start[i]; k < c.ap_start[i + 1]; ++k)
-      aq += static_cast<double>(c.ap_value[k]) * e[c.ap_col[k]];
-    y[i] = e[c.aggregate[i]] + inv_diag[i] * (r[i] - aq);
+      ape += static_cast<double>(c.ap_value[k]) * e[c.ap_col[k]];
+    y[i] += e[c.aggregate[i]] + inv_diag[i] * (r1[i] - ape);
   }
 }
 

@@ -154,7 +154,7 @@ const std::vector<EffectEntry>& effect_registry() {
          const RunOptions& o = c.options;
          return std::make_unique<PressureIsph>(c.scene, o.isph_pair_lists, o.isph_float_operator,
                                                o.on_pressure_system, o.isph_sweep,
-                                               o.isph_two_level);
+                                               o.isph_two_level_from);
        }},
       {"wall_boundary_adami",
        [](const RunContext& c) {

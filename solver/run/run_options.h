@@ -43,10 +43,12 @@ struct RunOptions {
   /// (solve_bicgstab_sgs: half the iterations, no faster yet, docs/performance.md) instead of
   /// by the diagonal
   bool isph_sweep = false;
-  /// ISPH: that single-precision solve preconditioned by the two-level coarse space of its
-  /// matrix (core/coarse_space.h) instead of by the diagonal alone (false: the diagonal, the path
-  /// before it, kept to measure against)
-  bool isph_two_level = true;
+  /// ISPH: that single-precision solve is preconditioned by the two-grid cycle over the coarse
+  /// space of its matrix (core/coarse_space.h) for systems of at least this many unknowns, by
+  /// the diagonal alone below (where the cycle's set-up costs more than it saves,
+  /// docs/performance.md); 0: every system; std::numeric_limits<long>::max(): none, the path
+  /// before it, kept to measure against
+  long isph_two_level_from = 100000;
   /// WCSPH: the hull's load by its own pass over the hull's particles and their fluid neighbours
   /// (the path before the pair loop kept the hull's reaction, kept to measure against; the same
   /// sum in another order, and in double where the pair loop is in float)

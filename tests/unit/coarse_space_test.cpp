@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <tuple>
 #include <vector>
 
@@ -98,7 +99,7 @@ TEST(CoarseSpace, AggregatesAChainRootByRootAndJoinsTheRowsLeftOver) {
   }
 }
 
-TEST(CoarseSpace, TheCoarseOperatorIsGalerkinsOfTheScaledSystemAndTheOneAppliedIsQPlusDiagonalOnTheRest) {
+TEST(CoarseSpace, TheCoarseOperatorIsGalerkinsOfTheScaledSystemAndTheCycleIsTheTwoGridOne) {
   const TestSystem sys(6);
   const std::vector<float> v = rounded(sys.A);
   CoarseSpace c;
@@ -118,18 +119,23 @@ TEST(CoarseSpace, TheCoarseOperatorIsGalerkinsOfTheScaledSystemAndTheOneAppliedI
   // The last three rows stand alone.
   for (long i = n - 3; i < n; ++i)
     EXPECT_EQ(c.member_start[c.aggregate[i] + 1] - c.member_start[c.aggregate[i]], 1);
-  // y = Q r + D^-1 (r - A Q r) against the dense formula.
-  Eigen::VectorXd r(n), y(n);
+  // The cycle's last steps against the dense two-grid cycle: y1 = D^-1 r, r1 = r - A y1,
+  // y2 = y1 + P A_c^-1 P^T D^-1 r1, y = y2 + D^-1 (r - A y2).
+  Eigen::VectorXd r(n);
   for (long i = 0; i < n; ++i) r[i] = std::cos(0.3 * static_cast<double>(i));
-  restrict_to_coarse(c, inv_d.data(), r.data(), 0, c.count);
+  const Eigen::VectorXd y1 = inv_d.cwiseProduct(r);
+  const Eigen::VectorXd r1 = r - Af * y1;
+  Eigen::VectorXd y = y1;
+  restrict_to_coarse(c, inv_d.data(), r1.data(), 0, c.count);
   c.correction = c.lu.solve(c.restricted);
-  apply_coarse_then_diagonal(c, inv_d.data(), r.data(), y.data(), 0, n);
-  const Eigen::VectorXd Qr = P * Ac.partialPivLu().solve(P.transpose() * inv_d.asDiagonal() * r);
-  const Eigen::VectorXd expected = Qr + inv_d.cwiseProduct(r - Af * Qr);
+  correct_and_smooth(c, inv_d.data(), r1.data(), y.data(), 0, n);
+  const Eigen::VectorXd y2 =
+      y1 + P * Ac.partialPivLu().solve(P.transpose() * inv_d.asDiagonal() * r1);
+  const Eigen::VectorXd expected = y2 + inv_d.cwiseProduct(r - Af * y2);
   EXPECT_LT((y - expected).norm(), 1e-12 * expected.norm());
 }
 
-TEST(CoarseSpace, TheTwoLevelSolveTakesAThirdOfTheDiagonalsIterationsToTheSameAnswer) {
+TEST(CoarseSpace, TheTwoGridSolveTakesFewerThanAThirdOfTheDiagonalsIterationsToTheSameAnswer) {
   const TestSystem sys(24);
   Eigen::VectorXd x_two, x_diag;
   BicgstabWorkspace w;
@@ -147,7 +153,7 @@ TEST(CoarseSpace, TheTwoLevelSolveTakesAThirdOfTheDiagonalsIterationsToTheSameAn
   EXPECT_LE(solve_bicgstab_float(sys.A, sys.b, x_two, 1e-8, 2000, 2, w, &c).iterations, 1);
 }
 
-TEST(CoarseSpace, TheTwoLevelSolveGivesTheSameBitsOnOneTwoAndThreeThreads) {
+TEST(CoarseSpace, TheTwoGridSolveGivesTheSameBitsOnOneTwoAndThreeThreads) {
   const TestSystem sys(20);
   BicgstabWorkspace w;
   CoarseSpace c;
@@ -182,12 +188,12 @@ TEST(CoarseSpace, ASingularCoarseOperatorFallsBackToTheDiagonal) {
 
 // A run with it: the floating box under isph (walls, the moving hull's velocity unknowns kept
 // apart), against the diagonal solve, to well within the solve's tolerance on the hull's load.
-TEST(CoarseSpace, TheFloatingBoxUnderTheTwoLevelSolveCarriesTheDiagonalSolvesLoad) {
+TEST(CoarseSpace, TheFloatingBoxUnderTheTwoGridSolveCarriesTheDiagonalSolvesLoad) {
   const Scene s = test::load_scene("floating_box", {"/fluid/scheme=\"isph\"", "/time/end=0.06"});
   auto run = [&](bool two_level) {
     RunOptions opt;
     opt.threads = 2;
-    opt.isph_two_level = two_level;
+    opt.isph_two_level_from = two_level ? 0 : std::numeric_limits<long>::max();
     Simulation sim(s, opt);
     while (!sim.done()) sim.step();
     EXPECT_FALSE(sim.state().unstable) << sim.state().unstable->reason;
@@ -200,7 +206,9 @@ TEST(CoarseSpace, TheFloatingBoxUnderTheTwoLevelSolveCarriesTheDiagonalSolvesLoa
   // The coarse space ran on every solve, and took fewer iterations than the diagonal alone.
   EXPECT_GT(two.numerics.at("ppe_coarse_unknowns_max"), 10);
   EXPECT_EQ(two.numerics.at("ppe_coarse_fallbacks"), 0);
-  EXPECT_LT(two.numerics.at("ppe_iterations_mean"), 0.75 * diag.numerics.at("ppe_iterations_mean"));
+  EXPECT_EQ(two.numerics.at("ppe_two_level_solves"), two.numerics.at("ppe_solves"));
+  EXPECT_EQ(diag.numerics.count("ppe_two_level_solves"), 0u);
+  EXPECT_LT(two.numerics.at("ppe_iterations_mean"), 0.5 * diag.numerics.at("ppe_iterations_mean"));
   ASSERT_GT(f_diag.norm(), 0);
   EXPECT_LT((f_two - f_diag).norm(), 1e-4 * f_diag.norm())
       << f_two.transpose() << " against " << f_diag.transpose();

@@ -49,7 +49,7 @@ std::vector<StageAccess> PressureIsph::access() const {
 
 PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator,
                            std::function<void(const PressureSystem&)> on_system, bool sweep,
-                           bool two_level)
+                           long two_level_from)
     : cfl_(s.resolution.cfl),
       dp_(s.resolution.dp),
       tolerance_(s.resolution.ppe_tolerance.value_or(kTolerance)),
@@ -59,7 +59,7 @@ PressureIsph::PressureIsph(const Scene& s, bool pair_lists, bool float_operator,
       use_lists_(pair_lists),
       float_operator_(float_operator),
       sweep_(sweep),
-      two_level_(two_level),
+      two_level_from_(two_level_from),
       on_system_(std::move(on_system)) {}
 
 FluidPairLists PressureIsph::pair_lists() const {
@@ -169,11 +169,12 @@ void PressureIsph::force(SimState& st) {
   else if (sweep_)
     last_ = solve_bicgstab_sgs(A_, b_, x_, tolerance_, kMaxIterations, st.threads, sweep_groups_,
                                sgs_workspace_);
-  else if (two_level_) {
+  else if (n >= two_level_from_) {
     last_ = solve_bicgstab_float(A_, b_, x_, tolerance_, kMaxIterations, st.threads, workspace_,
                                  &coarse_, n - particle_rows_);
     coarse_max_ = std::max(coarse_max_, coarse_.count);
     if (!coarse_.factorised && last_.iterations > 0) ++coarse_fallbacks_;
+    ++two_level_solves_;
   } else
     last_ = solve_bicgstab_float(A_, b_, x_, tolerance_, kMaxIterations, st.threads, workspace_);
   solve_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
@@ -434,7 +435,8 @@ void PressureIsph::finish(SimState& st) {
   st.numerics["ppe_assembly_s"] = assemble_s_;
   st.numerics["ppe_solve_s"] = solve_s_;
   st.numerics["ppe_solve_s_mean"] = solve_s_ / static_cast<double>(solves_);
-  if (float_operator_ && two_level_ && !sweep_) {
+  if (two_level_solves_ > 0) {
+    st.numerics["ppe_two_level_solves"] = static_cast<double>(two_level_solves_);
     st.numerics["ppe_coarse_unknowns_max"] = coarse_max_;
     // Solves whose coarse operator was singular and that were preconditioned by the diagonal.
     st.numerics["ppe_coarse_fallbacks"] = coarse_fallbacks_;

@@ -29,11 +29,12 @@ class PressureIsph : public Effect {
   /// passes of a step read neighbour lists found once (else each searches the grids); with
   /// `float_operator` the solve streams the matrix in single precision on the run's threads
   /// (else Eigen's BiCGSTAB in double), preconditioned by a symmetric Gauss-Seidel sweep over
-  /// slabs along x with `sweep` (solve_bicgstab_sgs), else by the two-level preconditioner
-  /// (core/coarse_space.h) with `two_level`, else by the diagonal (solve_bicgstab_float).
+  /// slabs along x with `sweep` (solve_bicgstab_sgs), else, for a system of at least
+  /// `two_level_from` unknowns, by the two-grid cycle (core/coarse_space.h), else by the
+  /// diagonal (solve_bicgstab_float).
   explicit PressureIsph(const Scene& scene, bool pair_lists = true, bool float_operator = true,
                         std::function<void(const PressureSystem&)> on_system = {},
-                        bool sweep = false, bool two_level = true);
+                        bool sweep = false, long two_level_from = 0);
   std::string name() const override { return "pressure_isph"; }
   std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
@@ -72,12 +73,14 @@ class PressureIsph : public Effect {
   std::size_t held_bytes() const;
 
   double cfl_, dp_, tolerance_;
-  bool no_slip_, body_, moving_, use_lists_, float_operator_, sweep_, two_level_;
+  bool no_slip_, body_, moving_, use_lists_, float_operator_, sweep_;
+  long two_level_from_;  // the fewest unknowns solved with the two-grid cycle
   BicgstabWorkspace workspace_;
   SweepGroups sweep_groups_;  // the slabs of this step's unknowns
   CoarseSpace coarse_;        // the two-level preconditioner's coarse space
   int coarse_max_ = 0;        // the most coarse unknowns of a solve
   int coarse_fallbacks_ = 0;  // solves whose coarse operator could not be factorised
+  long two_level_solves_ = 0;  // solves with the two-grid cycle
   SgsWorkspace sgs_workspace_;
   std::function<void(const PressureSystem&)> on_system_;  // RunOptions::on_pressure_system  // the single-precision solve's vectors, kept between steps
   // This step's neighbours: of each fluid particle among fluid, walls and hull, and of each
