@@ -1,11 +1,12 @@
-// The pressure Poisson solve of the incompressible scheme, today's (the diagonal preconditioner in
-// single precision) against the one it replaced (Eigen's in double) and the Gauss-Seidel sweep
-// (solve_bicgstab_sgs), on the same systems: the seed's fixed rectangle (`paper_rect_fixed`, ISPH)
-// is run to the bore's impact, every tenth step's system (or every KEEP_EVERY-th) (matrix,
-// right-hand side, warm start) is kept, and each solver then solves every kept system from its warm
-// start. Reported per solver: iterations and milliseconds per solve (the fastest of three passes
-// over the systems), and the largest difference between the two answers relative to the pressure's
-// norm.
+// The pressure Poisson solve of the incompressible scheme on the same systems: the diagonal
+// preconditioner in single precision (the default below 100,000 unknowns) against the one it
+// replaced (Eigen's in double), the Gauss-Seidel sweep (solve_bicgstab_sgs) and the two-grid cycle
+// over the matrix's aggregates (core/coarse_space.h, the default from 100,000 unknowns on): the
+// seed's fixed rectangle (`paper_rect_fixed`, ISPH) is run to the bore's impact, every tenth step's
+// system (or every KEEP_EVERY-th) (matrix, right-hand side, warm start) is kept, and each solver
+// then solves every kept system from its warm start. Reported per solver: iterations and
+// milliseconds per solve (the fastest of three passes over the systems), and the largest difference
+// between the two answers relative to the pressure's norm.
 //
 // Usage: bench_ppe_solve [DP [END_S [THREADS [KEEP_EVERY]]]]   (defaults 0.02 m, 0.6 s, 2 threads,
 // every 10th system)
