@@ -32,9 +32,9 @@ class PressureIsph : public Effect {
   /// slabs along x with `sweep` (solve_bicgstab_sgs), else, for a system of at least
   /// `two_level_from` unknowns, by the two-grid cycle (core/coarse_space.h), else by the
   /// diagonal (solve_bicgstab_float).
-  explicit PressureIsph(const Scene& scene, bool pair_lists = true, bool float_operator = true,
-                        std::function<void(const PressureSystem&)> on_system = {},
-                        bool sweep = false, long two_level_from = 0);
+  PressureIsph(const Scene& scene, bool pair_lists, bool float_operator,
+               std::function<void(const PressureSystem&)> on_system, bool sweep,
+               long two_level_from);
   std::string name() const override { return "pressure_isph"; }
   std::vector<StageAccess> access() const override;
   void init(SimState& st) override;
