@@ -43,6 +43,7 @@ struct RunArgs {
   bool isph_two_level_solve = false;  // the ISPH two-grid cycle at every size (to measure)
   std::string float_build;        // the build of the float passes ("" = the fastest)
   bool body_force_pass = false;   // WCSPH: the hull's load by its own pass (to measure against)
+  bool shifting_pass = false;     // shifting's gradient by its own pass (to measure against)
 };
 
 void print_problems(const InputError& e) {
@@ -146,6 +147,7 @@ int run(const RunArgs& a) {
   if (a.isph_two_level_solve) opt.isph_two_level_from = 0;
   opt.float_build = a.float_build;
   opt.body_force_pass = a.body_force_pass;
+  opt.shifting_pass = a.shifting_pass;
   ProgressBar bar(ProgressBar::stderr_is_terminal());
   opt.progress_every_s = ProgressBar::stderr_is_terminal() ? 0.25 : 5.0;
   if (!a.quiet)
@@ -215,6 +217,10 @@ Runner add_run_command(CLI::App& app) {
                 "WCSPH: the hull's load by its own search round each hull particle instead of "
                 "the reaction the pair loop keeps (the older path, the same sum in another "
                 "order; for speed comparisons)");
+  cmd->add_flag("--shifting-pass", args->shifting_pass,
+                "Particle shifting: its concentration gradient by a pass of its own over the "
+                "neighbours instead of in the divergence pass that flags the free surface (the "
+                "older path, the same sums; for speed comparisons)");
   cmd->add_option("--float-build", args->float_build,
                   "Single precision: the build of the float passes (avx512, avx2, neon, portable, "
                   "avx512-intrinsics: the older hand-written one), to compare them; default the "

@@ -93,3 +93,9 @@ endif()
 set_source_files_properties(core/sparse_rows.cpp core/bicgstab_float.cpp core/bicgstab_sgs.cpp
   core/coarse_space.cpp effects/isph/pressure_isph.cpp PROPERTIES
   COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+
+# The neighbour lists' F(r) and the concentration gradient's weights are each one loop of square
+# roots over a row of pairs; without errno to set, GCC vectorises it (the roots are IEEE's either
+# way, so the bits do not change). Nothing in these files reads errno.
+set_property(SOURCE core/pair_list.cpp core/free_surface.cpp
+  APPEND PROPERTY COMPILE_OPTIONS "-fno-math-errno")

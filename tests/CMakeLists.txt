@@ -36,6 +36,7 @@ shelter_test(unit_tests unit
   unit/line_system_test.cpp
   unit/pair_loop_test.cpp
   unit/hull_load_test.cpp
+  unit/particle_shifting_test.cpp
   unit/density_gradient_test.cpp
   unit/hull_boundary_test.cpp
   unit/series_signal_test.cpp

@@ -40,10 +40,34 @@ struct RowScratch {
   std::vector<std::vector<int>> cols;       ///< each thread's column indices
   std::vector<std::vector<double>> values;  ///< each thread's values
   std::vector<int> length;                  ///< row lengths, then row starts
+  /// Each thread's first row (threads + 1 entries) when set by split_rows_by_cost; empty: equal
+  /// counts of rows
+  std::vector<int> first_row;
 };
 
+/// Sets scratch.first_row so that each of `threads` threads gets a contiguous run of rows
+/// 0..n-1 of about the same total cost (cost(k) >= 0, e.g. the row's neighbours): rows of
+/// different kinds cost different amounts, and which thread fills a row changes no bit.
+template <class CostFn>
+void split_rows_by_cost(int n, int threads, CostFn&& cost, RowScratch& scratch) {
+  const int T = threads > 0 ? threads : 1;
+  std::vector<int>& first = scratch.first_row;
+  first.assign(static_cast<std::size_t>(T) + 1, n);
+  first[0] = 0;
+  double total = 0;
+  for (int k = 0; k < n; ++k) total += cost(k);
+  double so_far = 0;
+  int t = 1;
+  for (int k = 0; k < n && t < T; ++k) {
+    so_far += cost(k);
+    while (t < T && so_far >= total * t / T) first[static_cast<std::size_t>(t++)] = k + 1;
+  }
+}
+
 /// Fills rows 0..n-1 by calling row(k, entries, rhs_k) on `threads` threads (entries arrive
-/// cleared) into A (n x n) and b, using `scratch` for the threads' rows.
+/// cleared) into A (n x n) and b, using `scratch` for the threads' rows: each thread a contiguous
+/// run, of equal counts of rows or as scratch.first_row says when it was set for these n rows
+/// and threads.
 template <class RowFn>
 void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::VectorXd& b,
                    RowScratch& scratch);
@@ -145,9 +169,18 @@ void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::V
   }
   std::vector<int>& length = scratch.length;
   length.assign(static_cast<std::size_t>(n) + 1, 0);
+  const std::vector<int>& first = scratch.first_row;
+  const bool split = first.size() == static_cast<std::size_t>(T) + 1 && first.back() == n;
+  // The calling thread's rows [lo, hi).
+  auto share = [&]() {
+    const ThreadShare equal = thread_share(n);
+    if (!split) return equal;
+    const auto t = static_cast<std::size_t>(equal.thread);
+    return ThreadShare{equal.thread, first[t], first[t + 1]};
+  };
 #pragma omp parallel num_threads(T)
   {
-    const auto [t, lo, hi] = thread_share(n);
+    const auto [t, lo, hi] = share();
     // The thread's buffers are moved to its own stack while it appends: their headers lie side
     // by side in `scratch`, and appending there would share one cache line between threads.
     std::vector<int> my_cols;
@@ -175,7 +208,7 @@ void assemble_rows(int n, int threads, RowFn&& row, SparseRowMatrix& A, Eigen::V
   // Each thread copies its own block to where its rows start.
 #pragma omp parallel num_threads(T)
   {
-    const auto [t, lo, hi] = thread_share(n);
+    const auto [t, lo, hi] = share();
     (void)hi;
     std::copy(cols[t].begin(), cols[t].end(), A.innerIndexPtr() + length[lo]);
     std::copy(vals[t].begin(), vals[t].end(), A.valuePtr() + length[lo]);

@@ -231,7 +231,7 @@ const std::vector<EffectEntry>& effect_registry() {
                                                : yes("fluid.shifting is true");
        },
        [](const RunContext& c) -> std::unique_ptr<Effect> {
-         return std::make_unique<ParticleShifting>(c.scene);
+         return std::make_unique<ParticleShifting>(c.scene, c.options.shifting_pass);
        }},
       {"front_tracking", fluid_needed,
        [](const RunContext&) -> std::unique_ptr<Effect> {

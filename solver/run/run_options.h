@@ -53,6 +53,10 @@ struct RunOptions {
   /// (the path before the pair loop kept the hull's reaction, kept to measure against; the same
   /// sum in another order, and in double where the pair loop is in float)
   bool body_force_pass = false;
+  /// Particle shifting: its concentration gradient by a pass of its own over the neighbours
+  /// (the path before the divergence pass that flags the free surface summed it too, kept to
+  /// measure against; the same sums, bit for bit)
+  bool shifting_pass = false;
   /// Single precision: the build of the float passes to run, by name ("avx2", "avx512",
   /// "portable", ...: float_build_named in core/float_passes.h); empty = the fastest this CPU runs
   std::string float_build;

@@ -46,6 +46,42 @@ TEST(SparseRows, AssembledOnTwoThreadsSolvesThePoissonProblemExactly) {
   EXPECT_LE(again.iterations, 1);
 }
 
+// Rows of unequal cost (the first half of the rows ten times the second's): the split gives each
+// of three threads about a third of the cost, and the matrix is the one an equal split of the
+// rows gives, entry for entry.
+TEST(SparseRows, SplitByCostBalancesTheThreadsAndChangesNoEntry) {
+  const int n = 3000;
+  auto cost = [&](int k) { return k < n / 2 ? 10.0 : 1.0; };
+  auto row = [&](int k, RowEntries& e, double& rhs) {
+    e.add(k, 2.0 + k);
+    for (int j = 1; j <= (k < n / 2 ? 6 : 1); ++j)
+      if (k + j < n) e.add(k + j, -1.0 / j);
+    rhs = k;
+  };
+  RowScratch split;
+  split_rows_by_cost(n, 3, cost, split);
+  ASSERT_EQ(split.first_row.size(), 4u);
+  EXPECT_EQ(split.first_row.front(), 0);
+  EXPECT_EQ(split.first_row.back(), n);
+  const double total = 10.0 * (n / 2) + 1.0 * (n - n / 2);
+  for (int t = 0; t < 3; ++t) {
+    double c = 0;
+    for (int k = split.first_row[t]; k < split.first_row[t + 1]; ++k) c += cost(k);
+    EXPECT_NEAR(c, total / 3, 10.0) << t;  // within one row's cost of a third
+  }
+  SparseRowMatrix by_cost, equal;
+  Eigen::VectorXd b_cost, b_equal;
+  assemble_rows(n, 3, row, by_cost, b_cost, split);
+  assemble_rows(n, 3, row, equal, b_equal);
+  ASSERT_EQ(by_cost.nonZeros(), equal.nonZeros());
+  for (int k = 0; k <= n; ++k) ASSERT_EQ(by_cost.outerIndexPtr()[k], equal.outerIndexPtr()[k]);
+  for (long k = 0; k < equal.nonZeros(); ++k) {
+    ASSERT_EQ(by_cost.innerIndexPtr()[k], equal.innerIndexPtr()[k]) << k;
+    ASSERT_EQ(by_cost.valuePtr()[k], equal.valuePtr()[k]) << k;
+  }
+  EXPECT_EQ(b_cost, b_equal);
+}
+
 // Still water, a few steps: the pressure at the bottom is rho g h within 10% at this coarse
 // spacing, the top layer is the free surface and the layers below it are not, and the solve
 // reports its iterations.

@@ -10,6 +10,7 @@
 /// in the validation cases: its largest value is in the numerics as shifting_max_over_dp).
 /// Velocities are not re-interpolated to the shifted positions (Lind's Taylor correction is
 /// left out: its change is second order in dr). Runs with either scheme (`fluid.shifting`).
+#include <Eigen/Core>
 #include <vector>
 
 #include "effects/effect.h"
@@ -22,8 +23,11 @@ class PressureIsph;
 /// Shifts fluid particles after the velocity update of a step.
 class ParticleShifting : public Effect {
  public:
-  /// Reads dp from the scene.
-  explicit ParticleShifting(const Scene& scene) : dp_(scene.resolution.dp) {}
+  /// Reads dp from the scene. With `separate_pass` the concentration gradient is summed by a
+  /// pass of its own over the neighbours (the path before the divergence pass summed it, kept to
+  /// measure against; the same sums, bit for bit).
+  ParticleShifting(const Scene& scene, bool separate_pass)
+      : dp_(scene.resolution.dp), separate_pass_(separate_pass) {}
   std::string name() const override { return "particle_shifting"; }
   std::vector<StageAccess> access() const override;
   void connect(const std::vector<Effect*>& all) override;
@@ -38,9 +42,18 @@ class ParticleShifting : public Effect {
   static constexpr int kN = 4;
 
  private:
+  /// Moves every fluid particle by the shift of its concentration gradient; tangent to the
+  /// surface at a flagged particle.
+  void apply_shift(SimState& st, const std::vector<Eigen::Vector3d>& gradient,
+                   const std::vector<unsigned char>& surface);
+  /// The step with the concentration gradient summed by a pass of its own.
+  void run_separate_pass(SimState& st);
+
   double dp_;
-  const PressureIsph* isph_ = nullptr;  // its free-surface flags, when the scheme is isph
+  bool separate_pass_;
+  PressureIsph* isph_ = nullptr;  // its free-surface flags and gradient, when the scheme is isph
   std::vector<double> div_r_;
+  std::vector<Eigen::Vector3d> gradient_;  // grad C when no Poisson pass summed it
   std::vector<unsigned char> free_surface_;
   std::vector<Eigen::Vector3d> shift_;
   double max_shift_ = 0;

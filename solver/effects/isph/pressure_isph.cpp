@@ -123,7 +123,12 @@ void PressureIsph::force(SimState& st) {
   // not depend on dt (v* - v = g dt in the source and 1/dt in front of it), so any step serves.
   const double dt = st.dt > 0 ? st.dt : cfl_ * std::sqrt(st.kernel.h() / std::max(st.g.norm(), 1e-9));
   build_pair_lists(st);
-  position_divergence(st, div_r_, &surface_normal_, pair_lists());
+  if (concentration_r_) {
+    const ConcentrationGradient c{st.kernel.value(dp_), *concentration_r_, &concentration_};
+    position_divergence(st, div_r_, &surface_normal_, pair_lists(), &c);
+  } else {
+    position_divergence(st, div_r_, &surface_normal_, pair_lists());
+  }
   flag_free_surface(div_r_, free_surface_);
   surface_pressure(st);
   predict(st, dt, st.dt <= 0);
@@ -210,8 +215,8 @@ std::size_t PressureIsph::held_bytes() const {
     if (body_) total += fluid_body_.bytes() + body_fluid_.bytes();
   }
   total += held(div_r_) + held(slab_x_) + held(free_surface_) + held(surface_normal_) +
-           held(p_surface_) + held(visc_) + held(vstar_) + held(row_fluid_) + held(row_wall_) +
-           held(row_body_) + held(rows_) + held(sweep_groups_.group);
+           held(concentration_) + held(p_surface_) + held(visc_) + held(vstar_) + held(row_fluid_) +
+           held(row_wall_) + held(row_body_) + held(rows_) + held(sweep_groups_.group);
   return total;
 }
 
@@ -377,7 +382,26 @@ void PressureIsph::assemble(SimState& st, double dt) {
     if (kind == kBodyRow && coupled_now_)
       body_rows_.add_hull_columns(xw - st.body_cog, s, rho0 / dt, e);
   };
-  assemble_rows(particles + (coupled_now_ ? IsphBodyRows::kUnknowns : 0), st.threads, row, A_, b_, row_scratch_);
+  const int n = particles + (coupled_now_ ? IsphBodyRows::kUnknowns : 0);
+  // A fluid row visits its fluid, wall and hull neighbours, a boundary row its fluid ones: the
+  // threads share the rows by those visits, since the boundary rows come last and are shorter.
+  if (lists_built_)
+    split_rows_by_cost(
+        n, st.threads,
+        [&](int k_row) {
+          if (k_row >= particles) return 64.0;
+          const auto [kind, i] = rows_[k_row];
+          const auto p = static_cast<std::size_t>(i);
+          if (kind == kFluidRow)
+            return 4.0 + static_cast<double>(fluid_fluid_.count(p) + fluid_wall_.count(p) +
+                                             (body ? fluid_body_.count(p) : 0));
+          return 4.0 + static_cast<double>(kind == kWallRow ? wall_fluid_.count(p)
+                                                            : body_fluid_.count(p));
+        },
+        row_scratch_);
+  else
+    row_scratch_.first_row.clear();
+  assemble_rows(n, st.threads, row, A_, b_, row_scratch_);
 }
 
 void PressureIsph::scatter(SimState& st) {

@@ -4,6 +4,7 @@
 /// preconditioner, warm-started). The derivation of its rows: docs/solver.md, "Derivations".
 #include <Eigen/Core>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/bicgstab_sgs.h"
@@ -48,6 +49,12 @@ class PressureIsph : public Effect {
 
   /// Free-surface flags of this step's Force stage (fluid order of that stage).
   const std::vector<unsigned char>& free_surface() const { return free_surface_; }
+  /// Also sums particle shifting's concentration gradient (core/free_surface.h, anti-clustering
+  /// coefficient `r_coefficient`) in the Force stage's divergence pass, which visits the same
+  /// neighbours at the same positions.
+  void sum_concentration_gradient(double r_coefficient) { concentration_r_ = r_coefficient; }
+  /// That gradient at this step's Force stage (empty unless asked for).
+  const std::vector<Eigen::Vector3d>& concentration_gradient() const { return concentration_; }
   /// The neighbour lists of this step's Force stage (null lists when the passes search the
   /// grids), valid while the fluid and the hull stay where they were then.
   FluidPairLists pair_lists() const;
@@ -96,6 +103,8 @@ class PressureIsph : public Effect {
   std::vector<double> slab_x_;  // x of each unknown, for the sweep's slabs
   std::vector<unsigned char> free_surface_;
   std::vector<Eigen::Vector3d> surface_normal_;  // sum_b V_b grad_a W_ab (points inwards)
+  std::optional<double> concentration_r_;        // shifting's R, when it asked for grad C
+  std::vector<Eigen::Vector3d> concentration_;   // shifting's grad C
   std::vector<double> p_surface_;                // the given pressure of free-surface particles
   std::vector<Eigen::Vector3d> visc_, vstar_;
   std::vector<int> row_fluid_, row_wall_, row_body_;  // unknown of each particle, -1 = none
