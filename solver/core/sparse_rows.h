@@ -43,6 +43,7 @@ struct RowScratch {
   /// Each thread's first row (threads + 1 entries) when set by split_rows_by_cost; empty: equal
   /// counts of rows
   std::vector<int> first_row;
+  std::vector<double> cost_before;  ///< split_rows_by_cost: the cost of the rows before each row
 };
 
 /// Sets scratch.first_row so that each of `threads` threads gets a contiguous run of rows
@@ -54,14 +55,15 @@ void split_rows_by_cost(int n, int threads, CostFn&& cost, RowScratch& scratch) 
   std::vector<int>& first = scratch.first_row;
   first.assign(static_cast<std::size_t>(T) + 1, n);
   first[0] = 0;
-  double total = 0;
-  for (int k = 0; k < n; ++k) total += cost(k);
-  double so_far = 0;
+  // Each row's cost once (the split is redone every step): the running sums, then the cuts.
+  std::vector<double>& before = scratch.cost_before;
+  before.resize(static_cast<std::size_t>(n) + 1);
+  before[0] = 0;
+  for (int k = 0; k < n; ++k) before[k + 1] = before[k] + cost(k);
+  const double total = before[static_cast<std::size_t>(n)];
   int t = 1;
-  for (int k = 0; k < n && t < T; ++k) {
-    so_far += cost(k);
-    while (t < T && so_far >= total * t / T) first[static_cast<std::size_t>(t++)] = k + 1;
-  }
+  for (int k = 0; k < n && t < T; ++k)
+    while (t < T && before[k + 1] >= total * t / T) first[static_cast<std::size_t>(t++)] = k + 1;
 }
 
 /// Fills rows 0..n-1 by calling row(k, entries, rhs_k) on `threads` threads (entries arrive
@@ -128,7 +130,7 @@ inline std::size_t sparse_bytes(const SparseRowMatrix& A, const RowScratch& scra
   std::size_t total =
       static_cast<std::size_t>(A.data().allocatedSize()) * (sizeof(double) + sizeof(int)) +
       static_cast<std::size_t>(A.outerSize() + 1) * sizeof(int) +
-      scratch.length.capacity() * sizeof(int);
+      scratch.length.capacity() * sizeof(int) + scratch.cost_before.capacity() * sizeof(double);
   for (const auto& c : scratch.cols) total += c.capacity() * sizeof(int);
   for (const auto& v : scratch.values) total += v.capacity() * sizeof(double);
   return total;
