@@ -16,6 +16,7 @@ add_library(shelter_solver
   core/bicgstab_float.cpp
   core/coarse_space.cpp
   core/bicgstab_sgs.cpp
+  core/candidate_scan.cpp
   core/cell_grid.cpp
   core/float_mirror.cpp
   core/float_passes.cpp

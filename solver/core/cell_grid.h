@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/candidate_scan.h"
+
 namespace shelter {
 
 /// Geometry of the grid: origin, cell size per axis, cell counts and periodic axes.
@@ -57,6 +59,13 @@ class CellGrid {
   void for_each_near(const Eigen::Vector3d& p, double radius,
                      const std::vector<Eigen::Vector3d>& pos, F&& f) const;
 
+  /// The same search as for_each_near, the hits handed over a block at a time: g(idx, r2, count)
+  /// with each hit's index (64-bit) and r^2, in for_each_near's order. Only on a grid with no
+  /// periodic axis and a reach of at most 2 (returns false and calls nothing on others).
+  template <class G>
+  bool for_each_near_block(const Eigen::Vector3d& p, double radius,
+                           const std::vector<Eigen::Vector3d>& pos, G&& g) const;
+
   /// The same visit restricted to the particles j >= first, on a grid without periodic axes:
   /// the cells whose particles all come before `first` are not scanned.
   template <class F>
@@ -81,35 +90,78 @@ inline double squared_distance(double rx, double ry, double rz) {
 #endif
 }
 
-/// Scans candidates [b, e) against point (px, py, pz): distances first, into a small buffer
-/// without branches (hits are compacted by index arithmetic), then calls f on the hits. This
-/// keeps the unpredictable "is it a neighbour?" test out of the branch predictor.
+/// Scans candidates [b, e) against point (px, py, pz) a vector at a time (scan_candidates),
+/// then calls f on the hits in increasing index, with r_ij and the r^2 the test formed.
 template <class F>
 inline void scan_range(std::uint32_t b, std::uint32_t e, double px, double py, double pz,
                        double r2max, const std::vector<Eigen::Vector3d>& pos, F& f) {
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "positions packed as x, y, z");
   constexpr std::uint32_t kChunk = 128;
-  std::uint32_t idx[kChunk];
-  double r2s[kChunk];
+  std::uint64_t idx[kChunk + kScanSlack];
+  double r2s[kChunk + kScanSlack];
+  const double* xyz = pos.data()->data();
   for (std::uint32_t c = b; c < e; c += kChunk) {
     const std::uint32_t end = c + kChunk < e ? c + kChunk : e;
-    std::uint32_t hits = 0;
-    for (std::uint32_t j = c; j < end; ++j) {
-      const double rx = px - pos[j].x(), ry = py - pos[j].y(), rz = pz - pos[j].z();
-      const double r2 = squared_distance(rx, ry, rz);
-      idx[hits] = j;
-      r2s[hits] = r2;
-      hits += r2 < r2max ? 1u : 0u;
-    }
+    const std::uint32_t hits =
+        scan_candidates(xyz, pos.size(), c, end, px, py, pz, r2max, idx, r2s);
     for (std::uint32_t k = 0; k < hits; ++k) {
-      const std::uint32_t j = idx[k];
+      const auto j = static_cast<std::uint32_t>(idx[k]);
       f(j, Eigen::Vector3d(px - pos[j].x(), py - pos[j].y(), pz - pos[j].z()), r2s[k]);
     }
   }
 }
 
+template <class G>
+bool CellGrid::for_each_near_block(const Eigen::Vector3d& p, double radius,
+                                   const std::vector<Eigen::Vector3d>& pos, G&& g) const {
+  const GridGeometry& geo = geom_;
+  const int k = geo.reach;
+  if (geo.periodic[0] || geo.periodic[1] || k > 2) return false;
+  if (start_.empty()) return true;
+  const double r2max = radius * radius;
+  const int cx = geo.coord(p.x(), 0), cy = geo.coord(p.y(), 1), cz = geo.coord(p.z(), 2);
+  // Every row of cells of the box in one scan (one call per point, not per row), z then y
+  // as for_each_near visits them.
+  constexpr int kRows = 25;
+  constexpr std::uint32_t kCandidates = 1024;
+  std::uint32_t b[kRows], e[kRows], candidates = 0;
+  int rows = 0;
+  const int x0 = cx - k > 0 ? cx - k : 0, x1 = cx + k < geo.n[0] ? cx + k : geo.n[0] - 1;
+  for (int z = cz - k > 0 ? cz - k : 0; z <= cz + k && z < geo.n[2]; ++z)
+    for (int y = cy - k > 0 ? cy - k : 0; y <= cy + k && y < geo.n[1]; ++y) {
+      b[rows] = start_[geo.index(x0, y, z)];
+      e[rows] = start_[geo.index(x1, y, z) + 1];
+      candidates += e[rows] - b[rows];
+      ++rows;
+    }
+  std::uint64_t idx[kCandidates + kScanSlack];
+  double r2s[kCandidates + kScanSlack];
+  const double* xyz = pos.data()->data();
+  if (candidates <= kCandidates) {
+    g(static_cast<const std::uint64_t*>(idx), static_cast<const double*>(r2s),
+      scan_candidate_runs(xyz, pos.size(), b, e, rows, p.x(), p.y(), p.z(), r2max, idx, r2s));
+    return true;
+  }
+  for (int r = 0; r < rows; ++r)  // a crowded box: its rows a buffer at a time
+    for (std::uint32_t c = b[r]; c < e[r]; c += kCandidates) {
+      const std::uint32_t end = e[r] - c > kCandidates ? c + kCandidates : e[r];
+      g(static_cast<const std::uint64_t*>(idx), static_cast<const double*>(r2s),
+        scan_candidates(xyz, pos.size(), c, end, p.x(), p.y(), p.z(), r2max, idx, r2s));
+    }
+  return true;
+}
+
 template <class F>
 void CellGrid::for_each_near(const Eigen::Vector3d& p, double radius,
                              const std::vector<Eigen::Vector3d>& pos, F&& f) const {
+  const bool blocks = for_each_near_block(
+      p, radius, pos, [&](const std::uint64_t* idx, const double* r2s, std::uint32_t hits) {
+        for (std::uint32_t h = 0; h < hits; ++h) {
+          const auto j = static_cast<std::uint32_t>(idx[h]);
+          f(j, Eigen::Vector3d(p.x() - pos[j].x(), p.y() - pos[j].y(), p.z() - pos[j].z()), r2s[h]);
+        }
+      });
+  if (blocks) return;
   const GridGeometry& g = geom_;
   if (start_.empty()) return;
   const double r2max = radius * radius;

@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 #include <set>
+
+#include "core/candidate_scan.h"
 
 namespace shelter {
 namespace {
@@ -91,6 +94,61 @@ TEST(CellGrid, SortPutsParticlesInCellOrder) {
   EXPECT_EQ(order[1], 3u);
   EXPECT_EQ(order[2], 2u);
   EXPECT_EQ(order[3], 0u);
+}
+
+TEST(CellGrid, ReachTwoAndACrowdedBoxMatchBruteForce) {
+  // A reach-2 grid (the searches of the lists and the hull's load) with a cluster dense enough
+  // that a box holds more candidates than one scan's buffer: both of its paths are taken.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1), c(0.40, 0.52);
+  const double radius = 0.12;
+  const GridGeometry g =
+      GridGeometry::covering({0, 0, 0}, {1, 1, 1}, radius, {false, false, false}, 2);
+  ASSERT_EQ(g.reach, 2);
+  std::vector<Eigen::Vector3d> pos;
+  for (int i = 0; i < 1200; ++i) pos.emplace_back(u(rng), u(rng), u(rng));
+  for (int i = 0; i < 1500; ++i) pos.emplace_back(c(rng), c(rng), c(rng));
+  std::vector<Eigen::Vector3d> sorted;
+  const Pairs got = grid_pairs(g, pos, radius, sorted);
+  const Pairs want = brute_pairs(pos, radius, {0, 0, 0}, {false, false, false});
+  EXPECT_EQ(got.size(), want.size());
+  EXPECT_TRUE(got == want);
+}
+
+TEST(CandidateScan, TheVectorTestGivesTheScalarTestsHitsAndBits) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  std::vector<Eigen::Vector3d> pos;
+  for (int i = 0; i < 997; ++i) pos.emplace_back(u(rng), u(rng), u(rng));
+  const double* xyz = pos.data()->data();
+  const auto n = static_cast<std::uint32_t>(pos.size());
+  std::uniform_int_distribution<std::uint32_t> at(0, n);
+  std::vector<std::uint64_t> idx_v(n + kScanSlack), idx_s(n + kScanSlack);
+  std::vector<double> r2_v(n + kScanSlack), r2_s(n + kScanSlack);
+  std::size_t total = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::uint32_t b = at(rng), e = at(rng);
+    if (b > e) std::swap(b, e);
+    if (trial % 4 == 0) e = n;                           // ends at the array's end
+    if (trial % 4 == 1) e = std::min(n, b + trial % 9);  // shorter than a vector
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    const double r2max = 0.02 + 0.001 * (trial % 50);
+    const std::uint32_t hv = scan_candidates(xyz, pos.size(), b, e, p.x(), p.y(), p.z(), r2max,
+                                             idx_v.data(), r2_v.data());
+    const std::uint32_t hs =
+        scan_candidates_scalar(xyz, b, e, p.x(), p.y(), p.z(), r2max, idx_s.data(), r2_s.data());
+    ASSERT_EQ(hv, hs) << "range [" << b << ", " << e << ")";
+    for (std::uint32_t k = 0; k < hv; ++k) {
+      ASSERT_EQ(idx_v[k], idx_s[k]);
+      ASSERT_EQ(std::memcmp(&r2_v[k], &r2_s[k], sizeof(double)), 0) << "r^2 of " << idx_v[k];
+      const Eigen::Vector3d& x = pos[idx_v[k]];
+      const double want = squared_distance(p.x() - x.x(), p.y() - x.y(), p.z() - x.z());
+      ASSERT_EQ(std::memcmp(&r2_v[k], &want, sizeof(double)), 0);
+      ASSERT_LT(r2_v[k], r2max);
+    }
+    total += hv;
+  }
+  EXPECT_GT(total, 1000u);  // the ranges held neighbours to compare
 }
 
 }  // namespace

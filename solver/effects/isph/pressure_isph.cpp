@@ -73,9 +73,9 @@ void PressureIsph::build_pair_lists(SimState& st) {
   const auto start = std::chrono::steady_clock::now();
   const FluidParticles& f = st.fluid;
   const KernelWendland& k = st.kernel;
-  // Each fluid pair searched once (the same list as a search from both sides).
-  if (!fluid_fluid_.build_own(st.fluid_grid, f.pos, k, st.threads))
-    fluid_fluid_.build(f.pos, st.fluid_grid, f.pos, k, st.threads);
+  // Each fluid pair found from both sides: with the search a vector of candidates at a time,
+  // that takes less than half of finding it once and turning it round (build_own).
+  fluid_fluid_.build(f.pos, st.fluid_grid, f.pos, k, st.threads);
   // The boundary particles' fluid neighbours are the fluid's boundary neighbours turned
   // round (the fluid is sorted by cell); a periodic domain searches them.
   fluid_wall_.build(f.pos, st.wall_grid, st.wall.pos, k, st.threads);
