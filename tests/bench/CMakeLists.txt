@@ -16,3 +16,8 @@ target_link_libraries(bench_ppe_solve PRIVATE shelter_solver shelter_warnings)
 target_compile_definitions(bench_ppe_solve PRIVATE SHELTER_SCENES_DIR="${SHELTER_SCENES_DIR}")
 # GCC 12's -Wmaybe-uninitialized misfires inside Eigen's AVX-512 packet code (avx512fintrin.h).
 target_compile_options(bench_ppe_solve PRIVATE -Wno-maybe-uninitialized)
+
+# The lists' neighbour search: the candidate test a vector at a time against the scalar one, and
+# the fluid list from both sides against each pair once.
+add_executable(bench_pair_list bench_pair_list.cpp)
+target_link_libraries(bench_pair_list PRIVATE shelter_solver shelter_warnings)
