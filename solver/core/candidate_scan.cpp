@@ -8,34 +8,11 @@
 #include <hwy/highway.h>
 
 #include "core/cell_grid.h"
+#include "core/compact_lanes.h"
 
 namespace shelter {
 
 namespace hn = hwy::HWY_NAMESPACE;
-
-namespace {
-
-/// For each mask of up to 8 lanes, the lanes it selects in order, one per 4-bit field: the
-/// permutation that compacts a vector. Highway 1.0.3 compacts 64-bit lanes through a table it
-/// keeps as a local array, which GCC 12 copies (2 KiB) onto the stack at every call, and
-/// AVX-512's own compress to memory is microcoded on AMD's cores; this table is static.
-struct CompactLanes {
-  std::uint32_t lanes[256];
-};
-constexpr CompactLanes compact_lanes() {
-  CompactLanes t{};
-  for (int m = 0; m < 256; ++m) {
-    std::uint32_t packed = 0;
-    int k = 0;
-    for (int i = 0; i < 8; ++i)
-      if (m >> i & 1) packed |= static_cast<std::uint32_t>(i) << (4 * k++);
-    t.lanes[m] = packed;
-  }
-  return t;
-}
-constexpr CompactLanes kCompactLanes = compact_lanes();
-
-}  // namespace
 
 std::uint32_t scan_candidates_scalar(const double* xyz, std::uint32_t b, std::uint32_t e, double px,
                                      double py, double pz, double r2max, std::uint64_t* idx,

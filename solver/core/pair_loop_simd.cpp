@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/compact_lanes.h"
 #include "core/pair_kernel.h"
 
 // Every target this compiler attains, not only those above the file's baseline: the build
@@ -42,27 +43,6 @@ namespace HWY_NAMESPACE {
 // operations; the portable build serves such a CPU, so that copy holds nothing.
 #if HWY_TARGET != HWY_SCALAR && HWY_TARGET != HWY_EMU128
 namespace hn = hwy::HWY_NAMESPACE;
-
-#if HWY_TARGET == HWY_AVX2
-/// For each 8-bit mask, the lanes it selects in order, one per 4-bit field: the index table of a
-/// compress on AVX2. Highway 1.0.3 keeps its own such table as a local constexpr array, which
-/// GCC 12 copies (1 KiB) onto the stack at every call; this one is static.
-struct CompressTable8 {
-  std::uint32_t lanes[256];
-};
-constexpr CompressTable8 compress_table8() {
-  CompressTable8 t{};
-  for (int m = 0; m < 256; ++m) {
-    std::uint32_t packed = 0;
-    int k = 0;
-    for (int i = 0; i < 8; ++i)
-      if (m >> i & 1) packed |= static_cast<std::uint32_t>(i) << (4 * k++);
-    t.lanes[m] = packed;
-  }
-  return t;
-}
-constexpr CompressTable8 kCompressTable8 = compress_table8();
-#endif
 
 /// A lane of one full vector of floats of this target.
 struct LaneSimd {
@@ -194,7 +174,7 @@ struct LaneSimd {
     std::uint8_t bits = 0;
     hn::StoreMaskBits(di, m, &bits);
     const hn::RebindToUnsigned<DI> du;
-    const auto packed = hn::Set(du, kCompressTable8.lanes[bits]);
+    const auto packed = hn::Set(du, kCompactLanes.lanes[bits]);
     const auto lane = hn::And(hn::Shr(packed, hn::ShiftLeft<2>(hn::Iota(du, 0))), hn::Set(du, 7));
     hn::StoreU(hn::TableLookupLanes(v, hn::IndicesFromVec(di, hn::BitCast(di, lane))), di, out);
 #else
