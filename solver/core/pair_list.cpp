@@ -45,43 +45,39 @@ void PairList::build(const std::vector<Eigen::Vector3d>& points, const CellGrid&
     B.first = static_cast<std::size_t>(lo);
     B.start.assign(static_cast<std::size_t>(hi - lo) + 1, 0);
     B.image.clear();
-    // The hits of a search appended a block at a time into arrays kept at their largest size
-    // (filled up to `used`, cut to it at the end): no per-hit push_back.
+    // The hits written into arrays kept at their largest size (filled up to `used`, cut to it
+    // at the end), a search's block at a time where the grid hands them so: no push_back a hit.
     std::size_t used = 0;
     B.index.resize(B.index.capacity());
     B.fr.resize(B.index.size());
+    auto make_room = [&](std::size_t hits) {
+      if (used + hits <= B.index.size()) return;
+      const std::size_t grown = std::max<std::size_t>(2 * B.index.size(), used + hits + 1024);
+      B.index.resize(grown);
+      B.fr.resize(grown);
+    };
     auto append = [&](const std::uint64_t* idx, const double* r2, std::uint32_t hits) {
-      if (used + hits > B.index.size()) {
-        const std::size_t grown = std::max<std::size_t>(2 * B.index.size(), used + hits + 1024);
-        B.index.resize(grown);
-        B.fr.resize(grown);
-      }
-      std::uint32_t* out_j = B.index.data() + used;
-      double* out_r2 = B.fr.data() + used;
+      make_room(hits);
       for (std::uint32_t h = 0; h < hits; ++h) {
-        out_j[h] = static_cast<std::uint32_t>(idx[h]);
-        out_r2[h] = r2[h];
+        B.index[used + h] = static_cast<std::uint32_t>(idx[h]);
+        B.fr[used + h] = r2[h];
       }
       used += hits;
     };
     for (long i = lo; i < hi; ++i) {
       const Eigen::Vector3d p = points[static_cast<std::size_t>(i)];
-      if (!periodic_ && grid.for_each_near_block(p, radius, pos, append)) {
-        B.start[static_cast<std::size_t>(i - lo) + 1] = used;
-        continue;
-      }
-      B.index.resize(used);
-      B.fr.resize(used);
-      grid.for_each_near(p, radius, pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double d2) {
-        B.index.push_back(j);
-        B.fr.push_back(d2);
-        if (periodic_) {
-          const int sx = image_of(p.x() - pos[j].x(), r.x(), period_.x());
-          const int sy = image_of(p.y() - pos[j].y(), r.y(), period_.y());
-          B.image.push_back(static_cast<std::uint8_t>((sx + 1) + 3 * (sy + 1)));
-        }
-      });
-      used = B.index.size();
+      if (periodic_ || !grid.for_each_near_block(p, radius, pos, append))
+        grid.for_each_near(
+            p, radius, pos, [&](std::uint32_t j, const Eigen::Vector3d& r, double d2) {
+              make_room(1);
+              B.index[used] = j;
+              B.fr[used++] = d2;
+              if (periodic_) {
+                const int sx = image_of(p.x() - pos[j].x(), r.x(), period_.x());
+                const int sy = image_of(p.y() - pos[j].y(), r.y(), period_.y());
+                B.image.push_back(static_cast<std::uint8_t>((sx + 1) + 3 * (sy + 1)));
+              }
+            });
       B.start[static_cast<std::size_t>(i - lo) + 1] = used;
     }
     B.index.resize(used);
